@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(culture VERSION 0.1.0 LANGUAGES CXX)
+
+# The culture toolchain. Dependency graph (arrows point at what a library links):
+#
+#   culture (driver) ──> compiler libs ──> culture_grammar (ANTLR, generated)
+#          │                   └─────────> culture_model
+#          └──────────> runtime libs  ──> culture_model
+#
+# The runtime never links the compiler: it loads compiled cultures (.cbin).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CULTURE_WERROR "Treat warnings as errors" OFF)
+option(CULTURE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CULTURE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Warning flags for project code only (generated ANTLR code gets its own, quieter set).
+add_library(culture_warnings INTERFACE)
+target_compile_options(culture_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
+  -Wconversion -Wsign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
+  -Wimplicit-fallthrough)
+if(CULTURE_WERROR)
+  target_compile_options(culture_warnings INTERFACE -Werror)
+endif()
+
+if(CULTURE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CULTURE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(doctest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# The source tree's stdlib is compiled in as the default import path.
+set(CULTURE_STDLIB_DIR "${CMAKE_SOURCE_DIR}/stdlib")
+
+enable_testing()
+
+add_subdirectory(runtime)
+add_subdirectory(grammar)
+add_subdirectory(compiler)
+add_subdirectory(tests)

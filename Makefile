@@ -1,0 +1,44 @@
+# Front door for people: every target installs what is missing, configures and builds.
+#   make demo   compile the example cultures and print their expansions
+#   make test   all tests, then all tests again under AddressSanitizer + UBSan
+#   make bench  benchmarks (Release build), figures for the README
+JOBS ?= $(shell nproc)
+BUILD ?= build
+SAN_BUILD ?= build-asan
+
+.PHONY: deps build demo test test-release test-sanitize bench fuzz format golden-update
+
+deps:
+	@./.ci/install-deps
+
+build: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCULTURE_WERROR=ON
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@./tests/demo.sh $(BUILD)/culture
+
+test: test-release test-sanitize
+
+test-release: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+test-sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCULTURE_WERROR=ON -DCULTURE_SANITIZE=ON
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+bench: build
+	@./tests/bench/run.sh $(BUILD)
+
+fuzz: deps
+	cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCULTURE_FUZZ=ON
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_compile
+	mkdir -p build-fuzz/corpus && cp examples/*.culture tests/golden/*/*.culture build-fuzz/corpus/ 2>/dev/null || true
+	./build-fuzz/tests/fuzz/fuzz_compile -max_total_time=$${FUZZ_SECONDS:-60} -max_len=4096 build-fuzz/corpus
+
+golden-update: build
+	python3 tests/golden/run.py --culture $(BUILD)/culture --update
+
+format:
+	find grammar compiler runtime sim tests -name '*.cpp' -o -name '*.h' | grep -v /generated/ | xargs clang-format -i

@@ -1,0 +1,2 @@
+# Compiler libraries and the `culture` driver.
+add_subdirectory(driver)

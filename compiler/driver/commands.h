@@ -1,0 +1,34 @@
+#pragma once
+// Every subcommand of the `culture` driver registers itself through one function here. A
+// subcommand's callback stores its exit status in Context::exit_code:
+//   0 success, 1 the input is wrong (diagnostics printed), 2 bad usage (unknown agent, strategy,
+//   option value...), 3 internal error.
+
+#include "culture/model/culture.h"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace culture::driver {
+
+struct Context {
+    int exit_code = 0;
+    std::vector<std::string> import_paths; // -I, shared by every subcommand that compiles
+};
+
+// Compiles a .culture file or loads a .cbin file (by its magic, not its name). Prints
+// diagnostics to stderr; nullopt when there were errors.
+std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx);
+
+void register_check(CLI::App& app, Context& ctx);  // culture check
+void register_build(CLI::App& app, Context& ctx);  // culture build
+void register_dump(CLI::App& app, Context& ctx);   // culture dump
+void register_export(CLI::App& app, Context& ctx); // culture export
+void register_solve(CLI::App& app, Context& ctx);  // culture solve (ICCMA interface)
+void register_play(CLI::App& app, Context& ctx);   // culture play
+void register_repl(CLI::App& app, Context& ctx);   // culture repl
+
+} // namespace culture::driver

@@ -1,0 +1,30 @@
+// The `culture` driver: one binary, one subcommand per tool.
+
+#include "commands.h"
+
+#include <cstdio>
+#include <exception>
+#include <fmt/format.h>
+
+int main(int argc, char** argv) {
+    CLI::App app{"culture: a language, compiler and runtime for privacy-aware, rule-aware "
+                 "conflict resolution between agents"};
+    app.set_version_flag("--version", "culture 0.1.0");
+    app.require_subcommand(1);
+    culture::driver::Context ctx;
+    app.add_option("-I,--import-path", ctx.import_paths,
+                   "Extra folders searched for imported modules (before the stdlib)");
+#define CULTURE_COMMAND(name) culture::driver::register_##name(app, ctx);
+#include "command_list.def"
+#undef CULTURE_COMMAND
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int status = app.exit(e);
+        return status == 0 ? 0 : 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "culture: internal error: {}\n", e.what());
+        return 3;
+    }
+    return ctx.exit_code;
+}

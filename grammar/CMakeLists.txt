@@ -1,0 +1,1 @@
+# culture_grammar: the ANTLR4-generated parser (compiler helper fills this in).

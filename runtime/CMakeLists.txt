@@ -1,0 +1,2 @@
+# Runtime libraries. None of them links the compiler.
+add_subdirectory(model)

@@ -1,0 +1,9 @@
+# culture_model: the compiled-culture data model, opcode table, .cbin format, disassembler.
+add_library(culture_model
+  src/culture.cpp
+  src/expand.cpp
+  # src/serialize.cpp      (runtime helper: .cbin)
+  # src/disassemble.cpp    (runtime helper)
+)
+target_include_directories(culture_model PUBLIC include)
+target_link_libraries(culture_model PUBLIC fmt::fmt PRIVATE culture_warnings)

@@ -1,0 +1,28 @@
+#pragma once
+// The .cbin format: a versioned binary image of a model::Culture, written by `culture build`
+// and loaded by the runtime without the compiler.
+
+#include "culture/model/culture.h"
+
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace culture::model {
+
+struct LoadError {
+    std::string message; // says what is wrong and where (byte offset), e.g. "bad magic"
+};
+
+std::vector<std::uint8_t> serialize(const Culture& culture);
+std::variant<Culture, LoadError> deserialize(const std::vector<std::uint8_t>& bytes);
+
+// File helpers; errors name the path.
+std::optional<std::string> save(const Culture& culture, const std::filesystem::path& path);
+std::variant<Culture, LoadError> load(const std::filesystem::path& path);
+
+// True if the file starts with the .cbin magic.
+bool looks_compiled(const std::filesystem::path& path);
+
+} // namespace culture::model

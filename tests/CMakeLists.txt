@@ -1,0 +1,1 @@
+# Unit tests (doctest), golden tests, conformance tests, fuzz targets and benchmarks.
