@@ -69,9 +69,14 @@ struct Argument {
     std::int32_t fact_cost = 0;       // tau of Name.F.* (unused for motions)
     ChunkId hypothesis = 0;           // may the speaker raise the hypothesis? reads self only
     ChunkId fact = 0;                 // does the verified fact hold? reads self and other
-    // Features of the speaker disclosed by uttering each form, ascending, no duplicates. Raising
-    // a hypothesis discloses what the adversary needs to verify the fact (the self-features the
-    // fact verifier reads) plus what the hypothesis verifier reads.
+    // Features of the speaker disclosed by uttering each form, ascending, no duplicates.
+    //   fact_discloses       = every feature the fact verifier reads, through self or other;
+    //   hypothesis_discloses = fact_discloses + the features the hypothesis verifier reads.
+    // Why both positions: the adversary evaluates the same fact verifier with the roles swapped,
+    // so it needs whatever the verifier reads of `other`. A fact X.F.w only ever attacks X.H.w'
+    // or X.F.w' (expansion rules 2-3), both of which disclosed these features, so a fact move is
+    // always evaluated with everything it reads known: the knowledge-based dialogue and the
+    // full-information fast path agree.
     std::vector<FeatureId> hypothesis_discloses;
     std::vector<FeatureId> fact_discloses;
     SourceLocation location;
