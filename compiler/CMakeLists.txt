@@ -1,2 +1,22 @@
-# Compiler libraries and the `culture` driver.
+# Compiler libraries and the `culture` driver. One library per stage, dependencies one way:
+#
+#   culture_compiler (compile.h: the pipeline)
+#     ├─> culture_export      model::Culture -> i23 / apx / dot / json / af text
+#     ├─> culture_codegen     culture IR -> model::Culture (bytecode, expansion)
+#     ├─> culture_sema        AST -> culture IR (imports, names, types, attacks, warnings)
+#     │     └─> culture_ir    the culture IR and its dump
+#     └─> culture_syntax      text -> AST (sees culture_grammar, i.e. ANTLR, privately)
+#           └─> culture_diagnostics
+add_subdirectory(diagnostics)
+add_subdirectory(syntax)
+add_subdirectory(export)
+
+add_library(culture_compiler
+  src/compile.cpp
+)
+target_include_directories(culture_compiler PUBLIC include)
+target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model
+  PRIVATE culture_syntax fmt::fmt culture_warnings)
+target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
+
 add_subdirectory(driver)

@@ -1,2 +1,8 @@
 # Runtime libraries. None of them links the compiler.
 add_subdirectory(model)
+add_subdirectory(vm)
+add_subdirectory(explain)
+add_subdirectory(argu)
+add_subdirectory(random)
+add_subdirectory(dialogue)
+add_subdirectory(repl)

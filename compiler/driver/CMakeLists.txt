@@ -2,7 +2,18 @@
 # command_list.def.
 add_executable(culture
   main.cpp
+  load_culture.cpp
+  cmd_check.cpp
+  cmd_build.cpp
+  cmd_dump.cpp
+  cmd_export.cpp
+  cmd_solve.cpp
 )
 target_include_directories(culture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(culture PRIVATE culture_model CLI11::CLI11 fmt::fmt culture_warnings)
+target_link_libraries(culture PRIVATE culture_model culture_argu CLI11::CLI11 fmt::fmt culture_warnings)
 set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The compiler's subcommands (check, build, dump, export).
+target_link_libraries(culture PRIVATE culture_compiler culture_export)
+# `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).
+target_sources(culture PRIVATE cmd_play.cpp cmd_repl.cpp)
+target_link_libraries(culture PRIVATE culture_repl culture_explain culture_dialogue)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <fmt/format.h>
+#include <string_view>
 
 int main(int argc, char** argv) {
     CLI::App app{"culture: a language, compiler and runtime for privacy-aware, rule-aware "
@@ -17,6 +18,13 @@ int main(int argc, char** argv) {
 #define CULTURE_COMMAND(name) culture::driver::register_##name(app, ctx);
 #include "command_list.def"
 #undef CULTURE_COMMAND
+    // ICCMA harnesses spell the format option of `culture solve` "-fo"; CLI11 allows only
+    // one-letter names after a single dash, so it is read as "--fo".
+    for (int i = 1; i < argc; ++i) {
+        if (std::string_view(argv[i]) == "-fo") {
+            argv[i] = const_cast<char*>("--fo");
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -2,8 +2,8 @@
 add_library(culture_model
   src/culture.cpp
   src/expand.cpp
-  # src/serialize.cpp      (runtime helper: .cbin)
-  # src/disassemble.cpp    (runtime helper)
+  src/serialize.cpp
+  src/disassemble.cpp
 )
 target_include_directories(culture_model PUBLIC include)
 target_link_libraries(culture_model PUBLIC fmt::fmt PRIVATE culture_warnings)

@@ -1,0 +1,200 @@
+// `culture play FILE --pro A --opp B [--strategy S] [--budget N] [--json]`: plays one dialogue
+// between two agents and prints its explanation (or JSON). Agents are named from the culture
+// file or an --agents JSON file, written inline as `name:feature=value,...`, or drawn from the
+// culture's population with --seed (`--pro draw`, or leave the option out).
+//
+// Usage errors (unknown agent, strategy or feature, a value outside a domain, a negative budget)
+// name the culprit and the valid choices and exit 2.
+
+#include "commands.h"
+#include "culture/dialogue/dialogue.h"
+#include "culture/explain/explain.h"
+#include "culture/explain/json.h"
+#include "culture/repl/agent_spec.h"
+#include "culture/repl/population.h"
+#include "culture/repl/transcript.h"
+
+#include <charconv>
+#include <fmt/format.h>
+#include <memory>
+
+namespace culture::driver {
+
+namespace {
+
+struct PlayOptions {
+    std::string file;
+    std::string pro, opp;      // agent specs; empty or "draw": drawn from the population
+    std::string agents_file;   // JSON descriptions
+    std::uint64_t seed = 1;
+    std::string strategy = "defensive";
+    std::string pro_strategy, opp_strategy;
+    std::string budget, pro_budget, opp_budget; // integers >= 0 or "unlimited"
+    std::string motion;
+    bool json = false;
+};
+
+// A usage error: printed, exit code 2.
+struct UsageError {
+    std::string message;
+};
+
+std::int32_t parse_budget(const std::string& text, std::string_view option) {
+    if (text == "unlimited") {
+        return dialogue::kUnlimitedBudget;
+    }
+    std::int64_t value = 0;
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || ptr != text.data() + text.size()) {
+        throw UsageError{fmt::format("{} '{}' is not a number (give an integer >= 0 or `unlimited`)",
+                                     option, text)};
+    }
+    if (value < 0) {
+        throw UsageError{fmt::format("{} {} is negative (a privacy budget is >= 0)", option, value)};
+    }
+    return value >= dialogue::kUnlimitedBudget ? dialogue::kUnlimitedBudget
+                                               : static_cast<std::int32_t>(value);
+}
+
+std::string strategy_list() {
+    std::string out;
+    for (const std::string& name : dialogue::strategy_names()) {
+        out += out.empty() ? "" : ", ";
+        out += name;
+    }
+    return out;
+}
+
+model::Agent resolve_agent(const model::Culture& culture, const std::string& spec,
+                           std::string_view role, const std::vector<model::Agent>& pool,
+                           random::Rng& rng) {
+    if (spec.empty() || spec == "draw") {
+        repl::Parsed<model::Agent> drawn = repl::draw_agent(culture, std::string(role), rng);
+        if (auto* error = std::get_if<repl::SpecError>(&drawn)) {
+            throw UsageError{error->message};
+        }
+        return std::get<model::Agent>(std::move(drawn));
+    }
+    repl::Parsed<model::Agent> agent = repl::parse_agent_spec(culture, spec, pool);
+    if (auto* error = std::get_if<repl::SpecError>(&agent)) {
+        throw UsageError{fmt::format("--{}: {}", role, error->message)};
+    }
+    return std::get<model::Agent>(std::move(agent));
+}
+
+int run_play(const PlayOptions& opt, const Context& ctx) {
+    std::optional<model::Culture> loaded = load_culture(opt.file, ctx);
+    if (!loaded) {
+        return 1;
+    }
+    const model::Culture& culture = *loaded;
+    try {
+        std::vector<model::Agent> pool = culture.agents;
+        if (!opt.agents_file.empty()) {
+            auto agents = repl::load_agents_json(culture, opt.agents_file);
+            if (auto* error = std::get_if<repl::SpecError>(&agents)) {
+                throw UsageError{"--agents: " + error->message};
+            }
+            for (model::Agent& a : std::get<std::vector<model::Agent>>(agents)) {
+                pool.push_back(std::move(a));
+            }
+        }
+        // One generator for both draws: the proponent is drawn first.
+        random::Rng rng(opt.seed);
+        const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, rng);
+        const model::Agent opp = resolve_agent(culture, opt.opp, "opp", pool, rng);
+
+        const std::int32_t fallback =
+            culture.default_budget ? *culture.default_budget : dialogue::kUnlimitedBudget;
+        const std::int32_t shared = opt.budget.empty() ? fallback : parse_budget(opt.budget, "--budget");
+        const std::int32_t pro_budget =
+            opt.pro_budget.empty() ? shared : parse_budget(opt.pro_budget, "--pro-budget");
+        const std::int32_t opp_budget =
+            opt.opp_budget.empty() ? shared : parse_budget(opt.opp_budget, "--opp-budget");
+
+        const std::string pro_name = opt.pro_strategy.empty() ? opt.strategy : opt.pro_strategy;
+        const std::string opp_name = opt.opp_strategy.empty() ? opt.strategy : opt.opp_strategy;
+        dialogue::DialogueTables tables(culture);
+        std::unique_ptr<dialogue::Strategy> pro_strategy = dialogue::make_strategy(pro_name, tables);
+        std::unique_ptr<dialogue::Strategy> opp_strategy = dialogue::make_strategy(opp_name, tables);
+        for (const auto& [strategy, name] : {std::pair{pro_strategy.get(), pro_name},
+                                             std::pair{opp_strategy.get(), opp_name}}) {
+            if (strategy == nullptr) {
+                throw UsageError{
+                    fmt::format("unknown strategy '{}' (strategies: {})", name, strategy_list())};
+            }
+        }
+
+        dialogue::DialogueConfig config;
+        config.seed = opt.seed;
+        if (!opt.motion.empty()) {
+            const std::optional<model::ArgumentId> motion = culture.find_argument(opt.motion);
+            if (!motion || !culture.arguments[*motion].motion) {
+                std::string motions;
+                for (const model::Argument& a : culture.arguments) {
+                    if (a.motion) {
+                        motions += (motions.empty() ? "" : ", ") + a.name;
+                    }
+                }
+                throw UsageError{fmt::format("--motion: '{}' is not a motion (motions: {})",
+                                             opt.motion, motions)};
+            }
+            config.motion = motion;
+        }
+        if (!tables.opening(config.motion)) {
+            throw UsageError{"the culture has no motion to open a dialogue with"};
+        }
+
+        dialogue::Dialogue d(tables, dialogue::make_player(pro, pro_budget, pro_strategy.get()),
+                             dialogue::make_player(opp, opp_budget, opp_strategy.get()), config);
+        d.run();
+        const explain::Transcript transcript =
+            repl::transcript_of(d, repl::explain_player(pro, pro_budget, pro_name),
+                                repl::explain_player(opp, opp_budget, opp_name));
+        if (opt.json) {
+            fmt::print("{}\n", explain::to_json(culture, transcript).dump());
+        } else {
+            auto budget_text = [](std::int32_t b) {
+                return b == dialogue::kUnlimitedBudget ? std::string("unlimited") : std::to_string(b);
+            };
+            fmt::print("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
+                       explain::display_name(pro.name), budget_text(pro_budget), pro_name,
+                       explain::display_name(opp.name), budget_text(opp_budget), opp_name);
+            fmt::print("{}", explain::explain(culture, transcript));
+        }
+        return 0;
+    } catch (const UsageError& e) {
+        fmt::print(stderr, "culture play: error: {}\n", e.message);
+        return 2;
+    }
+}
+
+} // namespace
+
+void register_play(CLI::App& app, Context& ctx) {
+    auto opt = std::make_shared<PlayOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "play", "Play one dialogue between two agents and explain it (or print it as JSON)");
+    cmd->add_option("file", opt->file, "The culture (.culture or .cbin)")->required();
+    cmd->add_option("--pro", opt->pro,
+                    "Proponent: an agent's name, NAME:feature=value,..., or `draw` (default: "
+                    "drawn from the population with --seed)");
+    cmd->add_option("--opp", opt->opp, "Opponent, as --pro");
+    cmd->add_option("--agents", opt->agents_file,
+                    "JSON file of agent descriptions: {\"name\": {\"feature\": value, ...}, ...}");
+    cmd->add_option("--seed", opt->seed,
+                    "Seed for drawn agents and the random strategy (default 1)");
+    cmd->add_option("--strategy", opt->strategy, "Both players' strategy (default defensive)");
+    cmd->add_option("--pro-strategy", opt->pro_strategy, "The proponent's strategy");
+    cmd->add_option("--opp-strategy", opt->opp_strategy, "The opponent's strategy");
+    cmd->add_option("--budget", opt->budget,
+                    "Both players' privacy budget: an integer >= 0 or `unlimited` (default: the "
+                    "culture's `budget`, else unlimited)");
+    cmd->add_option("--pro-budget", opt->pro_budget, "The proponent's budget");
+    cmd->add_option("--opp-budget", opt->opp_budget, "The opponent's budget");
+    cmd->add_option("--motion", opt->motion, "The motion to dispute (default: the first)");
+    cmd->add_flag("--json", opt->json, "Print the dialogue as one JSON object");
+    cmd->callback([opt, &ctx] { ctx.exit_code = run_play(*opt, ctx); });
+}
+
+} // namespace culture::driver

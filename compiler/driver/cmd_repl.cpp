@@ -1,0 +1,57 @@
+// `culture repl FILE`: explore a culture by hand (see runtime/repl). Under a terminal it edits
+// lines with history and Tab completion; with standard input redirected it reads commands line
+// by line and prints only their answers (`--echo` also prints each command after "> "), and
+// exits 1 if any command failed.
+
+#include "commands.h"
+#include "culture/repl/agent_spec.h"
+#include "culture/repl/run.h"
+#include "culture/repl/session.h"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace culture::driver {
+
+namespace {
+
+struct ReplOptions {
+    std::string file;
+    std::string script;
+    bool echo = false;
+};
+
+int run_repl(const ReplOptions& opt, const Context& ctx) {
+    std::optional<model::Culture> culture = load_culture(opt.file, ctx);
+    if (!culture) {
+        return 1;
+    }
+    repl::Session session(std::move(*culture));
+    repl::RunOptions run;
+    run.echo = opt.echo;
+    if (!opt.script.empty()) {
+        std::ifstream in(opt.script);
+        if (!in) {
+            fmt::print(stderr, "culture repl: error: cannot open script {}\n", opt.script);
+            return 2;
+        }
+        return repl::run_script(session, in, std::cout, run);
+    }
+    return repl::run(session, run);
+}
+
+} // namespace
+
+void register_repl(CLI::App& app, Context& ctx) {
+    auto opt = std::make_shared<ReplOptions>();
+    CLI::App* cmd = app.add_subcommand("repl", "Explore a culture interactively (type `help`)");
+    cmd->add_option("file", opt->file, "The culture (.culture or .cbin)")->required();
+    cmd->add_option("--script", opt->script, "Run the commands of a file instead of stdin");
+    cmd->add_flag("--echo", opt->echo,
+                  "When not interactive, print each command after \"> \" before its answer");
+    cmd->callback([opt, &ctx] { ctx.exit_code = run_repl(*opt, ctx); });
+}
+
+} // namespace culture::driver

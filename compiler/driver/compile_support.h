@@ -1,0 +1,13 @@
+#pragma once
+// Shared by the compiler's subcommands (check, build, dump, export): options from the driver
+// context and diagnostics printing (colour when stderr is a terminal).
+
+#include "commands.h"
+#include "culture/compiler/compile.h"
+
+namespace culture::driver {
+
+compiler::CompileOptions compile_options(const Context& ctx);
+void print_diagnostics(const compiler::CompileOutput& out);
+
+} // namespace culture::driver

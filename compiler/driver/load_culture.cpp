@@ -1,0 +1,40 @@
+// load_culture: a .cbin (recognised by its magic) is loaded, anything else is compiled.
+#include "commands.h"
+#include "compile_support.h"
+#include "culture/model/serialize.h"
+
+#include <cstdio>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace culture::driver {
+
+compiler::CompileOptions compile_options(const Context& ctx) {
+    compiler::CompileOptions options;
+    for (const std::string& folder : ctx.import_paths) {
+        options.import_paths.emplace_back(folder);
+    }
+    return options;
+}
+
+void print_diagnostics(const compiler::CompileOutput& out) {
+    if (!out.diagnostics.empty()) {
+        fmt::print(stderr, "{}", out.render(isatty(fileno(stderr)) != 0));
+    }
+}
+
+std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx) {
+    if (model::looks_compiled(path)) {
+        auto loaded = model::load(path);
+        if (auto* error = std::get_if<model::LoadError>(&loaded)) {
+            fmt::print(stderr, "{}: error: {}\n", path.string(), error->message);
+            return std::nullopt;
+        }
+        return std::get<model::Culture>(std::move(loaded));
+    }
+    compiler::CompileOutput out = compiler::compile_file(path, compile_options(ctx));
+    print_diagnostics(out);
+    return std::move(out.culture);
+}
+
+} // namespace culture::driver

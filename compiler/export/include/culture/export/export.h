@@ -1,0 +1,36 @@
+#pragma once
+// Writers for the expanded argumentation framework of a compiled culture, always in canonical
+// order (ids follow Culture::nodes):
+//   i23  ICCMA 2023: `p af N`, then `i j` attack lines, 1-based ids;
+//   apx  `arg(name).` / `att(a,b).` with node names (quoted when not plain);
+//   dot  Graphviz, hypotheses dashed, facts solid, pro blue, opp orange;
+//   json names, ids, costs, sentences, attacks and verifiers (chunk labels and disassembly);
+//   af   the human-readable text of `culture dump --af`.
+
+#include "culture/model/culture.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace culture::exporter {
+
+enum class Format : std::uint8_t { I23, Apx, Dot, Json };
+
+std::optional<Format> parse_format(std::string_view name);
+
+std::string write_i23(const model::Culture& culture);
+std::string write_apx(const model::Culture& culture);
+std::string write_dot(const model::Culture& culture);
+std::string write_json(const model::Culture& culture);
+std::string write(const model::Culture& culture, Format format);
+
+// `culture dump --af`: base culture, then every expanded node with id, cost, verifier and
+// attacks, then the attack list.
+std::string write_af(const model::Culture& culture);
+
+// An apx identifier: the name itself when it is a plain identifier (letters, digits, `_`, `.`),
+// otherwise quoted with `"` and `\` escaped.
+std::string apx_name(std::string_view name);
+
+} // namespace culture::exporter

@@ -1,0 +1,82 @@
+// The two argumentation-solver formats: ICCMA 2023 (numeric) and apx (named).
+#include "culture/export/export.h"
+
+#include <fmt/format.h>
+
+namespace culture::exporter {
+
+std::optional<Format> parse_format(std::string_view name) {
+    if (name == "i23") {
+        return Format::I23;
+    }
+    if (name == "apx") {
+        return Format::Apx;
+    }
+    if (name == "dot") {
+        return Format::Dot;
+    }
+    if (name == "json") {
+        return Format::Json;
+    }
+    return std::nullopt;
+}
+
+std::string write(const model::Culture& culture, Format format) {
+    switch (format) {
+    case Format::I23:
+        return write_i23(culture);
+    case Format::Apx:
+        return write_apx(culture);
+    case Format::Dot:
+        return write_dot(culture);
+    case Format::Json:
+        return write_json(culture);
+    }
+    return {};
+}
+
+std::string write_i23(const model::Culture& culture) {
+    std::string out;
+    out.reserve(16 + culture.node_attacks.size() * 12);
+    out += fmt::format("p af {}\n", culture.nodes.size());
+    for (const model::Attack& a : culture.node_attacks) {
+        fmt::format_to(std::back_inserter(out), "{} {}\n", a.attacker + 1, a.target + 1);
+    }
+    return out;
+}
+
+std::string apx_name(std::string_view name) {
+    bool plain = !name.empty() && ((name[0] >= 'a' && name[0] <= 'z') || name[0] == '_' ||
+                                   (name[0] >= 'A' && name[0] <= 'Z'));
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '.';
+        plain = plain && ok;
+    }
+    if (plain) {
+        return std::string(name);
+    }
+    std::string out = "\"";
+    for (char c : name) {
+        if (c == '"' || c == '\\') {
+            out.push_back('\\');
+        }
+        out.push_back(c);
+    }
+    return out + "\"";
+}
+
+std::string write_apx(const model::Culture& culture) {
+    std::vector<std::string> names(culture.nodes.size());
+    std::string out;
+    for (model::NodeId id = 0; id < culture.nodes.size(); ++id) {
+        names[id] = apx_name(culture.node_name(id));
+        out += fmt::format("arg({}).\n", names[id]);
+    }
+    for (const model::Attack& a : culture.node_attacks) {
+        out += fmt::format("att({},{}).\n", names[a.attacker], names[a.target]);
+    }
+    return out;
+}
+
+} // namespace culture::exporter

@@ -1,0 +1,105 @@
+// JSON: everything a tool needs to draw or audit the expanded framework without our headers.
+#include "culture/export/export.h"
+#include "culture/model/disassemble.h"
+
+#include <nlohmann/json.hpp>
+
+namespace culture::exporter {
+
+namespace {
+
+nlohmann::json location(const model::SourceLocation& l) {
+    return {{"line", l.line}, {"column", l.column}};
+}
+
+nlohmann::json feature_names(const model::Culture& c, const std::vector<model::FeatureId>& ids) {
+    nlohmann::json out = nlohmann::json::array();
+    for (model::FeatureId f : ids) {
+        out.push_back(c.features.at(f).name);
+    }
+    return out;
+}
+
+} // namespace
+
+std::string write_json(const model::Culture& c) {
+    nlohmann::json features = nlohmann::json::array();
+    for (const model::Feature& f : c.features) {
+        constexpr const char* kinds[] = {"enum", "int", "bool"};
+        features.push_back({{"name", f.name},
+                            {"kind", kinds[static_cast<int>(f.kind)]},
+                            {"values", f.values},
+                            {"min", f.min},
+                            {"max", f.max},
+                            {"cost", f.cost},
+                            {"location", location(f.location)}});
+    }
+    nlohmann::json chunks = nlohmann::json::array();
+    for (model::ChunkId id = 0; id < c.chunks.size(); ++id) {
+        const model::Chunk& ch = c.chunks[id];
+        chunks.push_back({{"id", id},
+                          {"label", ch.label},
+                          {"max_stack", ch.max_stack},
+                          {"location", location(ch.location)},
+                          {"disassembly", model::disassemble(c, id)}});
+    }
+    nlohmann::json arguments = nlohmann::json::array();
+    for (model::ArgumentId id = 0; id < c.arguments.size(); ++id) {
+        const model::Argument& a = c.arguments[id];
+        nlohmann::json arg = {{"id", id},
+                              {"name", a.name},
+                              {"sentence", a.sentence},
+                              {"motion", a.motion},
+                              {"hypothesis_cost", a.hypothesis_cost},
+                              {"hypothesis", c.chunks.at(a.hypothesis).label},
+                              {"hypothesis_discloses", feature_names(c, a.hypothesis_discloses)},
+                              {"location", location(a.location)}};
+        if (!a.motion) {
+            arg["fact_cost"] = a.fact_cost;
+            arg["fact"] = c.chunks.at(a.fact).label;
+            arg["fact_discloses"] = feature_names(c, a.fact_discloses);
+        }
+        arguments.push_back(std::move(arg));
+    }
+    nlohmann::json attacks = nlohmann::json::array();
+    for (const model::Attack& a : c.attacks) {
+        attacks.push_back({c.arguments.at(a.attacker).name, c.arguments.at(a.target).name});
+    }
+    nlohmann::json nodes = nlohmann::json::array();
+    for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
+        const model::Node& n = c.nodes[id];
+        nodes.push_back({{"id", id + 1},
+                         {"name", c.node_name(id)},
+                         {"argument", c.arguments[n.argument].name},
+                         {"form", n.form == model::Form::Hypothesis ? "hypothesis" : "fact"},
+                         {"role", std::string(model::role_name(n.role))},
+                         {"cost", c.node_cost(id)},
+                         {"sentence", c.arguments[n.argument].sentence},
+                         {"verifier", c.chunks.at(c.node_chunk(id)).label},
+                         {"discloses", feature_names(c, c.node_discloses(id))}});
+    }
+    nlohmann::json node_attacks = nlohmann::json::array();
+    for (const model::Attack& a : c.node_attacks) {
+        node_attacks.push_back({a.attacker + 1, a.target + 1});
+    }
+    nlohmann::json out = {
+        {"culture", c.name},
+        {"description", c.description},
+        {"source", c.source_path},
+        {"accounting", c.accounting == model::Accounting::PerArgument ? "per_argument"
+                                                                       : "per_feature"},
+        {"features", features},
+        {"arguments", arguments},
+        {"attacks", attacks},
+        {"nodes", nodes},
+        {"node_attacks", node_attacks},
+        {"chunks", chunks},
+        {"ids", "nodes[].id and node_attacks are 1-based, in canonical order (as i23)"},
+    };
+    if (c.default_budget) {
+        out["budget"] = *c.default_budget;
+    }
+    return out.dump(2) + "\n";
+}
+
+} // namespace culture::exporter

@@ -1,0 +1,64 @@
+#pragma once
+// The compiler's public API: a .culture file (or text) in, a model::Culture and diagnostics out.
+//
+//   source ─parse─> AST ─check─> culture IR ─codegen─> model::Culture (+ expansion, bytecode)
+//
+// Compilation never throws on bad input and never stops at the first error: every diagnostic
+// it finds is in CompileOutput::diagnostics, and `culture` is set only when there were no
+// errors (warnings do not block it).
+
+#include "culture/diagnostics/diagnostic.h"
+#include "culture/diagnostics/source.h"
+#include "culture/model/culture.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace culture::compiler {
+
+using diagnostics::Diagnostic;
+using diagnostics::Severity;
+using diagnostics::SourceManager;
+using diagnostics::SourceRange;
+
+struct CompileOptions {
+    // Folders searched for `import a.b` (as a/b.culture), in order. The compiler then searches
+    // $CULTURE_PATH (colon-separated) and last the stdlib folder (CULTURE_STDLIB_DIR).
+    std::vector<std::filesystem::path> import_paths;
+    bool use_environment_path = true; // read $CULTURE_PATH
+    bool use_stdlib = true;           // append CULTURE_STDLIB_DIR
+    bool warnings = true;             // run the W0xx analyses
+    std::size_t max_errors = 100;     // stop collecting errors beyond this many
+    // Text dumps for `culture dump`: filled into CompileOutput when asked for.
+    bool dump_ast = false;
+    bool dump_ir = false;
+};
+
+struct CompileOutput {
+    std::optional<model::Culture> culture; // set iff there were no errors
+    std::vector<Diagnostic> diagnostics;   // errors and warnings, in the order found
+    SourceManager sources;                 // every file read (the main one is FileId 0)
+    std::string ast_dump;                  // when CompileOptions::dump_ast (even on errors)
+    std::string ir_dump;                   // when CompileOptions::dump_ir and checking passed
+
+    bool ok() const { return culture.has_value(); }
+    std::size_t error_count() const;
+    std::size_t warning_count() const;
+    // Every diagnostic as `file:line:col: error[E021]: message` + source line + carets + notes.
+    std::string render(bool color = false) const;
+};
+
+// Compiles a file; a file that cannot be read gives E006.
+CompileOutput compile_file(const std::filesystem::path& path, const CompileOptions& options = {});
+// Compiles text; display_name is used in diagnostics and as Culture::source_path. Imports are
+// resolved against options.import_paths (and the defaults), not against display_name's folder.
+CompileOutput compile_source(std::string_view text, std::string_view display_name,
+                             const CompileOptions& options = {});
+
+// The folders an import is searched in, for these options (what compile_file uses).
+std::vector<std::filesystem::path> import_search_path(const CompileOptions& options);
+
+} // namespace culture::compiler

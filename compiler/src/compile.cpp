@@ -1,0 +1,95 @@
+// The pipeline: parse -> check (AST -> IR) -> codegen (IR -> model::Culture). Each stage appends
+// to one Diagnostics list; a stage runs only if the previous one produced no errors, so that
+// one mistake is reported once rather than as a cascade.
+#include "culture/compiler/compile.h"
+
+#include "culture/syntax/parse.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace culture::compiler {
+
+std::size_t CompileOutput::error_count() const {
+    std::size_t n = 0;
+    for (const Diagnostic& d : diagnostics) {
+        n += d.severity == Severity::Error ? 1 : 0;
+    }
+    return n;
+}
+
+std::size_t CompileOutput::warning_count() const {
+    std::size_t n = 0;
+    for (const Diagnostic& d : diagnostics) {
+        n += d.severity == Severity::Warning ? 1 : 0;
+    }
+    return n;
+}
+
+std::string CompileOutput::render(bool color) const {
+    return diagnostics::render_all(diagnostics, sources, color);
+}
+
+std::vector<std::filesystem::path> import_search_path(const CompileOptions& options) {
+    std::vector<std::filesystem::path> path = options.import_paths;
+    if (options.use_environment_path) {
+        if (const char* env = std::getenv("CULTURE_PATH"); env != nullptr) {
+            std::string_view rest(env);
+            while (!rest.empty()) {
+                const std::size_t colon = rest.find(':');
+                const std::string_view folder = rest.substr(0, colon);
+                if (!folder.empty()) {
+                    path.emplace_back(folder);
+                }
+                rest = colon == std::string_view::npos ? "" : rest.substr(colon + 1);
+            }
+        }
+    }
+    if (options.use_stdlib) {
+        path.emplace_back(CULTURE_STDLIB_DIR);
+    }
+    return path;
+}
+
+namespace {
+
+void run(CompileOutput& out, const CompileOptions& options) {
+    diagnostics::Diagnostics diags(options.max_errors);
+    const diagnostics::SourceFile& main = out.sources.file(0);
+    syntax::Module module = syntax::parse(main, 0, diags);
+    if (options.dump_ast) {
+        out.ast_dump = syntax::dump_ast(module, main);
+    }
+    out.diagnostics = diags.take();
+}
+
+} // namespace
+
+CompileOutput compile_source(std::string_view text, std::string_view display_name,
+                             const CompileOptions& options) {
+    CompileOutput out;
+    out.sources.add(std::string(display_name), std::string(text));
+    run(out, options);
+    return out;
+}
+
+CompileOutput compile_file(const std::filesystem::path& path, const CompileOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    if (!in || std::filesystem::is_directory(path, ec)) {
+        CompileOutput out;
+        out.sources.add(path.string(), "");
+        Diagnostic d;
+        d.code = "E006";
+        d.message = "cannot read `" + path.string() + "`";
+        d.has_range = false;
+        out.diagnostics.push_back(std::move(d));
+        return out;
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return compile_source(buffer.str(), path.string(), options);
+}
+
+} // namespace culture::compiler

@@ -1,0 +1,61 @@
+// The only entry into ANTLR: bytes -> tokens -> (checks) -> parse tree -> AST.
+#include "culture/syntax/parse.h"
+
+#include "CultureLexer.h"
+#include "CultureParser.h"
+#include "byte_stream.h"
+#include "error_listener.h"
+#include "token_checks.h"
+#include "transformer.h"
+
+namespace culture::syntax {
+
+Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagnostics& diags) {
+    Module empty;
+    empty.file = id;
+    ByteStream input(file.text());
+    culture_grammar::CultureLexer lexer(&input);
+    lexer.removeErrorListeners(); // BAD_CHAR catches every byte: the lexer itself never errs
+    antlr4::CommonTokenStream tokens(&lexer);
+    tokens.fill();
+    if (!check_tokens(tokens, lexer.getVocabulary(), file, id, diags)) {
+        return empty;
+    }
+    if (diags.saturated()) {
+        return empty;
+    }
+    culture_grammar::CultureParser parser(&tokens);
+    parser.removeErrorListeners();
+    // Two-stage parsing (ANTLR's advice): the fast SLL mode almost always succeeds on valid
+    // input; only when it fails do we reparse with full LL and real error reporting.
+    auto* interpreter = parser.getInterpreter<antlr4::atn::ParserATNSimulator>();
+    interpreter->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+    parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+    culture_grammar::CultureParser::File_Context* tree = nullptr;
+    try {
+        tree = parser.file_();
+    } catch (const antlr4::ParseCancellationException&) {
+        tree = nullptr;
+    }
+    if (tree == nullptr) {
+        tokens.seek(0);
+        parser.reset();
+        interpreter->setPredictionMode(antlr4::atn::PredictionMode::LL);
+        parser.setErrorHandler(std::make_shared<antlr4::DefaultErrorStrategy>());
+        ErrorListener listener(id, diags);
+        parser.addErrorListener(&listener);
+        try {
+            tree = parser.file_();
+        } catch (const TooManyErrors&) {
+            return empty;
+        }
+        parser.removeErrorListeners();
+    }
+    if (tree == nullptr) {
+        return empty;
+    }
+    Transformer transformer(file, id, diags);
+    return transformer.transformFile(*tree);
+}
+
+} // namespace culture::syntax

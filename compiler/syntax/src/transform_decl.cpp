@@ -1,0 +1,396 @@
+#include "transformer.h"
+
+#include <fmt/format.h>
+
+namespace culture::syntax {
+
+using diagnostics::Code;
+
+SourceRange Transformer::range(antlr4::Token* token) const {
+    if (token == nullptr) {
+        return {id_, 0, 0};
+    }
+    const auto begin = static_cast<std::uint32_t>(token->getStartIndex());
+    if (token->getType() == antlr4::Token::EOF) {
+        return {id_, begin, begin};
+    }
+    return {id_, begin, static_cast<std::uint32_t>(token->getStopIndex() + 1)};
+}
+
+SourceRange Transformer::range(antlr4::ParserRuleContext* ctx) const {
+    if (ctx == nullptr || ctx->getStart() == nullptr) {
+        return {id_, 0, 0};
+    }
+    SourceRange r = range(ctx->getStart());
+    if (antlr4::Token* stop = ctx->getStop();
+        stop != nullptr && stop->getType() != antlr4::Token::EOF &&
+        stop->getStopIndex() + 1 >= r.begin && stop->getStartIndex() >= r.begin) {
+        r.end = static_cast<std::uint32_t>(stop->getStopIndex() + 1);
+    }
+    return r;
+}
+
+SourceRange Transformer::range(antlr4::tree::TerminalNode* node) const {
+    return node == nullptr ? SourceRange{id_, 0, 0} : range(node->getSymbol());
+}
+
+std::string_view Transformer::text(antlr4::tree::TerminalNode* node) const {
+    const SourceRange r = range(node);
+    if (node == nullptr || r.end <= r.begin || r.end > file_.text().size()) {
+        return {};
+    }
+    return std::string_view(file_.text()).substr(r.begin, r.end - r.begin);
+}
+
+Ident Transformer::ident(antlr4::tree::TerminalNode* node) const {
+    return {std::string(text(node)), range(node)};
+}
+
+Module Transformer::transformFile(P::File_Context& ctx) {
+    Module out;
+    out.file = id_;
+    bool first = true;
+    for (P::DeclarationContext* decl : ctx.declaration()) {
+        if (decl != nullptr) {
+            transformDeclaration(*decl, out, first);
+            first = false;
+        }
+    }
+    if (!header_seen_) {
+        const SourceRange where{id_, 0, 0};
+        diags_.report(Code::E010, where,
+                      "missing `culture NAME` header: a culture file starts with `culture NAME "
+                      "\"description\"` (a module with `module a.b`)");
+    }
+    return out;
+}
+
+void Transformer::transformDeclaration(P::DeclarationContext& ctx, Module& out, bool first) {
+    auto only_in_culture = [&](antlr4::ParserRuleContext* decl, std::string_view what) {
+        if (module_) {
+            diags_.report(Code::E012, range(decl),
+                          fmt::format("a module cannot declare {}; only `type`, `def`, "
+                                      "`template` and `import`",
+                                      what));
+            return false;
+        }
+        return true;
+    };
+    if (auto* c = ctx.cultureDecl()) {
+        transformHeader(*c, out, first);
+    } else if (auto* m = ctx.moduleDecl()) {
+        transformHeader(*m, out, first);
+    } else if (auto* i = ctx.importDecl()) {
+        out.imports.push_back(transformImport(*i));
+    } else if (auto* a = ctx.accountingDecl()) {
+        if (only_in_culture(a, "an accounting mode")) {
+            if (out.accounting) {
+                diags_.report(Code::E017, range(a), "accounting declared twice");
+                diags_.note("first declared here", out.accounting->range);
+            } else if (a->IDENT() != nullptr) {
+                out.accounting = ident(a->IDENT());
+            }
+        }
+    } else if (auto* b = ctx.budgetDecl()) {
+        if (only_in_culture(b, "a budget")) {
+            if (out.budget) {
+                diags_.report(Code::E017, range(b), "budget declared twice");
+                diags_.note("first declared here", out.budget_range);
+            } else {
+                out.budget = transformSignedInt(b->signedInt());
+                out.budget_range = range(b);
+            }
+        }
+    } else if (auto* t = ctx.typeDecl()) {
+        out.types.push_back(transformTypeDecl(*t));
+    } else if (auto* f = ctx.featureDecl()) {
+        if (only_in_culture(f, "features")) {
+            out.features.push_back(transformFeature(*f));
+        }
+    } else if (auto* mo = ctx.motionDecl()) {
+        if (only_in_culture(mo, "motions")) {
+            out.arguments.push_back(transformMotion(*mo));
+        }
+    } else if (auto* ar = ctx.argumentDecl()) {
+        if (only_in_culture(ar, "arguments")) {
+            out.arguments.push_back(transformArgument(*ar));
+        }
+    } else if (auto* te = ctx.templateDecl()) {
+        out.templates.push_back(transformTemplate(*te));
+    } else if (auto* d = ctx.defDecl()) {
+        out.defs.push_back(transformDef(*d));
+    } else if (auto* ag = ctx.agentDecl()) {
+        if (only_in_culture(ag, "agents")) {
+            out.agents.push_back(transformAgent(*ag));
+        }
+    } else if (auto* p = ctx.populationDecl()) {
+        if (only_in_culture(p, "a population")) {
+            out.populations.push_back(transformPopulation(*p));
+        }
+    }
+}
+
+void Transformer::transformHeader(antlr4::ParserRuleContext& ctx, Module& out, bool first) {
+    const SourceRange where = range(&ctx);
+    if (header_seen_) {
+        diags_.report(Code::E011, where, "a file has exactly one `culture` or `module` header");
+        diags_.note("the header is here", out.header_range);
+        return;
+    }
+    header_seen_ = true;
+    out.header_range = where;
+    if (!first) {
+        diags_.report(Code::E011, where,
+                      "the `culture`/`module` header must come before every declaration");
+    }
+    if (auto* c = dynamic_cast<P::CultureDeclContext*>(&ctx)) {
+        out.kind = Module::Kind::Culture;
+        out.name = ident(c->IDENT());
+        if (c->STRING() != nullptr) {
+            out.description = transformString(c->STRING());
+        }
+    } else if (auto* m = dynamic_cast<P::ModuleDeclContext*>(&ctx)) {
+        out.kind = Module::Kind::Module;
+        module_ = true;
+        out.name = {transformDottedName(m->dottedName()), range(m->dottedName())};
+    }
+}
+
+std::string Transformer::transformDottedName(P::DottedNameContext* ctx) {
+    std::string name;
+    if (ctx == nullptr) {
+        return name;
+    }
+    for (auto* part : ctx->IDENT()) {
+        if (!name.empty()) {
+            name += '.';
+        }
+        name += text(part);
+    }
+    return name;
+}
+
+ImportDecl Transformer::transformImport(P::ImportDeclContext& ctx) {
+    return {transformDottedName(ctx.dottedName()), range(&ctx)};
+}
+
+TypeDecl Transformer::transformTypeDecl(P::TypeDeclContext& ctx) {
+    return {ident(ctx.IDENT()), transformTypeExpr(ctx.typeExpr()), range(&ctx)};
+}
+
+FeatureDecl Transformer::transformFeature(P::FeatureDeclContext& ctx) {
+    FeatureDecl out;
+    out.name = ident(ctx.IDENT());
+    out.type = transformTypeExpr(ctx.typeExpr());
+    out.range = range(&ctx);
+    for (P::FeatureOptionContext* option : ctx.featureOption()) {
+        if (option == nullptr) {
+            continue;
+        }
+        if (option->COST() != nullptr) {
+            if (out.cost) {
+                diags_.report(Code::E043, range(option), "the feature's cost is given twice");
+                diags_.note("first given here", out.cost_range);
+            }
+            out.cost = transformSignedInt(option->signedInt());
+            out.cost_range = range(option);
+        } else if (option->DEFAULT() != nullptr) {
+            if (out.default_value) {
+                diags_.report(Code::E043, range(option), "the feature's default is given twice");
+                diags_.note("first given here", out.default_value->range);
+            }
+            out.default_value = transformLiteral(option->literal());
+        }
+    }
+    return out;
+}
+
+CostSpec Transformer::transformCostSpec(P::CostSpecContext* ctx) {
+    CostSpec out;
+    if (ctx == nullptr) {
+        return out;
+    }
+    out.present = true;
+    out.range = range(ctx);
+    if (auto* uniform = dynamic_cast<P::UniformCostContext*>(ctx)) {
+        out.hypothesis = out.fact = transformSignedInt(uniform->signedInt());
+    } else if (auto* split = dynamic_cast<P::SplitCostContext*>(ctx)) {
+        out.split = true;
+        out.hypothesis = transformSignedInt(split->signedInt(0));
+        out.fact = transformSignedInt(split->signedInt(1));
+    }
+    return out;
+}
+
+ArgumentDecl Transformer::transformMotion(P::MotionDeclContext& ctx) {
+    ArgumentDecl out;
+    out.motion = true;
+    out.name = ident(ctx.IDENT());
+    out.sentence = transformString(ctx.STRING());
+    out.sentence_range = range(ctx.STRING());
+    out.cost = transformCostSpec(ctx.costSpec());
+    out.range = range(&ctx);
+    for (P::AttacksClauseContext* clause : ctx.attacksClause()) {
+        if (clause != nullptr) {
+            out.attacks.push_back(transformAttacks(*clause));
+        }
+    }
+    return out;
+}
+
+ArgumentDecl Transformer::transformArgument(P::ArgumentDeclContext& ctx) {
+    ArgumentDecl out;
+    out.name = ident(ctx.IDENT());
+    out.sentence = transformString(ctx.STRING());
+    out.sentence_range = range(ctx.STRING());
+    out.cost = transformCostSpec(ctx.costSpec());
+    out.range = range(&ctx);
+    if (auto* body = ctx.argumentBody()) {
+        transformBody(*body, out);
+    } else if (auto* use = ctx.templateUse()) {
+        transformTemplateUse(*use, out);
+    }
+    return out;
+}
+
+void Transformer::transformBody(P::ArgumentBodyContext& ctx, ArgumentDecl& out) {
+    for (P::BodyItemContext* item : ctx.bodyItem()) {
+        if (auto* h = dynamic_cast<P::HypothesisItemContext*>(item)) {
+            if (out.hypothesis) {
+                diags_.report(Code::E040, range(h), "`hypothesis:` given twice");
+                diags_.note("first given here", out.hypothesis->range);
+                continue;
+            }
+            out.hypothesis = transformExpr(h->expr());
+        } else if (auto* f = dynamic_cast<P::FactItemContext*>(item)) {
+            if (out.fact) {
+                diags_.report(Code::E040, range(f), "`fact:` given twice");
+                diags_.note("first given here", out.fact->range);
+                continue;
+            }
+            out.fact = transformExpr(f->expr());
+        } else if (auto* a = dynamic_cast<P::AttacksItemContext*>(item)) {
+            if (a->attacksClause() != nullptr) {
+                out.attacks.push_back(transformAttacks(*a->attacksClause()));
+            }
+        }
+    }
+}
+
+void Transformer::transformTemplateUse(P::TemplateUseContext& ctx, ArgumentDecl& out) {
+    out.uses_template = true;
+    out.template_name = ident(ctx.IDENT());
+    out.template_args = transformCallArgs(ctx.callArgs());
+    out.template_range = range(&ctx);
+    for (P::AttacksClauseContext* clause : ctx.attacksClause()) {
+        if (clause != nullptr) {
+            out.attacks.push_back(transformAttacks(*clause));
+        }
+    }
+}
+
+AttacksClause Transformer::transformAttacks(P::AttacksClauseContext& ctx) {
+    AttacksClause out;
+    out.range = range(&ctx);
+    for (P::AttackTargetContext* target : ctx.attackTarget()) {
+        if (target != nullptr) {
+            out.targets.push_back(transformAttackTarget(*target));
+        }
+    }
+    for (auto* name : ctx.IDENT()) {
+        out.except.push_back(ident(name));
+    }
+    return out;
+}
+
+AttackTarget Transformer::transformAttackTarget(P::AttackTargetContext& ctx) {
+    AttackTarget out;
+    out.range = range(&ctx);
+    if (auto* r = dynamic_cast<P::RangeTargetContext*>(&ctx)) {
+        out.kind = AttackTarget::Kind::Range;
+        out.first = ident(r->IDENT(0));
+        out.last = ident(r->IDENT(1));
+    } else if (dynamic_cast<P::BelowTargetContext*>(&ctx) != nullptr) {
+        out.kind = AttackTarget::Kind::Below;
+    } else if (auto* n = dynamic_cast<P::NameTargetContext*>(&ctx)) {
+        out.first = ident(n->IDENT());
+    }
+    return out;
+}
+
+TemplateDecl Transformer::transformTemplate(P::TemplateDeclContext& ctx) {
+    TemplateDecl out;
+    out.name = ident(ctx.IDENT());
+    out.params = transformParams(ctx.params());
+    out.range = range(&ctx);
+    for (P::TemplateItemContext* item : ctx.templateItem()) {
+        if (auto* h = dynamic_cast<P::TemplateHypothesisContext*>(item)) {
+            if (out.hypothesis) {
+                diags_.report(Code::E040, range(h), "`hypothesis:` given twice");
+                diags_.note("first given here", out.hypothesis->range);
+                continue;
+            }
+            out.hypothesis = transformExpr(h->expr());
+        } else if (auto* f = dynamic_cast<P::TemplateFactContext*>(item)) {
+            if (out.fact) {
+                diags_.report(Code::E040, range(f), "`fact:` given twice");
+                diags_.note("first given here", out.fact->range);
+                continue;
+            }
+            out.fact = transformExpr(f->expr());
+        }
+    }
+    return out;
+}
+
+DefDecl Transformer::transformDef(P::DefDeclContext& ctx) {
+    DefDecl out;
+    out.name = ident(ctx.IDENT());
+    out.params = transformParams(ctx.params());
+    out.body = transformExpr(ctx.expr());
+    out.range = range(&ctx);
+    return out;
+}
+
+std::vector<Param> Transformer::transformParams(P::ParamsContext* ctx) {
+    std::vector<Param> out;
+    if (ctx == nullptr) {
+        return out;
+    }
+    for (P::ParamContext* p : ctx->param()) {
+        if (p == nullptr) {
+            continue;
+        }
+        Param param;
+        param.name = ident(p->IDENT());
+        param.range = range(p);
+        if (P::ParamTypeContext* type = p->paramType()) {
+            if (type->FEATURE() != nullptr) {
+                param.kind = Param::Kind::Feature;
+            } else if (type->INT_KW() != nullptr) {
+                param.kind = Param::Kind::Int;
+            } else if (type->BOOL() != nullptr) {
+                param.kind = Param::Kind::Bool;
+            } else {
+                param.kind = Param::Kind::Named;
+                param.type_name = ident(type->IDENT());
+            }
+        }
+        out.push_back(std::move(param));
+    }
+    return out;
+}
+
+AgentDecl Transformer::transformAgent(P::AgentDeclContext& ctx) {
+    AgentDecl out;
+    out.name = ident(ctx.IDENT());
+    out.range = range(&ctx);
+    for (P::AssignmentContext* a : ctx.assignment()) {
+        if (a != nullptr) {
+            out.values.push_back({ident(a->IDENT()), transformLiteral(a->literal())});
+        }
+    }
+    return out;
+}
+
+} // namespace culture::syntax

@@ -1,0 +1,84 @@
+#pragma once
+// The Transformer turns ANTLR's parse tree into our AST (Kuzu's pattern): one transformX method
+// per grammar rule, walking the generated contexts through their explicit accessors. Contexts
+// can be incomplete after a syntax error, so every accessor result is checked. Split by area:
+// transform_decl.cpp (declarations), transform_expr.cpp (expressions), transform_values.cpp
+// (literals, types, populations).
+
+#include "CultureParser.h"
+#include "culture/diagnostics/diagnostic.h"
+#include "culture/syntax/ast.h"
+
+namespace culture::syntax {
+
+using P = culture_grammar::CultureParser;
+
+class Transformer {
+public:
+    Transformer(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagnostics& diags)
+        : file_(file), id_(id), diags_(diags) {}
+
+    Module transformFile(P::File_Context& ctx);
+
+private:
+    // Declarations.
+    void transformDeclaration(P::DeclarationContext& ctx, Module& out, bool first);
+    void transformHeader(antlr4::ParserRuleContext& ctx, Module& out, bool first);
+    ImportDecl transformImport(P::ImportDeclContext& ctx);
+    std::string transformDottedName(P::DottedNameContext* ctx);
+    TypeDecl transformTypeDecl(P::TypeDeclContext& ctx);
+    FeatureDecl transformFeature(P::FeatureDeclContext& ctx);
+    ArgumentDecl transformMotion(P::MotionDeclContext& ctx);
+    ArgumentDecl transformArgument(P::ArgumentDeclContext& ctx);
+    CostSpec transformCostSpec(P::CostSpecContext* ctx);
+    void transformBody(P::ArgumentBodyContext& ctx, ArgumentDecl& out);
+    void transformTemplateUse(P::TemplateUseContext& ctx, ArgumentDecl& out);
+    AttacksClause transformAttacks(P::AttacksClauseContext& ctx);
+    AttackTarget transformAttackTarget(P::AttackTargetContext& ctx);
+    TemplateDecl transformTemplate(P::TemplateDeclContext& ctx);
+    DefDecl transformDef(P::DefDeclContext& ctx);
+    std::vector<Param> transformParams(P::ParamsContext* ctx);
+    AgentDecl transformAgent(P::AgentDeclContext& ctx);
+    PopulationDecl transformPopulation(P::PopulationDeclContext& ctx);
+    Distribution transformDistribution(P::DistributionContext& ctx);
+
+    // Types and constants.
+    TypeExpr transformTypeExpr(P::TypeExprContext* ctx);
+    Literal transformLiteral(P::LiteralContext* ctx);
+    std::int64_t transformSignedInt(P::SignedIntContext* ctx);
+    std::int64_t transformInt(antlr4::tree::TerminalNode* node, bool negative);
+    double transformNumber(P::NumberContext* ctx);
+    std::string transformString(antlr4::tree::TerminalNode* node);
+
+    // Expressions, lowest precedence first.
+    ExprPtr transformExpr(P::ExprContext* ctx);
+    ExprPtr transformImplies(P::ImpliesExprContext* ctx);
+    ExprPtr transformOr(P::OrExprContext* ctx);
+    ExprPtr transformAnd(P::AndExprContext* ctx);
+    ExprPtr transformNot(P::NotExprContext* ctx);
+    ExprPtr transformComparison(P::ComparisonContext* ctx);
+    ExprPtr transformAdditive(P::AdditiveContext* ctx);
+    ExprPtr transformMultiplicative(P::MultiplicativeContext* ctx);
+    ExprPtr transformUnary(P::UnaryContext* ctx);
+    ExprPtr transformPrimary(P::PrimaryContext* ctx);
+    std::vector<ExprPtr> transformCallArgs(P::CallArgsContext* ctx);
+
+    // Helpers.
+    SourceRange range(antlr4::ParserRuleContext* ctx) const;
+    SourceRange range(antlr4::tree::TerminalNode* node) const;
+    SourceRange range(antlr4::Token* token) const;
+    Ident ident(antlr4::tree::TerminalNode* node) const;
+    std::string_view text(antlr4::tree::TerminalNode* node) const;
+    // A placeholder for an expression that could not be built (already reported).
+    ExprPtr error_expr(SourceRange where) const;
+    ExprPtr make(ExprKind kind, SourceRange where, std::vector<ExprPtr> operands);
+
+    const diagnostics::SourceFile& file_;
+    FileId id_;
+    diagnostics::Diagnostics& diags_;
+    bool height_reported_ = false;
+    bool module_ = false;       // the header said `module`
+    bool header_seen_ = false;
+};
+
+} // namespace culture::syntax

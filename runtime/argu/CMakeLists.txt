@@ -1,0 +1,24 @@
+# culture_argu: the argumentation reasoning engine (frameworks, grounded / complete / preferred /
+# stable semantics, acceptance, witnesses, ICCMA file readers). Links the model for
+# Framework::from_culture; the exact search uses CaDiCaL (Debian libcadical-dev, static).
+find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+find_path(CADICAL_INCLUDE_DIR NAMES cadical.hpp REQUIRED)
+
+add_library(culture_argu
+  src/acceptance.cpp
+  src/check.cpp
+  src/complete_search.cpp
+  src/encoding.cpp
+  src/framework.cpp
+  src/grounded.cpp
+  src/line_reader.cpp
+  src/read.cpp
+  src/residual.cpp
+  src/sat_solver.cpp
+  src/solve.cpp
+  src/task.cpp
+  src/workspace.cpp
+)
+target_include_directories(culture_argu PUBLIC include PRIVATE src)
+target_include_directories(culture_argu SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})
+target_link_libraries(culture_argu PUBLIC culture_model PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)

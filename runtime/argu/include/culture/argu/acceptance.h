@@ -1,0 +1,35 @@
+#pragma once
+// Acceptance queries for the hot path: one argument, one framework (optionally restricted to an
+// active-node mask), a reusable Workspace. Each tries the exact shortcuts first (the grounded
+// labelling, then the query's undecided ancestors) and runs the exact search only on what is
+// left. Results are exact; nothing here is heuristic.
+//
+// The objective outcome of a dispute (REFERENCE.md):
+//     Bitset active(af.size(), true);
+//     for (each verified fact f that fails for the pair) active.reset(f);
+//     bool proponent_wins = sceptically_preferred(af, active, motion_pro, ws);
+
+#include "culture/argu/framework.h"
+#include "culture/argu/workspace.h"
+
+#include <vector>
+
+namespace culture::argu {
+
+// DS-PR: is `query` in every preferred extension of af restricted to `active`?
+// `query` must be active.
+bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query,
+                           Workspace& ws);
+bool sceptically_preferred(const Framework& af, NodeId query, Workspace& ws);
+
+// DC-PR = DC-CO = DC-AD: is `query` in some preferred (equivalently complete, admissible)
+// extension?
+bool credulously_preferred(const Framework& af, const Bitset& active, NodeId query,
+                           Workspace& ws);
+bool credulously_preferred(const Framework& af, NodeId query, Workspace& ws);
+
+// DS-CO = DC-GR = DS-GR: is `query` in the grounded extension?
+bool grounded_accepted(const Framework& af, const Bitset& active, NodeId query, Workspace& ws);
+bool grounded_accepted(const Framework& af, NodeId query, Workspace& ws);
+
+} // namespace culture::argu

@@ -1,0 +1,54 @@
+#pragma once
+// An abstract argumentation framework (Dung): arguments 0..n-1 and an attack relation, stored
+// as two compressed adjacency arrays (attackers of x, targets of x). Immutable once built, so
+// one Framework is shared by every thread and every query; a query that works on a part of it
+// ("the expanded culture minus the facts that fail for this pair") passes an active-node mask
+// instead of building a new framework.
+
+#include "culture/argu/bitset.h"
+#include "culture/model/culture.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace culture::argu {
+
+using NodeId = std::uint32_t;
+using model::Attack;
+
+class Framework {
+public:
+    Framework() = default;
+    // Builds from n arguments and attacks over 0..n-1. Duplicate attacks are merged. Throws
+    // std::invalid_argument when an attack names an argument >= n (the file readers report
+    // such errors with a position before getting here).
+    Framework(std::uint32_t size, std::span<const Attack> attacks);
+
+    // The alteroceptive expansion of a compiled culture: nodes and node_attacks.
+    static Framework from_culture(const model::Culture& culture);
+
+    std::uint32_t size() const { return size_; }
+    std::size_t attack_count() const { return targets_.size(); }
+
+    std::span<const NodeId> attackers(NodeId x) const {
+        return {attackers_.data() + in_begin_[x], attackers_.data() + in_begin_[x + 1]};
+    }
+    std::span<const NodeId> targets(NodeId x) const {
+        return {targets_.data() + out_begin_[x], targets_.data() + out_begin_[x + 1]};
+    }
+    bool self_attacking(NodeId x) const { return self_attacking_.test(x); }
+    // True iff (attacker, target) is an attack. O(log out-degree).
+    bool attacks(NodeId attacker, NodeId target) const;
+
+    // Every attack, sorted by (attacker, target).
+    std::vector<Attack> attack_list() const;
+
+private:
+    std::uint32_t size_ = 0;
+    std::vector<std::uint32_t> in_begin_{0}, out_begin_{0}; // size + 1 offsets each
+    std::vector<NodeId> attackers_, targets_;                // both sorted within a node
+    Bitset self_attacking_;
+};
+
+} // namespace culture::argu

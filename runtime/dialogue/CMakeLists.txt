@@ -1,0 +1,17 @@
+# culture_dialogue: agents, knowledge, privacy accounting, the dialogue engine (knowledge-based
+# and fast), strategies, and the outcome and fairness of a dispute.
+add_library(culture_dialogue
+  src/tables.cpp
+  src/knowledge.cpp
+  src/player.cpp
+  src/outcome.cpp
+  src/ranking_strategy.cpp
+  src/builtin_strategies.cpp
+  src/strategy_registry.cpp
+  src/dialogue.cpp
+  src/fast.cpp
+  src/objective.cpp
+)
+target_include_directories(culture_dialogue PUBLIC include)
+target_link_libraries(culture_dialogue PUBLIC culture_vm culture_random PRIVATE culture_argu
+  culture_warnings)

@@ -1,0 +1,77 @@
+#pragma once
+// The dialogue structure of one culture, computed once: per expanded node its attackers and
+// targets as bitsets, which role speaks it, whether it attacks itself, its cost, the features
+// it discloses, and the attack counts the offensive and defensive strategies rank by. Both the
+// interactive dialogue and the fast experiment path read legality from these tables; only the
+// verifier part differs (knowledge-based VM run vs. precomputed per-pair bits).
+
+#include "culture/model/culture.h"
+#include "culture/vm/bitset.h"
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace culture::dialogue {
+
+using model::NodeId;
+using model::Role;
+using vm::Word;
+
+inline constexpr std::int32_t kUnlimitedBudget = std::numeric_limits<std::int32_t>::max();
+
+inline constexpr int role_index(Role r) {
+    return r == Role::Pro ? 0 : 1;
+}
+
+class DialogueTables {
+  public:
+    explicit DialogueTables(const model::Culture& culture);
+
+    const model::Culture& culture() const { return *culture_; }
+    std::uint32_t nodes() const { return nodes_; }
+    std::uint32_t words() const { return words_; }                 // words of a node bitset
+    std::uint32_t feature_words() const { return feature_words_; } // words of a feature bitset
+
+    const Word* attackers_of(NodeId n) const { return &attackers_[std::size_t{n} * words_]; }
+    const Word* targets_of(NodeId n) const { return &targets_[std::size_t{n} * words_]; }
+    const Word* role_nodes(Role r) const {
+        return &role_nodes_[std::size_t(role_index(r)) * words_];
+    }
+    const Word* self_attacking() const { return self_attacking_.data(); }
+    bool attacks(NodeId attacker, NodeId target) const {
+        return vm::test_bit(targets_of(attacker), target);
+    }
+
+    Role role(NodeId n) const { return roles_[n]; }
+    // tau(n) under per-argument accounting.
+    std::int32_t node_cost(NodeId n) const { return node_cost_[n]; }
+    // The speaker features uttering n discloses, as a feature bitset.
+    const Word* discloses(NodeId n) const { return &discloses_[std::size_t{n} * feature_words_]; }
+    std::int32_t feature_cost(model::FeatureId f) const { return feature_cost_[f]; }
+    model::Accounting accounting() const { return accounting_; }
+
+    // What uttering n costs a speaker that has already disclosed `disclosed` (a feature bitset):
+    // tau(n) per argument, or the cost of the newly disclosed features per feature.
+    std::int32_t cost(NodeId n, const Word* disclosed) const;
+
+    // Attacks n makes / receives in the whole expanded framework (offensive / defensive).
+    std::uint32_t attacks_made(NodeId n) const { return attacks_made_[n]; }
+    std::uint32_t attacks_received(NodeId n) const { return attacks_received_[n]; }
+
+    // The opening node: motion.H.pro of `motion`, or of the first motion if none is given.
+    // nullopt if the culture has no motion or `motion` is not one.
+    std::optional<NodeId> opening(std::optional<model::ArgumentId> motion = {}) const;
+
+  private:
+    const model::Culture* culture_;
+    std::uint32_t nodes_, words_, feature_words_;
+    std::vector<Word> attackers_, targets_, role_nodes_, self_attacking_, discloses_;
+    std::vector<Role> roles_;
+    std::vector<std::int32_t> node_cost_, feature_cost_;
+    std::vector<std::uint32_t> attacks_made_, attacks_received_;
+    model::Accounting accounting_;
+};
+
+} // namespace culture::dialogue

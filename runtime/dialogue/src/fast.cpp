@@ -1,0 +1,217 @@
+// The fast dialogue loop: every set is a few words, legality is a handful of ANDs per word,
+// ranking strategies are applied inline, nothing is allocated per dialogue.
+
+#include "culture/dialogue/fast.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+namespace culture::dialogue {
+
+namespace {
+
+constexpr std::int64_t kNoChange = std::numeric_limits<std::int64_t>::max();
+
+NodeId opening_or_throw(const DialogueTables& tables, std::optional<model::ArgumentId> motion) {
+    auto opening = tables.opening(motion);
+    if (!opening) {
+        throw std::invalid_argument(motion ? fmt::format("argument {} is not a motion", *motion)
+                                           : std::string("the culture declares no motion"));
+    }
+    return *opening;
+}
+
+} // namespace
+
+FastDialogue::FastDialogue(const DialogueTables& tables, std::optional<model::ArgumentId> motion)
+    : tables_(&tables), opening_(opening_or_throw(tables, motion)), words_(tables.words()),
+      available_(words_), uttered_(words_), attacked_(words_), affordable_(tables.nodes()),
+      path_(std::size_t{tables.nodes()} + 1) {
+    for (auto& d : disclosed_) {
+        d.assign(tables.feature_words(), 0);
+    }
+}
+
+FastResult FastDialogue::play(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
+                              const Strategy& pro, const Strategy& opp, std::uint64_t seed) {
+    return run(verdicts, budgets, pro, opp, seed, nullptr);
+}
+
+std::uint32_t FastDialogue::sweep(std::span<const Word> verdicts, const Strategy& pro,
+                                  const Strategy& opp, std::uint64_t seed,
+                                  std::span<FastResult> results) {
+    const bool shareable = pro.budget_blind() && opp.budget_blind();
+    const auto size = static_cast<std::int64_t>(results.size());
+    std::uint32_t played = 0;
+    std::int64_t g = 0;
+    while (g < size) {
+        auto budget = static_cast<std::int32_t>(g);
+        std::int64_t next = kNoChange;
+        FastResult r = run(verdicts, {budget, budget}, pro, opp, seed, shareable ? &next : nullptr);
+        ++played;
+        std::int64_t end = shareable ? std::min(next, size) : g + 1;
+        for (; g < end; ++g) {
+            results[static_cast<std::size_t>(g)] = r;
+        }
+    }
+    return played;
+}
+
+FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
+                             const Strategy& pro, const Strategy& opp, std::uint64_t seed,
+                             std::int64_t* next_budget) {
+    const DialogueTables& t = *tables_;
+    const bool per_feature = t.accounting() == model::Accounting::PerFeature;
+    const Strategy* strategies[2] = {&pro, &opp};
+    const RankedAttackers* ranked[2] = {pro.ranked_attackers(), opp.ranked_attackers()};
+    // Strategies without ranked rows see the full MoveContext, so keep its sets up to date.
+    const bool full_context = ranked[0] == nullptr || ranked[1] == nullptr;
+    const Word* self_attacking = t.self_attacking();
+    for (std::uint32_t w = 0; w < words_; ++w) {
+        available_[w] = verdicts[w] & ~self_attacking[w];
+    }
+    if (full_context) {
+        std::fill(uttered_.begin(), uttered_.end(), Word{0});
+        std::fill(attacked_.begin(), attacked_.end(), Word{0});
+    }
+    if (per_feature) {
+        for (auto& d : disclosed_) {
+            std::fill(d.begin(), d.end(), Word{0});
+        }
+    }
+    std::array<std::int32_t, 2> spent{};
+    FastResult result;
+    path_length_ = 0;
+    std::int64_t change = kNoChange;
+
+    auto cost_for = [&](int who, NodeId n) {
+        return per_feature ? t.cost(n, disclosed_[static_cast<std::size_t>(who)].data())
+                           : t.node_cost(n);
+    };
+    auto utter = [&](int who, NodeId n, std::int32_t cost) {
+        spent[static_cast<std::size_t>(who)] += cost;
+        const Word* hits = t.targets_of(n);
+        for (std::uint32_t w = 0; w < words_; ++w) {
+            available_[w] &= ~hits[w];
+        }
+        vm::clear_bit(available_.data(), n);
+        if (full_context) {
+            vm::set_bit(uttered_.data(), n);
+            for (std::uint32_t w = 0; w < words_; ++w) {
+                attacked_[w] |= hits[w];
+            }
+        }
+        if (per_feature) {
+            const Word* d = t.discloses(n);
+            Word* mine = disclosed_[static_cast<std::size_t>(who)].data();
+            for (std::uint32_t w = 0; w < t.feature_words(); ++w) {
+                mine[w] |= d[w];
+            }
+        }
+        path_[path_length_++] = n;
+    };
+
+    // The forced opening.
+    const std::int32_t opening_cost = cost_for(0, opening_);
+    if (std::int64_t{opening_cost} > budgets[0]) {
+        if (next_budget != nullptr) {
+            *next_budget = opening_cost;
+        }
+        result.winner = Role::Opp;
+        result.end = EndKind::Conceded;
+        return result;
+    }
+    utter(0, opening_, opening_cost);
+    NodeId last = opening_;
+    int mover = 1;
+    // Seeded lazily: only strategies without a ranking draw from it.
+    std::optional<DialogueRng> rng;
+
+    for (;;) {
+        const auto m = static_cast<std::size_t>(mover);
+        const std::int64_t room = std::int64_t{budgets[m]} - spent[m];
+        NodeId chosen = 0;
+        std::int32_t chosen_cost = 0;
+        bool found = false;
+        bool any_legal = false;
+        if (ranked[m] != nullptr) {
+            // Attackers of the last move in preference order: the first legal affordable one
+            // is the choice. (The expansion only makes attacks between opposite roles, so the
+            // role test never fails on an expanded culture; it guards hand-made ones.)
+            const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
+            for (NodeId n : ranked[m]->of(last)) {
+                if (!vm::test_bit(available_.data(), n) || !vm::test_bit(own, n)) {
+                    continue;
+                }
+                any_legal = true;
+                std::int32_t c = cost_for(mover, n);
+                if (c <= room) {
+                    chosen = n;
+                    chosen_cost = c;
+                    found = true;
+                    break;
+                }
+                if (next_budget != nullptr) {
+                    // A better-ranked move that becomes affordable changes this step's choice.
+                    change = std::min(change, std::int64_t{spent[m]} + c);
+                }
+            }
+        } else {
+            const Word* attackers = t.attackers_of(last);
+            const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
+            std::uint32_t legal_count = 0;
+            std::uint32_t affordable_count = 0;
+            for (std::uint32_t w = 0; w < words_; ++w) {
+                Word c = attackers[w] & own[w] & available_[w];
+                while (c != 0) {
+                    NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(c));
+                    c &= c - 1;
+                    ++legal_count;
+                    std::int32_t cost = cost_for(mover, n);
+                    if (cost <= room) {
+                        affordable_[affordable_count++] = n;
+                    } else if (next_budget != nullptr) {
+                        // Any change of the affordable set may change the choice.
+                        change = std::min(change, std::int64_t{spent[m]} + cost);
+                    }
+                }
+            }
+            any_legal = legal_count > 0;
+            if (affordable_count > 0) {
+                if (!rng) {
+                    rng.emplace(seed);
+                }
+                MoveContext ctx;
+                ctx.tables = &t;
+                ctx.mover = mover == 0 ? Role::Pro : Role::Opp;
+                ctx.last = last;
+                ctx.uttered = uttered_.data();
+                ctx.attacked = attacked_.data();
+                ctx.disclosed = {disclosed_[0].data(), disclosed_[1].data()};
+                ctx.spent = spent;
+                ctx.budget = budgets;
+                chosen = strategies[m]->choose(ctx, {affordable_.data(), affordable_count}, *rng);
+                chosen_cost = cost_for(mover, chosen);
+                found = true;
+            }
+        }
+        if (!found) {
+            result.end = any_legal ? EndKind::Conceded : EndKind::Convinced;
+            break;
+        }
+        utter(mover, chosen, chosen_cost);
+        last = chosen;
+        mover = 1 - mover;
+    }
+    result.winner = mover == 0 ? Role::Opp : Role::Pro;
+    result.moves = path_length_;
+    result.spent = spent;
+    if (next_budget != nullptr) {
+        *next_budget = change;
+    }
+    return result;
+}
+
+} // namespace culture::dialogue

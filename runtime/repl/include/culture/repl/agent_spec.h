@@ -1,0 +1,69 @@
+#pragma once
+// Agent descriptions given by a person rather than by the culture file: feature values written
+// as text ("age=60", "health=minor", "vip=true"), agents written on one line
+// ("belle:age=60,health=minor") and JSON files of descriptions. Shared by `culture play` and
+// the REPL so that both accept the same syntax and give the same errors.
+
+#include "culture/explain/values.h"
+#include "culture/model/culture.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace culture::repl {
+
+// A message for a person, naming what is wrong and the valid choices.
+struct SpecError {
+    std::string message;
+};
+
+// Either a value or the reason there is none.
+template <class T> using Parsed = std::variant<T, SpecError>;
+
+using explain::describe_domain;
+using explain::format_value;
+using explain::format_values;
+
+// Reads a value of one feature: an integer inside the domain, an enum value name, or
+// true/false (also 1/0) for a bool.
+Parsed<model::Value> parse_value(const model::Culture& culture, model::FeatureId feature,
+                                 std::string_view text);
+
+// Applies "feature=value" assignments to `values` (one per feature). `given` records which
+// features were assigned. Unknown features and bad values are errors naming the choices.
+std::optional<SpecError> apply_assignments(const model::Culture& culture,
+                                           const std::vector<std::string_view>& assignments,
+                                           std::vector<model::Value>& values,
+                                           std::vector<bool>& given);
+
+// Builds an agent from assignments. When `base` is given (an agent of the same name that already
+// exists), unassigned features keep its values; otherwise every feature must be assigned.
+Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
+                                const std::vector<std::string_view>& assignments,
+                                const model::Agent* base);
+
+// Finds an agent by name among `pool`; the error lists the names there are.
+Parsed<model::Agent> find_agent(const std::vector<model::Agent>& pool, std::string_view name);
+
+// Reads "name" (an agent of the pool) or "name:feature=value,feature=value" (a new agent, or one
+// of the pool with some values changed).
+Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string_view spec,
+                                      const std::vector<model::Agent>& pool);
+
+// Reads a JSON document of descriptions: either an object {"belle": {"age": 60, "health":
+// "minor"}, ...} or an array [{"name": "belle", "age": 60, ...}, ...]. Values may be JSON
+// numbers, booleans or strings (enum names).
+Parsed<std::vector<model::Agent>> parse_agents_json(const model::Culture& culture,
+                                                    std::string_view text);
+// The same, from a file; errors name the path.
+Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture,
+                                                   const std::filesystem::path& path);
+
+// A valid agent name: [A-Za-z_][A-Za-z0-9_-]*.
+bool is_agent_name(std::string_view name);
+
+} // namespace culture::repl

@@ -1,0 +1,63 @@
+#include "culture/repl/run.h"
+
+#include "culture/repl/line_editor.h"
+
+#include <iostream>
+#include <string>
+#include <unistd.h>
+
+namespace culture::repl {
+
+namespace {
+
+void print_banner(std::ostream& out) {
+    out << "culture repl: type `help` for the commands, Tab to complete, `quit` to leave.\n";
+}
+
+} // namespace
+
+int run_interactive(Session& session, const RunOptions& options) {
+    if (options.banner) {
+        print_banner(std::cout);
+    }
+    LineEditor editor(
+        [&session](std::string_view line, std::string_view word) {
+            return session.complete(line, word);
+        },
+        default_history_file());
+    while (true) {
+        std::optional<std::string> line = editor.read(session.prompt());
+        if (!line) {
+            std::cout << "\n";
+            break;
+        }
+        if (!session.execute(*line, std::cout)) {
+            break;
+        }
+        std::cout.flush();
+    }
+    return 0;
+}
+
+int run_script(Session& session, std::istream& in, std::ostream& out, const RunOptions& options) {
+    std::string line;
+    while (std::getline(in, line)) {
+        if (options.echo) {
+            out << "> " << line << "\n";
+        }
+        if (!session.execute(line, out)) {
+            break;
+        }
+    }
+    out.flush();
+    return session.error_count() == 0 ? 0 : 1;
+}
+
+int run(Session& session, const RunOptions& options) {
+    if (isatty(STDIN_FILENO) != 0 && isatty(STDOUT_FILENO) != 0) {
+        return run_interactive(session, options);
+    }
+    return run_script(session, std::cin, std::cout, options);
+}
+
+} // namespace culture::repl

@@ -1,0 +1,124 @@
+#include "session_state.h"
+
+#include <charconv>
+#include <fmt/format.h>
+
+namespace culture::repl {
+
+namespace {
+
+template <class T, class Name> std::string list_names(const std::vector<T>& items, Name name) {
+    std::string out;
+    for (const T& item : items) {
+        out += out.empty() ? "" : ", ";
+        out += name(item);
+    }
+    return out.empty() ? "none" : out;
+}
+
+} // namespace
+
+SessionState::SessionState(model::Culture c)
+    : culture(std::move(c)), tables(culture), framework(argu::Framework::from_culture(culture)),
+      agents(culture.agents) {}
+
+const model::Agent& SessionState::agent(std::string_view name) const {
+    for (const model::Agent& a : agents) {
+        if (a.name == name) {
+            return a;
+        }
+    }
+    throw CommandError(fmt::format("unknown agent '{}' (agents: {}; define one with `agent` or "
+                                   "`draw`)",
+                                   name, list_names(agents, [](const model::Agent& a) { return a.name; })));
+}
+
+model::ArgumentId SessionState::argument(std::string_view name) const {
+    if (auto id = culture.find_argument(name)) {
+        return *id;
+    }
+    throw CommandError(fmt::format(
+        "unknown argument '{}' (arguments: {})", name,
+        list_names(culture.arguments, [](const model::Argument& a) { return a.name; })));
+}
+
+model::NodeId SessionState::node(std::string_view name) const {
+    if (auto id = culture.find_node(name)) {
+        return *id;
+    }
+    // A bare number is a node id, as `expansion` prints them (#3 or 3).
+    std::string_view digits = name.substr(!name.empty() && name.front() == '#' ? 1 : 0);
+    model::NodeId id = 0;
+    const char* end = digits.data() + digits.size();
+    auto [ptr, ec] = std::from_chars(digits.data(), end, id);
+    if (!digits.empty() && ec == std::errc{} && ptr == end && id < culture.nodes.size()) {
+        return id;
+    }
+    throw CommandError(fmt::format("unknown node '{}' (nodes are named like {} or by id 0..{}; "
+                                   "`expansion` lists them)",
+                                   name, culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0),
+                                   culture.nodes.empty() ? 0 : culture.nodes.size() - 1));
+}
+
+const dialogue::Strategy& SessionState::strategy(std::string_view name) {
+    if (auto it = strategies.find(name); it != strategies.end()) {
+        return *it->second;
+    }
+    std::unique_ptr<dialogue::Strategy> made = dialogue::make_strategy(name, tables);
+    if (!made) {
+        throw CommandError(fmt::format("unknown strategy '{}' (strategies: {})", name,
+                                       list_names(dialogue::strategy_names(),
+                                                  [](const std::string& s) { return s; })));
+    }
+    const dialogue::Strategy& out = *made;
+    strategies.emplace(std::string(name), std::move(made));
+    return out;
+}
+
+std::int32_t SessionState::budget(std::string_view text) const {
+    if (text == "unlimited" || text == "inf") {
+        return dialogue::kUnlimitedBudget;
+    }
+    std::int64_t value = 0;
+    const char* end = text.data() + text.size();
+    auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc{} || ptr != end) {
+        throw CommandError(
+            fmt::format("budget '{}' is not a number (give an integer >= 0 or `unlimited`)", text));
+    }
+    if (value < 0) {
+        throw CommandError(fmt::format("budget {} is negative (give an integer >= 0)", value));
+    }
+    if (value >= dialogue::kUnlimitedBudget) {
+        return dialogue::kUnlimitedBudget;
+    }
+    return static_cast<std::int32_t>(value);
+}
+
+Game& SessionState::running_game() {
+    if (!game) {
+        throw CommandError("no dialogue yet: start one with `start PRO OPP`");
+    }
+    return *game;
+}
+
+void SessionState::define_agent(model::Agent agent) {
+    for (model::Agent& a : agents) {
+        if (a.name == agent.name) {
+            a = std::move(agent);
+            return;
+        }
+    }
+    agents.push_back(std::move(agent));
+}
+
+void expect_words(const std::vector<std::string>& words, std::size_t min, std::size_t max,
+                  std::string_view usage) {
+    // words[0] is the command itself.
+    const std::size_t given = words.size() - 1;
+    if (given < min || given > max) {
+        throw CommandError(fmt::format("usage: {}", usage));
+    }
+}
+
+} // namespace culture::repl

@@ -1,0 +1,33 @@
+#pragma once
+// Verifier bitsets of one ordered pair under full information: bit n is set iff node n's
+// verifier holds with self = the agent playing the node's role and other = its adversary. The
+// fast dialogue path reads legality from these bits instead of running bytecode per move.
+
+#include "culture/model/culture.h"
+#include "culture/vm/bitset.h"
+
+#include <span>
+#include <vector>
+
+namespace culture::vm {
+
+class VerdictEvaluator {
+  public:
+    explicit VerdictEvaluator(const model::Culture& culture);
+
+    std::uint32_t words() const { return words_; }
+
+    // Fills out[0, words()) for the pair (pro, opp). No allocation.
+    void evaluate(std::span<const model::Value> pro, std::span<const model::Value> opp,
+                  std::span<Word> out);
+    std::vector<Word> evaluate(std::span<const model::Value> pro,
+                               std::span<const model::Value> opp);
+
+  private:
+    const model::Culture* culture_;
+    std::uint32_t words_;
+    std::vector<model::ChunkId> chunk_of_node_;
+    std::vector<std::int64_t> stack_;
+};
+
+} // namespace culture::vm

@@ -1,0 +1,11 @@
+# bench_compile: compile time of boat.culture and a generated 10,000-argument culture
+# (tests/bench/run_compile.sh runs it; gen_culture.py writes the large input).
+if(TARGET culture_compiler)
+  add_executable(bench_compile bench_compile.cpp)
+  target_link_libraries(bench_compile PRIVATE culture_compiler culture_warnings)
+endif()
+
+# bench_dialogue: dialogues per second on random 50-argument cultures (play and budget sweep)
+# and the strategy comparison (conceded share, objective loss) over budgets 0..60.
+add_executable(bench_dialogue bench_dialogue.cpp)
+target_link_libraries(bench_dialogue PRIVATE culture_dialogue culture_random culture_warnings)

@@ -1,0 +1,319 @@
+#!/usr/bin/env python3
+"""Golden tests: run the `culture` binary on every case and compare with the expected output.
+
+A case is a file `tests/golden/good/NAME.culture` (must compile: every command exits 0) or
+`tests/golden/bad/NAME.culture` (must be rejected with diagnostics, never a crash or a hang).
+Its expectation is `NAME.expected` beside it: for each command, the command line, stdout,
+stderr and the exit code. Commands come from `// run: ARGS` lines in the case (the case file is
+appended to ARGS unless ARGS contains `{file}`, which it replaces, or `{nofile}`, which it
+drops); without any, a case runs `check`. The example cultures are cases too (`examples/NAME`,
+expectations in `tests/golden/examples/`): check, dumps and exports.
+
+Malformed inputs too big or too odd to commit (a 10 MB line, 10,000-deep nesting, binary
+garbage) are generated at test time by the functions in GENERATED; their expectations live in
+`tests/golden/generated/NAME.expected`.
+
+    run.py --culture build/culture             run every case, print a diff per failure
+    run.py --culture build/culture --update    rewrite every expectation (review `git diff`!)
+    run.py --culture build/culture --case bad/E021_unknown_name
+    run.py --list                              case names, one a line (for CTest)
+    run.py --coverage                          every code of compiler/diagnostics.def is hit
+
+Commands run in the case's folder with a relative file name, `-I tests/golden/modules` (modules
+the cases import), no $CULTURE_PATH and no colour, and paths in the output are rewritten to
+`<modules>/`, `<stdlib>/`, `<root>/`, so that the output does not depend on the machine.
+"""
+
+import argparse
+import difflib
+import os
+import random
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+KINDS = ("good", "bad")
+# What every example culture is checked with.
+EXAMPLE_COMMANDS = ["check", "dump --af", "dump --bytecode", "export --format i23",
+                    "export --format apx"]
+TIMEOUT_SECONDS = 60  # a hang is a failure; generous because sanitizer builds are slow
+LONG_LINE = 300       # output lines longer than this are summarised (the 10 MB line case)
+
+
+# --- Generated malformed inputs -------------------------------------------------------------
+
+def gen_long_line() -> bytes:
+    # A valid header, then a single 10 MB line of identifiers: the lexer and the diagnostic
+    # renderer must cope (one error, a truncated excerpt), not print 10 MB or stall.
+    return b"culture long\n" + b"feature " + b"x" * (10 * 1024 * 1024) + b"\n"
+
+
+def gen_long_string() -> bytes:
+    # A 10 MB string literal that never ends.
+    return b'culture long\nmotion M "' + b"s" * (10 * 1024 * 1024) + b"\n"
+
+
+def gen_deep_parens() -> bytes:
+    # 10,000 nested parentheses in a verifier: must be E004, not a stack overflow.
+    depth = 10_000
+    expr = b"(" * depth + b"self.x > 0" + b")" * depth
+    return (b"culture deep\nfeature x: int 0..9\nmotion M \"m\"\n"
+            b"argument A \"a\" {\n    fact: " + expr + b"\n    attacks M\n}\n")
+
+
+def gen_deep_not() -> bytes:
+    # 10,000 prefix operators: recursion through a different grammar rule.
+    return (b"culture deep\nfeature x: int 0..9\nmotion M \"m\"\n"
+            b"argument A \"a\" {\n    fact: " + b"not " * 10_000 + b"self.x > 0\n    attacks M\n}\n")
+
+
+def gen_deep_if() -> bytes:
+    # 10,000 nested if-then-else, the right-recursive rule.
+    depth = 10_000
+    expr = b"if true then " * depth + b"self.x > 0" + b" else false" * depth
+    return (b"culture deep\nfeature x: int 0..9\nmotion M \"m\"\n"
+            b"argument A \"a\" {\n    fact: " + expr + b"\n    attacks M\n}\n")
+
+
+def gen_binary_garbage() -> bytes:
+    # Deterministic random bytes, NULs and invalid UTF-8 included.
+    rng = random.Random(20240501)
+    return bytes(rng.randrange(256) for _ in range(4096))
+
+
+def gen_garbage_after_header() -> bytes:
+    rng = random.Random(7)
+    return b"culture g\n" + bytes(rng.randrange(256) for _ in range(2048))
+
+
+def gen_too_many_errors() -> bytes:
+    # 500 arguments attacking an unknown target: the error limit (E057) stops the flood.
+    lines = [b"culture many", b"motion M \"m\""]
+    for i in range(500):
+        lines.append(b"argument A%d \"a\" { fact: true attacks Nowhere }" % i)
+    return b"\n".join(lines) + b"\n"
+
+
+def gen_many_arguments_ok() -> bytes:
+    # 2,000 well-formed arguments in a chain: a large valid input must compile.
+    lines = [b"culture chain", b"feature x: int 0..100", b"motion M \"m\""]
+    previous = b"M"
+    for i in range(2000):
+        name = b"A%d" % i
+        lines.append(b"argument %s \"a\" cost 1 { fact: self.x >= other.x attacks %s }"
+                     % (name, previous))
+        previous = name
+    return b"\n".join(lines) + b"\n"
+
+
+def gen_nul_in_comment() -> bytes:
+    return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
+
+
+GENERATED = {
+    "long_line": gen_long_line,
+    "long_unterminated_string": gen_long_string,
+    "deep_parens": gen_deep_parens,
+    "deep_not": gen_deep_not,
+    "deep_if": gen_deep_if,
+    "binary_garbage": gen_binary_garbage,
+    "garbage_after_header": gen_garbage_after_header,
+    "too_many_errors": gen_too_many_errors,
+    "many_arguments_ok": gen_many_arguments_ok,
+    "nul_in_comment": gen_nul_in_comment,
+}
+# Generated cases too big for a sanitizer build in reasonable time (CTest label `slow`).
+SLOW = {"long_line", "long_unterminated_string"}
+
+
+# --- Cases ------------------------------------------------------------------------------------
+
+class Case:
+    def __init__(self, name, kind, source_path=None, generator=None):
+        self.name = name              # "good/seat", "bad/E021_unknown_name", "generated/long_line"
+        self.kind = kind              # "good", "bad", "examples" or "generated"
+        self.source_path = source_path
+        self.generator = generator
+
+    @property
+    def expected_path(self) -> Path:
+        if self.kind in ("generated", "examples"):
+            return HERE / self.kind / (self.name.split("/", 1)[1] + ".expected")
+        return self.source_path.with_suffix(".expected")
+
+
+def discover():
+    cases = []
+    for kind in KINDS:
+        for path in sorted((HERE / kind).glob("*.culture")):
+            cases.append(Case(f"{kind}/{path.stem}", kind, source_path=path))
+    for path in sorted((ROOT / "examples").glob("*.culture")):
+        cases.append(Case(f"examples/{path.stem}", "examples", source_path=path))
+    for name, generator in GENERATED.items():
+        cases.append(Case(f"generated/{name}", "generated", generator=generator))
+    return cases
+
+
+def commands_of(text: bytes):
+    """The `// run: ARGS` directives of a case, or the default `check`."""
+    found = []
+    for line in text.decode("utf-8", errors="replace").splitlines()[:40]:
+        match = re.match(r"\s*//\s*run:\s*(.*\S)\s*$", line)
+        if match:
+            found.append(match.group(1))
+    return found or ["check"]
+
+
+def summarise_line(line: str) -> str:
+    if len(line) <= LONG_LINE:
+        return line
+    return f"{line[:120]}... <{len(line)} characters in all>"
+
+
+def normalise(text: bytes, folder: Path) -> str:
+    out = text.decode("utf-8", errors="backslashreplace")
+    out = out.replace("\r\n", "\n")
+    for path, label in ((folder, "."), (HERE / "modules", "<modules>"),
+                        (ROOT / "stdlib", "<stdlib>"), (ROOT, "<root>")):
+        out = out.replace(str(path) + "/", label + "/")
+    return "\n".join(summarise_line(line) for line in out.split("\n"))
+
+
+class Failure(Exception):
+    pass
+
+
+def run_command(culture: str, args: str, file_name: str, folder: Path):
+    argv = shlex.split(args.replace("{file}", file_name).replace("{nofile}", ""))
+    if "{file}" not in args and "{nofile}" not in args:
+        argv.append(file_name)
+    full = [culture, "-I", str(HERE / "modules"), *argv]
+    env = {k: v for k, v in os.environ.items() if k not in ("CULTURE_PATH",)}
+    env["NO_COLOR"] = "1"
+    try:
+        done = subprocess.run(full, cwd=folder, capture_output=True, timeout=TIMEOUT_SECONDS,
+                              env=env)
+    except subprocess.TimeoutExpired:
+        raise Failure(f"`culture {' '.join(argv)}` did not finish in {TIMEOUT_SECONDS} s (hang?)")
+    stdout = normalise(done.stdout, folder)
+    stderr = normalise(done.stderr, folder)
+    if done.returncode < 0 or done.returncode > 2:
+        raise Failure(f"`culture {' '.join(argv)}` crashed or failed internally "
+                      f"(exit {done.returncode}):\n{stderr[-4000:]}")
+    if "Sanitizer" in stderr or "runtime error:" in stderr:
+        raise Failure(f"`culture {' '.join(argv)}`: sanitizer report:\n{stderr[-4000:]}")
+    return argv, stdout, stderr, done.returncode
+
+
+def transcript(culture: str, case: Case, scratch: Path) -> str:
+    if case.kind == "generated":
+        text = case.generator()
+        folder = scratch / "generated"
+        folder.mkdir(exist_ok=True)
+        file_name = case.name.split("/", 1)[1] + ".culture"
+        (folder / file_name).write_bytes(text)
+    else:
+        text = case.source_path.read_bytes()
+        folder = case.source_path.parent
+        file_name = case.source_path.name
+    blocks = []
+    commands = EXAMPLE_COMMANDS if case.kind == "examples" else commands_of(text)
+    for args in commands:
+        argv, stdout, stderr, status = run_command(culture, args, file_name, folder)
+        if case.kind in ("good", "examples") and status != 0:
+            raise Failure(f"good case: `culture {' '.join(argv)}` exited {status}:\n{stderr}")
+        if case.kind != "good" and args == "check" and status == 0 and "warning[" not in stderr:
+            raise Failure("bad case: `culture check` accepted it without a diagnostic")
+        blocks.append(f"$ culture {' '.join(argv)}\n{stdout}"
+                      f"{'' if stdout.endswith(chr(10)) or not stdout else chr(10)}"
+                      f"--- stderr\n{stderr}"
+                      f"{'' if stderr.endswith(chr(10)) or not stderr else chr(10)}"
+                      f"--- exit {status}\n")
+    return "\n".join(blocks)
+
+
+def run_case(culture: str, case: Case, update: bool, scratch: Path) -> bool:
+    try:
+        actual = transcript(culture, case, scratch)
+    except Failure as failure:
+        print(f"FAIL {case.name}: {failure}")
+        return False
+    expected_path = case.expected_path
+    if update:
+        expected_path.parent.mkdir(parents=True, exist_ok=True)
+        old = expected_path.read_text() if expected_path.exists() else None
+        if old != actual:
+            expected_path.write_text(actual)
+            print(f"updated {expected_path.relative_to(ROOT)}")
+        return True
+    if not expected_path.exists():
+        print(f"FAIL {case.name}: no expectation {expected_path.relative_to(ROOT)} "
+              f"(run with --update, then review git diff)")
+        return False
+    expected = expected_path.read_text()
+    if expected == actual:
+        return True
+    diff = difflib.unified_diff(expected.splitlines(keepends=True),
+                                actual.splitlines(keepends=True),
+                                f"{case.name} (expected)", f"{case.name} (actual)")
+    print(f"FAIL {case.name}:\n{''.join(diff)}")
+    return False
+
+
+def coverage() -> bool:
+    """Every code in compiler/diagnostics.def appears in at least one bad/generated expectation."""
+    table = (ROOT / "compiler" / "diagnostics.def").read_text()
+    codes = re.findall(r"^DIAGNOSTIC\((\w+),", table, flags=re.M)
+    seen = set()
+    for path in list((HERE / "bad").glob("*.expected")) + list((HERE / "generated").glob("*.expected")):
+        seen.update(re.findall(r"(?:error|warning)\[(\w+)\]", path.read_text()))
+    missing = [code for code in codes if code not in seen]
+    if missing:
+        print("FAIL coverage: no bad case emits " + ", ".join(missing))
+        return False
+    print(f"coverage: all {len(codes)} diagnostic codes are exercised")
+    return True
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--culture", help="path of the culture binary")
+    parser.add_argument("--update", action="store_true", help="rewrite the expectations")
+    parser.add_argument("--case", action="append", default=[], help="run only this case")
+    parser.add_argument("--list", action="store_true", help="list case names (NAME [slow])")
+    parser.add_argument("--coverage", action="store_true", help="check diagnostic coverage")
+    options = parser.parse_args()
+
+    cases = discover()
+    if options.list:
+        for case in cases:
+            slow = case.kind == "generated" and case.name.split("/", 1)[1] in SLOW
+            print(case.name + (" slow" if slow else ""))
+        return 0
+    if options.coverage:
+        return 0 if coverage() else 1
+    if not options.culture:
+        parser.error("--culture is required")
+    culture = str(Path(options.culture).resolve())
+    if options.case:
+        wanted = set(options.case)
+        unknown = wanted - {case.name for case in cases}
+        if unknown:
+            parser.error("unknown case(s): " + ", ".join(sorted(unknown)))
+        cases = [case for case in cases if case.name in wanted]
+
+    with tempfile.TemporaryDirectory(prefix="culture-golden-") as scratch:
+        results = [run_case(culture, case, options.update, Path(scratch)) for case in cases]
+    failed = results.count(False)
+    if len(cases) > 1 or failed:
+        print(f"{len(cases) - failed}/{len(cases)} golden cases pass")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
