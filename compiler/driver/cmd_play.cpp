@@ -24,8 +24,8 @@ namespace {
 
 struct PlayOptions {
     std::string file;
-    std::string pro, opp;      // agent specs; empty or "draw": drawn from the population
-    std::string agents_file;   // JSON descriptions
+    std::string pro, opp;    // agent specs; empty or "draw": drawn from the population
+    std::string agents_file; // JSON descriptions
     std::uint64_t seed = 1;
     std::string strategy = "defensive";
     std::string pro_strategy, opp_strategy;
@@ -46,11 +46,12 @@ std::int32_t parse_budget(const std::string& text, std::string_view option) {
     std::int64_t value = 0;
     auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || ptr != text.data() + text.size()) {
-        throw UsageError{fmt::format("{} '{}' is not a number (give an integer >= 0 or `unlimited`)",
-                                     option, text)};
+        throw UsageError{fmt::format(
+            "{} '{}' is not a number (give an integer >= 0 or `unlimited`)", option, text)};
     }
     if (value < 0) {
-        throw UsageError{fmt::format("{} {} is negative (a privacy budget is >= 0)", option, value)};
+        throw UsageError{
+            fmt::format("{} {} is negative (a privacy budget is >= 0)", option, value)};
     }
     return value >= dialogue::kUnlimitedBudget ? dialogue::kUnlimitedBudget
                                                : static_cast<std::int32_t>(value);
@@ -106,7 +107,8 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
 
         const std::int32_t fallback =
             culture.default_budget ? *culture.default_budget : dialogue::kUnlimitedBudget;
-        const std::int32_t shared = opt.budget.empty() ? fallback : parse_budget(opt.budget, "--budget");
+        const std::int32_t shared =
+            opt.budget.empty() ? fallback : parse_budget(opt.budget, "--budget");
         const std::int32_t pro_budget =
             opt.pro_budget.empty() ? shared : parse_budget(opt.pro_budget, "--pro-budget");
         const std::int32_t opp_budget =
@@ -115,10 +117,12 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
         const std::string pro_name = opt.pro_strategy.empty() ? opt.strategy : opt.pro_strategy;
         const std::string opp_name = opt.opp_strategy.empty() ? opt.strategy : opt.opp_strategy;
         dialogue::DialogueTables tables(culture);
-        std::unique_ptr<dialogue::Strategy> pro_strategy = dialogue::make_strategy(pro_name, tables);
-        std::unique_ptr<dialogue::Strategy> opp_strategy = dialogue::make_strategy(opp_name, tables);
-        for (const auto& [strategy, name] : {std::pair{pro_strategy.get(), pro_name},
-                                             std::pair{opp_strategy.get(), opp_name}}) {
+        std::unique_ptr<dialogue::Strategy> pro_strategy =
+            dialogue::make_strategy(pro_name, tables);
+        std::unique_ptr<dialogue::Strategy> opp_strategy =
+            dialogue::make_strategy(opp_name, tables);
+        for (const auto& [strategy, name] :
+             {std::pair{pro_strategy.get(), pro_name}, std::pair{opp_strategy.get(), opp_name}}) {
             if (strategy == nullptr) {
                 throw UsageError{
                     fmt::format("unknown strategy '{}' (strategies: {})", name, strategy_list())};
@@ -155,7 +159,8 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
             fmt::print("{}\n", explain::to_json(culture, transcript).dump());
         } else {
             auto budget_text = [](std::int32_t b) {
-                return b == dialogue::kUnlimitedBudget ? std::string("unlimited") : std::to_string(b);
+                return b == dialogue::kUnlimitedBudget ? std::string("unlimited")
+                                                       : std::to_string(b);
             };
             fmt::print("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
                        explain::display_name(pro.name), budget_text(pro_budget), pro_name,

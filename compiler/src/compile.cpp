@@ -3,9 +3,13 @@
 // one mistake is reported once rather than as a cascade.
 #include "culture/compiler/compile.h"
 
+#include "culture/codegen/generate.h"
+#include "culture/sema/check.h"
 #include "culture/syntax/parse.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <tuple>
 #include <fstream>
 #include <sstream>
 
@@ -54,6 +58,17 @@ std::vector<std::filesystem::path> import_search_path(const CompileOptions& opti
 
 namespace {
 
+// Passes report in the order they run; readers want the order of the file. The "too many
+// errors" notice (unplaced) stays last; other unplaced diagnostics come first.
+void sort_by_position(std::vector<Diagnostic>& list) {
+    auto key = [](const Diagnostic& d) {
+        const bool last = d.code == "E057";
+        return std::tuple{last, d.has_range, d.range.file, d.range.begin};
+    };
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
+}
+
 void run(CompileOutput& out, const CompileOptions& options) {
     diagnostics::Diagnostics diags(options.max_errors);
     const diagnostics::SourceFile& main = out.sources.file(0);
@@ -61,7 +76,20 @@ void run(CompileOutput& out, const CompileOptions& options) {
     if (options.dump_ast) {
         out.ast_dump = syntax::dump_ast(module, main);
     }
+    if (!diags.has_errors()) {
+        sema::CheckOptions check_options;
+        check_options.import_path = import_search_path(options);
+        check_options.warnings = options.warnings;
+        std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
+        if (checked && !diags.has_errors()) {
+            if (options.dump_ir) {
+                out.ir_dump = ir::dump(*checked);
+            }
+            out.culture = codegen::generate(*checked, out.sources);
+        }
+    }
     out.diagnostics = diags.take();
+    sort_by_position(out.diagnostics);
 }
 
 } // namespace

@@ -15,3 +15,10 @@ add_library(culture_dialogue
 target_include_directories(culture_dialogue PUBLIC include)
 target_link_libraries(culture_dialogue PUBLIC culture_vm culture_random PRIVATE culture_argu
   culture_warnings)
+
+# The fast path counts bits in its inner loop; without POPCNT, std::popcount is a libgcc call.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mpopcnt CULTURE_HAS_MPOPCNT)
+if(CULTURE_HAS_MPOPCNT)
+  target_compile_options(culture_dialogue PRIVATE -mpopcnt)
+endif()

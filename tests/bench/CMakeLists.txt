@@ -9,3 +9,8 @@ endif()
 # and the strategy comparison (conceded share, objective loss) over budgets 0..60.
 add_executable(bench_dialogue bench_dialogue.cpp)
 target_link_libraries(bench_dialogue PRIVATE culture_dialogue culture_random culture_warnings)
+
+# bench_argu: the argumentation engine on the experiments' workload, the conformance frameworks
+# and an ICCMA-size framework (medians; run from the repository root).
+add_executable(bench_argu bench_argu.cpp)
+target_link_libraries(bench_argu PRIVATE culture_argu culture_random fmt::fmt culture_warnings)

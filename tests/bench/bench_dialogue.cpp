@@ -30,7 +30,8 @@ namespace {
 
 constexpr int kBudgets = 61;
 constexpr std::size_t kAgents = 50;
-const char* const kStrategies[] = {"random", "min_cost", "offensive", "defensive", "cornering"};
+const char* const kStrategies[] = {"random",    "min_cost",  "offensive",
+                                   "defensive", "cornering", "assured"};
 
 using Clock = std::chrono::steady_clock;
 
@@ -99,8 +100,9 @@ void throughput(int repeats) {
                     }
                     std::span<const Word> bits(t.pair(i, j), t.words);
                     for (std::int32_t g = 0; g < kBudgets; ++g) {
-                        moves +=
-                            fast.play(bits, {g, g}, *strategy, *strategy, i * kAgents + j).moves;
+                        moves += fast.play(bits, {g, g}, *strategy, *strategy, i * kAgents + j,
+                                           {t.agents[i].values, t.agents[j].values})
+                                     .moves;
                         ++dialogues;
                     }
                 }
@@ -114,7 +116,8 @@ void throughput(int repeats) {
                 for (std::size_t j = 0; j < kAgents; ++j) {
                     if (i != j) {
                         played += fast.sweep({t.pair(i, j), t.words}, *strategy, *strategy,
-                                             i * kAgents + j, results);
+                                             i * kAgents + j, results,
+                                             {t.agents[i].values, t.agents[j].values});
                     }
                 }
             }
@@ -153,14 +156,16 @@ void compare(int cultures) {
                 ++pairs;
                 omega_pro += omega == Role::Pro;
                 for (std::size_t s = 0; s < kCount; ++s) {
-                    fast.sweep(bits, *strategies[s], *strategies[s], i * kAgents + j, results);
+                    Descriptions both{t.agents[i].values, t.agents[j].values};
+                    fast.sweep(bits, *strategies[s], *strategies[s], i * kAgents + j, results,
+                               both);
                     for (int g = 0; g < kBudgets; ++g) {
                         const FastResult& r = results[static_cast<std::size_t>(g)];
                         conceded[s][static_cast<std::size_t>(g)] += r.end == EndKind::Conceded;
                         wrong[s][static_cast<std::size_t>(g)] += r.winner != omega;
                     }
                     FastResult u = fast.play(bits, {kUnlimitedBudget, kUnlimitedBudget},
-                                             *strategies[s], *strategies[s], i * kAgents + j);
+                                             *strategies[s], *strategies[s], i * kAgents + j, both);
                     wrong_unlimited[s] += u.winner != omega;
                     pro_unlimited[s] += u.winner == Role::Pro;
                 }

@@ -127,6 +127,8 @@ GENERATED = {
     "many_arguments_ok": gen_many_arguments_ok,
     "nul_in_comment": gen_nul_in_comment,
 }
+# Generated inputs that are valid cultures (the others must be rejected).
+GENERATED_GOOD = {"many_arguments_ok", "nul_in_comment"}
 # Generated cases too big for a sanitizer build in reasonable time (CTest label `slow`).
 SLOW = {"long_line", "long_unterminated_string"}
 
@@ -139,6 +141,12 @@ class Case:
         self.kind = kind              # "good", "bad", "examples" or "generated"
         self.source_path = source_path
         self.generator = generator
+
+    @property
+    def must_compile(self) -> bool:
+        if self.kind == "generated":
+            return self.name.split("/", 1)[1] in GENERATED_GOOD
+        return self.kind in ("good", "examples")
 
     @property
     def expected_path(self) -> Path:
@@ -225,9 +233,9 @@ def transcript(culture: str, case: Case, scratch: Path) -> str:
     commands = EXAMPLE_COMMANDS if case.kind == "examples" else commands_of(text)
     for args in commands:
         argv, stdout, stderr, status = run_command(culture, args, file_name, folder)
-        if case.kind in ("good", "examples") and status != 0:
+        if case.must_compile and status != 0:
             raise Failure(f"good case: `culture {' '.join(argv)}` exited {status}:\n{stderr}")
-        if case.kind != "good" and args == "check" and status == 0 and "warning[" not in stderr:
+        if not case.must_compile and args == "check" and status == 0 and "warning[" not in stderr:
             raise Failure("bad case: `culture check` accepted it without a diagnostic")
         blocks.append(f"$ culture {' '.join(argv)}\n{stdout}"
                       f"{'' if stdout.endswith(chr(10)) or not stdout else chr(10)}"

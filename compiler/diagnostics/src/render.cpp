@@ -37,13 +37,30 @@ std::string_view severity_color(Severity s) {
     return "";
 }
 
-// Replaces control bytes so that garbage input cannot corrupt a terminal.
+// Replaces control bytes and invalid UTF-8 with `?`, so that garbage input cannot corrupt a
+// terminal while valid UTF-8 (sentences, comments) still shows as written.
 std::string printable(std::string_view text) {
     std::string out;
     out.reserve(text.size());
-    for (char c : text) {
-        const auto u = static_cast<unsigned char>(c);
-        out.push_back(u == '\t' || (u >= 0x20 && u != 0x7f) ? c : '?');
+    for (std::size_t i = 0; i < text.size();) {
+        const auto u = static_cast<unsigned char>(text[i]);
+        if (u < 0x80) {
+            out.push_back(u == '\t' || (u >= 0x20 && u != 0x7f) ? text[i] : '?');
+            ++i;
+            continue;
+        }
+        const std::size_t length = u >= 0xf0 && u <= 0xf4 ? 4 : u >= 0xe0 ? 3 : u >= 0xc2 ? 2 : 0;
+        bool valid = length != 0 && i + length <= text.size() && u < 0xf5;
+        for (std::size_t k = 1; valid && k < length; ++k) {
+            valid = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+        }
+        if (!valid) {
+            out.push_back('?');
+            ++i;
+            continue;
+        }
+        out.append(text.substr(i, length));
+        i += length;
     }
     return out;
 }

@@ -25,6 +25,9 @@ public:
     // A complete (stable, if so built) extension satisfying the assumptions, or nullopt.
     std::optional<InSet> find(std::span<const int> assumptions = {});
 
+    // A complete extension strictly containing `set` and satisfying the assumptions.
+    std::optional<InSet> strict_superset(const InSet& set, std::span<const int> assumptions);
+
     // A maximal complete extension containing `start` (itself complete) and satisfying the
     // assumptions, reached by asking repeatedly for a strict superset.
     InSet grow(InSet start, std::span<const int> assumptions = {});

@@ -5,6 +5,8 @@
 #include "culture/argu/workspace.h"
 #include "residual.h"
 
+#include <algorithm>
+
 namespace culture::argu {
 
 namespace {
@@ -77,6 +79,7 @@ Decision decide_sceptical_preferred(const Framework& af, NodeId query) {
         return yes();
     }
     Extension start = ws.in.to_vector();
+    const std::size_t undecided = af.size() - ws.in.count() - ws.out.count();
     if (!ws.out.test(query) && !af.self_attacking(query)) {
         Residual r = undecided_ancestors(af, all, query, ws);
         std::optional<InSet> local = preferred_without(r.af, r.query);
@@ -85,6 +88,12 @@ Decision decide_sceptical_preferred(const Framework& af, NodeId query) {
         }
         for (NodeId x : *local) {
             start.push_back(r.node[x]);
+        }
+        if (r.node.size() == undecided) {
+            // The residual is the whole undecided part: grounded + a preferred extension of it
+            // is preferred in the whole framework already.
+            std::sort(start.begin(), start.end());
+            return no(std::move(start));
         }
     }
     // Any preferred superset of grounded + the local extension keeps the query out

@@ -1,6 +1,11 @@
-// The paper's four strategies and ours (cornering). See strategy.h for what each prefers.
+// The paper's four strategies and ours (cornering, assured). See strategy.h for what each
+// prefers.
 
 #include "culture/dialogue/builtin_strategies.h"
+
+#include "culture/vm/machine.h"
+
+#include <bit>
 
 namespace culture::dialogue {
 
@@ -9,6 +14,7 @@ namespace {
 class RandomStrategy final : public Strategy {
   public:
     std::string_view name() const override { return "random"; }
+    bool uniform() const override { return true; }
     NodeId choose(const MoveContext&, std::span<const NodeId> affordable,
                   DialogueRng& rng) const override {
         return affordable[static_cast<std::size_t>(rng.below(affordable.size()))];
@@ -75,6 +81,9 @@ class CorneringStrategy final : public Strategy {
         NodeId best = affordable.front();
         int best_class = 3;
         for (NodeId m : affordable) {
+            if (best_class == 0 && rank[m] > rank[best]) {
+                continue; // cannot beat an unanswerable move ranked higher
+            }
             int cls = answer_class(context, t, adversary, m);
             if (cls < best_class || (cls == best_class && rank[m] < rank[best])) {
                 best = m;
@@ -90,23 +99,97 @@ class CorneringStrategy final : public Strategy {
         const Word* attackers = t.attackers_of(m);
         const Word* own = t.role_nodes(adversary);
         const Word* hit_by_m = t.targets_of(m);
+        const std::int64_t room = context.remaining(adversary);
         bool any_answer = false;
-        bool affordable_answer = false;
         for (std::uint32_t w = 0; w < scratch_words_; ++w) {
             Word answers = attackers[w] & own[w] & ~context.uttered[w] & ~context.attacked[w] &
                            ~hit_by_m[w] & ~t.self_attacking()[w];
-            vm::for_each_bit(&answers, 1, [&](std::uint32_t bit) {
+            while (answers != 0) {
+                NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(answers));
+                answers &= answers - 1;
                 any_answer = true;
-                if (context.cost(adversary, w * 64 + bit) <= context.remaining(adversary)) {
-                    affordable_answer = true;
+                if (context.cost(adversary, n) <= room) {
+                    return 2; // the adversary can afford an answer
                 }
-            });
+            }
         }
-        return !any_answer ? 0 : !affordable_answer ? 1 : 2;
+        return any_answer ? 1 : 0;
     }
 
     RankingStrategy defensive_;
     std::uint32_t scratch_words_;
+};
+
+// Ours. An agent knows its own description, so before raising a hypothesis it can judge how
+// likely it is to back it up: it runs the argument's fact verifier with itself as speaker
+// against kReferences reference adversaries, drawn once per culture uniformly over the feature
+// domains (a fixed seed, so the strategy is deterministic). Facts come first (they hold for
+// sure), then hypotheses by that likelihood, then the defensive ranking, then the lowest id.
+// Without the mover's description (a fast-path caller that passed none) it is defensive.
+class AssuredStrategy final : public Strategy {
+  public:
+    static constexpr std::size_t kReferences = 32;
+    static constexpr std::uint32_t kInlineStack = 64;
+
+    explicit AssuredStrategy(const DialogueTables& tables)
+        : tables_(&tables), defensive_("defensive", tables, [&](NodeId n) {
+              return std::int64_t{tables.attacks_received(n)};
+          }) {
+        const model::Culture& c = tables.culture();
+        DialogueRng rng(0x5eed);
+        references_.resize(kReferences * c.features.size());
+        for (std::size_t r = 0; r < kReferences; ++r) {
+            for (std::size_t f = 0; f < c.features.size(); ++f) {
+                references_[r * c.features.size() + f] =
+                    static_cast<model::Value>(rng.between(c.features[f].min, c.features[f].max));
+            }
+        }
+        stack_size_ = vm::max_stack(c);
+    }
+    std::string_view name() const override { return "assured"; }
+
+    NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
+                  DialogueRng& rng) const override {
+        if (context.self.empty()) {
+            return defensive_.choose(context, affordable, rng);
+        }
+        const model::Culture& c = tables_->culture();
+        const auto rank = defensive_.ranking();
+        std::int64_t inline_stack[kInlineStack];
+        std::vector<std::int64_t> heap;
+        std::span<std::int64_t> stack(inline_stack);
+        if (stack_size_ > kInlineStack) {
+            heap.resize(stack_size_);
+            stack = heap;
+        }
+        NodeId best = affordable.front();
+        std::int64_t best_score = -1;
+        for (NodeId n : affordable) {
+            const model::Node& node = c.nodes[n];
+            std::int64_t score = 0;
+            if (node.form == model::Form::Fact) {
+                score = kReferences + 1;
+            } else if (!c.arguments[node.argument].motion) {
+                const model::ChunkId fact = c.arguments[node.argument].fact;
+                const std::size_t features = c.features.size();
+                for (std::size_t r = 0; r < kReferences; ++r) {
+                    std::span<const model::Value> other(&references_[r * features], features);
+                    score += vm::holds(c, fact, context.self, other, stack) ? 1 : 0;
+                }
+            }
+            if (score > best_score || (score == best_score && rank[n] < rank[best])) {
+                best = n;
+                best_score = score;
+            }
+        }
+        return best;
+    }
+
+  private:
+    const DialogueTables* tables_;
+    RankingStrategy defensive_;
+    std::vector<model::Value> references_; // kReferences descriptions, row by row
+    std::uint32_t stack_size_ = 1;
 };
 
 } // namespace
@@ -131,6 +214,10 @@ std::vector<BuiltinStrategy> builtin_strategies() {
          "a move the adversary cannot answer (at all, then within its remaining budget), "
          "else defensive",
          [](const DialogueTables& t) { return std::make_unique<CorneringStrategy>(t); }},
+        {"assured",
+         "facts first, then the hypotheses the mover would most likely back up with a fact, "
+         "else defensive",
+         [](const DialogueTables& t) { return std::make_unique<AssuredStrategy>(t); }},
     };
 }
 

@@ -162,6 +162,7 @@ MoveContext Dialogue::context() const {
     ctx.disclosed = {disclosed_[0].data(), disclosed_[1].data()};
     ctx.spent = spent_;
     ctx.budget = {players_[0].budget, players_[1].budget};
+    ctx.self = players_[idx(mover_)].description;
     return ctx;
 }
 

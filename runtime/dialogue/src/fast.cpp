@@ -27,7 +27,8 @@ NodeId opening_or_throw(const DialogueTables& tables, std::optional<model::Argum
 
 FastDialogue::FastDialogue(const DialogueTables& tables, std::optional<model::ArgumentId> motion)
     : tables_(&tables), opening_(opening_or_throw(tables, motion)), words_(tables.words()),
-      available_(words_), uttered_(words_), attacked_(words_), affordable_(tables.nodes()),
+      available_(words_), uttered_(words_), attacked_(words_), legal_words_(words_),
+      affordable_words_(words_), affordable_(tables.nodes()),
       path_(std::size_t{tables.nodes()} + 1) {
     for (auto& d : disclosed_) {
         d.assign(tables.feature_words(), 0);
@@ -35,13 +36,14 @@ FastDialogue::FastDialogue(const DialogueTables& tables, std::optional<model::Ar
 }
 
 FastResult FastDialogue::play(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
-                              const Strategy& pro, const Strategy& opp, std::uint64_t seed) {
-    return run(verdicts, budgets, pro, opp, seed, nullptr);
+                              const Strategy& pro, const Strategy& opp, std::uint64_t seed,
+                              Descriptions descriptions) {
+    return run(verdicts, budgets, pro, opp, seed, descriptions, nullptr);
 }
 
 std::uint32_t FastDialogue::sweep(std::span<const Word> verdicts, const Strategy& pro,
                                   const Strategy& opp, std::uint64_t seed,
-                                  std::span<FastResult> results) {
+                                  std::span<FastResult> results, Descriptions descriptions) {
     const bool shareable = pro.budget_blind() && opp.budget_blind();
     const auto size = static_cast<std::int64_t>(results.size());
     std::uint32_t played = 0;
@@ -49,7 +51,8 @@ std::uint32_t FastDialogue::sweep(std::span<const Word> verdicts, const Strategy
     while (g < size) {
         auto budget = static_cast<std::int32_t>(g);
         std::int64_t next = kNoChange;
-        FastResult r = run(verdicts, {budget, budget}, pro, opp, seed, shareable ? &next : nullptr);
+        FastResult r = run(verdicts, {budget, budget}, pro, opp, seed, descriptions,
+                           shareable ? &next : nullptr);
         ++played;
         std::int64_t end = shareable ? std::min(next, size) : g + 1;
         for (; g < end; ++g) {
@@ -61,13 +64,14 @@ std::uint32_t FastDialogue::sweep(std::span<const Word> verdicts, const Strategy
 
 FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
                              const Strategy& pro, const Strategy& opp, std::uint64_t seed,
-                             std::int64_t* next_budget) {
+                             const Descriptions& descriptions, std::int64_t* next_budget) {
     const DialogueTables& t = *tables_;
     const bool per_feature = t.accounting() == model::Accounting::PerFeature;
     const Strategy* strategies[2] = {&pro, &opp};
     const RankedAttackers* ranked[2] = {pro.ranked_attackers(), opp.ranked_attackers()};
-    // Strategies without ranked rows see the full MoveContext, so keep its sets up to date.
-    const bool full_context = ranked[0] == nullptr || ranked[1] == nullptr;
+    // Strategies that are neither ranked nor uniform see the full MoveContext: keep its sets.
+    const bool full_context = (ranked[0] == nullptr && !pro.uniform()) ||
+                              (ranked[1] == nullptr && !opp.uniform());
     const Word* self_attacking = t.self_attacking();
     for (std::uint32_t w = 0; w < words_; ++w) {
         available_[w] = verdicts[w] & ~self_attacking[w];
@@ -161,38 +165,94 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
         } else {
             const Word* attackers = t.attackers_of(last);
             const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
-            std::uint32_t legal_count = 0;
             std::uint32_t affordable_count = 0;
-            for (std::uint32_t w = 0; w < words_; ++w) {
-                Word c = attackers[w] & own[w] & available_[w];
-                while (c != 0) {
-                    NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(c));
-                    c &= c - 1;
-                    ++legal_count;
-                    std::int32_t cost = cost_for(mover, n);
-                    if (cost <= room) {
-                        affordable_[affordable_count++] = n;
-                    } else if (next_budget != nullptr) {
-                        // Any change of the affordable set may change the choice.
-                        change = std::min(change, std::int64_t{spent[m]} + cost);
+            if (!per_feature) {
+                // Affordability is one AND with the mask of nodes costing at most `room`.
+                const std::size_t levels = t.levels_within(room);
+                const Word* cheap = levels > 0 ? t.cheaper_or_equal(levels - 1) : nullptr;
+                Word legal_any = 0;
+                for (std::uint32_t w = 0; w < words_; ++w) {
+                    Word legal = attackers[w] & own[w] & available_[w];
+                    Word affordable = cheap != nullptr ? legal & cheap[w] : Word{0};
+                    legal_words_[w] = legal;
+                    affordable_words_[w] = affordable;
+                    legal_any |= legal;
+                    affordable_count += static_cast<std::uint32_t>(std::popcount(affordable));
+                }
+                any_legal = legal_any != 0;
+                if (next_budget != nullptr && any_legal) {
+                    // The cheapest unaffordable legal move: any change of the affordable set
+                    // may change the choice.
+                    const auto costs = t.cost_levels();
+                    for (std::size_t level = levels; level < costs.size(); ++level) {
+                        const Word* mask = t.cheaper_or_equal(level);
+                        Word grows = 0;
+                        for (std::uint32_t w = 0; w < words_; ++w) {
+                            grows |= legal_words_[w] & mask[w] & ~affordable_words_[w];
+                        }
+                        if (grows != 0) {
+                            change = std::min(change, std::int64_t{spent[m]} + costs[level]);
+                            break;
+                        }
                     }
                 }
+            } else {
+                std::uint32_t legal_count = 0;
+                for (std::uint32_t w = 0; w < words_; ++w) {
+                    Word legal = attackers[w] & own[w] & available_[w];
+                    Word affordable = 0;
+                    while (legal != 0) {
+                        auto bit = static_cast<std::uint32_t>(std::countr_zero(legal));
+                        legal &= legal - 1;
+                        ++legal_count;
+                        std::int32_t cost = cost_for(mover, w * 64 + bit);
+                        if (cost <= room) {
+                            affordable |= Word{1} << bit;
+                            ++affordable_count;
+                        } else if (next_budget != nullptr) {
+                            // Any change of the affordable set may change the choice.
+                            change = std::min(change, std::int64_t{spent[m]} + cost);
+                        }
+                    }
+                    affordable_words_[w] = affordable;
+                }
+                any_legal = legal_count > 0;
             }
-            any_legal = legal_count > 0;
             if (affordable_count > 0) {
                 if (!rng) {
                     rng.emplace(seed);
                 }
-                MoveContext ctx;
-                ctx.tables = &t;
-                ctx.mover = mover == 0 ? Role::Pro : Role::Opp;
-                ctx.last = last;
-                ctx.uttered = uttered_.data();
-                ctx.attacked = attacked_.data();
-                ctx.disclosed = {disclosed_[0].data(), disclosed_[1].data()};
-                ctx.spent = spent;
-                ctx.budget = budgets;
-                chosen = strategies[m]->choose(ctx, {affordable_.data(), affordable_count}, *rng);
+                if (strategies[m]->uniform()) {
+                    // The k-th affordable move, without listing them.
+                    auto k = static_cast<std::uint32_t>(rng->below(affordable_count));
+                    for (std::uint32_t w = 0;; ++w) {
+                        Word bits = affordable_words_[w];
+                        auto here = static_cast<std::uint32_t>(std::popcount(bits));
+                        if (k < here) {
+                            for (; k > 0; --k) {
+                                bits &= bits - 1;
+                            }
+                            chosen = w * 64 + static_cast<std::uint32_t>(std::countr_zero(bits));
+                            break;
+                        }
+                        k -= here;
+                    }
+                } else {
+                    std::uint32_t listed = 0;
+                    vm::for_each_bit(affordable_words_.data(), words_,
+                                     [&](std::uint32_t n) { affordable_[listed++] = n; });
+                    MoveContext ctx;
+                    ctx.tables = &t;
+                    ctx.mover = mover == 0 ? Role::Pro : Role::Opp;
+                    ctx.last = last;
+                    ctx.uttered = uttered_.data();
+                    ctx.attacked = attacked_.data();
+                    ctx.disclosed = {disclosed_[0].data(), disclosed_[1].data()};
+                    ctx.spent = spent;
+                    ctx.budget = budgets;
+                    ctx.self = descriptions[m];
+                    chosen = strategies[m]->choose(ctx, {affordable_.data(), listed}, *rng);
+                }
                 chosen_cost = cost_for(mover, chosen);
                 found = true;
             }

@@ -1,5 +1,7 @@
 #include "culture/dialogue/tables.h"
 
+#include <algorithm>
+
 namespace culture::dialogue {
 
 DialogueTables::DialogueTables(const model::Culture& culture)
@@ -33,16 +35,33 @@ DialogueTables::DialogueTables(const model::Culture& culture)
             vm::set_bit(self_attacking_.data(), a.attacker);
         }
     }
+    cost_levels_ = node_cost_;
+    std::sort(cost_levels_.begin(), cost_levels_.end());
+    cost_levels_.erase(std::unique(cost_levels_.begin(), cost_levels_.end()), cost_levels_.end());
+    level_masks_.assign(cost_levels_.size() * words_, 0);
+    for (std::size_t level = 0; level < cost_levels_.size(); ++level) {
+        for (NodeId n = 0; n < nodes_; ++n) {
+            if (node_cost_[n] <= cost_levels_[level]) {
+                vm::set_bit(&level_masks_[level * words_], n);
+            }
+        }
+    }
+    // A direct table for the rooms that matter in practice (budgets up to the largest cost).
+    max_cost_ = cost_levels_.empty() ? 0 : cost_levels_.back();
+    if (max_cost_ >= 0 && max_cost_ < 4096) {
+        levels_by_room_.resize(static_cast<std::size_t>(max_cost_) + 1);
+        for (std::size_t r = 0; r < levels_by_room_.size(); ++r) {
+            levels_by_room_[r] =
+                static_cast<std::uint32_t>(levels_within_slow(static_cast<std::int64_t>(r)));
+        }
+    }
     feature_cost_.reserve(culture.features.size());
     for (const model::Feature& f : culture.features) {
         feature_cost_.push_back(f.cost);
     }
 }
 
-std::int32_t DialogueTables::cost(NodeId n, const Word* disclosed) const {
-    if (accounting_ == model::Accounting::PerArgument) {
-        return node_cost_[n];
-    }
+std::int32_t DialogueTables::fresh_feature_cost(NodeId n, const Word* disclosed) const {
     std::int32_t total = 0;
     const Word* d = discloses(n);
     for (std::uint32_t w = 0; w < feature_words_; ++w) {
@@ -51,6 +70,13 @@ std::int32_t DialogueTables::cost(NodeId n, const Word* disclosed) const {
                          [&](std::uint32_t bit) { total += feature_cost_[w * 64 + bit]; });
     }
     return total;
+}
+
+std::size_t DialogueTables::levels_within_slow(std::int64_t room) const {
+    return static_cast<std::size_t>(
+        std::upper_bound(cost_levels_.begin(), cost_levels_.end(), room,
+                         [](std::int64_t r, std::int32_t c) { return r < c; }) -
+        cost_levels_.begin());
 }
 
 std::optional<NodeId> DialogueTables::opening(std::optional<model::ArgumentId> motion) const {

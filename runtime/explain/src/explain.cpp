@@ -58,7 +58,31 @@ std::string spent_phrase(const Player& player, std::int32_t spent) {
     return fmt::format("{}", spent);
 }
 
-std::string role_phrase(model::Role r) { return r == model::Role::Pro ? "proponent" : "opponent"; }
+// What a move the loser could not afford would have cost it: tau per argument, or under
+// per-feature accounting the features it has not disclosed yet.
+std::int32_t unaffordable_cost(const model::Culture& culture, const Transcript& transcript,
+                               model::Role who, model::NodeId node) {
+    if (culture.accounting == model::Accounting::PerArgument) {
+        return culture.node_cost(node);
+    }
+    std::vector<bool> disclosed(culture.features.size(), false);
+    for (const Move& m : transcript.moves) {
+        if (m.player == who) {
+            for (model::FeatureId f : m.disclosed) {
+                disclosed[f] = true;
+            }
+        }
+    }
+    std::int32_t cost = 0;
+    for (model::FeatureId f : culture.node_discloses(node)) {
+        cost += disclosed[f] ? 0 : culture.features[f].cost;
+    }
+    return cost;
+}
+
+std::string role_phrase(model::Role r) {
+    return r == model::Role::Pro ? "proponent" : "opponent";
+}
 
 } // namespace
 
@@ -86,8 +110,9 @@ std::string explain_move(const model::Culture& culture, const Transcript& transc
     }
     std::string line = fmt::format("{}: {}", speaker, text);
     if (!(argument.motion && move.cost == 0 && move.disclosed.empty())) {
-        line += fmt::format(" ({}, cost {}, {} has spent {})", disclosed_names(culture, move.disclosed),
-                            move.cost, speaker, spent_phrase(player, spent_after));
+        line +=
+            fmt::format(" ({}, cost {}, {} has spent {})", disclosed_names(culture, move.disclosed),
+                        move.cost, speaker, spent_phrase(player, spent_after));
     }
     return line;
 }
@@ -106,24 +131,33 @@ std::string explain_end(const model::Culture& culture, const Transcript& transcr
     const std::string loser_name = display_name(loser.agent.name);
     std::string out;
     if (transcript.end == End::Conceded) {
-        // One phrase per base argument: its hypothesis and fact would say the same thing.
-        std::vector<std::string> options;
-        std::int32_t cheapest = 0;
+        // One phrase per base argument (its hypothesis and fact say the same thing), at the
+        // cheaper of their costs.
+        std::vector<std::pair<std::string, std::int32_t>> options;
         for (model::NodeId id : transcript.unaffordable) {
-            const std::string phrase =
-                fmt::format("\"{}\"", argument_phrase(culture.arguments.at(culture.nodes.at(id).argument).name));
-            if (std::find(options.begin(), options.end(), phrase) == options.end()) {
-                options.push_back(phrase);
+            const std::string phrase = fmt::format(
+                "\"{}\"",
+                argument_phrase(culture.arguments.at(culture.nodes.at(id).argument).name));
+            const std::int32_t cost = unaffordable_cost(culture, transcript, loser_role, id);
+            auto same = std::find_if(options.begin(), options.end(),
+                                     [&](const auto& o) { return o.first == phrase; });
+            if (same == options.end()) {
+                options.emplace_back(phrase, cost);
+            } else {
+                same->second = std::min(same->second, cost);
             }
-            const std::int32_t cost = culture.node_cost(id);
-            cheapest = options.size() == 1 && cheapest == 0 ? cost : std::min(cheapest, cost);
         }
-        const std::string what = options.empty() ? "more" : join(options, " or ");
+        std::vector<std::string> texts;
+        for (const auto& [phrase, cost] : options) {
+            texts.push_back(fmt::format("{} (cost {})", phrase, cost));
+        }
+        const std::string what = texts.empty() ? "more" : join(texts, " or ");
+        const std::string budget = loser.budget ? fmt::format("of {}, {} spent", *loser.budget,
+                                                              transcript.spent(loser_role))
+                                                : std::string{};
         out += fmt::format("{} concedes: they could still argue {} but it would exceed their "
-                           "privacy budget ({} spent, the cheapest costs {}) (agree to "
-                           "disagree).\n",
-                           loser_name, what, spent_phrase(loser, transcript.spent(loser_role)),
-                           cheapest);
+                           "privacy budget{}{} (agree to disagree).\n",
+                           loser_name, what, budget.empty() ? "" : " ", budget);
     } else {
         std::string last = "the motion";
         if (!transcript.moves.empty()) {
@@ -133,9 +167,10 @@ std::string explain_end(const model::Culture& culture, const Transcript& transcr
         out += fmt::format("{} is convinced: they have nothing left to answer {}.\n", loser_name,
                            last);
     }
-    out += fmt::format("Outcome: {} ({}) wins; {} {} after {} moves.\n",
+    out += fmt::format("Outcome: {} ({}) wins, {} {} after {} moves.\n",
                        display_name(winner.agent.name), role_phrase(transcript.winner), loser_name,
-                       end_name(transcript.end), transcript.moves.size());
+                       transcript.end == End::Conceded ? "conceded" : "was convinced",
+                       transcript.moves.size());
     if (transcript.objective) {
         const Player& fair = transcript.player(*transcript.objective);
         if (*transcript.objective == transcript.winner) {

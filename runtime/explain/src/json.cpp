@@ -6,8 +6,8 @@ namespace culture::explain {
 
 namespace {
 
-nlohmann::json player_json(const model::Culture& culture, const Player& player) {
-    nlohmann::json values = nlohmann::json::object();
+nlohmann::ordered_json player_json(const model::Culture& culture, const Player& player) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::object();
     for (model::FeatureId f = 0; f < culture.features.size() && f < player.agent.values.size();
          ++f) {
         const model::Feature& feature = culture.features[f];
@@ -20,26 +20,27 @@ nlohmann::json player_json(const model::Culture& culture, const Player& player) 
             values[feature.name] = format_value(culture, f, v);
         }
     }
-    nlohmann::json out{{"name", player.agent.name}, {"values", values}};
-    out["budget"] = player.budget ? nlohmann::json(*player.budget) : nlohmann::json(nullptr);
-    out["strategy"] = player.strategy.empty() ? nlohmann::json(nullptr) : nlohmann::json(player.strategy);
+    nlohmann::ordered_json out{{"name", player.agent.name}, {"values", values}};
+    out["budget"] =
+        player.budget ? nlohmann::ordered_json(*player.budget) : nlohmann::ordered_json(nullptr);
+    out["strategy"] = player.strategy.empty() ? nlohmann::ordered_json(nullptr)
+                                              : nlohmann::ordered_json(player.strategy);
     return out;
 }
 
 } // namespace
 
-nlohmann::json to_json(const model::Culture& culture, const Transcript& transcript) {
-    nlohmann::json out = nlohmann::json::object();
-    out["culture"] = culture.name;
+nlohmann::ordered_json to_json(const model::Culture& culture, const Transcript& transcript) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
     if (transcript.end != End::Ongoing) {
         out["winner"] = model::role_name(transcript.winner);
     } else {
         out["winner"] = nullptr;
     }
     out["end"] = end_name(transcript.end);
-    nlohmann::json moves = nlohmann::json::array();
+    nlohmann::ordered_json moves = nlohmann::ordered_json::array();
     for (const Move& move : transcript.moves) {
-        nlohmann::json disclosed = nlohmann::json::array();
+        nlohmann::ordered_json disclosed = nlohmann::ordered_json::array();
         for (model::FeatureId f : move.disclosed) {
             disclosed.push_back(culture.features.at(f).name);
         }
@@ -51,16 +52,18 @@ nlohmann::json to_json(const model::Culture& culture, const Transcript& transcri
     out["moves"] = moves;
     out["spent"] = {{"pro", transcript.spent(model::Role::Pro)},
                     {"opp", transcript.spent(model::Role::Opp)}};
-    out["objective"] = transcript.objective ? nlohmann::json(model::role_name(*transcript.objective))
-                                            : nlohmann::json(nullptr);
+    out["objective"] = transcript.objective
+                           ? nlohmann::ordered_json(model::role_name(*transcript.objective))
+                           : nlohmann::ordered_json(nullptr);
     out["fair"] = transcript.objective && transcript.end != End::Ongoing
-                      ? nlohmann::json(*transcript.objective == transcript.winner)
-                      : nlohmann::json(nullptr);
-    nlohmann::json unaffordable = nlohmann::json::array();
+                      ? nlohmann::ordered_json(*transcript.objective == transcript.winner)
+                      : nlohmann::ordered_json(nullptr);
+    nlohmann::ordered_json unaffordable = nlohmann::ordered_json::array();
     for (model::NodeId id : transcript.unaffordable) {
         unaffordable.push_back(culture.node_name(id));
     }
     out["unaffordable"] = unaffordable;
+    out["culture"] = culture.name;
     out["pro"] = player_json(culture, transcript.pro);
     out["opp"] = player_json(culture, transcript.opp);
     return out;

@@ -40,7 +40,8 @@ std::string format_values(const model::Culture& culture, const std::vector<model
     std::string out;
     for (model::FeatureId id = 0; id < culture.features.size() && id < values.size(); ++id) {
         out += id == 0 ? "" : ", ";
-        out += fmt::format("{}={}", culture.features[id].name, format_value(culture, id, values[id]));
+        out +=
+            fmt::format("{}={}", culture.features[id].name, format_value(culture, id, values[id]));
     }
     return out;
 }

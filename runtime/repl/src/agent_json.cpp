@@ -27,9 +27,11 @@ std::optional<std::string> scalar_text(const nlohmann::json& value) {
 
 Parsed<model::Agent> agent_from_object(const model::Culture& culture, std::string name,
                                        const nlohmann::json& object, std::string_view where) {
+    auto located = [&](std::string message) {
+        return SpecError{where.empty() ? message : fmt::format("{}: {}", where, message)};
+    };
     if (!object.is_object()) {
-        return SpecError{fmt::format("{}: agent {} must be an object of feature values", where,
-                                     name)};
+        return located(fmt::format("agent {} must be an object of feature values", name));
     }
     std::vector<std::string> texts;
     for (const auto& [key, value] : object.items()) {
@@ -38,16 +40,16 @@ Parsed<model::Agent> agent_from_object(const model::Culture& culture, std::strin
         }
         const std::optional<std::string> text = scalar_text(value);
         if (!text) {
-            return SpecError{fmt::format("{}: agent {}: feature {} must be a number, a boolean "
-                                         "or a value name, not {}",
-                                         where, name, key, value.dump())};
+            return located(fmt::format("agent {}: feature {} must be a number, a boolean or a "
+                                       "value name, not {}",
+                                       name, key, value.dump()));
         }
         texts.push_back(key + "=" + *text);
     }
     std::vector<std::string_view> views(texts.begin(), texts.end());
     Parsed<model::Agent> agent = make_agent(culture, std::move(name), views, nullptr);
     if (auto* error = std::get_if<SpecError>(&agent)) {
-        return SpecError{fmt::format("{}: {}", where, error->message)};
+        return located(error->message);
     }
     return agent;
 }
@@ -70,7 +72,7 @@ Parsed<std::vector<model::Agent>> parse_agents_json(const model::Culture& cultur
     };
     if (doc.is_object()) {
         for (const auto& [name, object] : doc.items()) {
-            if (auto error = add(agent_from_object(culture, name, object, "agent " + name))) {
+            if (auto error = add(agent_from_object(culture, name, object, ""))) {
                 return *error;
             }
         }
@@ -81,8 +83,8 @@ Parsed<std::vector<model::Agent>> parse_agents_json(const model::Culture& cultur
             if (!object.is_object() || !object.contains("name") || !object["name"].is_string()) {
                 return SpecError{where + ": expected an object with a \"name\" string"};
             }
-            if (auto error =
-                    add(agent_from_object(culture, object["name"].get<std::string>(), object, where))) {
+            if (auto error = add(
+                    agent_from_object(culture, object["name"].get<std::string>(), object, where))) {
                 return *error;
             }
         }

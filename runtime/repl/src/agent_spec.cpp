@@ -42,7 +42,9 @@ bool is_agent_name(std::string_view name) {
     if (name.empty()) {
         return false;
     }
-    auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+    auto alpha = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    };
     auto digit = [](char c) { return c >= '0' && c <= '9'; };
     if (!alpha(name.front())) {
         return false;
@@ -105,8 +107,8 @@ std::optional<SpecError> apply_assignments(const model::Culture& culture,
         const std::string_view name = trim(item.substr(0, eq));
         const std::optional<model::FeatureId> feature = culture.find_feature(name);
         if (!feature) {
-            return SpecError{fmt::format("unknown feature '{}' (features: {})", name,
-                                         feature_names(culture))};
+            return SpecError{
+                fmt::format("unknown feature '{}' (features: {})", name, feature_names(culture))};
         }
         Parsed<model::Value> value = parse_value(culture, *feature, item.substr(eq + 1));
         if (auto* error = std::get_if<SpecError>(&value)) {
@@ -122,8 +124,8 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
                                 const std::vector<std::string_view>& assignments,
                                 const model::Agent* base) {
     if (!is_agent_name(name)) {
-        return SpecError{fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)",
-                                     name)};
+        return SpecError{
+            fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", name)};
     }
     model::Agent agent;
     agent.name = std::move(name);
@@ -139,8 +141,8 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
         for (model::FeatureId id = 0; id < culture.features.size(); ++id) {
             if (!given[id]) {
                 missing += missing.empty() ? "" : ", ";
-                missing += fmt::format("{} ({})", culture.features[id].name,
-                                       describe_domain(culture, id));
+                missing +=
+                    fmt::format("{} ({})", culture.features[id].name, describe_domain(culture, id));
             }
         }
         if (!missing.empty()) {
@@ -161,8 +163,8 @@ Parsed<model::Agent> find_agent(const std::vector<model::Agent>& pool, std::stri
         names += names.empty() ? "" : ", ";
         names += agent.name;
     }
-    return SpecError{fmt::format("unknown agent '{}' (agents: {})", name,
-                                 names.empty() ? "none" : names)};
+    return SpecError{
+        fmt::format("unknown agent '{}' (agents: {})", name, names.empty() ? "none" : names)};
 }
 
 Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string_view spec,

@@ -31,8 +31,8 @@ enum class Complete : std::uint8_t {
 struct Command {
     std::string_view name;
     std::string_view usage;
-    std::string_view summary; // one line for `help`
-    std::string_view details; // more lines for `help NAME` (may be empty)
+    std::string_view summary;    // one line for `help`
+    std::string_view details;    // more lines for `help NAME` (may be empty)
     std::vector<Complete> words; // completion per word position; the last one repeats
     void (*run)(SessionState&, const Words&, std::ostream&);
 };

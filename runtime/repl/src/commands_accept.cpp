@@ -25,7 +25,9 @@ argu::Bitset active_for_pair(const SessionState& s, const model::Agent& pro,
     return active;
 }
 
-std::string_view yes_no(bool b) { return b ? "yes" : "no"; }
+std::string_view yes_no(bool b) {
+    return b ? "yes" : "no";
+}
 
 } // namespace
 
@@ -44,8 +46,8 @@ void run_accept(SessionState& s, const Words& words, std::ostream& out) {
     }
     const std::size_t rest = words.size() - next;
     if (rest != 0 && rest != 2) {
-        throw CommandError(fmt::format("expected a semantics or PRO OPP after the node (usage: {})",
-                                       usage));
+        throw CommandError(
+            fmt::format("expected a semantics or PRO OPP after the node (usage: {})", usage));
     }
     argu::Bitset active(s.framework.size(), true);
     std::string where = "the whole expanded framework";
@@ -53,8 +55,8 @@ void run_accept(SessionState& s, const Words& words, std::ostream& out) {
         const model::Agent& pro = s.agent(words[next]);
         const model::Agent& opp = s.agent(words[next + 1]);
         active = active_for_pair(s, pro, opp);
-        where = fmt::format("the framework of {} (pro) vs {} (opp), failing facts removed", pro.name,
-                            opp.name);
+        where = fmt::format("the framework of {} (pro) vs {} (opp), failing facts removed",
+                            pro.name, opp.name);
         if (!active.test(node)) {
             out << fmt::format("{}: removed (its verifier fails for this pair), so accepted under "
                                "no semantics\n",
@@ -68,12 +70,14 @@ void run_accept(SessionState& s, const Words& words, std::ostream& out) {
                            yes_no(argu::grounded_accepted(s.framework, active, node, s.workspace)));
     }
     if (semantics == "all" || semantics == "credulous") {
-        out << fmt::format("  credulous preferred   {}\n",
-                           yes_no(argu::credulously_preferred(s.framework, active, node, s.workspace)));
+        out << fmt::format(
+            "  credulous preferred   {}\n",
+            yes_no(argu::credulously_preferred(s.framework, active, node, s.workspace)));
     }
     if (semantics == "all" || semantics == "sceptical") {
-        out << fmt::format("  sceptical preferred   {}\n",
-                           yes_no(argu::sceptically_preferred(s.framework, active, node, s.workspace)));
+        out << fmt::format(
+            "  sceptical preferred   {}\n",
+            yes_no(argu::sceptically_preferred(s.framework, active, node, s.workspace)));
     }
 }
 

@@ -71,8 +71,8 @@ void run_draw(SessionState& s, const Words& words, std::ostream& out) {
         seed = ++s.draws;
     }
     if (!is_agent_name(words[1])) {
-        throw CommandError(fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)",
-                                       words[1]));
+        throw CommandError(
+            fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", words[1]));
     }
     random::Rng rng(seed);
     model::Agent agent = take(draw_agent(s.culture, words[1], rng));

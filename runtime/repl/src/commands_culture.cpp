@@ -40,7 +40,8 @@ void run_info(SessionState& s, const Words& words, std::ostream& out) {
     }
     out << "\n";
     out << fmt::format("  accounting {}, default budget {}\n",
-                       c.accounting == model::Accounting::PerArgument ? "per_argument" : "per_feature",
+                       c.accounting == model::Accounting::PerArgument ? "per_argument"
+                                                                      : "per_feature",
                        c.default_budget ? std::to_string(*c.default_budget) : "unlimited");
     out << fmt::format("  {} features, {} arguments, {} attacks; expansion {} nodes, {} attacks\n",
                        c.features.size(), c.arguments.size(), c.attacks.size(), c.nodes.size(),
@@ -53,8 +54,8 @@ void run_features(SessionState& s, const Words& words, std::ostream& out) {
     expect_words(words, 0, 0, "features");
     for (model::FeatureId id = 0; id < s.culture.features.size(); ++id) {
         const model::Feature& f = s.culture.features[id];
-        out << fmt::format("  {:<12} {:<40} cost {}\n", f.name, explain::describe_domain(s.culture, id),
-                           f.cost);
+        out << fmt::format("  {:<12} {:<40} cost {}\n", f.name,
+                           explain::describe_domain(s.culture, id), f.cost);
     }
 }
 
@@ -70,7 +71,8 @@ void run_arguments(SessionState& s, const Words& words, std::ostream& out) {
                 targets += c.arguments.at(attack.target).name;
             }
         }
-        const std::string cost = a.motion ? "motion" : fmt::format("cost {}/{}", a.hypothesis_cost, a.fact_cost);
+        const std::string cost =
+            a.motion ? "motion" : fmt::format("cost {}/{}", a.hypothesis_cost, a.fact_cost);
         out << fmt::format("  {:<14} {:<10} \"{}\"", a.name, cost, a.sentence);
         if (!targets.empty()) {
             out << "  attacks " << targets;
@@ -82,8 +84,9 @@ void run_arguments(SessionState& s, const Words& words, std::ostream& out) {
 void run_expansion(SessionState& s, const Words& words, std::ostream& out) {
     expect_words(words, 0, 0, "expansion");
     const model::Culture& c = s.culture;
-    out << fmt::format("{} nodes, {} attacks (cost: per-argument tau; discloses: speaker features)\n",
-                       c.nodes.size(), c.node_attacks.size());
+    out << fmt::format(
+        "{} nodes, {} attacks (cost: per-argument tau; discloses: speaker features)\n",
+        c.nodes.size(), c.node_attacks.size());
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
         out << fmt::format("  #{:<3} {:<22} cost {:<3} discloses {:<16} attacks {}\n", id,
                            c.node_name(id), c.node_cost(id), feature_list(c, c.node_discloses(id)),
@@ -102,14 +105,14 @@ void run_attackers(SessionState& s, const Words& words, std::ostream& out) {
     out << fmt::format("{} is attacked by {} node{}:\n", s.culture.node_name(target),
                        attackers.size(), attackers.size() == 1 ? "" : "s");
     for (argu::NodeId a : attackers) {
-        out << fmt::format("  {:<22} cost {:<3}", s.culture.node_name(a), s.culture.node_cost(a));
+        out << fmt::format("  {:<22} cost {}", s.culture.node_name(a), s.culture.node_cost(a));
         if (s.game && !s.game->dialogue->ended()) {
             const dialogue::Dialogue& d = *s.game->dialogue;
             if (auto why = d.why_not(a)) {
-                out << " not legal now: " << *why;
+                out << "  not legal now: " << *why;
             } else {
-                out << fmt::format(" legal now for {} (cost {})", s.game->player(d.to_move()).agent.name,
-                                   d.cost_of(a));
+                out << fmt::format("  legal now for {} (cost {})",
+                                   s.game->player(d.to_move()).agent.name, d.cost_of(a));
             }
         }
         out << "\n";

@@ -22,7 +22,9 @@ std::string spent_text(const dialogue::Dialogue& d, model::Role r) {
                : fmt::format("{}/{}", d.spent(r), d.budget(r));
 }
 
-explain::Transcript transcript(const Game& g) { return transcript_of(*g.dialogue, g.pro, g.opp); }
+explain::Transcript transcript(const Game& g) {
+    return transcript_of(*g.dialogue, g.pro, g.opp);
+}
 
 // Prints the explanation lines of the moves not shown yet, and the end once reached.
 void report(Game& g, std::size_t& shown, const model::Culture& culture, std::ostream& out) {
@@ -32,8 +34,9 @@ void report(Game& g, std::size_t& shown, const model::Culture& culture, std::ost
         const explain::Move& m = t.moves[i];
         spent[dialogue::role_index(m.player)] += m.cost;
         if (i >= shown) {
-            out << fmt::format("{:>2}. {}\n", i + 1,
-                               explain::explain_move(culture, t, m, spent[dialogue::role_index(m.player)]));
+            out << fmt::format(
+                "{:>2}. {}\n", i + 1,
+                explain::explain_move(culture, t, m, spent[dialogue::role_index(m.player)]));
         }
     }
     shown = t.moves.size();
@@ -55,8 +58,7 @@ std::size_t parse_count(const std::string& text, std::string_view what) {
 std::unique_ptr<dialogue::Dialogue> replay(const SessionState& s, const Game& g,
                                            std::span<const model::NodeId> moves) {
     auto d = std::make_unique<dialogue::Dialogue>(s.tables, g.dialogue->player(model::Role::Pro),
-                                                  g.dialogue->player(model::Role::Opp),
-                                                  g.config);
+                                                  g.dialogue->player(model::Role::Opp), g.config);
     for (model::NodeId n : moves) {
         if (auto error = d->play(n)) {
             throw CommandError("internal: replay refused a move: " + *error);
@@ -222,8 +224,9 @@ void run_state(SessionState& s, const Words& words, std::ostream& out) {
         const explain::Player& p = g.player(r);
         out << fmt::format("  {} {:<12} spent {:<8} remaining {:<10} strategy {}\n",
                            model::role_name(r), p.agent.name, spent_text(d, r),
-                           d.budget(r) == dialogue::kUnlimitedBudget ? "unlimited"
-                                                                     : std::to_string(d.remaining(r)),
+                           d.budget(r) == dialogue::kUnlimitedBudget
+                               ? "unlimited"
+                               : std::to_string(d.remaining(r)),
                            p.strategy);
     }
     std::string history;

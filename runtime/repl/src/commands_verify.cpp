@@ -31,7 +31,8 @@ std::string some_values(const model::Culture& c, const model::Agent& a,
     std::string out;
     for (model::FeatureId f : features) {
         out += out.empty() ? "" : ", ";
-        out += fmt::format("{}={}", c.features.at(f).name, explain::format_value(c, f, a.values.at(f)));
+        out += fmt::format("{}={}", c.features.at(f).name,
+                           explain::format_value(c, f, a.values.at(f)));
     }
     return out.empty() ? "nothing" : out;
 }
@@ -46,7 +47,8 @@ void run_hyp(SessionState& s, const Words& words, std::ostream& out) {
     // The hypothesis reads only the speaker: the adversary is entirely unknown.
     dialogue::Knowledge nothing(s.culture.features.size());
     std::vector<vm::Slot> stack(vm::max_stack(s.culture));
-    const vm::Truth t = vm::evaluate(s.culture, a.hypothesis, speaker.values, nothing.view(), stack);
+    const vm::Truth t =
+        vm::evaluate(s.culture, a.hypothesis, speaker.values, nothing.view(), stack);
     const std::string phrase = a.motion ? a.sentence : explain::as_hypothesis(a.sentence);
     switch (t) {
     case vm::Truth::True:
@@ -54,9 +56,8 @@ void run_hyp(SessionState& s, const Words& words, std::ostream& out) {
                            phrase, some_values(s.culture, speaker, a.hypothesis_discloses));
         break;
     case vm::Truth::False:
-        out << fmt::format("no: {} may not raise {}.H; its hypothesis fails for {}\n",
-                           speaker.name, a.name,
-                           some_values(s.culture, speaker, a.hypothesis_discloses));
+        out << fmt::format("no: {} may not raise {}.H; its hypothesis fails for {}\n", speaker.name,
+                           a.name, some_values(s.culture, speaker, a.hypothesis_discloses));
         break;
     case vm::Truth::Unknown:
         out << fmt::format("unknown: {}.H depends on the adversary, which it should not\n", a.name);
@@ -94,7 +95,8 @@ void run_fact(SessionState& s, const Words& words, std::ostream& out) {
         for (model::FeatureId f = 0; f < s.culture.features.size(); ++f) {
             everything.learn(f, other.values[f]);
         }
-        const vm::Truth t = vm::evaluate(s.culture, a.fact, speaker.values, everything.view(), stack);
+        const vm::Truth t =
+            vm::evaluate(s.culture, a.fact, speaker.values, everything.view(), stack);
         out << fmt::format("{}.F for {} against {}: {} (full information: {} has {}; {} has {})\n",
                            a.name, speaker.name, other.name, truth_name(t), speaker.name,
                            some_values(s.culture, speaker, a.fact_discloses), other.name,
@@ -103,7 +105,7 @@ void run_fact(SessionState& s, const Words& words, std::ostream& out) {
     }
     // From the speaker's knowledge: what the adversary disclosed in the dialogue between them.
     dialogue::Knowledge knowledge(s.culture.features.size());
-    std::string source = "no dialogue between them: nothing disclosed";
+    std::string source = "no dialogue between them, so nothing was disclosed";
     if (s.game) {
         const dialogue::Dialogue& d = *s.game->dialogue;
         for (model::Role r : {model::Role::Pro, model::Role::Opp}) {
@@ -124,9 +126,11 @@ void run_fact(SessionState& s, const Words& words, std::ostream& out) {
                                   explain::format_value(s.culture, f, knowledge.value(f)))
                     : s.culture.features[f].name;
     }
-    out << fmt::format("{}.F for {} against {}, from {}'s knowledge: {} ({}; knows {}", a.name,
-                       speaker.name, other.name, speaker.name, truth_name(t), source,
-                       known.empty() ? "nothing of " + other.name : known);
+    out << fmt::format("{}.F for {} against {}, from {}'s knowledge: {} ({}", a.name, speaker.name,
+                       other.name, speaker.name, truth_name(t), source);
+    if (!known.empty()) {
+        out << fmt::format("; knows {}'s {}", other.name, known);
+    }
     if (!unknown.empty()) {
         out << fmt::format("; does not know {}'s {}", other.name, unknown);
     }

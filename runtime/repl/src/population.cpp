@@ -47,8 +47,7 @@ model::Value draw_value(const model::Feature& feature, const model::Distribution
 
 } // namespace
 
-Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name,
-                                random::Rng& rng) {
+Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, random::Rng& rng) {
     const model::Population& population = culture.population;
     const bool has_distributions =
         population.declared && population.features.size() == culture.features.size();
@@ -75,8 +74,8 @@ Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name,
             return agent;
         }
     }
-    return SpecError{fmt::format("population: {} draws in a row broke the constraint {}",
-                                 kMaxDraws, culture.chunks.at(last_rejection).label)};
+    return SpecError{fmt::format("population: {} draws in a row broke the constraint {}", kMaxDraws,
+                                 culture.chunks.at(last_rejection).label)};
 }
 
 } // namespace culture::repl

@@ -20,11 +20,9 @@ int run_interactive(Session& session, const RunOptions& options) {
     if (options.banner) {
         print_banner(std::cout);
     }
-    LineEditor editor(
-        [&session](std::string_view line, std::string_view word) {
-            return session.complete(line, word);
-        },
-        default_history_file());
+    LineEditor editor([&session](std::string_view line,
+                                 std::string_view word) { return session.complete(line, word); },
+                      default_history_file());
     while (true) {
         std::optional<std::string> line = editor.read(session.prompt());
         if (!line) {

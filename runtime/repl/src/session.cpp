@@ -16,7 +16,9 @@ Session::~Session() = default;
 Session::Session(Session&&) noexcept = default;
 Session& Session::operator=(Session&&) noexcept = default;
 
-std::size_t Session::error_count() const { return state_->errors; }
+std::size_t Session::error_count() const {
+    return state_->errors;
+}
 
 bool Session::execute(std::string_view line, std::ostream& out) {
     const Tokens tokens = tokenize(line);
@@ -49,7 +51,8 @@ bool Session::execute(std::string_view line, std::ostream& out) {
 
 namespace {
 
-std::vector<std::string> candidates(const SessionState& s, Complete kind, std::string_view previous) {
+std::vector<std::string> candidates(const SessionState& s, Complete kind,
+                                    std::string_view previous) {
     std::vector<std::string> out;
     switch (kind) {
     case Complete::Nothing:
@@ -93,9 +96,9 @@ std::vector<std::string> candidates(const SessionState& s, Complete kind, std::s
         break;
     case Complete::StartOption:
         // After `strategy` come strategy names; otherwise the option keywords.
-        if (previous == "strategy" || std::find(dialogue::strategy_names().begin(),
-                                                dialogue::strategy_names().end(),
-                                                previous) != dialogue::strategy_names().end()) {
+        if (previous == "strategy" ||
+            std::find(dialogue::strategy_names().begin(), dialogue::strategy_names().end(),
+                      previous) != dialogue::strategy_names().end()) {
             out = dialogue::strategy_names();
         }
         out.insert(out.end(), {"budget", "strategy", "seed"});
@@ -141,10 +144,9 @@ std::string Session::prompt() const {
         return s.culture.name + "> ";
     }
     const dialogue::Dialogue& d = *s.game->dialogue;
-    return fmt::format("{}[{} vs {}{}]> ", s.culture.name, s.game->pro.agent.name,
-                       s.game->opp.agent.name,
-                       d.ended() ? ", over"
-                                 : fmt::format(", {} to move", s.game->player(d.to_move()).agent.name));
+    return fmt::format(
+        "{}[{} vs {}{}]> ", s.culture.name, s.game->pro.agent.name, s.game->opp.agent.name,
+        d.ended() ? ", over" : fmt::format(", {} to move", s.game->player(d.to_move()).agent.name));
 }
 
 } // namespace culture::repl

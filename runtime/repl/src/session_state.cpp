@@ -28,9 +28,10 @@ const model::Agent& SessionState::agent(std::string_view name) const {
             return a;
         }
     }
-    throw CommandError(fmt::format("unknown agent '{}' (agents: {}; define one with `agent` or "
-                                   "`draw`)",
-                                   name, list_names(agents, [](const model::Agent& a) { return a.name; })));
+    throw CommandError(
+        fmt::format("unknown agent '{}' (agents: {}; define one with `agent` or "
+                    "`draw`)",
+                    name, list_names(agents, [](const model::Agent& a) { return a.name; })));
 }
 
 model::ArgumentId SessionState::argument(std::string_view name) const {
@@ -56,7 +57,8 @@ model::NodeId SessionState::node(std::string_view name) const {
     }
     throw CommandError(fmt::format("unknown node '{}' (nodes are named like {} or by id 0..{}; "
                                    "`expansion` lists them)",
-                                   name, culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0),
+                                   name,
+                                   culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0),
                                    culture.nodes.empty() ? 0 : culture.nodes.size() - 1));
 }
 
@@ -66,9 +68,9 @@ const dialogue::Strategy& SessionState::strategy(std::string_view name) {
     }
     std::unique_ptr<dialogue::Strategy> made = dialogue::make_strategy(name, tables);
     if (!made) {
-        throw CommandError(fmt::format("unknown strategy '{}' (strategies: {})", name,
-                                       list_names(dialogue::strategy_names(),
-                                                  [](const std::string& s) { return s; })));
+        throw CommandError(fmt::format(
+            "unknown strategy '{}' (strategies: {})", name,
+            list_names(dialogue::strategy_names(), [](const std::string& s) { return s; })));
     }
     const dialogue::Strategy& out = *made;
     strategies.emplace(std::string(name), std::move(made));

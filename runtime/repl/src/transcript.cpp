@@ -58,8 +58,8 @@ explain::Transcript transcript_of(const dialogue::Dialogue& d, explain::Player p
         t.moves.push_back(std::move(move));
     }
     if (const auto end = d.end_kind()) {
-        t.end = *end == dialogue::EndKind::Conceded ? explain::End::Conceded
-                                                    : explain::End::Convinced;
+        t.end =
+            *end == dialogue::EndKind::Conceded ? explain::End::Conceded : explain::End::Convinced;
         t.winner = *d.winner();
         t.unaffordable = unaffordable_at_end(d);
         t.objective = d.outcome().objective;

@@ -168,6 +168,14 @@ TEST_CASE("each strategy picks its move in the seat culture, ties to the lowest 
     CHECK(first_reply("offensive") == "WorseHealth.H.opp");
     CHECK(first_reply("defensive") == "WorseHealth.H.opp");
     CHECK(first_reply("cornering") == "WorseHealth.H.opp");
+    // assured: Belle at 119 would surely verify the age fact; at 5 but seriously ill, health.
+    auto assured = make_strategy("assured", tables);
+    Dialogue old_belle(tables, agent("cadence", 70, 3, 100, assured.get()),
+                       agent("belle", 119, 1, 100, assured.get()));
+    CHECK(c.node_name(*old_belle.step()) == "Older.H.opp");
+    Dialogue ill_child(tables, agent("cadence", 70, 3, 100, assured.get()),
+                       agent("belle", 5, 3, 100, assured.get()));
+    CHECK(c.node_name(*ill_child.step()) == "WorseHealth.H.opp");
     int older = 0;
     for (std::uint64_t seed = 0; seed < 200; ++seed) {
         older += first_reply("random", seed) == "Older.H.opp" ? 1 : 0;
@@ -248,10 +256,11 @@ TEST_CASE("bad setups and bad moves are refused with a reason") {
 
 TEST_CASE("the strategy registry lists built-ins and accepts user strategies") {
     auto names = strategy_names();
-    REQUIRE(names.size() >= 5);
+    REQUIRE(names.size() >= 6);
     CHECK(names[0] == "random");
     CHECK(names[3] == "defensive");
     CHECK(names[4] == "cornering");
+    CHECK(names[5] == "assured");
     CHECK_FALSE(strategy_description("offensive").empty());
     model::Culture c = test::seat_culture();
     DialogueTables tables(c);

@@ -45,7 +45,8 @@ TEST_CASE("knowledge-based and fast dialogues agree on thousands of random dialo
         FastDialogue fast(tables);
         vm::VerdictEvaluator verdicts(s.culture);
         std::vector<std::unique_ptr<Strategy>> strategies;
-        for (const char* name : {"random", "min_cost", "offensive", "defensive", "cornering"}) {
+        for (const char* name :
+             {"random", "min_cost", "offensive", "defensive", "cornering", "assured"}) {
             strategies.push_back(make_strategy(name, tables));
         }
         random::Rng rng(seed);
@@ -64,7 +65,8 @@ TEST_CASE("knowledge-based and fast dialogues agree on thousands of random dialo
                         budgets = {kUnlimitedBudget, kUnlimitedBudget};
                     }
                     std::uint64_t dialogue_seed = rng.next();
-                    FastResult r = fast.play(bits, budgets, sp, so, dialogue_seed);
+                    FastResult r = fast.play(bits, budgets, sp, so, dialogue_seed,
+                                             {s.agents[i].values, s.agents[j].values});
                     DialogueConfig config;
                     config.seed = dialogue_seed;
                     config.objective = false;
@@ -102,7 +104,8 @@ TEST_CASE("the budget sweep gives exactly the per-budget results") {
         DialogueTables tables(s.culture);
         FastDialogue fast(tables);
         vm::VerdictEvaluator verdicts(s.culture);
-        for (const char* name : {"random", "min_cost", "offensive", "defensive", "cornering"}) {
+        for (const char* name :
+             {"random", "min_cost", "offensive", "defensive", "cornering", "assured"}) {
             auto strategy = make_strategy(name, tables);
             for (std::size_t i = 0; i < s.agents.size(); ++i) {
                 for (std::size_t j = 0; j < s.agents.size(); ++j) {
@@ -111,13 +114,15 @@ TEST_CASE("the budget sweep gives exactly the per-budget results") {
                     }
                     auto bits = verdicts.evaluate(s.agents[i].values, s.agents[j].values);
                     std::vector<FastResult> swept(61);
-                    played += fast.sweep(bits, *strategy, *strategy, i * 31 + j, swept);
+                    played += fast.sweep(bits, *strategy, *strategy, i * 31 + j, swept,
+                                         {s.agents[i].values, s.agents[j].values});
                     budgets += swept.size();
                     for (std::int32_t g = 0; g < 61; ++g) {
                         CAPTURE(name);
                         CAPTURE(g);
                         REQUIRE(swept[static_cast<std::size_t>(g)] ==
-                                fast.play(bits, {g, g}, *strategy, *strategy, i * 31 + j));
+                                fast.play(bits, {g, g}, *strategy, *strategy, i * 31 + j,
+                                          {s.agents[i].values, s.agents[j].values}));
                     }
                 }
             }

@@ -173,3 +173,47 @@ TEST_CASE("verdict bits follow each node's speaker") {
     CHECK_FALSE(holds("WorseHealth.F.opp"));
     CHECK(holds("WorseHealth.H.opp"));
 }
+
+TEST_CASE("garbage bytecode is either rejected by validate_chunk or runs safely") {
+    Fixture f;
+    random::Rng rng(99);
+    int accepted = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        model::Culture c = f.c;
+        // Random instruction sequences with well-formed operands most of the time, ending in
+        // RETURN most of the time, plus the odd corrupted byte: enough get through validation.
+        const auto start = static_cast<std::uint32_t>(c.code.size());
+        std::size_t instructions = 1 + rng.below(8);
+        for (std::size_t i = 0; i < instructions; ++i) {
+            auto op = static_cast<std::uint8_t>(rng.below(model::kOpcodeCount - 1));
+            if (i + 1 == instructions && rng.below(8) != 0) {
+                op = static_cast<std::uint8_t>(Opcode::RETURN);
+            }
+            c.code.push_back(op);
+            for (int b = 0; b < model::kOperandBytes[op]; ++b) {
+                c.code.push_back(static_cast<std::uint8_t>(b == 0 ? rng.below(3) : 0));
+            }
+        }
+        if (rng.below(10) == 0) {
+            c.code[start + rng.below(c.code.size() - start)] =
+                static_cast<std::uint8_t>(rng.next());
+        }
+        model::Chunk k{"garbage",
+                       start,
+                       static_cast<std::uint32_t>(c.code.size()) - start,
+                       static_cast<std::uint32_t>(1 + rng.below(6)),
+                       {}};
+        c.chunks.push_back(k);
+        auto id = static_cast<model::ChunkId>(c.chunks.size() - 1);
+        if (!model::validate_chunk(c, id).empty()) {
+            continue;
+        }
+        ++accepted;
+        std::vector<vm::Slot> stack(c.chunks[id].max_stack);
+        std::vector<std::int64_t> flat(c.chunks[id].max_stack);
+        Truth full = vm::evaluate(c, id, f.self, vm::OtherView{f.other, {}}, stack);
+        CHECK(vm::holds(c, id, f.self, f.other, flat) == (full == Truth::True));
+        vm::evaluate(c, id, f.self, vm::OtherView{f.other, f.nothing_known}, stack);
+    }
+    CHECK(accepted > 50);
+}

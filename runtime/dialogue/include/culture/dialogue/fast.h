@@ -23,6 +23,12 @@ struct FastResult {
     friend bool operator==(const FastResult&, const FastResult&) = default;
 };
 
+// The two players' descriptions, by role_index. Only strategies that read MoveContext::self
+// need them; the legality of moves comes from the verifier bits alone.
+using Descriptions = std::array<std::span<const model::Value>, 2>;
+
+// Holds the scratch sets of one dialogue: use one FastDialogue per thread. Tables and
+// strategies are read-only and may be shared by all threads.
 class FastDialogue {
   public:
     // Throws std::invalid_argument if the culture has no such motion.
@@ -31,7 +37,8 @@ class FastDialogue {
 
     // One dialogue. `verdicts` are the pair's verifier bits; `seed` seeds the random strategy.
     FastResult play(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
-                    const Strategy& pro, const Strategy& opp, std::uint64_t seed = 0);
+                    const Strategy& pro, const Strategy& opp, std::uint64_t seed = 0,
+                    Descriptions descriptions = {});
 
     // results[g] = play(verdicts, {g, g}, pro, opp, seed) for every g in [0, results.size()).
     // When both strategies are budget-blind, a dialogue played at budget g is exactly the one of
@@ -39,7 +46,8 @@ class FastDialogue {
     // (computed while playing), so it is played once for that whole range.
     // Returns the number of dialogues actually played.
     std::uint32_t sweep(std::span<const Word> verdicts, const Strategy& pro, const Strategy& opp,
-                        std::uint64_t seed, std::span<FastResult> results);
+                        std::uint64_t seed, std::span<FastResult> results,
+                        Descriptions descriptions = {});
 
     // The nodes of the last dialogue played, opening first.
     std::span<const NodeId> last_moves() const { return {path_.data(), path_length_}; }
@@ -50,13 +58,14 @@ class FastDialogue {
     // common budget at which the path would change.
     FastResult run(std::span<const Word> verdicts, std::array<std::int32_t, 2> budgets,
                    const Strategy& pro, const Strategy& opp, std::uint64_t seed,
-                   std::int64_t* next_budget);
+                   const Descriptions& descriptions, std::int64_t* next_budget);
 
     const DialogueTables* tables_;
     NodeId opening_;
     std::uint32_t words_;
     // available = verifies & does not attack itself & not uttered & not attacked by an uttered node
     std::vector<Word> available_, uttered_, attacked_;
+    std::vector<Word> legal_words_, affordable_words_; // scratch of one step
     std::array<std::vector<Word>, 2> disclosed_;
     std::vector<NodeId> affordable_, path_;
     std::uint32_t path_length_ = 0;

@@ -10,6 +10,7 @@
 
 namespace culture::dialogue {
 
+// Holds the argumentation solver's workspace: use one oracle per thread.
 class ObjectiveOracle {
   public:
     explicit ObjectiveOracle(const DialogueTables& tables);

@@ -3,13 +3,18 @@
 //
 // A strategy is built once per culture (its factory receives the DialogueTables, so rankings
 // over the whole expanded framework are computed once) and is then shared by every dialogue on
-// that culture; choose() is const. Built in:
+// that culture, from any number of threads: choose() is const and must not mutate shared
+// state. Built in:
 //   random     uniform over the affordable moves, from the dialogue's seeded generator;
 //   min_cost   lowest cost;
 //   offensive  most attacks made in the whole expanded framework;
 //   defensive  fewest attackers in the whole expanded framework;
-//   cornering  (ours) prefers a move the adversary cannot answer within its remaining budget,
-//              then one it cannot answer at all, then falls back to defensive.
+//   cornering  (ours) prefers a move the adversary cannot answer at all, then one it cannot
+//              answer within its remaining budget, then falls back to defensive;
+//   assured    (ours) prefers facts, then the hypotheses whose fact the mover would most likely
+//              verify against an unknown adversary (judged from its own description against
+//              fixed reference adversaries drawn uniformly over the feature domains), then
+//              defensive.
 // Ties always go to the lowest canonical node id.
 //
 // To add a strategy: derive from Strategy and call register_strategy() with a factory (or add
@@ -40,6 +45,9 @@ struct MoveContext {
     std::array<const Word*, 2> disclosed{}; // feature bitsets: disclosed so far, by role_index
     std::array<std::int32_t, 2> spent{};    // by role_index
     std::array<std::int32_t, 2> budget{};   // by role_index
+    // The mover's own full description (an agent always knows itself). Empty when the caller
+    // of the fast path did not pass descriptions; strategies that need it then fall back.
+    std::span<const model::Value> self;
 
     // What uttering n now would cost the player in role `who`.
     std::int32_t cost(Role who, NodeId n) const {
@@ -79,6 +87,10 @@ class Strategy {
     // fast path can stop at the first legal affordable one. nullptr for other strategies.
     virtual const RankedAttackers* ranked_attackers() const { return nullptr; }
 
+    // True when choose() is exactly affordable[rng.below(affordable.size())] (the random
+    // strategy): the fast path then draws the move without listing the affordable set.
+    virtual bool uniform() const { return false; }
+
     // True when choose() depends on the dialogue only through the affordable set and the
     // uttered/attacked/disclosed state, not on budgets or spending: then dialogues with
     // different budgets follow the same path until affordability differs, and the budget sweep
@@ -106,7 +118,9 @@ class RankingStrategy : public Strategy {
 
 using StrategyFactory = std::function<std::unique_ptr<Strategy>(const DialogueTables&)>;
 
-// Builds the named strategy for a culture; nullptr if no strategy has that name.
+// Builds the named strategy for a culture; nullptr if no strategy has that name. A strategy may
+// refer to the tables it was built from: keep them alive as long as the strategy. It may be used
+// with any other DialogueTables of the same culture.
 std::unique_ptr<Strategy> make_strategy(std::string_view name, const DialogueTables& tables);
 // Every registered name, built-ins first ("random", "min_cost", "offensive", "defensive",
 // "cornering"), then user registrations in order.

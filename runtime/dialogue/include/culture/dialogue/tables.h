@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace culture::dialogue {
@@ -54,7 +55,27 @@ class DialogueTables {
 
     // What uttering n costs a speaker that has already disclosed `disclosed` (a feature bitset):
     // tau(n) per argument, or the cost of the newly disclosed features per feature.
-    std::int32_t cost(NodeId n, const Word* disclosed) const;
+    std::int32_t cost(NodeId n, const Word* disclosed) const {
+        return accounting_ == model::Accounting::PerArgument ? node_cost_[n]
+                                                             : fresh_feature_cost(n, disclosed);
+    }
+    // The per-feature part of cost(): the cost of the features of n not yet in `disclosed`.
+    std::int32_t fresh_feature_cost(NodeId n, const Word* disclosed) const;
+
+    // Per-argument accounting only: the distinct node costs ascending, and for each the bitset of
+    // nodes costing at most that much, so that "affordable with `room` left" is one AND.
+    std::span<const std::int32_t> cost_levels() const { return cost_levels_; }
+    const Word* cheaper_or_equal(std::size_t level) const { return &level_masks_[level * words_]; }
+    // The number of cost levels <= room (0 = nothing is affordable).
+    std::size_t levels_within(std::int64_t room) const {
+        if (room < 0) {
+            return 0;
+        }
+        if (static_cast<std::uint64_t>(room) < levels_by_room_.size()) {
+            return levels_by_room_[static_cast<std::size_t>(room)];
+        }
+        return room >= max_cost_ ? cost_levels_.size() : levels_within_slow(room);
+    }
 
     // Attacks n makes / receives in the whole expanded framework (offensive / defensive).
     std::uint32_t attacks_made(NodeId n) const { return attacks_made_[n]; }
@@ -69,7 +90,11 @@ class DialogueTables {
     std::uint32_t nodes_, words_, feature_words_;
     std::vector<Word> attackers_, targets_, role_nodes_, self_attacking_, discloses_;
     std::vector<Role> roles_;
-    std::vector<std::int32_t> node_cost_, feature_cost_;
+    std::vector<std::int32_t> node_cost_, feature_cost_, cost_levels_;
+    std::vector<Word> level_masks_;
+    std::vector<std::uint32_t> levels_by_room_; // levels_within(r) for small r
+    std::int64_t max_cost_ = 0;
+    std::size_t levels_within_slow(std::int64_t room) const;
     std::vector<std::uint32_t> attacks_made_, attacks_received_;
     model::Accounting accounting_;
 };

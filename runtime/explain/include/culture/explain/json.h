@@ -10,6 +10,6 @@
 
 namespace culture::explain {
 
-nlohmann::json to_json(const model::Culture& culture, const Transcript& transcript);
+nlohmann::ordered_json to_json(const model::Culture& culture, const Transcript& transcript);
 
 } // namespace culture::explain

@@ -16,7 +16,7 @@ namespace culture::explain {
 struct Move {
     model::Role player = model::Role::Pro;
     model::NodeId node = 0;
-    std::int32_t cost = 0;                  // what the move cost its player
+    std::int32_t cost = 0;                   // what the move cost its player
     std::vector<model::FeatureId> disclosed; // features this move disclosed for the first time
 };
 

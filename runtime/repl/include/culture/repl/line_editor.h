@@ -13,11 +13,11 @@ namespace culture::repl {
 
 // Given the whole line up to the cursor and the word being completed (its suffix), returns the
 // candidate words that start with that word.
-using Completer = std::function<std::vector<std::string>(std::string_view line_to_cursor,
-                                                         std::string_view word)>;
+using Completer =
+    std::function<std::vector<std::string>(std::string_view line_to_cursor, std::string_view word)>;
 
 class LineEditor {
-public:
+  public:
     // `history_file` (may be empty: no persistent history) is read now and written on
     // destruction.
     LineEditor(Completer completer, std::string history_file);
@@ -28,7 +28,7 @@ public:
     // One line without its newline; nullopt at end of input (Ctrl-D).
     std::optional<std::string> read(const std::string& prompt);
 
-private:
+  private:
     Completer completer_;
     std::string history_file_;
 };

@@ -13,7 +13,6 @@ namespace culture::repl {
 
 // Draws one agent named `name`. Without a declared population every feature is uniform over its
 // domain. Fails (naming the constraint) when 10000 draws in a row are all rejected.
-Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name,
-                                random::Rng& rng);
+Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, random::Rng& rng);
 
 } // namespace culture::repl

@@ -17,7 +17,7 @@ namespace culture::repl {
 struct SessionState; // everything a command reads or changes (src/session_state.h)
 
 class Session {
-public:
+  public:
     explicit Session(model::Culture culture);
     ~Session();
     Session(Session&&) noexcept;
@@ -37,7 +37,7 @@ public:
     // The prompt, e.g. "seat> " or "seat[cadence vs belle, cadence to move]> ".
     std::string prompt() const;
 
-private:
+  private:
     std::unique_ptr<SessionState> state_;
 };
 

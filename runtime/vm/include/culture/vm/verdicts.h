@@ -11,6 +11,7 @@
 
 namespace culture::vm {
 
+// Holds a scratch stack: use one evaluator per thread.
 class VerdictEvaluator {
   public:
     explicit VerdictEvaluator(const model::Culture& culture);
@@ -26,7 +27,11 @@ class VerdictEvaluator {
   private:
     const model::Culture* culture_;
     std::uint32_t words_;
-    std::vector<model::ChunkId> chunk_of_node_;
+    // Nodes whose verifier reads some feature, with their chunks; the others are constant and
+    // folded into constant_bits_ once per culture.
+    std::vector<model::NodeId> varying_nodes_;
+    std::vector<model::ChunkId> varying_chunks_;
+    std::vector<Word> constant_bits_;
     std::vector<std::int64_t> stack_;
 };
 

@@ -1,0 +1,15 @@
+# culture_sema: AST -> culture IR (imports, names, types, helpers/templates, attacks, warnings).
+add_library(culture_sema
+  src/check.cpp
+  src/modules.cpp
+  src/check_types.cpp
+  src/check_expr.cpp
+  src/check_arguments.cpp
+  src/check_attacks.cpp
+  src/check_agents.cpp
+  src/evaluate.cpp
+  src/warnings.cpp
+)
+target_include_directories(culture_sema PUBLIC include PRIVATE src)
+target_link_libraries(culture_sema PUBLIC culture_ir culture_syntax PRIVATE fmt::fmt
+  culture_warnings)

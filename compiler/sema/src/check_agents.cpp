@@ -1,0 +1,177 @@
+// Sample agents and the population random agents are drawn from.
+#include "checker.h"
+
+#include <fmt/format.h>
+
+namespace culture::sema {
+
+void Checker::check_agents(const syntax::Module& main) {
+    std::unordered_map<std::string, SourceRange> names;
+    const std::size_t nf = out.features.size();
+    for (const syntax::AgentDecl& a : main.agents) {
+        auto [it, inserted] = names.try_emplace(a.name.text, a.name.range);
+        if (!inserted) {
+            report(Code::E020, a.name.range, fmt::format("agent `{}` declared twice", a.name.text));
+            note("first declared here", it->second);
+        }
+        ir::Agent agent;
+        agent.name = a.name.text;
+        agent.range = a.name.range;
+        agent.values.assign(nf, 0);
+        std::vector<const syntax::Ident*> given(nf, nullptr);
+        for (const syntax::AgentDecl::Assignment& v : a.values) {
+            auto f = features.find(v.feature.text);
+            if (f == features.end()) {
+                report(Code::E022, v.feature.range,
+                       fmt::format("unknown feature `{}`", v.feature.text));
+                continue;
+            }
+            if (given[f->second] != nullptr) {
+                report(Code::E043, v.feature.range,
+                       fmt::format("agent `{}` gives `{}` twice", a.name.text, v.feature.text));
+                note("first given here", given[f->second]->range);
+                continue;
+            }
+            given[f->second] = &v.feature;
+            if (auto value = literal_value(v.value, f->second, "the value")) {
+                agent.values[f->second] = *value;
+            }
+        }
+        for (FeatureId f = 0; f < nf; ++f) {
+            if (given[f] != nullptr) {
+                continue;
+            }
+            if (out.features[f].default_value) {
+                agent.values[f] = *out.features[f].default_value;
+            } else if (out.features[f].type.kind != Type::Kind::Error) {
+                report(Code::E042, a.name.range,
+                       fmt::format("agent `{}` does not give `{}`, which has no default",
+                                   a.name.text, out.features[f].name));
+                note(fmt::format("`{}` is declared here", out.features[f].name),
+                     out.features[f].range);
+            }
+        }
+        out.agents.push_back(std::move(agent));
+    }
+}
+
+void Checker::check_population(const syntax::Module& main) {
+    const std::size_t nf = out.features.size();
+    ir::Population& pop = out.population;
+    pop.features.resize(nf);
+    for (FeatureId f = 0; f < nf; ++f) {
+        pop.features[f].kind = ir::Distribution::Kind::Uniform;
+        pop.features[f].low = out.features[f].min;
+        pop.features[f].high = out.features[f].max;
+    }
+    if (main.populations.empty()) {
+        return;
+    }
+    for (std::size_t i = 1; i < main.populations.size(); ++i) {
+        report(Code::E020, main.populations[i].range, "population declared twice");
+        note("first declared here", main.populations[0].range);
+    }
+    const syntax::PopulationDecl& p = main.populations[0];
+    pop.declared = true;
+    std::vector<const syntax::Ident*> given(nf, nullptr);
+    for (const auto& fd : p.features) {
+        auto found = features.find(fd.feature.text);
+        if (found == features.end()) {
+            report(Code::E022, fd.feature.range,
+                   fmt::format("unknown feature `{}`", fd.feature.text));
+            continue;
+        }
+        const FeatureId f = found->second;
+        if (given[f] != nullptr) {
+            report(Code::E043, fd.feature.range,
+                   fmt::format("the population gives `{}` twice", fd.feature.text));
+            note("first given here", given[f]->range);
+            continue;
+        }
+        given[f] = &fd.feature;
+        const ir::Feature& feature = out.features[f];
+        const syntax::Distribution& d = fd.distribution;
+        ir::Distribution& dist = pop.features[f];
+        switch (d.kind) {
+        case syntax::Distribution::Kind::Uniform:
+            if (feature.type.kind == Type::Kind::Bool) {
+                report(Code::E044, d.range,
+                       fmt::format("`{}` is a bool: give weights, {{ true: 1, false: 3 }}",
+                                   feature.name));
+                break;
+            }
+            if (d.low > d.high) {
+                report(Code::E036, d.range,
+                       fmt::format("empty range {}..{}: the low bound is above the high bound",
+                                   d.low, d.high));
+                break;
+            }
+            if (d.low < feature.min || d.high > feature.max) {
+                report(Code::E038, d.range,
+                       fmt::format("uniform {}..{} leaves the domain of `{}` ({}..{}{})", d.low,
+                                   d.high, feature.name, feature.min, feature.max,
+                                   feature.type.kind == Type::Kind::Enum ? ", by rank" : ""));
+                break;
+            }
+            dist.kind = ir::Distribution::Kind::Uniform;
+            dist.low = static_cast<std::int32_t>(d.low);
+            dist.high = static_cast<std::int32_t>(d.high);
+            break;
+        case syntax::Distribution::Kind::Weighted: {
+            if (feature.type.kind == Type::Kind::Int) {
+                report(Code::E044, d.range,
+                       fmt::format("`{}` is an int: use `uniform LO..HI` or a fixed value",
+                                   feature.name));
+                break;
+            }
+            dist.kind = ir::Distribution::Kind::Weighted;
+            dist.weights.assign(static_cast<std::size_t>(feature.max - feature.min + 1), 0.0);
+            std::vector<const syntax::Literal*> seen(dist.weights.size(), nullptr);
+            double total = 0;
+            for (const syntax::Distribution::Weight& w : d.weights) {
+                auto v = literal_value(w.value, f, "a weighted value");
+                if (!v) {
+                    continue;
+                }
+                const auto slot = static_cast<std::size_t>(*v - feature.min);
+                if (seen[slot] != nullptr) {
+                    report(Code::E043, w.value.range, "value weighted twice");
+                    note("first weighted here", seen[slot]->range);
+                    continue;
+                }
+                seen[slot] = &w.value;
+                if (w.weight < 0) {
+                    report(Code::E045, w.weight_range, "a weight cannot be negative");
+                    continue;
+                }
+                dist.weights[slot] = w.weight;
+                total += w.weight;
+            }
+            if (!(total > 0)) {
+                report(Code::E045, d.range, "every weight is zero: nothing can be drawn");
+            }
+            break;
+        }
+        case syntax::Distribution::Kind::Fixed:
+            if (auto v = literal_value(d.fixed, f, "the fixed value")) {
+                dist.kind = ir::Distribution::Kind::Fixed;
+                dist.low = dist.high = *v;
+            }
+            break;
+        }
+    }
+    for (const syntax::ExprPtr& c : p.constraints) {
+        ExprContext ctx;
+        ctx.allow_other = false;
+        ctx.other_code = Code::E041;
+        ctx.what = "a population constraint";
+        ctx.where = c->range;
+        const ExprId id = check_verifier(*c, Env{}, ctx);
+        if (id != ir::kNoExpr) {
+            pop.constraints.push_back(id);
+            pop.constraint_ranges.push_back(c->range);
+        }
+    }
+}
+
+} // namespace culture::sema

@@ -1,0 +1,114 @@
+// Motions and arguments: names, sentences, costs, and verifiers (written out or taken from a
+// template).
+#include "checker.h"
+
+#include <fmt/format.h>
+
+namespace culture::sema {
+
+namespace {
+
+std::int32_t checked_cost(Checker& c, std::int64_t value, SourceRange where) {
+    if (value < 0) {
+        c.report(Code::E045, where, "a privacy cost cannot be negative");
+        return 0;
+    }
+    return static_cast<std::int32_t>(value);
+}
+
+} // namespace
+
+void Checker::check_arguments(const syntax::Module& main) {
+    // Names first: attack targets and ranges may refer to arguments declared later.
+    for (const syntax::ArgumentDecl& a : main.arguments) {
+        auto [it, inserted] =
+            arguments.try_emplace(a.name.text, static_cast<ir::ArgumentId>(out.arguments.size()));
+        if (!inserted) {
+            report(Code::E020, a.name.range,
+                   fmt::format("argument `{}` declared twice", a.name.text));
+            note("first declared here", argument_names[it->second]);
+        }
+        ir::Argument& arg = out.arguments.emplace_back();
+        arg.name = a.name.text;
+        arg.sentence = a.sentence;
+        arg.motion = a.motion;
+        arg.range = a.name.range;
+        if (a.cost.present) {
+            arg.hypothesis_cost = checked_cost(*this, a.cost.hypothesis, a.cost.range);
+            arg.fact_cost = checked_cost(*this, a.cost.fact, a.cost.range);
+        }
+        argument_names.push_back(a.name.range);
+    }
+    bool any_motion = false;
+    for (std::size_t i = 0; i < main.arguments.size(); ++i) {
+        const syntax::ArgumentDecl& a = main.arguments[i];
+        ir::Argument& arg = out.arguments[i];
+        if (a.motion) {
+            any_motion = true;
+            if (a.cost.split) {
+                report(Code::E039, a.cost.range,
+                       "a motion has no verified fact; give it one `cost N`");
+            }
+            continue;
+        }
+        ExprContext hypothesis_ctx;
+        hypothesis_ctx.allow_other = false;
+        hypothesis_ctx.what = fmt::format("the hypothesis of `{}`", a.name.text);
+        ExprContext fact_ctx;
+        fact_ctx.what = fmt::format("the fact of `{}`", a.name.text);
+        if (a.uses_template) {
+            auto t = templates.find(a.template_name.text);
+            if (t == templates.end()) {
+                report(Code::E021, a.template_name.range,
+                       defs.count(a.template_name.text) != 0
+                           ? fmt::format("`{}` is a helper (def), not a template; write the "
+                                         "verifiers in a body: {{ fact: {}(...) }}",
+                                         a.template_name.text, a.template_name.text)
+                           : fmt::format("unknown template `{}`", a.template_name.text));
+                continue;
+            }
+            const syntax::TemplateDecl& tmpl = *t->second;
+            if (!tmpl.fact) {
+                report(Code::E039, tmpl.name.range,
+                       fmt::format("template `{}` needs a `fact:` verifier", tmpl.name.text));
+                continue;
+            }
+            Env bound;
+            ExprContext args_ctx;
+            args_ctx.allow_other = false;
+            args_ctx.what = fmt::format("an argument of template `{}`", tmpl.name.text);
+            if (!bind_params(tmpl.params, a.template_args, a.template_range, tmpl.name.range,
+                             tmpl.name.text, Env{}, args_ctx, bound)) {
+                continue;
+            }
+            hypothesis_ctx.where = arg.hypothesis_range =
+                tmpl.hypothesis ? tmpl.hypothesis->range : a.template_range;
+            fact_ctx.where = arg.fact_range = tmpl.fact->range;
+            if (tmpl.hypothesis) {
+                arg.hypothesis = check_verifier(*tmpl.hypothesis, bound, hypothesis_ctx);
+            }
+            arg.fact = check_verifier(*tmpl.fact, bound, fact_ctx);
+            continue;
+        }
+        if (a.hypothesis) {
+            hypothesis_ctx.where = arg.hypothesis_range = a.hypothesis->range;
+            arg.hypothesis = check_verifier(*a.hypothesis, Env{}, hypothesis_ctx);
+        }
+        if (!a.fact) {
+            report(Code::E039, a.name.range,
+                   fmt::format("argument `{}` needs a `fact:` verifier (what must hold for it "
+                               "to be verified)",
+                               a.name.text));
+        } else {
+            fact_ctx.where = arg.fact_range = a.fact->range;
+            arg.fact = check_verifier(*a.fact, Env{}, fact_ctx);
+        }
+    }
+    if (!any_motion && main.kind == syntax::Module::Kind::Culture) {
+        report(Code::E056, main.header_range,
+               "the culture declares no motion: add `motion NAME \"sentence\"`, the claim a "
+               "dialogue is about");
+    }
+}
+
+} // namespace culture::sema

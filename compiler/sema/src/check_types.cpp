@@ -1,0 +1,285 @@
+#include "checker.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <limits>
+
+namespace culture::sema {
+
+diagnostics::Diagnostic* Checker::report(Code code, SourceRange range, std::string message) {
+    const std::uint64_t key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
+                              (std::uint64_t{range.file} << 32) ^ range.begin;
+    last_suppressed_ = !reported_.insert(key).second;
+    if (last_suppressed_) {
+        return nullptr;
+    }
+    return &diags_.report(code, range, std::move(message));
+}
+
+void Checker::note(std::string message, SourceRange range) {
+    if (!last_suppressed_) {
+        diags_.note(std::move(message), range);
+    }
+}
+
+ExprId Checker::add(ir::Expr e, ExprContext& ctx) {
+    std::uint32_t tallest = 0;
+    for (int i = 0; i < ir::arity(e.op); ++i) {
+        if (e.operands[static_cast<std::size_t>(i)] == ir::kNoExpr) {
+            return ir::kNoExpr; // an operand failed (and was reported)
+        }
+        tallest = std::max(tallest, out.exprs[e.operands[static_cast<std::size_t>(i)]].height);
+    }
+    e.height = tallest + 1;
+    if (e.height > kMaxIrHeight) {
+        if (!ctx.height_reported) {
+            ctx.height_reported = true;
+            report(Code::E004, ctx.where,
+                   fmt::format("{} is nested more than {} levels deep once its helpers are "
+                               "expanded",
+                               ctx.what, kMaxIrHeight));
+        }
+        return ir::kNoExpr;
+    }
+    out.exprs.push_back(e);
+    return static_cast<ExprId>(out.exprs.size() - 1);
+}
+
+// Types, helpers and templates of every loaded module and of the culture share one namespace.
+void Checker::declare_module_items(const syntax::Module& module) {
+    for (const syntax::TypeDecl& t : module.types) {
+        auto [it, inserted] = types.try_emplace(t.name.text, &t);
+        if (!inserted) {
+            report(Code::E020, t.name.range, fmt::format("type `{}` declared twice", t.name.text));
+            note("first declared here", it->second->name.range);
+        }
+    }
+    for (const syntax::DefDecl& d : module.defs) {
+        static const std::unordered_set<std::string> kBuiltins = {"min", "max", "abs", "lowest",
+                                                                  "highest"};
+        if (kBuiltins.count(d.name.text) != 0) {
+            report(Code::E020, d.name.range,
+                   fmt::format("`{}` is a built-in function and cannot be redefined", d.name.text));
+            continue;
+        }
+        auto [it, inserted] = defs.try_emplace(d.name.text, &d);
+        if (!inserted) {
+            report(Code::E020, d.name.range, fmt::format("helper `{}` declared twice", d.name.text));
+            note("first declared here", it->second->name.range);
+        }
+    }
+    for (const syntax::TemplateDecl& t : module.templates) {
+        auto [it, inserted] = templates.try_emplace(t.name.text, &t);
+        if (!inserted) {
+            report(Code::E020, t.name.range,
+                   fmt::format("template `{}` declared twice", t.name.text));
+            note("first declared here", it->second->name.range);
+        }
+    }
+}
+
+void Checker::check_header(const syntax::Module& main) {
+    out.name = main.name.text;
+    out.description = main.description;
+    if (main.kind == syntax::Module::Kind::Module) {
+        report(Code::E010, main.header_range,
+               "this file is a module; compile a culture that imports it instead");
+    }
+    if (main.accounting) {
+        if (main.accounting->text == "per_argument") {
+            out.accounting = ir::Accounting::PerArgument;
+        } else if (main.accounting->text == "per_feature") {
+            out.accounting = ir::Accounting::PerFeature;
+        } else {
+            report(Code::E013, main.accounting->range,
+                   fmt::format("unknown accounting mode `{}`; expected per_argument or "
+                               "per_feature",
+                               main.accounting->text));
+        }
+    }
+    if (main.budget) {
+        if (*main.budget < 0) {
+            report(Code::E017, main.budget_range, "the budget cannot be negative");
+        } else {
+            out.budget = static_cast<std::int32_t>(*main.budget);
+        }
+    }
+}
+
+std::optional<Type> Checker::resolve_type(const syntax::TypeExpr& t, const std::string& owner) {
+    switch (t.kind) {
+    case syntax::TypeExpr::Kind::Bool:
+        return Type::boolean();
+    case syntax::TypeExpr::Kind::Int:
+        if (t.low > t.high) {
+            report(Code::E036, t.range,
+                   fmt::format("empty int range {}..{}: the low bound is above the high bound",
+                               t.low, t.high));
+            return std::nullopt;
+        }
+        return Type::integer();
+    case syntax::TypeExpr::Kind::Enum: {
+        ir::EnumType e;
+        e.name = owner;
+        e.range = t.range;
+        const auto id = static_cast<ir::EnumId>(out.enums.size());
+        std::unordered_map<std::string, SourceRange> seen;
+        for (const syntax::Ident& v : t.values) {
+            auto [it, inserted] = seen.try_emplace(v.text, v.range);
+            if (!inserted) {
+                report(Code::E037, v.range, fmt::format("enum value `{}` listed twice", v.text));
+                note("first listed here", it->second);
+                continue;
+            }
+            enum_values[v.text].push_back({id, static_cast<std::int32_t>(e.values.size())});
+            e.values.push_back(v.text);
+        }
+        out.enums.push_back(std::move(e));
+        return Type::enumeration(id);
+    }
+    case syntax::TypeExpr::Kind::Named: {
+        auto it = types.find(t.name.text);
+        if (it == types.end()) {
+            report(Code::E021, t.name.range, fmt::format("unknown type `{}`", t.name.text));
+            return std::nullopt;
+        }
+        auto cached = resolved_types.find(it->second);
+        if (cached != resolved_types.end()) {
+            return cached->second;
+        }
+        if (++type_depth_ > 64) {
+            --type_depth_;
+            report(Code::E021, t.name.range,
+                   fmt::format("type `{}` is defined in terms of itself", t.name.text));
+            return std::nullopt;
+        }
+        // A named int type keeps its bounds in the TypeDecl; features copy them below.
+        std::optional<Type> resolved = resolve_type(it->second->type, it->second->name.text);
+        --type_depth_;
+        resolved_types[it->second] = resolved;
+        return resolved;
+    }
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+// The int bounds a type expression denotes, following `type` names.
+std::pair<std::int64_t, std::int64_t> int_bounds(const syntax::TypeExpr& t, const Checker& c) {
+    const syntax::TypeExpr* at = &t;
+    for (int guard = 0; guard < 64 && at->kind == syntax::TypeExpr::Kind::Named; ++guard) {
+        auto it = c.types.find(at->name.text);
+        if (it == c.types.end()) {
+            break;
+        }
+        at = &it->second->type;
+    }
+    return {at->low, at->high};
+}
+
+} // namespace
+
+void Checker::check_features(const syntax::Module& main) {
+    for (const syntax::FeatureDecl& f : main.features) {
+        auto [it, inserted] =
+            features.try_emplace(f.name.text, static_cast<FeatureId>(out.features.size()));
+        if (!inserted) {
+            report(Code::E020, f.name.range, fmt::format("feature `{}` declared twice", f.name.text));
+            note("first declared here", out.features[it->second].range);
+            continue;
+        }
+        ir::Feature feature;
+        feature.name = f.name.text;
+        feature.range = f.name.range;
+        std::optional<Type> type = resolve_type(f.type, f.name.text);
+        feature.type = type.value_or(Type::error());
+        if (type) {
+            switch (type->kind) {
+            case Type::Kind::Int: {
+                auto [low, high] = int_bounds(f.type, *this);
+                feature.min = static_cast<std::int32_t>(low);
+                feature.max = static_cast<std::int32_t>(high);
+                break;
+            }
+            case Type::Kind::Bool:
+                feature.max = 1;
+                break;
+            case Type::Kind::Enum:
+                feature.max = static_cast<std::int32_t>(out.enums[type->enum_id].values.size()) - 1;
+                if (feature.max < 0) {
+                    report(Code::E036, f.type.range, "an enum needs at least one value");
+                }
+                break;
+            case Type::Kind::Error:
+                break;
+            }
+        }
+        if (f.cost) {
+            if (*f.cost < 0) {
+                report(Code::E045, f.cost_range, "a privacy cost cannot be negative");
+            }
+            feature.cost = static_cast<std::int32_t>(*f.cost);
+        }
+        out.features.push_back(std::move(feature));
+        if (f.default_value && type) {
+            out.features.back().default_value =
+                literal_value(*f.default_value, it->second, "the default");
+        }
+    }
+    if (out.features.size() > 0xffff) {
+        report(Code::E038, main.header_range, "a culture can have at most 65535 features");
+    }
+}
+
+std::optional<std::int32_t> Checker::literal_value(const syntax::Literal& l, FeatureId id,
+                                                   std::string_view what) {
+    const ir::Feature& f = out.features.at(id);
+    switch (f.type.kind) {
+    case Type::Kind::Error:
+        return std::nullopt;
+    case Type::Kind::Int:
+        if (l.kind != syntax::Literal::Kind::Int) {
+            report(Code::E038, l.range,
+                   fmt::format("{} of `{}` must be an integer in {}..{}", what, f.name, f.min,
+                               f.max));
+            return std::nullopt;
+        }
+        if (l.int_value < f.min || l.int_value > f.max) {
+            report(Code::E038, l.range,
+                   fmt::format("{} of `{}` is {}, outside its domain {}..{}", what, f.name,
+                               l.int_value, f.min, f.max));
+            note(fmt::format("`{}` is declared here", f.name), f.range);
+            return std::nullopt;
+        }
+        return static_cast<std::int32_t>(l.int_value);
+    case Type::Kind::Bool:
+        if (l.kind != syntax::Literal::Kind::Bool) {
+            report(Code::E038, l.range,
+                   fmt::format("{} of `{}` must be true or false", what, f.name));
+            return std::nullopt;
+        }
+        return l.bool_value ? 1 : 0;
+    case Type::Kind::Enum: {
+        const ir::EnumType& e = out.enums[f.type.enum_id];
+        if (l.kind == syntax::Literal::Kind::Name) {
+            auto at = std::find(e.values.begin(), e.values.end(), l.name.text);
+            if (at != e.values.end()) {
+                return static_cast<std::int32_t>(at - e.values.begin());
+            }
+        }
+        std::string values;
+        for (std::size_t i = 0; i < e.values.size() && i < 12; ++i) {
+            values += (i ? ", " : "") + e.values[i];
+        }
+        report(Code::E038, l.range,
+               fmt::format("{} of `{}` must be one of its values: {}{}", what, f.name, values,
+                           e.values.size() > 12 ? ", ..." : ""));
+        note(fmt::format("`{}` is declared here", f.name), f.range);
+        return std::nullopt;
+    }
+    }
+    return std::nullopt;
+}
+
+} // namespace culture::sema

@@ -1,0 +1,129 @@
+#pragma once
+// The state shared by the checking passes: the IR being built, the symbol tables (hash maps, so
+// that a 10,000-argument culture checks in linear time) and the diagnostics sink. Each pass is
+// a member function defined in its own file:
+//   check_types.cpp      types, features, literal values
+//   check_expr.cpp       expressions: typing, helper calls, three-valued-safe lowering to IR
+//   check_arguments.cpp  motions, arguments, templates
+//   check_attacks.cpp    attack clauses -> the attack relation
+//   check_agents.cpp     agents and the population
+
+#include "culture/diagnostics/diagnostic.h"
+#include "culture/ir/culture_ir.h"
+#include "culture/syntax/ast.h"
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace culture::sema {
+
+using diagnostics::Code;
+using diagnostics::SourceRange;
+using ir::ExprId;
+using ir::FeatureId;
+using ir::Type;
+
+// What a helper or template parameter stands for inside the body being checked.
+struct Binding {
+    std::string name;
+    bool is_feature = false;
+    FeatureId feature = 0;       // is_feature
+    ExprId value = ir::kNoExpr;  // !is_feature: the argument, already checked
+    Type type;                   // !is_feature
+};
+
+struct Env {
+    std::vector<Binding> params;
+    const Binding* find(const std::string& name) const {
+        for (const Binding& b : params) {
+            if (b.name == name) {
+                return &b;
+            }
+        }
+        return nullptr;
+    }
+};
+
+// Where an expression is being checked: what it may read and how to describe it.
+struct ExprContext {
+    bool allow_other = true;
+    Code other_code = Code::E032; // reported when `other` is read but not allowed
+    std::string what;             // "the hypothesis of `Older`"
+    SourceRange where;            // the verifier, for notes
+    bool height_reported = false;
+    std::vector<const syntax::DefDecl*> calls; // helpers being expanded, innermost last
+};
+
+struct EnumValue {
+    ir::EnumId enum_id = 0;
+    std::int32_t rank = 0;
+};
+
+class Checker {
+public:
+    Checker(diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags)
+        : sources_(sources), diags_(diags) {}
+
+    ir::Culture out;
+
+    // Passes, in order.
+    void declare_module_items(const syntax::Module& module); // types, defs, templates
+    void check_header(const syntax::Module& main);
+    void check_features(const syntax::Module& main);
+    void check_arguments(const syntax::Module& main);
+    void check_attacks(const syntax::Module& main);
+    void check_agents(const syntax::Module& main);
+    void check_population(const syntax::Module& main);
+
+    bool has_errors() const { return diags_.has_errors(); }
+
+    // Expressions (check_expr.cpp). kNoExpr means an error was reported.
+    ExprId check_expr(const syntax::Expr& e, const Env& env, ExprContext& ctx,
+                      std::optional<Type> hint = std::nullopt);
+    // A verifier: checked, then required to be bool.
+    ExprId check_verifier(const syntax::Expr& e, const Env& env, ExprContext& ctx);
+    // Binds call arguments to parameters (helpers and templates share this).
+    bool bind_params(const std::vector<syntax::Param>& params,
+                     const std::vector<syntax::ExprPtr>& args, SourceRange call,
+                     SourceRange callee_decl, const std::string& callee, const Env& outer,
+                     ExprContext& ctx, Env& bound);
+
+    // Types and values (check_types.cpp).
+    std::optional<Type> resolve_type(const syntax::TypeExpr& t, const std::string& owner);
+    std::optional<std::int32_t> literal_value(const syntax::Literal& l, FeatureId feature,
+                                              std::string_view what);
+    std::string type_name(Type t) const { return ir::type_name(out, t); }
+
+    // Reports once per (code, place): a template or helper used by many arguments would
+    // otherwise repeat the same error for every use.
+    diagnostics::Diagnostic* report(Code code, SourceRange range, std::string message);
+    void note(std::string message, SourceRange range);
+
+    ExprId add(ir::Expr e, ExprContext& ctx);
+
+    std::unordered_map<std::string, const syntax::TypeDecl*> types;
+    std::unordered_map<const syntax::TypeDecl*, std::optional<Type>> resolved_types;
+    std::unordered_map<std::string, const syntax::DefDecl*> defs;
+    std::unordered_map<std::string, const syntax::TemplateDecl*> templates;
+    std::unordered_map<std::string, FeatureId> features;
+    std::unordered_map<std::string, ir::ArgumentId> arguments;
+    std::unordered_map<std::string, std::vector<EnumValue>> enum_values;
+    std::vector<SourceRange> argument_names; // the name of each argument, for notes
+
+private:
+    diagnostics::SourceManager& sources_;
+    diagnostics::Diagnostics& diags_;
+    std::unordered_set<std::uint64_t> reported_;
+    bool last_suppressed_ = false;
+    int type_depth_ = 0;
+};
+
+// IR trees taller than this (after helpers are expanded) are rejected, which bounds the
+// recursion of every later pass.
+inline constexpr std::uint32_t kMaxIrHeight = 4000;
+inline constexpr std::size_t kMaxHelperDepth = 64;
+
+} // namespace culture::sema

@@ -1,0 +1,317 @@
+#include "evaluate.h"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+namespace culture::sema {
+
+namespace {
+
+using ir::ExprId;
+using ir::Op;
+
+// Values beyond this magnitude are treated as "anything": no overflow reasoning is needed.
+constexpr std::int64_t kBig = std::int64_t{1} << 40;
+
+struct Interval {
+    std::int64_t lo = 0, hi = 0;
+};
+
+constexpr Interval kTop{std::numeric_limits<std::int64_t>::min(),
+                        std::numeric_limits<std::int64_t>::max()};
+constexpr Interval kBool{0, 1};
+
+Interval clamp(std::int64_t lo, std::int64_t hi) {
+    if (lo < -kBig || hi > kBig) {
+        return kTop;
+    }
+    return {lo, hi};
+}
+
+bool is_top(Interval i) { return i.lo < -kBig || i.hi > kBig; }
+
+class IntervalEvaluator {
+public:
+    explicit IntervalEvaluator(const ir::Culture& c) : c_(c) {}
+
+    Interval eval(ExprId id) {
+        if (auto it = memo_.find(id); it != memo_.end()) {
+            return it->second;
+        }
+        const Interval r = compute(id);
+        memo_.emplace(id, r);
+        return r;
+    }
+
+private:
+    Interval compute(ExprId id) {
+        const ir::Expr& e = c_.exprs[id];
+        auto operand = [&](int i) { return eval(e.operands[static_cast<std::size_t>(i)]); };
+        switch (e.op) {
+        case Op::Const:
+            return {e.value, e.value};
+        case Op::LoadSelf:
+        case Op::LoadOther:
+            return {c_.features[e.feature].min, c_.features[e.feature].max};
+        default:
+            break;
+        }
+        const Interval a = operand(0);
+        if (e.op == Op::Neg || e.op == Op::Not || e.op == Op::Abs) {
+            if (is_top(a)) {
+                return e.op == Op::Not ? kBool : kTop;
+            }
+            if (e.op == Op::Neg) {
+                return {-a.hi, -a.lo};
+            }
+            if (e.op == Op::Abs) {
+                if (a.lo >= 0) {
+                    return a;
+                }
+                if (a.hi <= 0) {
+                    return {-a.hi, -a.lo};
+                }
+                return {0, std::max(-a.lo, a.hi)};
+            }
+            if (a.lo == 0 && a.hi == 0) {
+                return {1, 1};
+            }
+            if (a.lo > 0 || a.hi < 0) {
+                return {0, 0};
+            }
+            return kBool;
+        }
+        if (e.op == Op::Select) {
+            const Interval b = operand(1), cnd = a, d = operand(2);
+            if (!is_top(cnd) && (cnd.lo > 0 || cnd.hi < 0)) {
+                return b;
+            }
+            if (!is_top(cnd) && cnd.lo == 0 && cnd.hi == 0) {
+                return d;
+            }
+            if (is_top(b) || is_top(d)) {
+                return kTop;
+            }
+            return {std::min(b.lo, d.lo), std::max(b.hi, d.hi)};
+        }
+        const Interval b = operand(1);
+        const bool top = is_top(a) || is_top(b);
+        switch (e.op) {
+        case Op::Add:
+            return top ? kTop : clamp(a.lo + b.lo, a.hi + b.hi);
+        case Op::Sub:
+            return top ? kTop : clamp(a.lo - b.hi, a.hi - b.lo);
+        case Op::Mul: {
+            if (top) {
+                return kTop;
+            }
+            const std::int64_t p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+            return clamp(*std::min_element(p, p + 4), *std::max_element(p, p + 4));
+        }
+        case Op::Div:
+        case Op::Mod:
+            return kTop; // division by zero is unknown; not worth modelling
+        case Op::Min:
+            return top ? kTop : Interval{std::min(a.lo, b.lo), std::min(a.hi, b.hi)};
+        case Op::Max:
+            return top ? kTop : Interval{std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
+        case Op::Eq:
+            if (top) {
+                return kBool;
+            }
+            if (a.lo == a.hi && b.lo == b.hi && a.lo == b.lo) {
+                return {1, 1};
+            }
+            return a.hi < b.lo || b.hi < a.lo ? Interval{0, 0} : kBool;
+        case Op::Ne:
+            if (top) {
+                return kBool;
+            }
+            if (a.lo == a.hi && b.lo == b.hi && a.lo == b.lo) {
+                return {0, 0};
+            }
+            return a.hi < b.lo || b.hi < a.lo ? Interval{1, 1} : kBool;
+        case Op::Lt:
+            return top ? kBool : a.hi < b.lo ? Interval{1, 1} : a.lo >= b.hi ? Interval{0, 0} : kBool;
+        case Op::Le:
+            return top ? kBool : a.hi <= b.lo ? Interval{1, 1} : a.lo > b.hi ? Interval{0, 0} : kBool;
+        case Op::Gt:
+            return top ? kBool : a.lo > b.hi ? Interval{1, 1} : a.hi <= b.lo ? Interval{0, 0} : kBool;
+        case Op::Ge:
+            return top ? kBool : a.lo >= b.hi ? Interval{1, 1} : a.hi < b.lo ? Interval{0, 0} : kBool;
+        case Op::And: {
+            const bool a_false = !is_top(a) && a.lo == 0 && a.hi == 0;
+            const bool b_false = !is_top(b) && b.lo == 0 && b.hi == 0;
+            return a_false || b_false ? Interval{0, 0} : kBool;
+        }
+        case Op::Or: {
+            const bool a_false = !is_top(a) && a.lo == 0 && a.hi == 0;
+            const bool b_false = !is_top(b) && b.lo == 0 && b.hi == 0;
+            return a_false && b_false ? Interval{0, 0} : kBool;
+        }
+        default:
+            return kTop;
+        }
+    }
+
+    const ir::Culture& c_;
+    std::unordered_map<ExprId, Interval> memo_;
+};
+
+// Concrete evaluation with every value known; nullopt when the result is unknown (a division
+// by zero), which the caller treats as "may hold".
+class ConcreteEvaluator {
+public:
+    ConcreteEvaluator(const ir::Culture& c, const std::vector<std::int32_t>& self,
+                      const std::vector<std::int32_t>& other)
+        : c_(c), self_(self), other_(other) {}
+
+    std::optional<std::int64_t> eval(ExprId id) {
+        const ir::Expr& e = c_.exprs[id];
+        auto operand = [&](int i) { return eval(e.operands[static_cast<std::size_t>(i)]); };
+        switch (e.op) {
+        case Op::Const:
+            return e.value;
+        case Op::LoadSelf:
+            return self_[e.feature];
+        case Op::LoadOther:
+            return other_[e.feature];
+        default:
+            break;
+        }
+        const auto a = operand(0);
+        if (!a) {
+            return std::nullopt;
+        }
+        switch (e.op) {
+        case Op::Neg:
+            return -*a;
+        case Op::Not:
+            return *a == 0 ? 1 : 0;
+        case Op::Abs:
+            return *a < 0 ? -*a : *a;
+        case Op::Select: {
+            return *a != 0 ? operand(1) : operand(2);
+        }
+        default:
+            break;
+        }
+        const auto b = operand(1);
+        if (!b) {
+            return std::nullopt;
+        }
+        if (*a > kBig || *a < -kBig || *b > kBig || *b < -kBig) {
+            return std::nullopt; // leave overflow questions alone
+        }
+        switch (e.op) {
+        case Op::Add:
+            return *a + *b;
+        case Op::Sub:
+            return *a - *b;
+        case Op::Mul:
+            return *a * *b;
+        case Op::Div:
+            return *b == 0 ? std::nullopt : std::optional<std::int64_t>(*a / *b);
+        case Op::Mod:
+            return *b == 0 ? std::nullopt : std::optional<std::int64_t>(*a % *b);
+        case Op::Min:
+            return std::min(*a, *b);
+        case Op::Max:
+            return std::max(*a, *b);
+        case Op::Eq:
+            return *a == *b ? 1 : 0;
+        case Op::Ne:
+            return *a != *b ? 1 : 0;
+        case Op::Lt:
+            return *a < *b ? 1 : 0;
+        case Op::Le:
+            return *a <= *b ? 1 : 0;
+        case Op::Gt:
+            return *a > *b ? 1 : 0;
+        case Op::Ge:
+            return *a >= *b ? 1 : 0;
+        case Op::And:
+            return (*a != 0 && *b != 0) ? 1 : 0;
+        case Op::Or:
+            return (*a != 0 || *b != 0) ? 1 : 0;
+        default:
+            return std::nullopt;
+        }
+    }
+
+private:
+    const ir::Culture& c_;
+    const std::vector<std::int32_t>& self_;
+    const std::vector<std::int32_t>& other_;
+};
+
+constexpr std::uint64_t kMaxCombinations = 4096;
+constexpr std::size_t kMaxTreeForEnumeration = 512;
+
+// The loads an expression makes (self/other features) and its size as a tree, capped.
+void collect(const ir::Culture& c, ExprId id, std::vector<std::pair<bool, ir::FeatureId>>& loads,
+             std::size_t& size) {
+    if (++size > kMaxTreeForEnumeration) {
+        return;
+    }
+    const ir::Expr& e = c.exprs[id];
+    if (e.op == Op::LoadSelf || e.op == Op::LoadOther) {
+        const std::pair<bool, ir::FeatureId> load{e.op == Op::LoadOther, e.feature};
+        if (std::find(loads.begin(), loads.end(), load) == loads.end()) {
+            loads.push_back(load);
+        }
+    }
+    for (int i = 0; i < ir::arity(e.op); ++i) {
+        collect(c, e.operands[static_cast<std::size_t>(i)], loads, size);
+    }
+}
+
+} // namespace
+
+bool never_holds(const ir::Culture& culture, ExprId expr) {
+    if (expr == ir::kNoExpr) {
+        return false; // "always true"
+    }
+    const Interval r = IntervalEvaluator(culture).eval(expr);
+    if (!is_top(r) && r.lo == 0 && r.hi == 0) {
+        return true;
+    }
+    std::vector<std::pair<bool, ir::FeatureId>> loads;
+    std::size_t size = 0;
+    collect(culture, expr, loads, size);
+    if (size > kMaxTreeForEnumeration) {
+        return false;
+    }
+    std::uint64_t combinations = 1;
+    for (const auto& [other, f] : loads) {
+        const ir::Feature& feature = culture.features[f];
+        combinations *= static_cast<std::uint64_t>(feature.max - feature.min) + 1;
+        if (combinations > kMaxCombinations) {
+            return false;
+        }
+    }
+    std::vector<std::int32_t> self(culture.features.size()), other(culture.features.size());
+    for (const auto& [is_other, f] : loads) {
+        (is_other ? other : self)[f] = culture.features[f].min;
+    }
+    for (std::uint64_t n = 0; n < combinations; ++n) {
+        const auto result = ConcreteEvaluator(culture, self, other).eval(expr);
+        if (!result || *result != 0) {
+            return false;
+        }
+        // Next combination (odometer over the loads).
+        for (const auto& [is_other, f] : loads) {
+            std::int32_t& v = (is_other ? other : self)[f];
+            if (v < culture.features[f].max) {
+                ++v;
+                break;
+            }
+            v = culture.features[f].min;
+        }
+    }
+    return true;
+}
+
+} // namespace culture::sema

@@ -1,0 +1,41 @@
+#pragma once
+// Imports: `import a.b.c` loads a/b/c.culture from the first folder of the search path that has
+// it. Each module is parsed once however often it is imported; a module importing (directly or
+// not) itself is an error (E015).
+
+#include "culture/diagnostics/diagnostic.h"
+#include "culture/syntax/ast.h"
+
+#include <deque>
+#include <filesystem>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace culture::sema {
+
+class ModuleLoader {
+public:
+    ModuleLoader(std::vector<std::filesystem::path> search_path,
+                 diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags)
+        : search_path_(std::move(search_path)), sources_(sources), diags_(diags) {}
+
+    // Loads every module `root` imports, transitively. Afterwards modules() lists them in
+    // dependency order (a module after the modules it imports).
+    void load_imports(const syntax::Module& root);
+    const std::vector<const syntax::Module*>& modules() const { return order_; }
+
+private:
+    enum class State : std::uint8_t { Loading, Done, Failed };
+    void load(const syntax::ImportDecl& import);
+
+    std::vector<std::filesystem::path> search_path_;
+    diagnostics::SourceManager& sources_;
+    diagnostics::Diagnostics& diags_;
+    std::deque<syntax::Module> storage_; // stable addresses
+    std::unordered_map<std::string, State> state_;
+    std::vector<const syntax::Module*> order_;
+    std::vector<const syntax::ImportDecl*> stack_; // imports being loaded, for cycle notes
+};
+
+} // namespace culture::sema

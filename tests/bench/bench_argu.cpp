@@ -1,0 +1,191 @@
+// Benchmarks of the argumentation engine (not a test; prints medians of repeated runs):
+//   1. the experiments' workload: random alteroceptive cultures (50 arguments, 400 attack
+//      samples), every ordered pair of random agents, failing facts removed by the active mask,
+//      DS-PR of motion.H.pro;
+//   2. DS-PR of every argument of the 100-argument conformance frameworks (hot path);
+//   3. DS-PR on one generated ICCMA-size framework (20,000 arguments), with its witness.
+// Usage: bench_argu [conformance folder] [--quick]
+
+#include "culture/argu/acceptance.h"
+#include "culture/argu/read.h"
+#include "culture/argu/solve.h"
+#include "culture/random/random_culture.h"
+#include "culture/random/rng.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+using namespace culture;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// The verified fact of argument i holds for the speaker iff its value is strictly greater
+// (the generator's fact verifier `self.f_i > other.f_i`, evaluated directly here).
+void mask_for_pair(const model::Culture& c, const model::Agent& pro, const model::Agent& opp,
+                   argu::Bitset& active) {
+    active.set_all();
+    for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
+        const model::Node& node = c.nodes[id];
+        if (node.form != model::Form::Fact) {
+            continue;
+        }
+        const model::FeatureId f = c.arguments[node.argument].fact_discloses[0];
+        const model::Agent& self = node.role == model::Role::Pro ? pro : opp;
+        const model::Agent& other = node.role == model::Role::Pro ? opp : pro;
+        if (!(self.values[f] > other.values[f])) {
+            active.reset(id);
+        }
+    }
+}
+
+void bench_workload(int cultures, int agents, int repeats) {
+    struct Instance {
+        model::Culture culture;
+        argu::Framework af;
+        std::vector<argu::Bitset> masks;
+    };
+    std::vector<Instance> instances;
+    std::size_t nodes = 0, attacks = 0;
+    for (int k = 0; k < cultures; ++k) {
+        Instance inst;
+        inst.culture = random::random_culture(static_cast<std::uint64_t>(1000 + k));
+        inst.af = argu::Framework::from_culture(inst.culture);
+        nodes += inst.af.size();
+        attacks += inst.af.attack_count();
+        const auto population =
+            random::random_agents(inst.culture, static_cast<std::size_t>(agents),
+                                  static_cast<std::uint64_t>(5000 + k));
+        argu::Bitset active(inst.af.size());
+        for (const auto& p : population) {
+            for (const auto& o : population) {
+                if (&p != &o) {
+                    mask_for_pair(inst.culture, p, o, active);
+                    inst.masks.push_back(active);
+                }
+            }
+        }
+        instances.push_back(std::move(inst));
+    }
+    std::vector<double> rates;
+    std::size_t queries = 0, yes = 0, searched = 0;
+    for (int r = 0; r < repeats; ++r) {
+        argu::Workspace ws;
+        queries = yes = 0;
+        const auto start = Clock::now();
+        for (const Instance& inst : instances) {
+            for (const argu::Bitset& mask : inst.masks) {
+                yes += argu::sceptically_preferred(inst.af, mask, 0, ws) ? 1U : 0U;
+                ++queries;
+            }
+        }
+        rates.push_back(static_cast<double>(queries) / seconds_since(start));
+        searched = ws.searches;
+    }
+    fmt::print("workload: {} random cultures (mean {:.0f} nodes, {:.0f} attacks), {} agents, "
+               "{} ordered pairs\n",
+               cultures, static_cast<double>(nodes) / cultures,
+               static_cast<double>(attacks) / cultures, agents, queries);
+    fmt::print("  DS-PR motion.H.pro: median {:.0f} queries/s over {} runs; proponent wins "
+               "{:.1f}%; exact search needed in {} of {} ({:.3f}%)\n",
+               median(rates), repeats, 100.0 * static_cast<double>(yes) / static_cast<double>(queries),
+               searched, queries, 100.0 * static_cast<double>(searched) / static_cast<double>(queries));
+}
+
+void bench_conformance(const std::filesystem::path& dir, int repeats) {
+    std::vector<argu::Framework> afs;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() == ".apx") {
+            auto r = argu::read_framework(e.path(), argu::Format::Apx);
+            if (!r.error) {
+                afs.push_back(std::move(r.framework));
+            }
+        }
+    }
+    if (afs.empty()) {
+        return;
+    }
+    std::vector<double> rates;
+    std::size_t queries = 0;
+    std::uint64_t searched = 0;
+    for (int r = 0; r < repeats; ++r) {
+        argu::Workspace ws;
+        queries = 0;
+        const auto start = Clock::now();
+        for (const auto& af : afs) {
+            for (argu::NodeId q = 0; q < af.size(); ++q) {
+                argu::sceptically_preferred(af, q, ws);
+                ++queries;
+            }
+        }
+        rates.push_back(static_cast<double>(queries) / seconds_since(start));
+        searched = ws.searches;
+    }
+    fmt::print("conformance ds-pr: {} frameworks, {} queries: median {:.0f} queries/s over {} "
+               "runs (exact search in {})\n",
+               afs.size(), queries, median(rates), repeats, searched);
+}
+
+// A random framework of ICCMA size: n arguments, each attacked by `degree` random others.
+argu::Framework iccma_size(std::uint32_t n, std::uint32_t degree, std::uint64_t seed) {
+    random::Rng rng(seed);
+    std::vector<argu::Attack> attacks;
+    for (argu::NodeId t = 0; t < n; ++t) {
+        for (std::uint32_t k = 0; k < degree; ++k) {
+            attacks.push_back({static_cast<argu::NodeId>(rng.below(n)), t});
+        }
+    }
+    return argu::Framework(n, attacks);
+}
+
+void bench_iccma(int repeats) {
+    const argu::Framework af = iccma_size(20000, 3, 11);
+    std::vector<double> times, witness_times;
+    bool accepted = false;
+    std::uint64_t searched = 0;
+    for (int r = 0; r < repeats; ++r) {
+        argu::Workspace ws;
+        auto start = Clock::now();
+        accepted = argu::sceptically_preferred(af, 1, ws);
+        times.push_back(seconds_since(start));
+        searched = ws.searches;
+        start = Clock::now();
+        argu::decide(af, argu::Task{argu::Mode::Sceptical, argu::Semantics::Preferred}, 1);
+        witness_times.push_back(seconds_since(start));
+    }
+    fmt::print("ICCMA-size: {} arguments, {} attacks: DS-PR of argument 2 = {} ({}): median "
+               "{:.3f} ms, with witness {:.3f} ms\n",
+               af.size(), af.attack_count(), accepted ? "YES" : "NO",
+               searched ? "exact search" : "grounded", 1e3 * median(times),
+               1e3 * median(witness_times));
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::filesystem::path conformance = "../shared/conformance";
+    bool quick = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--quick") {
+            quick = true;
+        } else {
+            conformance = argv[i];
+        }
+    }
+    bench_workload(quick ? 2 : 20, quick ? 20 : 50, quick ? 1 : 5);
+    bench_conformance(conformance / "ds-pr", quick ? 1 : 5);
+    bench_iccma(quick ? 1 : 5);
+}

@@ -1,0 +1,19 @@
+# Compiler unit tests: parse, check, codegen, expansion, warnings, robustness, export.
+add_executable(compiler_tests
+  test_main.cpp
+  helpers.h
+  test_seat.cpp
+  test_type_errors.cpp
+  test_codegen.cpp
+  test_templates.cpp
+  test_attacks.cpp
+  test_imports.cpp
+  test_warnings.cpp
+  test_robustness.cpp
+  test_export.cpp
+)
+target_link_libraries(compiler_tests PRIVATE culture_compiler culture_export culture_model
+  doctest::doctest fmt::fmt culture_warnings)
+target_compile_definitions(compiler_tests PRIVATE
+  CULTURE_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+add_test(NAME compiler_tests COMMAND compiler_tests)

@@ -1,0 +1,25 @@
+// Export formats over the canonical order.
+#include "culture/export/export.h"
+#include "helpers.h"
+
+#include <algorithm>
+#include <doctest/doctest.h>
+
+using namespace culture;
+
+TEST_CASE("i23, apx and dot write the seat expansion") {
+    const auto out = compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
+    REQUIRE(out.ok());
+    const std::string i23 = exporter::write_i23(*out.culture);
+    CHECK(i23.rfind("p af 10\n3 2\n3 4\n4 1\n", 0) == 0);
+    CHECK(std::count(i23.begin(), i23.end(), '\n') == 21);
+    const std::string apx = exporter::write_apx(*out.culture);
+    CHECK(apx.rfind("arg(Seat.H.pro).\narg(Seat.H.opp).\n", 0) == 0);
+    CHECK(apx.find("att(WorseHealth.H.opp,Older.F.pro).") != std::string::npos);
+    CHECK(exporter::write_dot(*out.culture).find("\"Older.F.pro\" -> \"Older.H.opp\"") !=
+          std::string::npos);
+    const std::string json = exporter::write_json(*out.culture);
+    CHECK(json.find("\"sentence\": \"I am older than you.\"") != std::string::npos);
+    CHECK(json.find("\"label\": \"Older.fact\"") != std::string::npos);
+    CHECK(exporter::apx_name("a b") == "\"a b\"");
+}
