@@ -37,7 +37,8 @@ fuzz: deps
 	mkdir -p build-fuzz/corpus build-fuzz/artifacts
 	cp examples/*.culture stdlib/std/*.culture tests/golden/*/*.culture build-fuzz/corpus/ 2>/dev/null || true
 	./build-fuzz/tests/fuzz/fuzz_compile -max_total_time=$${FUZZ_SECONDS:-60} -max_len=4096 \
-	  -timeout=5 -rss_limit_mb=2048 -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus
+	  -timeout=5 -rss_limit_mb=2048 -dict=tests/fuzz/culture.dict -artifact_prefix=build-fuzz/artifacts/ \
+	  build-fuzz/corpus
 
 golden-update: build
 	python3 tests/golden/run.py --culture $(BUILD)/culture --update

@@ -10,6 +10,7 @@
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
+#include "culture/explain/values.h"
 #include "culture/repl/agent_spec.h"
 #include "culture/repl/population.h"
 #include "culture/repl/transcript.h"
@@ -165,6 +166,14 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
             fmt::print("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
                        explain::display_name(pro.name), budget_text(pro_budget), pro_name,
                        explain::display_name(opp.name), budget_text(opp_budget), opp_name);
+            for (const auto& [spec, agent] :
+                 {std::pair{&opt.pro, &pro}, std::pair{&opt.opp, &opp}}) {
+                if (spec->empty() || *spec == "draw") {
+                    fmt::print("{} was drawn from the population (seed {}): {}\n",
+                               explain::display_name(agent->name), opt.seed,
+                               explain::format_values(culture, agent->values));
+                }
+            }
             fmt::print("{}", explain::explain(culture, transcript));
         }
         return 0;

@@ -8,7 +8,9 @@
 #include "culture/syntax/parse.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <fmt/format.h>
 #include <tuple>
 #include <fstream>
 #include <sstream>
@@ -69,10 +71,31 @@ void sort_by_position(std::vector<Diagnostic>& list) {
                      [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
 }
 
+// With CULTURE_TIME_PASSES set, each stage's wall time goes to stderr (for profiling).
+class PassTimer {
+public:
+    PassTimer() : enabled_(std::getenv("CULTURE_TIME_PASSES") != nullptr) {}
+    void lap(std::string_view stage) {
+        if (!enabled_) {
+            return;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        fmt::print(stderr, "culture: {:<8} {:8.2f} ms\n", stage,
+                   std::chrono::duration<double, std::milli>(now - last_).count());
+        last_ = now;
+    }
+
+private:
+    bool enabled_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 void run(CompileOutput& out, const CompileOptions& options) {
+    PassTimer timer;
     diagnostics::Diagnostics diags(options.max_errors);
     const diagnostics::SourceFile& main = out.sources.file(0);
     syntax::Module module = syntax::parse(main, 0, diags);
+    timer.lap("parse");
     if (options.dump_ast) {
         out.ast_dump = syntax::dump_ast(module, main);
     }
@@ -81,11 +104,13 @@ void run(CompileOutput& out, const CompileOptions& options) {
         check_options.import_path = import_search_path(options);
         check_options.warnings = options.warnings;
         std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
+        timer.lap("check");
         if (checked && !diags.has_errors()) {
             if (options.dump_ir) {
                 out.ir_dump = ir::dump(*checked);
             }
             out.culture = codegen::generate(*checked, out.sources);
+            timer.lap("codegen");
         }
     }
     out.diagnostics = diags.take();

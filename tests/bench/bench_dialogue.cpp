@@ -30,8 +30,8 @@ namespace {
 
 constexpr int kBudgets = 61;
 constexpr std::size_t kAgents = 50;
-const char* const kStrategies[] = {"random",    "min_cost",  "offensive",
-                                   "defensive", "cornering", "assured"};
+const char* const kStrategies[] = {"random",    "min_cost", "offensive", "defensive",
+                                   "cornering", "prudent",  "assured"};
 
 using Clock = std::chrono::steady_clock;
 

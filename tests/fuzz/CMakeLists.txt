@@ -22,3 +22,8 @@ endif()
 add_executable(fuzz_compile fuzz_compile.cpp)
 target_link_libraries(fuzz_compile PRIVATE culture_compiler culture_warnings)
 target_link_options(fuzz_compile PRIVATE -fsanitize=fuzzer)
+
+# fuzz_load: the .cbin loader and the runtime on whatever it accepts.
+add_executable(fuzz_load fuzz_load.cpp)
+target_link_libraries(fuzz_load PRIVATE culture_dialogue culture_vm culture_model culture_warnings)
+target_link_options(fuzz_load PRIVATE -fsanitize=fuzzer)

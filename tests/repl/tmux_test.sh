@@ -41,7 +41,7 @@ count() {
 
 tmux -L "$socket" -f /dev/null new-session -d -s "$session" -x 160 -y 50 \
     "HOME='$home' TERM=xterm '$binary' repl '$culture'; echo REPL-EXITED; sleep 30"
-expect "seat> "
+expect "seat>"
 
 # Completing a command name: "feat" + Tab gives "features".
 tmux -L "$socket" send-keys -t "$session" "feat" Tab
@@ -74,7 +74,7 @@ done
 
 # Completing a node name in a dialogue; the prompt shows whose turn it is.
 tmux -L "$socket" send-keys -t "$session" "start cadence belle budget 10" Enter
-expect "seat[cadence vs belle, belle to move]> "
+expect "seat[cadence vs belle, belle to move]>"
 tmux -L "$socket" send-keys -t "$session" "move Older.H.o" Tab
 expect "move Older.H.opp"
 tmux -L "$socket" send-keys -t "$session" Enter

@@ -120,6 +120,9 @@ bool Checker::bind_params(const std::vector<syntax::Param>& params,
 
 ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& ctx,
                            std::optional<Type> hint) {
+    if (ctx.too_big) {
+        return ir::kNoExpr;
+    }
     auto make = [&](ir::Op op, Type type, std::initializer_list<ExprId> operands) {
         ir::Expr x;
         x.op = op;

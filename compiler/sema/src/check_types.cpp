@@ -31,6 +31,15 @@ ExprId Checker::add(ir::Expr e, ExprContext& ctx) {
         tallest = std::max(tallest, out.exprs[e.operands[static_cast<std::size_t>(i)]].height);
     }
     e.height = tallest + 1;
+    if (++ctx.nodes > kMaxVerifierNodes) {
+        if (!ctx.too_big) {
+            ctx.too_big = true;
+            report(Code::E004, ctx.where,
+                   fmt::format("{} grows beyond {} operations once its helpers are expanded",
+                               ctx.what, kMaxVerifierNodes));
+        }
+        return ir::kNoExpr;
+    }
     if (e.height > kMaxIrHeight) {
         if (!ctx.height_reported) {
             ctx.height_reported = true;

@@ -54,6 +54,8 @@ struct ExprContext {
     std::string what;             // "the hypothesis of `Older`"
     SourceRange where;            // the verifier, for notes
     bool height_reported = false;
+    std::size_t nodes = 0;  // IR nodes made for this verifier (helpers expanded)
+    bool too_big = false;   // the node budget ran out: stop checking, already reported
     std::vector<const syntax::DefDecl*> calls; // helpers being expanded, innermost last
 };
 
@@ -125,5 +127,8 @@ private:
 // recursion of every later pass.
 inline constexpr std::uint32_t kMaxIrHeight = 4000;
 inline constexpr std::size_t kMaxHelperDepth = 64;
+// Helpers are expanded in place, so `def h(v: int) = g(v) + g(v)` doubles per level; a verifier
+// that grows beyond this many IR nodes is rejected instead of exhausting memory.
+inline constexpr std::size_t kMaxVerifierNodes = std::size_t{1} << 18;
 
 } // namespace culture::sema

@@ -8,6 +8,10 @@
 #include "token_checks.h"
 #include "transformer.h"
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
 namespace culture::syntax {
 
 Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagnostics& diags) {
@@ -17,7 +21,17 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
     culture_grammar::CultureLexer lexer(&input);
     lexer.removeErrorListeners(); // BAD_CHAR catches every byte: the lexer itself never errs
     antlr4::CommonTokenStream tokens(&lexer);
+    auto t0 = std::chrono::steady_clock::now();
+    auto lap = [&](const char* what) {
+        if (std::getenv("CULTURE_TIME_PASSES") != nullptr) {
+            auto t1 = std::chrono::steady_clock::now();
+            std::fprintf(stderr, "  parse/%s %.2f ms\n", what,
+                         std::chrono::duration<double, std::milli>(t1 - t0).count());
+            t0 = t1;
+        }
+    };
     tokens.fill();
+    lap("lex");
     if (!check_tokens(tokens, lexer.getVocabulary(), file, id, diags)) {
         return empty;
     }
@@ -37,6 +51,7 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
     } catch (const antlr4::ParseCancellationException&) {
         tree = nullptr;
     }
+    lap("sll");
     if (tree == nullptr) {
         tokens.seek(0);
         parser.reset();
@@ -55,7 +70,9 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
         return empty;
     }
     Transformer transformer(file, id, diags);
-    return transformer.transformFile(*tree);
+    Module module = transformer.transformFile(*tree);
+    lap("transform");
+    return module;
 }
 
 } // namespace culture::syntax

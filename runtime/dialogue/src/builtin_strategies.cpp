@@ -1,4 +1,4 @@
-// The paper's four strategies and ours (cornering, assured). See strategy.h for what each
+// The paper's four strategies and ours (cornering, prudent, assured). See strategy.h for what each
 // prefers.
 
 #include "culture/dialogue/builtin_strategies.h"
@@ -6,6 +6,7 @@
 #include "culture/vm/machine.h"
 
 #include <bit>
+#include <limits>
 
 namespace culture::dialogue {
 
@@ -120,6 +121,95 @@ class CorneringStrategy final : public Strategy {
     std::uint32_t scratch_words_;
 };
 
+// Ours, aimed at subjective fairness: a dialogue that ends in a concession is unfair, so avoid
+// moves that lead to one within two plies. For a move m it counts the traps: the adversary
+// having structurally possible answers to m but none it can afford (it would concede), and each
+// affordable answer a after which the mover would have possible replies but none it can afford
+// (the mover would concede). Structural means attacking, unuttered, unattacked by anything
+// uttered (m and a included); verifiers are not consulted, as the mover cannot know the
+// adversary's description. Fewest traps first, then the defensive ranking, then the lowest id.
+class PrudentStrategy final : public Strategy {
+  public:
+    explicit PrudentStrategy(const DialogueTables& tables)
+        : defensive_("defensive", tables,
+                     [&](NodeId n) { return std::int64_t{tables.attacks_received(n)}; }) {}
+    std::string_view name() const override { return "prudent"; }
+    bool budget_blind() const override { return false; }
+
+    NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
+                  DialogueRng&) const override {
+        const auto rank = defensive_.ranking();
+        NodeId best = affordable.front();
+        int best_traps = std::numeric_limits<int>::max();
+        for (NodeId m : affordable) {
+            if (best_traps == 0 && rank[m] > rank[best]) {
+                continue; // cannot beat a trap-free move ranked higher
+            }
+            int traps = count_traps(context, m);
+            if (traps < best_traps || (traps == best_traps && rank[m] < rank[best])) {
+                best = m;
+                best_traps = traps;
+            }
+        }
+        return best;
+    }
+
+  private:
+    // Calls f(n) for each node of role `who` that attacks `target` and is still open after
+    // `first` (and `second`, if given) are uttered.
+    template <class F>
+    static void open_attackers(const MoveContext& c, Role who, NodeId target, NodeId first,
+                               const NodeId* second, F&& f) {
+        const DialogueTables& t = *c.tables;
+        const Word* attackers = t.attackers_of(target);
+        const Word* own = t.role_nodes(who);
+        const Word* hit_first = t.targets_of(first);
+        const Word* hit_second = second != nullptr ? t.targets_of(*second) : nullptr;
+        for (std::uint32_t w = 0; w < t.words(); ++w) {
+            Word open = attackers[w] & own[w] & ~c.uttered[w] & ~c.attacked[w] & ~hit_first[w] &
+                        ~t.self_attacking()[w];
+            if (hit_second != nullptr) {
+                open &= ~hit_second[w];
+            }
+            while (open != 0) {
+                NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(open));
+                open &= open - 1;
+                if (n != first && (second == nullptr || n != *second)) {
+                    f(n);
+                }
+            }
+        }
+    }
+
+    static int count_traps(const MoveContext& c, NodeId m) {
+        const Role me = c.mover;
+        const Role them = model::adversary(me);
+        const std::int64_t my_room = c.remaining(me) - c.cost(me, m);
+        const std::int64_t their_room = c.remaining(them);
+        int traps = 0;
+        bool they_can_answer = false;
+        bool they_can_afford = false;
+        open_attackers(c, them, m, m, nullptr, [&](NodeId a) {
+            they_can_answer = true;
+            if (c.cost(them, a) > their_room) {
+                return;
+            }
+            they_can_afford = true;
+            bool i_can_reply = false;
+            bool i_can_afford = false;
+            open_attackers(c, me, a, m, &a, [&](NodeId r) {
+                i_can_reply = true;
+                i_can_afford = i_can_afford || c.cost(me, r) <= my_room;
+            });
+            traps += (i_can_reply && !i_can_afford) ? 1 : 0;
+        });
+        traps += (they_can_answer && !they_can_afford) ? 1 : 0;
+        return traps;
+    }
+
+    RankingStrategy defensive_;
+};
+
 // Ours. An agent knows its own description, so before raising a hypothesis it can judge how
 // likely it is to back it up: it runs the argument's fact verifier with itself as speaker
 // against kReferences reference adversaries, drawn once per culture uniformly over the feature
@@ -214,6 +304,10 @@ std::vector<BuiltinStrategy> builtin_strategies() {
          "a move the adversary cannot answer (at all, then within its remaining budget), "
          "else defensive",
          [](const DialogueTables& t) { return std::make_unique<CorneringStrategy>(t); }},
+        {"prudent",
+         "the fewest ways for either player to end up conceding within two plies, else "
+         "defensive",
+         [](const DialogueTables& t) { return std::make_unique<PrudentStrategy>(t); }},
         {"assured",
          "facts first, then the hypotheses the mover would most likely back up with a fact, "
          "else defensive",

@@ -70,8 +70,8 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
     const Strategy* strategies[2] = {&pro, &opp};
     const RankedAttackers* ranked[2] = {pro.ranked_attackers(), opp.ranked_attackers()};
     // Strategies that are neither ranked nor uniform see the full MoveContext: keep its sets.
-    const bool full_context = (ranked[0] == nullptr && !pro.uniform()) ||
-                              (ranked[1] == nullptr && !opp.uniform());
+    const bool full_context =
+        (ranked[0] == nullptr && !pro.uniform()) || (ranked[1] == nullptr && !opp.uniform());
     const Word* self_attacking = t.self_attacking();
     for (std::uint32_t w = 0; w < words_; ++w) {
         available_[w] = verdicts[w] & ~self_attacking[w];

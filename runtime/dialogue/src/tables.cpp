@@ -1,6 +1,8 @@
 #include "culture/dialogue/tables.h"
 
 #include <algorithm>
+#include <fmt/format.h>
+#include <stdexcept>
 
 namespace culture::dialogue {
 
@@ -22,6 +24,10 @@ DialogueTables::DialogueTables(const model::Culture& culture)
         roles_.push_back(r);
         vm::set_bit(&role_nodes_[std::size_t(role_index(r)) * words_], n);
         node_cost_.push_back(culture.node_cost(n));
+        if (node_cost_.back() < 0) {
+            throw std::invalid_argument(
+                fmt::format("{} has a negative privacy cost", culture.node_name(n)));
+        }
         for (model::FeatureId f : culture.node_discloses(n)) {
             vm::set_bit(&discloses_[std::size_t{n} * feature_words_], f);
         }
@@ -57,6 +63,10 @@ DialogueTables::DialogueTables(const model::Culture& culture)
     }
     feature_cost_.reserve(culture.features.size());
     for (const model::Feature& f : culture.features) {
+        if (f.cost < 0) {
+            throw std::invalid_argument(
+                fmt::format("feature {} has a negative privacy cost", f.name));
+        }
         feature_cost_.push_back(f.cost);
     }
 }

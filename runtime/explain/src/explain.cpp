@@ -27,13 +27,20 @@ std::string join(const std::vector<std::string>& items, std::string_view last_se
     return out;
 }
 
+// "military_rank" -> "military rank": identifiers in prose.
+std::string spaced(std::string_view identifier) {
+    std::string out(identifier);
+    std::replace(out.begin(), out.end(), '_', ' ');
+    return out;
+}
+
 // "my age is 60 and my health is minor".
 std::string disclosure_phrase(const model::Culture& culture, const model::Agent& speaker,
                               const std::vector<model::FeatureId>& features) {
     std::vector<std::string> parts;
     for (model::FeatureId f : features) {
-        parts.push_back(fmt::format("my {} is {}", culture.features.at(f).name,
-                                    format_value(culture, f, speaker.values.at(f))));
+        parts.push_back(fmt::format("my {} is {}", spaced(culture.features.at(f).name),
+                                    spaced(format_value(culture, f, speaker.values.at(f)))));
     }
     return join(parts, " and ");
 }

@@ -2,7 +2,9 @@
 
 #include "culture/explain/explain.h"
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <cctype>
 
 namespace culture::explain {
@@ -18,6 +20,38 @@ std::string_view strip_full_stop(std::string_view s) {
         s.remove_suffix(1);
     }
     return s;
+}
+
+// "outranks" -> "outrank", "carries" -> "carry", "reaches" -> "reach"; nullopt for a word that
+// does not look like a verb in the third person singular.
+std::optional<std::string> verb_base(std::string_view word) {
+    constexpr std::array<std::string_view, 14> not_verbs{
+        "this", "its", "his", "hers", "yours", "ours", "theirs", "less",
+        "plus", "thus", "always", "perhaps", "sometimes", "towards"};
+    if (word.size() < 4 || word.back() != 's' || word.find_first_of("'()") != std::string::npos ||
+        std::isupper(static_cast<unsigned char>(word.front())) != 0) {
+        return std::nullopt;
+    }
+    for (std::string_view w : not_verbs) {
+        if (word == w) {
+            return std::nullopt;
+        }
+    }
+    auto ends = [&](std::string_view tail) {
+        return word.size() > tail.size() && word.substr(word.size() - tail.size()) == tail;
+    };
+    if (ends("ss") || ends("us") || ends("is")) {
+        return std::nullopt;
+    }
+    if (ends("ies")) {
+        return std::string(word.substr(0, word.size() - 3)) + "y";
+    }
+    for (std::string_view tail : {"ches", "shes", "sses", "xes", "zes"}) {
+        if (ends(tail)) {
+            return std::string(word.substr(0, word.size() - 2));
+        }
+    }
+    return std::string(word.substr(0, word.size() - 1));
 }
 
 } // namespace
@@ -39,20 +73,49 @@ std::string as_hypothesis(std::string_view sentence) {
     if (starts_with(s, "I ") && !starts_with(s, "I may ")) {
         return "I may " + std::string(s.substr(2));
     }
-    // "My vessel is older" -> "My vessel may be older": the first verb of being or having.
-    constexpr std::array<std::pair<std::string_view, std::string_view>, 3> verbs{{
+    // "My vessel is older" -> "My vessel may be older": the first auxiliary verb.
+    constexpr std::array<std::pair<std::string_view, std::string_view>, 8> auxiliaries{{
         {" is ", " may be "},
         {" are ", " may be "},
         {" has ", " may have "},
+        {" have ", " may have "},
+        {" was ", " may have been "},
+        {" were ", " may have been "},
+        {" will ", " may "},
+        {" must ", " may have to "},
     }};
-    for (const auto& [from, to] : verbs) {
-        const std::size_t at = s.find(from);
-        if (at != std::string_view::npos) {
-            return std::string(s.substr(0, at)) + std::string(to) +
-                   std::string(s.substr(at + from.size()));
+    std::size_t best = std::string_view::npos;
+    std::size_t which = 0;
+    for (std::size_t i = 0; i < auxiliaries.size(); ++i) {
+        const std::size_t at = s.find(auxiliaries[i].first);
+        if (at < best) {
+            best = at;
+            which = i;
         }
     }
-    return "Perhaps: " + std::string(s);
+    if (best != std::string_view::npos) {
+        const auto& [from, to] = auxiliaries[which];
+        return std::string(s.substr(0, best)) + std::string(to) +
+               std::string(s.substr(best + from.size()));
+    }
+    // "My officer outranks yours" -> "My officer may outrank yours": the first word that looks
+    // like a verb in the third person (ends in a single s), after the first word.
+    std::size_t start = s.find(' ');
+    while (start != std::string_view::npos) {
+        const std::size_t begin = start + 1;
+        const std::size_t stop = std::min(s.find(' ', begin), s.size());
+        const std::string_view word = s.substr(begin, stop - begin);
+        if (std::optional<std::string> base = verb_base(word)) {
+            return std::string(s.substr(0, begin)) + "may " + *base +
+                   std::string(s.substr(stop));
+        }
+        start = s.find(' ', begin);
+    }
+    std::string rest(s);
+    if (!rest.empty() && !starts_with(rest, "I ")) {
+        rest[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(rest[0])));
+    }
+    return "Perhaps " + rest;
 }
 
 std::string argument_phrase(std::string_view name) {

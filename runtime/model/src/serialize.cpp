@@ -26,6 +26,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 namespace culture::model {
 
@@ -204,6 +205,9 @@ void read_features(Reader& r, Culture& c) {
         if (f.min > f.max) {
             r.fail_at(at, fmt::format("feature '{}': min {} above max {}", f.name, f.min, f.max));
         }
+        if (f.cost < 0) {
+            r.fail_at(at, fmt::format("feature '{}': negative cost {}", f.name, f.cost));
+        }
     }
 }
 
@@ -266,13 +270,34 @@ void read_arguments(Reader& r, Culture& c) {
             r.fail(fmt::format("argument '{}': motion flag {} is not 0 or 1", a.name, motion));
         }
         a.motion = motion == 1;
+        const std::size_t cost_at = r.offset();
         a.hypothesis_cost = r.i32("hypothesis cost");
         a.fact_cost = r.i32("fact cost");
+        if (a.hypothesis_cost < 0 || a.fact_cost < 0) {
+            r.fail_at(cost_at, fmt::format("argument '{}': negative cost", a.name));
+        }
         a.hypothesis = r.id("hypothesis chunk", c.chunks.size());
         a.fact = r.id("fact chunk", c.chunks.size());
         a.hypothesis_discloses = read_disclosure(r, c, "hypothesis disclosure feature");
         a.fact_discloses = read_disclosure(r, c, "fact disclosure feature");
         a.location = r.location("argument location");
+    }
+}
+
+// Spending is counted in int32: whatever a dialogue can spend in total must fit.
+void check_cost_totals(const Reader& r, const Culture& c) {
+    std::int64_t nodes = 0;
+    for (const Argument& a : c.arguments) {
+        nodes +=
+            2 * std::int64_t{a.hypothesis_cost} + (a.motion ? 0 : 2 * std::int64_t{a.fact_cost});
+    }
+    std::int64_t features = 0;
+    for (const Feature& f : c.features) {
+        features += f.cost;
+    }
+    if (nodes > std::numeric_limits<std::int32_t>::max() ||
+        features > std::numeric_limits<std::int32_t>::max()) {
+        r.fail("the privacy costs add up to more than 2^31 - 1");
     }
 }
 
@@ -399,6 +424,9 @@ Culture read_culture(Reader& r) {
     }
     std::int32_t budget = r.i32("default budget");
     if (has_budget == 1) {
+        if (budget < 0) {
+            r.fail_at(r.offset() - 4, fmt::format("negative default budget {}", budget));
+        }
         c.default_budget = budget;
     }
     read_features(r, c);
@@ -407,6 +435,7 @@ Culture read_culture(Reader& r) {
     read_chunks(r, c);
     read_lines(r, c);
     read_arguments(r, c);
+    check_cost_totals(r, c);
     read_attacks(r, c.attacks, c.arguments.size(), "argument attack");
     read_nodes(r, c);
     read_attacks(r, c.node_attacks, c.nodes.size(), "node attack");

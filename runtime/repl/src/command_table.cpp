@@ -108,7 +108,7 @@ const std::vector<Command>& command_table() {
          {C::Agent, C::Agent},
          run_objective},
         {"start",
-         "start PRO OPP [budget B [B_OPP]] [strategy S [S_OPP]]",
+         "start PRO OPP [budget B [B_OPP]] [strategy S [S_OPP]] [seed N]",
          "start a dialogue; the proponent opens with the motion",
          "Budgets default to the culture's `budget` (else unlimited), strategies to defensive;\n"
          "the seed (default 0) drives the random strategy.\n"

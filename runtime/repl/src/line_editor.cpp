@@ -31,9 +31,16 @@ char** attempt_completion(const char* text, int start, int end) {
     if (active_completer == nullptr || rl_line_buffer == nullptr) {
         return nullptr;
     }
-    const std::string_view line(rl_line_buffer, static_cast<std::size_t>(end));
     (void)start;
-    pending_matches = (*active_completer)(line, text);
+    const std::size_t length = std::strlen(rl_line_buffer);
+    const std::size_t cursor = end < 0 ? 0 : static_cast<std::size_t>(end);
+    const std::string_view line(rl_line_buffer, cursor < length ? cursor : length);
+    // An exception must not unwind through libedit's C frames: no completions instead.
+    try {
+        pending_matches = (*active_completer)(line, text);
+    } catch (...) {
+        pending_matches.clear();
+    }
     if (pending_matches.empty()) {
         return nullptr;
     }

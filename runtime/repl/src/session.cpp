@@ -118,7 +118,10 @@ std::vector<std::string> candidates(const SessionState& s, Complete kind,
 std::vector<std::string> Session::complete(std::string_view line_to_cursor,
                                            std::string_view word) const {
     // The words before the one being completed.
-    const std::string_view before = line_to_cursor.substr(0, line_to_cursor.size() - word.size());
+    const std::string_view before =
+        word.size() <= line_to_cursor.size()
+            ? line_to_cursor.substr(0, line_to_cursor.size() - word.size())
+            : std::string_view{};
     const std::vector<std::string> words = tokenize(before).words;
     std::vector<std::string> pool;
     if (words.empty()) {

@@ -88,5 +88,5 @@ argument A "a" { fact: self.age > other.age  attacks Seat })");
     for (std::size_t i = 1; i < c.lines.size(); ++i) {
         CHECK(c.lines[i - 1].code_offset <= c.lines[i].code_offset);
     }
-    CHECK(c.chunks[c.arguments[1].fact].location.line == 5);
+    CHECK(c.chunks[c.arguments[1].fact].location.line == 6);
 }

@@ -34,7 +34,20 @@ TEST_CASE("sentences become hypotheses") {
     CHECK(explain::as_hypothesis("I carry a VIP.") == "I may carry a VIP");
     CHECK(explain::as_hypothesis("My vessel is older than yours.") ==
           "My vessel may be older than yours");
-    CHECK(explain::as_hypothesis("Older vessel.") == "Perhaps: Older vessel");
+    CHECK(explain::as_hypothesis("Older vessel.") == "Perhaps older vessel");
+    CHECK(explain::as_hypothesis("My commanding officer outranks yours.") ==
+          "My commanding officer may outrank yours");
+    CHECK(explain::as_hypothesis("My vessel belongs to a higher service category than yours.") ==
+          "My vessel may belong to a higher service category than yours");
+    CHECK(explain::as_hypothesis("My patient will die within hours without the bed; yours can "
+                                 "safely wait.") ==
+          "My patient may die within hours without the bed; yours can safely wait");
+    CHECK(explain::as_hypothesis("My patient was referred before yours.") ==
+          "My patient may have been referred before yours");
+    CHECK(explain::as_hypothesis("Intensive care adds ten points to my patient's survival.") ==
+          "Intensive care may add ten points to my patient's survival");
+    CHECK(explain::as_hypothesis("My delivery is a STAT order; yours is not.") ==
+          "My delivery may be a STAT order; yours is not");
     CHECK(explain::argument_phrase("WorseHealth") == "worse health");
     CHECK(explain::argument_phrase("vip_on_board") == "vip on board");
     CHECK(explain::display_name("belle") == "Belle");

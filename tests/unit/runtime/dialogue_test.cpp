@@ -168,6 +168,17 @@ TEST_CASE("each strategy picks its move in the seat culture, ties to the lowest 
     CHECK(first_reply("offensive") == "WorseHealth.H.opp");
     CHECK(first_reply("defensive") == "WorseHealth.H.opp");
     CHECK(first_reply("cornering") == "WorseHealth.H.opp");
+    // prudent: with Cadence able to spend only 2, WorseHealth.H.opp leaves her an answer she
+    // cannot afford (WorseHealth.F.pro costs 3): a concession, so Belle raises age instead.
+    auto prudent = make_strategy("prudent", tables);
+    auto defensive = make_strategy("defensive", tables);
+    Dialogue careful(tables, agent("cadence", 70, 3, 2, prudent.get()),
+                     agent("belle", 60, 1, 10, prudent.get()));
+    CHECK(c.node_name(*careful.step()) == "Older.H.opp");
+    Dialogue blunt(tables, agent("cadence", 70, 3, 2, defensive.get()),
+                   agent("belle", 60, 1, 10, defensive.get()));
+    CHECK(c.node_name(*blunt.step()) == "WorseHealth.H.opp");
+    CHECK(*blunt.end_kind() == EndKind::Conceded);
     // assured: Belle at 119 would surely verify the age fact; at 5 but seriously ill, health.
     auto assured = make_strategy("assured", tables);
     Dialogue old_belle(tables, agent("cadence", 70, 3, 100, assured.get()),
@@ -256,11 +267,12 @@ TEST_CASE("bad setups and bad moves are refused with a reason") {
 
 TEST_CASE("the strategy registry lists built-ins and accepts user strategies") {
     auto names = strategy_names();
-    REQUIRE(names.size() >= 6);
+    REQUIRE(names.size() >= 7);
     CHECK(names[0] == "random");
     CHECK(names[3] == "defensive");
     CHECK(names[4] == "cornering");
-    CHECK(names[5] == "assured");
+    CHECK(names[5] == "prudent");
+    CHECK(names[6] == "assured");
     CHECK_FALSE(strategy_description("offensive").empty());
     model::Culture c = test::seat_culture();
     DialogueTables tables(c);

@@ -46,7 +46,7 @@ TEST_CASE("knowledge-based and fast dialogues agree on thousands of random dialo
         vm::VerdictEvaluator verdicts(s.culture);
         std::vector<std::unique_ptr<Strategy>> strategies;
         for (const char* name :
-             {"random", "min_cost", "offensive", "defensive", "cornering", "assured"}) {
+             {"random", "min_cost", "offensive", "defensive", "cornering", "prudent", "assured"}) {
             strategies.push_back(make_strategy(name, tables));
         }
         random::Rng rng(seed);
@@ -105,7 +105,7 @@ TEST_CASE("the budget sweep gives exactly the per-budget results") {
         FastDialogue fast(tables);
         vm::VerdictEvaluator verdicts(s.culture);
         for (const char* name :
-             {"random", "min_cost", "offensive", "defensive", "cornering", "assured"}) {
+             {"random", "min_cost", "offensive", "defensive", "cornering", "prudent", "assured"}) {
             auto strategy = make_strategy(name, tables);
             for (std::size_t i = 0; i < s.agents.size(); ++i) {
                 for (std::size_t j = 0; j < s.agents.size(); ++j) {

@@ -125,6 +125,13 @@ TEST_CASE("load errors say what is wrong and where") {
     model::Culture c = rich_culture();
     c.code[c.chunks[c.arguments[1].fact].offset + 1] = 7;
     CHECK(message(model::serialize(c)).find("feature 7") != std::string::npos);
+    // Negative costs: the paper's tau maps into the positive integers.
+    model::Culture negative = rich_culture();
+    negative.arguments[1].fact_cost = -1;
+    CHECK(message(model::serialize(negative)).find("'Older': negative cost") != std::string::npos);
+    model::Culture huge = rich_culture();
+    huge.arguments[1].fact_cost = 2000000000;
+    CHECK(message(model::serialize(huge)).find("add up to more than") != std::string::npos);
     // An argument naming a chunk that does not exist.
     model::Culture d = rich_culture();
     d.arguments[2].fact = 99;

@@ -11,6 +11,9 @@
 //   defensive  fewest attackers in the whole expanded framework;
 //   cornering  (ours) prefers a move the adversary cannot answer at all, then one it cannot
 //              answer within its remaining budget, then falls back to defensive;
+//   prudent    (ours) the fewest "traps" within two plies: ways for either player to be left
+//              with answers it cannot afford (a concession, the subjectively unfair end), then
+//              defensive;
 //   assured    (ours) prefers facts, then the hypotheses whose fact the mover would most likely
 //              verify against an unknown adversary (judged from its own description against
 //              fixed reference adversaries drawn uniformly over the feature domains), then
@@ -123,7 +126,7 @@ using StrategyFactory = std::function<std::unique_ptr<Strategy>(const DialogueTa
 // with any other DialogueTables of the same culture.
 std::unique_ptr<Strategy> make_strategy(std::string_view name, const DialogueTables& tables);
 // Every registered name, built-ins first ("random", "min_cost", "offensive", "defensive",
-// "cornering"), then user registrations in order.
+// "cornering", "prudent", "assured"), then user registrations in order.
 std::vector<std::string> strategy_names();
 // One-line description of a registered strategy ("" if unknown).
 std::string strategy_description(std::string_view name);

@@ -28,6 +28,7 @@ inline constexpr int role_index(Role r) {
 
 class DialogueTables {
   public:
+    // Throws std::invalid_argument on a negative cost (the .cbin loader rejects those).
     explicit DialogueTables(const model::Culture& culture);
 
     const model::Culture& culture() const { return *culture_; }
