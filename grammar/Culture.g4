@@ -88,36 +88,22 @@ number : INT | FLOAT ;
 literal   : signedInt | TRUE | FALSE | IDENT ;
 signedInt : '-'? INT ;
 
-// Expressions, lowest precedence first.
+// Expressions: one left-recursive rule, alternatives from the tightest binding to the loosest
+// (ANTLR turns it into precedence climbing). One rule instead of one per level keeps the parse
+// tree small, which is most of the parsing cost on a 10,000-argument culture.
 expr
-    : IF expr THEN expr ELSE expr                     # ifExpr
-    | impliesExpr                                     # plainExpr
-    ;
-impliesExpr : orExpr (IMPLIES impliesExpr)? ;
-orExpr      : andExpr (OR andExpr)* ;
-andExpr     : notExpr (AND notExpr)* ;
-notExpr
-    : NOT notExpr                                     # negation
-    | comparison                                      # plainNot
-    ;
-// The operand comes first so that choosing the form needs one token of lookahead after it.
-comparison : additive comparisonTail? ;
-comparisonTail
-    : compareOp additive                              # compareTail
-    | IN '{' additive (',' additive)* '}'             # inSetTail
-    | IN additive '..' additive                       # inRangeTail
-    ;
-compareOp   : '==' | '!=' | '<' | '<=' | '>' | '>=' ;
-additive    : multiplicative (addOp multiplicative)* ;
-addOp       : '+' | '-' ;
-multiplicative : unary (mulOp unary)* ;
-mulOp       : '*' | '/' | '%' ;
-unary
-    : '-' unary                                       # negate
-    | primary                                         # plainUnary
-    ;
-primary
-    : INT                                             # intLiteral
+    : '-' expr                                        # negateExpr
+    | expr mulOp expr                                 # mulExpr
+    | expr addOp expr                                 # addExpr
+    | expr compareOp expr                             # compareExpr
+    | expr IN '{' expr (',' expr)* '}'                # inSetExpr
+    | expr IN expr '..' expr                          # inRangeExpr
+    | NOT expr                                        # notExpr
+    | expr AND expr                                   # andExpr
+    | expr OR expr                                    # orExpr
+    | <assoc=right> expr IMPLIES expr                 # impliesExpr
+    | IF expr THEN expr ELSE expr                     # ifExpr
+    | INT                                             # intLiteral
     | TRUE                                            # trueLiteral
     | FALSE                                           # falseLiteral
     | SELF '.' IDENT                                  # selfFeature
@@ -126,6 +112,9 @@ primary
     | IDENT                                           # name
     | '(' expr ')'                                    # parens
     ;
+compareOp : '==' | '!=' | '<' | '<=' | '>' | '>=' ;
+addOp     : '+' | '-' ;
+mulOp     : '*' | '/' | '%' ;
 callArgs : expr (',' expr)* ;
 
 // Keywords (reserved).

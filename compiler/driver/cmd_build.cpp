@@ -13,8 +13,10 @@ void register_build(CLI::App& app, Context& ctx) {
     auto file = std::make_shared<std::string>();
     auto output = std::make_shared<std::string>();
     cmd->add_option("file", *file, "The .culture file")->required();
-    cmd->add_option("-o,--output", *output, "Where to write the compiled culture (default: FILE "
-                                            "with the extension .cbin)");
+    cmd->add_option("-o,--output", *output,
+                    "Where to write the compiled culture (default: FILE "
+                    "with the extension .cbin)");
+    add_import_option(cmd, ctx);
     cmd->callback([&ctx, file, output] {
         const compiler::CompileOutput out = compiler::compile_file(*file, compile_options(ctx));
         print_diagnostics(out);

@@ -15,6 +15,7 @@ void register_check(CLI::App& app, Context& ctx) {
     cmd->add_option("file", *file, "The .culture file")->required();
     cmd->add_flag("--werror", *werror, "Treat warnings as errors (exit 1 if any)");
     cmd->add_flag("-q,--quiet", *quiet, "Print nothing when there are no diagnostics");
+    add_import_option(cmd, ctx);
     cmd->callback([&ctx, file, werror, quiet] {
         const compiler::CompileOutput out = compiler::compile_file(*file, compile_options(ctx));
         print_diagnostics(out);

@@ -29,6 +29,7 @@ void register_dump(CLI::App& app, Context& ctx) {
     group->require_option(1);
     cmd->add_option("file", args->file, "The .culture file (or a .cbin for --af/--bytecode)")
         ->required();
+    add_import_option(cmd, ctx);
     cmd->callback([&ctx, args] {
         if (args->af || args->bytecode) {
             std::optional<model::Culture> culture = load_culture(args->file, ctx);
@@ -36,8 +37,8 @@ void register_dump(CLI::App& app, Context& ctx) {
                 ctx.exit_code = 1;
                 return;
             }
-            fmt::print("{}", args->af ? exporter::write_af(*culture)
-                                      : model::disassemble_all(*culture));
+            fmt::print("{}",
+                       args->af ? exporter::write_af(*culture) : model::disassemble_all(*culture));
             ctx.exit_code = 0;
             return;
         }

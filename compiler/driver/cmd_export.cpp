@@ -16,11 +16,13 @@ void register_export(CLI::App& app, Context& ctx) {
     auto format = std::make_shared<std::string>("i23");
     auto output = std::make_shared<std::string>();
     cmd->add_option("file", *file, "The .culture (or .cbin) file")->required();
-    cmd->add_option("-f,--format", *format, "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
-                                            "json (names, ids, costs, sentences, verifiers)")
+    cmd->add_option("-f,--format", *format,
+                    "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
+                    "json (names, ids, costs, sentences, verifiers)")
         ->check(CLI::IsMember({"i23", "apx", "dot", "json"}))
         ->capture_default_str();
     cmd->add_option("-o,--output", *output, "Output file (default: standard output)");
+    add_import_option(cmd, ctx);
     cmd->callback([&ctx, file, format, output] {
         std::optional<model::Culture> culture = load_culture(*file, ctx);
         if (!culture) {

@@ -17,6 +17,12 @@ compiler::CompileOptions compile_options(const Context& ctx) {
     return options;
 }
 
+void add_import_option(CLI::App* cmd, Context& ctx) {
+    cmd->add_option("-I,--import-path", ctx.import_paths,
+                    "Extra folders searched for imported modules (before $CULTURE_PATH and the "
+                    "stdlib)");
+}
+
 void print_diagnostics(const compiler::CompileOutput& out) {
     if (!out.diagnostics.empty()) {
         fmt::print(stderr, "{}", out.render(isatty(fileno(stderr)) != 0));

@@ -11,9 +11,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <fmt/format.h>
-#include <tuple>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 namespace culture::compiler {
 
@@ -73,7 +73,7 @@ void sort_by_position(std::vector<Diagnostic>& list) {
 
 // With CULTURE_TIME_PASSES set, each stage's wall time goes to stderr (for profiling).
 class PassTimer {
-public:
+  public:
     PassTimer() : enabled_(std::getenv("CULTURE_TIME_PASSES") != nullptr) {}
     void lap(std::string_view stage) {
         if (!enabled_) {
@@ -85,7 +85,7 @@ public:
         last_ = now;
     }
 
-private:
+  private:
     bool enabled_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };

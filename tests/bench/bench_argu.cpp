@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fmt/format.h>
 #include <string>
@@ -27,6 +29,9 @@ namespace {
 double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
+
+// CPU seconds of this process: the figure that matters on a shared machine ("per core").
+double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -80,12 +85,13 @@ void bench_workload(int cultures, int agents, int repeats) {
         }
         instances.push_back(std::move(inst));
     }
-    std::vector<double> rates;
+    std::vector<double> rates, cpu_rates;
     std::size_t queries = 0, yes = 0, searched = 0;
     for (int r = 0; r < repeats; ++r) {
         argu::Workspace ws;
         queries = yes = 0;
         const auto start = Clock::now();
+        const double cpu = cpu_now();
         for (const Instance& inst : instances) {
             for (const argu::Bitset& mask : inst.masks) {
                 yes += argu::sceptically_preferred(inst.af, mask, 0, ws) ? 1U : 0U;
@@ -93,15 +99,16 @@ void bench_workload(int cultures, int agents, int repeats) {
             }
         }
         rates.push_back(static_cast<double>(queries) / seconds_since(start));
+        cpu_rates.push_back(static_cast<double>(queries) / (cpu_now() - cpu));
         searched = ws.searches;
     }
     fmt::print("workload: {} random cultures (mean {:.0f} nodes, {:.0f} attacks), {} agents, "
                "{} ordered pairs\n",
                cultures, static_cast<double>(nodes) / cultures,
                static_cast<double>(attacks) / cultures, agents, queries);
-    fmt::print("  DS-PR motion.H.pro: median {:.0f} queries/s over {} runs; proponent wins "
-               "{:.1f}%; exact search needed in {} of {} ({:.3f}%)\n",
-               median(rates), repeats, 100.0 * static_cast<double>(yes) / static_cast<double>(queries),
+    fmt::print("  DS-PR motion.H.pro: median {:.0f} queries/s wall, {:.0f} per CPU-second, over "
+               "{} runs; proponent wins {:.1f}%; exact search needed in {} of {} ({:.3f}%)\n",
+               median(rates), median(cpu_rates), repeats, 100.0 * static_cast<double>(yes) / static_cast<double>(queries),
                searched, queries, 100.0 * static_cast<double>(searched) / static_cast<double>(queries));
 }
 
@@ -118,13 +125,14 @@ void bench_conformance(const std::filesystem::path& dir, int repeats) {
     if (afs.empty()) {
         return;
     }
-    std::vector<double> rates;
+    std::vector<double> rates, cpu_rates;
     std::size_t queries = 0;
     std::uint64_t searched = 0;
     for (int r = 0; r < repeats; ++r) {
         argu::Workspace ws;
         queries = 0;
         const auto start = Clock::now();
+        const double cpu = cpu_now();
         for (const auto& af : afs) {
             for (argu::NodeId q = 0; q < af.size(); ++q) {
                 argu::sceptically_preferred(af, q, ws);
@@ -132,27 +140,38 @@ void bench_conformance(const std::filesystem::path& dir, int repeats) {
             }
         }
         rates.push_back(static_cast<double>(queries) / seconds_since(start));
+        cpu_rates.push_back(static_cast<double>(queries) / (cpu_now() - cpu));
         searched = ws.searches;
     }
-    fmt::print("conformance ds-pr: {} frameworks, {} queries: median {:.0f} queries/s over {} "
-               "runs (exact search in {})\n",
-               afs.size(), queries, median(rates), repeats, searched);
+    fmt::print("conformance ds-pr: {} frameworks, {} queries: median {:.0f} queries/s wall, {:.0f} "
+               "per CPU-second, over {} runs (exact search in {})\n",
+               afs.size(), queries, median(rates), median(cpu_rates), repeats, searched);
 }
 
-// A random framework of ICCMA size: n arguments, each attacked by `degree` random others.
-argu::Framework iccma_size(std::uint32_t n, std::uint32_t degree, std::uint64_t seed) {
+// A generated framework of ICCMA size in the style of the competition's Barabási–Albert family:
+// each new argument links to `links` earlier ones chosen by preferential attachment; a link
+// points back (new attacks old) except with probability `cycle`, which closes cycles.
+argu::Framework iccma_size(std::uint32_t n, std::uint32_t links, double cycle, std::uint64_t seed) {
     random::Rng rng(seed);
     std::vector<argu::Attack> attacks;
-    for (argu::NodeId t = 0; t < n; ++t) {
-        for (std::uint32_t k = 0; k < degree; ++k) {
-            attacks.push_back({static_cast<argu::NodeId>(rng.below(n)), t});
+    std::vector<argu::NodeId> ends{0}; // every link end once: a uniform pick is preferential
+    for (argu::NodeId x = 1; x < n; ++x) {
+        for (std::uint32_t k = 0; k < links; ++k) {
+            const argu::NodeId y = ends[rng.below(ends.size())];
+            if (rng.unit() < cycle) {
+                attacks.push_back({y, x});
+            } else {
+                attacks.push_back({x, y});
+            }
+            ends.push_back(y);
         }
+        ends.push_back(x);
     }
     return argu::Framework(n, attacks);
 }
 
 void bench_iccma(int repeats) {
-    const argu::Framework af = iccma_size(20000, 3, 11);
+    const argu::Framework af = iccma_size(20000, 2, 0.3, 11);
     std::vector<double> times, witness_times;
     bool accepted = false;
     std::uint64_t searched = 0;
@@ -166,8 +185,8 @@ void bench_iccma(int repeats) {
         argu::decide(af, argu::Task{argu::Mode::Sceptical, argu::Semantics::Preferred}, 1);
         witness_times.push_back(seconds_since(start));
     }
-    fmt::print("ICCMA-size: {} arguments, {} attacks: DS-PR of argument 2 = {} ({}): median "
-               "{:.3f} ms, with witness {:.3f} ms\n",
+    fmt::print("ICCMA-size (BA-style, 30% back links): {} arguments, {} attacks: DS-PR of "
+               "argument 2 = {} ({}): median {:.3f} ms, with witness {:.3f} ms\n",
                af.size(), af.attack_count(), accepted ? "YES" : "NO",
                searched ? "exact search" : "grounded", 1e3 * median(times),
                1e3 * median(witness_times));
@@ -186,6 +205,8 @@ int main(int argc, char** argv) {
         }
     }
     bench_workload(quick ? 2 : 20, quick ? 20 : 50, quick ? 1 : 5);
-    bench_conformance(conformance / "ds-pr", quick ? 1 : 5);
+    std::fflush(stdout);
     bench_iccma(quick ? 1 : 5);
+    std::fflush(stdout);
+    bench_conformance(conformance / "ds-pr", quick ? 1 : 3);
 }

@@ -1,6 +1,7 @@
 // Compile-time benchmark: compiles each .culture file given on the command line several times
 // (parse, check, expansion, bytecode: the whole of compile_file) and prints the median, the
-// fastest and the slowest run. Not a test: a figure for the README and for the lead.
+// fastest and the slowest run, in wall-clock time and in this process's CPU time (the figure to
+// trust on a shared, loaded machine). Not a test: a figure for the README and for the lead.
 //
 //   bench_compile [--reps N] [--no-warnings] FILE...
 //
@@ -12,8 +13,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <string_view>
+#include <time.h>
 #include <vector>
 
 namespace {
@@ -45,17 +48,32 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(elapsed).count();
 }
 
+// CPU time consumed by this process so far, in milliseconds.
+double process_cpu_milliseconds() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
 // Compiles `path` options.reps times; false if it does not compile.
 bool bench_file(const std::string& path, const Options& options) {
     culture::compiler::CompileOptions compile_options;
     compile_options.warnings = options.warnings;
-    std::vector<double> times;
+    std::vector<double> times, cpu_times;
     times.reserve(static_cast<std::size_t>(options.reps));
+    cpu_times.reserve(static_cast<std::size_t>(options.reps));
     std::size_t arguments = 0, nodes = 0, attacks = 0, code_bytes = 0;
     for (int rep = 0; rep < options.reps; ++rep) {
         const auto start = std::chrono::steady_clock::now();
+        const double cpu_start = process_cpu_milliseconds();
         const culture::compiler::CompileOutput out =
             culture::compiler::compile_file(path, compile_options);
+        cpu_times.push_back(process_cpu_milliseconds() - cpu_start);
         times.push_back(milliseconds_since(start));
         if (!out.ok()) {
             std::fprintf(stderr, "%s does not compile:\n%s", path.c_str(), out.render().c_str());
@@ -66,12 +84,12 @@ bool bench_file(const std::string& path, const Options& options) {
         attacks = out.culture->node_attacks.size();
         code_bytes = out.culture->code.size();
     }
-    std::sort(times.begin(), times.end());
-    std::printf("%-40s %6zu args %7zu nodes %8zu attacks %8zu code bytes | median %9.2f ms"
-                "  min %9.2f  max %9.2f  (%d runs%s)\n",
-                path.c_str(), arguments, nodes, attacks, code_bytes, times[times.size() / 2],
-                times.front(), times.back(), options.reps,
-                options.warnings ? "" : ", no warnings");
+    const auto [fastest, slowest] = std::minmax_element(times.begin(), times.end());
+    const std::string name = std::filesystem::path(path).filename().string();
+    std::printf("%-26s %6zu args %6zu nodes %7zu attacks %7zu code bytes | median %8.2f ms"
+                " (min %8.2f, max %8.2f), cpu median %8.2f ms  [%d runs%s]\n",
+                name.c_str(), arguments, nodes, attacks, code_bytes, median(times), *fastest,
+                *slowest, median(cpu_times), options.reps, options.warnings ? "" : ", no warnings");
     return true;
 }
 

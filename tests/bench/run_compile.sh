@@ -9,7 +9,6 @@ bench="$build/tests/bench/bench_compile"
 [ -x "$bench" ] || { echo "run_compile.sh: $bench not built (cmake --build $build --target bench_compile)" >&2; exit 2; }
 big="$build/tests/bench/generated_10000.culture"
 python3 "$here/gen_culture.py" --arguments 10000 --seed 1 -o "$big"
-"$bench" --reps 21 "$root/examples/seat.culture" "$root/examples/boat.culture" \
-    "$root/examples/icu_triage.culture"
+"$bench" --reps 21 "$root"/examples/*.culture
 "$bench" --reps 7 "$big"
 "$bench" --reps 7 --no-warnings "$big"

@@ -85,7 +85,8 @@ model::ChunkId ChunkEmitter::emit(ir::ExprId expr, std::string label,
         op(model::Opcode::PUSH_CONST, truth);
         const std::int32_t one = 1;
         for (int i = 0; i < 4; ++i) {
-            out_.code.push_back(static_cast<std::uint8_t>(static_cast<std::uint32_t>(one) >> (8 * i)));
+            out_.code.push_back(
+                static_cast<std::uint8_t>(static_cast<std::uint32_t>(one) >> (8 * i)));
         }
     } else {
         emit_expr(expr);

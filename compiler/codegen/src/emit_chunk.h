@@ -11,7 +11,7 @@
 namespace culture::codegen {
 
 class ChunkEmitter {
-public:
+  public:
     ChunkEmitter(const ir::Culture& ir, const diagnostics::SourceManager& sources,
                  model::Culture& out)
         : ir_(ir), sources_(sources), out_(out) {}
@@ -24,7 +24,7 @@ public:
     model::SourceLocation location(diagnostics::SourceRange range,
                                    model::SourceLocation fallback) const;
 
-private:
+  private:
     void emit_expr(ir::ExprId id);
     void op(model::Opcode opcode, const ir::Expr& source);
 

@@ -16,13 +16,21 @@ constexpr CodeInfo kCodes[] = {
 #undef DIAGNOSTIC
 };
 
-const CodeInfo& info(Code code) { return kCodes[static_cast<std::size_t>(code)]; }
+const CodeInfo& info(Code code) {
+    return kCodes[static_cast<std::size_t>(code)];
+}
 
 } // namespace
 
-std::string_view code_name(Code code) { return info(code).name; }
-Severity code_severity(Code code) { return info(code).severity; }
-std::string_view code_description(Code code) { return info(code).description; }
+std::string_view code_name(Code code) {
+    return info(code).name;
+}
+Severity code_severity(Code code) {
+    return info(code).severity;
+}
+std::string_view code_description(Code code) {
+    return info(code).description;
+}
 
 Diagnostic& Diagnostics::report(Code code, SourceRange range, std::string message) {
     const Severity severity = code_severity(code);
@@ -35,11 +43,14 @@ Diagnostic& Diagnostics::report(Code code, SourceRange range, std::string messag
         }
         ++errors_;
         if (errors_ == max_errors_) {
-            list_.push_back({severity, std::string(code_name(code)), std::move(message), range,
-                             {}, true});
-            list_.push_back({Severity::Error, "E057",
+            list_.push_back(
+                {severity, std::string(code_name(code)), std::move(message), range, {}, true});
+            list_.push_back({Severity::Error,
+                             "E057",
                              "too many errors (" + std::to_string(max_errors_) + "); stopping",
-                             range, {}, false});
+                             range,
+                             {},
+                             false});
             return list_[list_.size() - 2];
         }
     }

@@ -112,8 +112,8 @@ std::string location(const SourceManager& sources, SourceRange range) {
 std::string render(const Diagnostic& d, const SourceManager& sources, bool color) {
     std::string out;
     const bool placed = d.has_range && d.range.file < sources.size();
-    const std::string where = placed ? location(sources, d.range)
-                                     : (sources.size() ? sources.file(0).name() : "culture");
+    const std::string where =
+        placed ? location(sources, d.range) : (sources.size() ? sources.file(0).name() : "culture");
     out += fmt::format("{}: {}{}[{}]{}: {}\n", where, color ? severity_color(d.severity) : "",
                        severity_word(d.severity), d.code, color ? "\x1b[0m" : "",
                        printable(d.message));

@@ -12,8 +12,8 @@ std::string write_af(const model::Culture& c) {
                                   c.node_attacks.size());
     out += "base attacks:\n";
     for (const model::Attack& a : c.attacks) {
-        out += fmt::format("  {} -> {}\n", c.arguments[a.attacker].name,
-                           c.arguments[a.target].name);
+        out +=
+            fmt::format("  {} -> {}\n", c.arguments[a.attacker].name, c.arguments[a.target].name);
     }
     out += "nodes (id, name, cost, verifier):\n";
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {

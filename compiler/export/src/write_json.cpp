@@ -86,8 +86,8 @@ std::string write_json(const model::Culture& c) {
         {"culture", c.name},
         {"description", c.description},
         {"source", c.source_path},
-        {"accounting", c.accounting == model::Accounting::PerArgument ? "per_argument"
-                                                                       : "per_feature"},
+        {"accounting",
+         c.accounting == model::Accounting::PerArgument ? "per_argument" : "per_feature"},
         {"features", features},
         {"arguments", arguments},
         {"attacks", attacks},

@@ -25,7 +25,7 @@ int arity(Op op) {
 namespace {
 
 constexpr std::string_view kOpNames[] = {
-    "const", "self", "other", "neg", "not", "abs", "+", "-",  "*",  "/",   "%",
+    "const", "self", "other", "neg", "not", "abs", "+", "-",  "*",   "/",  "%",
     "min",   "max",  "==",    "!=",  "<",   "<=",  ">", ">=", "and", "or", "if",
 };
 

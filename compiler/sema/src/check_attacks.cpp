@@ -11,9 +11,9 @@ namespace culture::sema {
 
 void Checker::check_attacks(const syntax::Module& main) {
     const auto n = static_cast<std::uint32_t>(out.arguments.size());
-    std::vector<std::uint32_t> in_clause(n, 0);   // == clause epoch: target of this clause
-    std::vector<std::uint32_t> excepted(n, 0);    // == clause epoch: removed by `except`
-    std::vector<std::uint32_t> named(n, 0);       // == attacker + 1: named explicitly already
+    std::vector<std::uint32_t> in_clause(n, 0); // == clause epoch: target of this clause
+    std::vector<std::uint32_t> excepted(n, 0);  // == clause epoch: removed by `except`
+    std::vector<std::uint32_t> named(n, 0);     // == attacker + 1: named explicitly already
     std::vector<SourceRange> named_at(n);
     std::vector<std::uint32_t> in_attacker(n, 0); // == attacker + 1: already a target
     std::uint32_t epoch = 0;

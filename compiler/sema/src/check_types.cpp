@@ -73,7 +73,8 @@ void Checker::declare_module_items(const syntax::Module& module) {
         }
         auto [it, inserted] = defs.try_emplace(d.name.text, &d);
         if (!inserted) {
-            report(Code::E020, d.name.range, fmt::format("helper `{}` declared twice", d.name.text));
+            report(Code::E020, d.name.range,
+                   fmt::format("helper `{}` declared twice", d.name.text));
             note("first declared here", it->second->name.range);
         }
     }
@@ -194,7 +195,8 @@ void Checker::check_features(const syntax::Module& main) {
         auto [it, inserted] =
             features.try_emplace(f.name.text, static_cast<FeatureId>(out.features.size()));
         if (!inserted) {
-            report(Code::E020, f.name.range, fmt::format("feature `{}` declared twice", f.name.text));
+            report(Code::E020, f.name.range,
+                   fmt::format("feature `{}` declared twice", f.name.text));
             note("first declared here", out.features[it->second].range);
             continue;
         }
@@ -249,9 +251,9 @@ std::optional<std::int32_t> Checker::literal_value(const syntax::Literal& l, Fea
         return std::nullopt;
     case Type::Kind::Int:
         if (l.kind != syntax::Literal::Kind::Int) {
-            report(Code::E038, l.range,
-                   fmt::format("{} of `{}` must be an integer in {}..{}", what, f.name, f.min,
-                               f.max));
+            report(
+                Code::E038, l.range,
+                fmt::format("{} of `{}` must be an integer in {}..{}", what, f.name, f.min, f.max));
             return std::nullopt;
         }
         if (l.int_value < f.min || l.int_value > f.max) {

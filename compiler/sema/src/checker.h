@@ -30,9 +30,9 @@ using ir::Type;
 struct Binding {
     std::string name;
     bool is_feature = false;
-    FeatureId feature = 0;       // is_feature
-    ExprId value = ir::kNoExpr;  // !is_feature: the argument, already checked
-    Type type;                   // !is_feature
+    FeatureId feature = 0;      // is_feature
+    ExprId value = ir::kNoExpr; // !is_feature: the argument, already checked
+    Type type;                  // !is_feature
 };
 
 struct Env {
@@ -54,8 +54,8 @@ struct ExprContext {
     std::string what;             // "the hypothesis of `Older`"
     SourceRange where;            // the verifier, for notes
     bool height_reported = false;
-    std::size_t nodes = 0;  // IR nodes made for this verifier (helpers expanded)
-    bool too_big = false;   // the node budget ran out: stop checking, already reported
+    std::size_t nodes = 0; // IR nodes made for this verifier (helpers expanded)
+    bool too_big = false;  // the node budget ran out: stop checking, already reported
     std::vector<const syntax::DefDecl*> calls; // helpers being expanded, innermost last
 };
 
@@ -65,7 +65,7 @@ struct EnumValue {
 };
 
 class Checker {
-public:
+  public:
     Checker(diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags)
         : sources_(sources), diags_(diags) {}
 
@@ -115,7 +115,7 @@ public:
     std::unordered_map<std::string, std::vector<EnumValue>> enum_values;
     std::vector<SourceRange> argument_names; // the name of each argument, for notes
 
-private:
+  private:
     diagnostics::SourceManager& sources_;
     diagnostics::Diagnostics& diags_;
     std::unordered_set<std::uint64_t> reported_;

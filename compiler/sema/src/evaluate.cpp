@@ -30,10 +30,12 @@ Interval clamp(std::int64_t lo, std::int64_t hi) {
     return {lo, hi};
 }
 
-bool is_top(Interval i) { return i.lo < -kBig || i.hi > kBig; }
+bool is_top(Interval i) {
+    return i.lo < -kBig || i.hi > kBig;
+}
 
 class IntervalEvaluator {
-public:
+  public:
     explicit IntervalEvaluator(const ir::Culture& c) : c_(c) {}
 
     Interval eval(ExprId id) {
@@ -45,7 +47,7 @@ public:
         return r;
     }
 
-private:
+  private:
     Interval compute(ExprId id) {
         const ir::Expr& e = c_.exprs[id];
         auto operand = [&](int i) { return eval(e.operands[static_cast<std::size_t>(i)]); };
@@ -134,13 +136,25 @@ private:
             }
             return a.hi < b.lo || b.hi < a.lo ? Interval{1, 1} : kBool;
         case Op::Lt:
-            return top ? kBool : a.hi < b.lo ? Interval{1, 1} : a.lo >= b.hi ? Interval{0, 0} : kBool;
+            return top            ? kBool
+                   : a.hi < b.lo  ? Interval{1, 1}
+                   : a.lo >= b.hi ? Interval{0, 0}
+                                  : kBool;
         case Op::Le:
-            return top ? kBool : a.hi <= b.lo ? Interval{1, 1} : a.lo > b.hi ? Interval{0, 0} : kBool;
+            return top            ? kBool
+                   : a.hi <= b.lo ? Interval{1, 1}
+                   : a.lo > b.hi  ? Interval{0, 0}
+                                  : kBool;
         case Op::Gt:
-            return top ? kBool : a.lo > b.hi ? Interval{1, 1} : a.hi <= b.lo ? Interval{0, 0} : kBool;
+            return top            ? kBool
+                   : a.lo > b.hi  ? Interval{1, 1}
+                   : a.hi <= b.lo ? Interval{0, 0}
+                                  : kBool;
         case Op::Ge:
-            return top ? kBool : a.lo >= b.hi ? Interval{1, 1} : a.hi < b.lo ? Interval{0, 0} : kBool;
+            return top            ? kBool
+                   : a.lo >= b.hi ? Interval{1, 1}
+                   : a.hi < b.lo  ? Interval{0, 0}
+                                  : kBool;
         case Op::And: {
             const bool a_false = !is_top(a) && a.lo == 0 && a.hi == 0;
             const bool b_false = !is_top(b) && b.lo == 0 && b.hi == 0;
@@ -163,7 +177,7 @@ private:
 // Concrete evaluation with every value known; nullopt when the result is unknown (a division
 // by zero), which the caller treats as "may hold".
 class ConcreteEvaluator {
-public:
+  public:
     ConcreteEvaluator(const ir::Culture& c, const std::vector<std::int32_t>& self,
                       const std::vector<std::int32_t>& other)
         : c_(c), self_(self), other_(other) {}
@@ -241,7 +255,7 @@ public:
         }
     }
 
-private:
+  private:
     const ir::Culture& c_;
     const std::vector<std::int32_t>& self_;
     const std::vector<std::int32_t>& other_;

@@ -15,7 +15,7 @@
 namespace culture::sema {
 
 class ModuleLoader {
-public:
+  public:
     ModuleLoader(std::vector<std::filesystem::path> search_path,
                  diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags)
         : search_path_(std::move(search_path)), sources_(sources), diags_(diags) {}
@@ -25,7 +25,7 @@ public:
     void load_imports(const syntax::Module& root);
     const std::vector<const syntax::Module*>& modules() const { return order_; }
 
-private:
+  private:
     enum class State : std::uint8_t { Loading, Done, Failed };
     void load(const syntax::ImportDecl& import);
 

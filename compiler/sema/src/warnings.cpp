@@ -103,9 +103,9 @@ void warn_cycles(const ir::Culture& c, const Graph& g, diagnostics::Diagnostics&
             if (component.size() > 20) {
                 names += fmt::format(" and {} more", component.size() - 20);
             }
-            diags.report(Code::W001, c.arguments[component[0]].range,
-                         fmt::format("attack cycle among {} arguments: {}", component.size(),
-                                     names));
+            diags.report(
+                Code::W001, c.arguments[component[0]].range,
+                fmt::format("attack cycle among {} arguments: {}", component.size(), names));
             for (std::size_t i = 1; i < component.size() && i < 20; ++i) {
                 diags.note(fmt::format("`{}` is in the cycle", c.arguments[component[i]].name),
                            c.arguments[component[i]].range);
@@ -191,9 +191,9 @@ void warn_never_holds(const ir::Culture& c, diagnostics::Diagnostics& diags) {
             continue;
         }
         if (never_holds(c, a.hypothesis)) {
-            diags.report(Code::W005, a.range,
-                         fmt::format("the hypothesis of `{}` can never hold, for any agent",
-                                     a.name));
+            diags.report(
+                Code::W005, a.range,
+                fmt::format("the hypothesis of `{}` can never hold, for any agent", a.name));
             diags.note("the hypothesis is here", a.hypothesis_range);
         } else if (never_holds(c, a.fact)) {
             diags.report(Code::W004, a.range,

@@ -10,7 +10,7 @@
 namespace culture::syntax {
 
 class ByteStream : public antlr4::ANTLRInputStream {
-public:
+  public:
     explicit ByteStream(std::string_view bytes) {
         _data.reserve(bytes.size());
         for (char c : bytes) {

@@ -9,7 +9,7 @@ namespace culture::syntax {
 namespace {
 
 class AstPrinter {
-public:
+  public:
     explicit AstPrinter(const diagnostics::SourceFile& file) : file_(file) {}
 
     std::string pos(SourceRange r) const {
@@ -129,8 +129,9 @@ public:
             constexpr std::string_view kinds[] = {"feature", "int", "bool", ""};
             const Param& p = ps[i];
             out += fmt::format("{}{}: {}", i ? ", " : "", p.name.text,
-                               p.kind == Param::Kind::Named ? p.type_name.text
-                                                            : std::string(kinds[static_cast<int>(p.kind)]));
+                               p.kind == Param::Kind::Named
+                                   ? p.type_name.text
+                                   : std::string(kinds[static_cast<int>(p.kind)]));
         }
         return out;
     }
@@ -192,7 +193,8 @@ public:
         for (const TemplateDecl& t : m.templates) {
             out += fmt::format("template {}({}) {}\n", t.name.text, params(t.params), pos(t.range));
             if (t.hypothesis) {
-                out += fmt::format("  hypothesis {} {}\n", expr(*t.hypothesis), pos(t.hypothesis->range));
+                out += fmt::format("  hypothesis {} {}\n", expr(*t.hypothesis),
+                                   pos(t.hypothesis->range));
             }
             if (t.fact) {
                 out += fmt::format("  fact {} {}\n", expr(*t.fact), pos(t.fact->range));
@@ -220,7 +222,8 @@ public:
                 out += fmt::format(") {}\n", pos(a.template_range));
             }
             if (a.hypothesis) {
-                out += fmt::format("  hypothesis {} {}\n", expr(*a.hypothesis), pos(a.hypothesis->range));
+                out += fmt::format("  hypothesis {} {}\n", expr(*a.hypothesis),
+                                   pos(a.hypothesis->range));
             }
             if (a.fact) {
                 out += fmt::format("  fact {} {}\n", expr(*a.fact), pos(a.fact->range));
@@ -267,7 +270,7 @@ public:
         return out;
     }
 
-private:
+  private:
     const diagnostics::SourceFile& file_;
 };
 

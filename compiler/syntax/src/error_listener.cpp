@@ -66,14 +66,14 @@ std::string expected_list(antlr4::Parser& parser) {
         items.push_back("an expression");
     }
     static const std::set<size_t> kExpressionStarts = {
-        CultureParser::INT,  CultureParser::TRUE,  CultureParser::FALSE, CultureParser::SELF,
-        CultureParser::OTHER, CultureParser::IDENT, CultureParser::NOT,  CultureParser::IF,
+        CultureParser::INT,   CultureParser::TRUE,  CultureParser::FALSE, CultureParser::SELF,
+        CultureParser::OTHER, CultureParser::IDENT, CultureParser::NOT,   CultureParser::IF,
     }; // and the anonymous '(' and '-' tokens, recognised by their literal names below
     for (ssize_t t : types) {
         const auto type = static_cast<size_t>(t);
         const std::string literal = parser.getVocabulary().getLiteralName(type);
-        const bool starts_expression = kExpressionStarts.count(type) || literal == "'('" ||
-                                       literal == "'-'";
+        const bool starts_expression =
+            kExpressionStarts.count(type) || literal == "'('" || literal == "'-'";
         if (expression && starts_expression) {
             continue;
         }
@@ -109,10 +109,10 @@ void ErrorListener::syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* o
     if (auto* parser = dynamic_cast<antlr4::Parser*>(recognizer)) {
         const std::string expected = expected_list(*parser);
         const bool missing = message.rfind("missing ", 0) == 0;
-        text = missing ? fmt::format("missing {} before {}",
-                                     expected.empty() ? "a token" : expected,
-                                     describe_token(offending))
-                       : fmt::format("unexpected {}", describe_token(offending));
+        text = missing
+                   ? fmt::format("missing {} before {}", expected.empty() ? "a token" : expected,
+                                 describe_token(offending))
+                   : fmt::format("unexpected {}", describe_token(offending));
         if (!missing && !expected.empty()) {
             text += fmt::format("; expected {}", expected);
         }

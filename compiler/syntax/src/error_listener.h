@@ -10,14 +10,14 @@
 namespace culture::syntax {
 
 class ErrorListener : public antlr4::BaseErrorListener {
-public:
+  public:
     ErrorListener(diagnostics::FileId file, diagnostics::Diagnostics& diags)
         : file_(file), diags_(diags) {}
 
     void syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* offending, size_t line,
                      size_t column, const std::string& message, std::exception_ptr error) override;
 
-private:
+  private:
     diagnostics::FileId file_;
     diagnostics::Diagnostics& diags_;
 };

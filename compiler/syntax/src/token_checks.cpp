@@ -34,8 +34,8 @@ TokenShapes classify(const antlr4::dfa::Vocabulary& vocabulary) {
             t.minus[type] = true;
         }
     }
-    for (std::size_t type : {L::INT, L::IDENT, L::TRUE, L::FALSE, L::FLOAT, L::STRING, L::SELF,
-                             L::OTHER}) {
+    for (std::size_t type :
+         {L::INT, L::IDENT, L::TRUE, L::FALSE, L::FLOAT, L::STRING, L::SELF, L::OTHER}) {
         t.shape[type] = Shape::Operand;
     }
     return t;

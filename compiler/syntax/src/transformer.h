@@ -14,13 +14,13 @@ namespace culture::syntax {
 using P = culture_grammar::CultureParser;
 
 class Transformer {
-public:
+  public:
     Transformer(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagnostics& diags)
         : file_(file), id_(id), diags_(diags) {}
 
     Module transformFile(P::File_Context& ctx);
 
-private:
+  private:
     // Declarations.
     void transformDeclaration(P::DeclarationContext& ctx, Module& out, bool first);
     void transformHeader(antlr4::ParserRuleContext& ctx, Module& out, bool first);
@@ -50,17 +50,16 @@ private:
     double transformNumber(P::NumberContext* ctx);
     std::string transformString(antlr4::tree::TerminalNode* node);
 
-    // Expressions, lowest precedence first.
+    // Expressions: one method per labelled alternative of the `expr` rule.
     ExprPtr transformExpr(P::ExprContext* ctx);
-    ExprPtr transformImplies(P::ImpliesExprContext* ctx);
-    ExprPtr transformOr(P::OrExprContext* ctx);
-    ExprPtr transformAnd(P::AndExprContext* ctx);
-    ExprPtr transformNot(P::NotExprContext* ctx);
-    ExprPtr transformComparison(P::ComparisonContext* ctx);
-    ExprPtr transformAdditive(P::AdditiveContext* ctx);
-    ExprPtr transformMultiplicative(P::MultiplicativeContext* ctx);
-    ExprPtr transformUnary(P::UnaryContext* ctx);
-    ExprPtr transformPrimary(P::PrimaryContext* ctx);
+    ExprPtr transformBinary(P::ExprContext* left, P::ExprContext* right, BinaryOp op,
+                            SourceRange where);
+    ExprPtr transformCompare(P::CompareExprContext& ctx);
+    ExprPtr transformInSet(P::InSetExprContext& ctx);
+    ExprPtr transformInRange(P::InRangeExprContext& ctx);
+    ExprPtr transformIf(P::IfExprContext& ctx);
+    ExprPtr transformNegate(P::NegateExprContext& ctx);
+    ExprPtr transformAtom(P::ExprContext& ctx);
     std::vector<ExprPtr> transformCallArgs(P::CallArgsContext* ctx);
 
     // Helpers.
@@ -77,7 +76,8 @@ private:
     FileId id_;
     diagnostics::Diagnostics& diags_;
     bool height_reported_ = false;
-    bool module_ = false;       // the header said `module`
+    std::uint32_t depth_ = 0; // transformExpr recursion, bounded by kMaxExprHeight
+    bool module_ = false;     // the header said `module`
     bool header_seen_ = false;
 };
 

@@ -57,6 +57,12 @@ std::string validate_chunk(const Culture& c, ChunkId id) {
     if (k.size == 0) {
         return fmt::format("'{}' is empty (a chunk must end in RETURN)", k.label);
     }
+    // Every push is at least one byte, so no chunk gets deeper than its size; a larger claim
+    // would only make the VM allocate for nothing (a corrupted file could ask for gigabytes).
+    if (k.max_stack > k.size) {
+        return fmt::format("'{}' claims max_stack {}, more than its {} bytes can reach", k.label,
+                           k.max_stack, k.size);
+    }
     const std::size_t end = std::size_t{k.offset} + k.size;
     std::size_t pc = k.offset;
     int depth = 0;

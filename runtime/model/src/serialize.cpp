@@ -6,8 +6,8 @@
 //   code         count, bytes
 //   chunks       count, then label, offset, size, max_stack, location      (each validated)
 //   lines        count, then code_offset, location                        (sorted)
-//   arguments    count, then name, sentence, u8 motion, costs, chunk ids, disclosure lists,
-//   location attacks      count, then attacker, target                             (ArgumentId)
+//   arguments    count, then name, sentence, u8 motion, costs, chunk ids, disclosures, location
+//   attacks      count, then attacker, target                             (ArgumentId)
 //   nodes        count, then argument, u8 form, u8 role                  (canonical order)
 //   node_attacks count, then attacker, target                            (NodeId)
 //   agents       count, then name, values, location
@@ -16,11 +16,18 @@
 // A string is a u32 length and its bytes; a list is a u32 count and its elements; an optional is
 // a u8 flag and the value. Tables are written before the tables that refer to them, so the loader
 // validates every id against what it has already read and names the byte offset of the culprit.
+// Beyond ids and lengths it checks what the runtime relies on: every chunk passes validate_chunk;
+// costs are non-negative and add up within int32; hypotheses read only `self` and disclosures
+// cover what the verifiers read (so the two dialogue paths agree); nodes and node attacks are
+// exactly the canonical expansion of the arguments and their attacks.
 
 #include "culture/model/serialize.h"
 
 #include "culture/model/disassemble.h"
+#include "culture/model/expand.h"
+#include "culture/model/opcodes.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fmt/format.h>
@@ -259,10 +266,58 @@ std::vector<FeatureId> read_disclosure(Reader& r, const Culture& c, std::string_
     return ids;
 }
 
+// The features a chunk loads, ascending; `other_too` says whether any load reads the adversary.
+std::vector<FeatureId> chunk_reads(const Culture& c, ChunkId id, bool& other_too) {
+    std::vector<FeatureId> out;
+    other_too = false;
+    const Chunk& k = c.chunks[id];
+    for (std::size_t pc = k.offset; pc < std::size_t{k.offset} + k.size;) {
+        auto op = static_cast<Opcode>(c.code[pc]);
+        if (op == Opcode::LOAD_SELF || op == Opcode::LOAD_OTHER) {
+            out.push_back(static_cast<FeatureId>(c.code[pc + 1] | (c.code[pc + 2] << 8)));
+            other_too = other_too || op == Opcode::LOAD_OTHER;
+        }
+        pc += 1U + std::size_t{kOperandBytes[c.code[pc]]};
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+bool covers(const std::vector<FeatureId>& big, const std::vector<FeatureId>& small) {
+    return std::includes(big.begin(), big.end(), small.begin(), small.end());
+}
+
+// The disclosure rule that makes the knowledge-based dialogue and the full-information one
+// agree (culture.h, Argument::hypothesis_discloses): a hypothesis reads only its speaker, and
+// uttering a form discloses at least every feature its verifiers read.
+void check_disclosure(const Reader& r, std::size_t at, const Culture& c, const Argument& a) {
+    bool other_too = false;
+    std::vector<FeatureId> hypothesis = chunk_reads(c, a.hypothesis, other_too);
+    if (other_too) {
+        r.fail_at(at, fmt::format("argument '{}': the hypothesis verifier reads `other`", a.name));
+    }
+    if (a.motion) {
+        return;
+    }
+    std::vector<FeatureId> fact = chunk_reads(c, a.fact, other_too);
+    if (!covers(a.fact_discloses, fact)) {
+        r.fail_at(at, fmt::format("argument '{}': fact_discloses misses a feature the fact "
+                                  "verifier reads",
+                                  a.name));
+    }
+    if (!covers(a.hypothesis_discloses, fact) || !covers(a.hypothesis_discloses, hypothesis)) {
+        r.fail_at(at, fmt::format("argument '{}': hypothesis_discloses misses a feature its "
+                                  "verifiers read",
+                                  a.name));
+    }
+}
+
 void read_arguments(Reader& r, Culture& c) {
     std::uint32_t n = r.count("argument", 41);
     c.arguments.resize(n);
     for (Argument& a : c.arguments) {
+        const std::size_t at = r.offset();
         a.name = r.str("argument name");
         a.sentence = r.str("argument sentence");
         std::uint8_t motion = r.u8("argument motion flag");
@@ -281,6 +336,7 @@ void read_arguments(Reader& r, Culture& c) {
         a.hypothesis_discloses = read_disclosure(r, c, "hypothesis disclosure feature");
         a.fact_discloses = read_disclosure(r, c, "fact disclosure feature");
         a.location = r.location("argument location");
+        check_disclosure(r, at, c, a);
     }
 }
 
@@ -340,6 +396,24 @@ void read_nodes(Reader& r, Culture& c) {
                 ++id;
             }
         }
+    }
+}
+
+// The runtime trusts node_attacks to be the alteroceptive expansion of the base attacks.
+void check_expansion(const Reader& r, std::size_t at, const Culture& c) {
+    Culture expanded;
+    expanded.arguments = c.arguments;
+    expanded.attacks = c.attacks;
+    expand(expanded);
+    std::vector<Attack> loaded = c.node_attacks;
+    auto key = [](const Attack& x) { return std::pair{x.attacker, x.target}; };
+    std::sort(loaded.begin(), loaded.end(),
+              [&](const Attack& x, const Attack& y) { return key(x) < key(y); });
+    if (loaded != expanded.node_attacks) {
+        r.fail_at(at, fmt::format("the {} node attacks are not the expansion of the {} argument "
+                                  "attacks ({} expected)",
+                                  c.node_attacks.size(), c.attacks.size(),
+                                  expanded.node_attacks.size()));
     }
 }
 
@@ -438,7 +512,9 @@ Culture read_culture(Reader& r) {
     check_cost_totals(r, c);
     read_attacks(r, c.attacks, c.arguments.size(), "argument attack");
     read_nodes(r, c);
+    const std::size_t node_attacks_at = r.offset();
     read_attacks(r, c.node_attacks, c.nodes.size(), "node attack");
+    check_expansion(r, node_attacks_at, c);
     read_agents(r, c);
     read_population(r, c);
     if (r.remaining() != 0) {

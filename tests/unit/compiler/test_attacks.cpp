@@ -46,9 +46,10 @@ TEST_CASE("ranges follow declaration order and clauses add up") {
     CHECK(from_last == std::vector<model::Attack>{{6, 0}, {6, 1}, {6, 3}, {6, 5}});
     // Attacks come out sorted and unique.
     const auto& all = out.culture->attacks;
-    CHECK(std::is_sorted(all.begin(), all.end(), [](const model::Attack& x, const model::Attack& y) {
-        return std::pair{x.attacker, x.target} < std::pair{y.attacker, y.target};
-    }));
+    CHECK(
+        std::is_sorted(all.begin(), all.end(), [](const model::Attack& x, const model::Attack& y) {
+            return std::pair{x.attacker, x.target} < std::pair{y.attacker, y.target};
+        }));
 }
 
 TEST_CASE("targets may be declared later in the file") {

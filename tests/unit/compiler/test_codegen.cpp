@@ -44,9 +44,8 @@ argument A "a" {
     CHECK(opcodes(c, a.hypothesis) ==
           std::vector<std::string>{"LOAD_SELF", "PUSH_CONST", "GT", "RETURN"});
     CHECK(opcodes(c, a.fact) ==
-          std::vector<std::string>{"LOAD_SELF", "LOAD_OTHER", "GT", "LOAD_SELF", "LOAD_OTHER",
-                                   "GE", "LOAD_OTHER", "PUSH_CONST", "LT", "NOT", "AND", "OR",
-                                   "RETURN"});
+          std::vector<std::string>{"LOAD_SELF", "LOAD_OTHER", "GT", "LOAD_SELF", "LOAD_OTHER", "GE",
+                                   "LOAD_OTHER", "PUSH_CONST", "LT", "NOT", "AND", "OR", "RETURN"});
     CHECK(c.chunks[a.fact].max_stack == 4);
     CHECK(c.chunks[a.hypothesis].max_stack == 2);
     // The disassembly names features and is what `culture dump --bytecode` prints.
@@ -70,8 +69,8 @@ argument A "a" {
     attacks Seat
 })");
     const std::vector<std::string> ops = opcodes(c, c.arguments[1].fact);
-    for (const char* wanted : {"NOT", "OR", "EQ", "GE", "LE", "SELECT", "ABS", "MAX", "NEG",
-                               "DIV", "SUB", "AND"}) {
+    for (const char* wanted :
+         {"NOT", "OR", "EQ", "GE", "LE", "SELECT", "ABS", "MAX", "NEG", "DIV", "SUB", "AND"}) {
         CHECK_MESSAGE(std::find(ops.begin(), ops.end(), wanted) != ops.end(), wanted);
     }
     CHECK(model::validate_chunk(c, c.arguments[1].fact).empty());
@@ -80,9 +79,11 @@ argument A "a" {
 TEST_CASE("motions and hypothesis-less arguments get a constant-true chunk") {
     const model::Culture c = build(R"(
 argument A "a" { fact: self.age > other.age  attacks Seat })");
-    CHECK(opcodes(c, c.arguments[0].hypothesis) == std::vector<std::string>{"PUSH_CONST", "RETURN"});
+    CHECK(opcodes(c, c.arguments[0].hypothesis) ==
+          std::vector<std::string>{"PUSH_CONST", "RETURN"});
     CHECK(c.arguments[0].fact == c.arguments[0].hypothesis);
-    CHECK(opcodes(c, c.arguments[1].hypothesis) == std::vector<std::string>{"PUSH_CONST", "RETURN"});
+    CHECK(opcodes(c, c.arguments[1].hypothesis) ==
+          std::vector<std::string>{"PUSH_CONST", "RETURN"});
     // The line table is sorted and points into the file.
     REQUIRE_FALSE(c.lines.empty());
     for (std::size_t i = 1; i < c.lines.size(); ++i) {

@@ -8,7 +8,8 @@
 using namespace culture;
 
 TEST_CASE("i23, apx and dot write the seat expansion") {
-    const auto out = compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
+    const auto out =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
     REQUIRE(out.ok());
     const std::string i23 = exporter::write_i23(*out.culture);
     CHECK(i23.rfind("p af 10\n3 2\n3 4\n4 1\n", 0) == 0);

@@ -47,9 +47,9 @@ TEST_CASE("an imported helper is visible; importing twice is harmless") {
     TempTree tree;
     tree.write("my/cmp.culture", "module my.cmp\ndef better(f: feature) = self.f > other.f\n");
     tree.write("my/all.culture", "module my.all\nimport my.cmp\n");
-    const auto out = test::compile(
-        "culture t\nimport my.cmp\nimport my.all\nimport my.cmp\n" + std::string(kBody),
-        with_path(tree));
+    const auto out = test::compile("culture t\nimport my.cmp\nimport my.all\nimport my.cmp\n" +
+                                       std::string(kBody),
+                                   with_path(tree));
     INFO(out.render());
     CHECK(out.ok());
 }
@@ -72,9 +72,9 @@ TEST_CASE("missing modules, cycles, wrong headers and culture items in modules")
     tree.write("b.culture", "module b\nimport a\n");
     tree.write("c.culture", "module wrong\n");
     tree.write("d.culture", "module d\nfeature y: bool\n");
-    const auto out = test::compile("culture t\nimport nope\nimport a\nimport c\nimport d\n" +
-                                       std::string(kBody),
-                                   with_path(tree));
+    const auto out =
+        test::compile("culture t\nimport nope\nimport a\nimport c\nimport d\n" + std::string(kBody),
+                      with_path(tree));
     CHECK(test::has_code(out, "E014"));
     CHECK(test::has_code(out, "E015"));
     CHECK(test::has_code(out, "E016"));

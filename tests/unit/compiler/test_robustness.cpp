@@ -43,9 +43,9 @@ TEST_CASE("lexical errors: bad characters, unterminated strings and comments, bi
 }
 
 TEST_CASE("10,000-deep nesting is an error, not a stack overflow") {
-    CHECK(has_code(test::compile(argument_with_fact(repeat("(", 10000) + "true" +
-                                                    repeat(")", 10000))),
-                   "E004"));
+    CHECK(has_code(
+        test::compile(argument_with_fact(repeat("(", 10000) + "true" + repeat(")", 10000))),
+        "E004"));
     CHECK(has_code(test::compile(argument_with_fact(repeat("not ", 10000) + "true")), "E004"));
     CHECK(has_code(test::compile(argument_with_fact(repeat("if true then ", 10000) + "true" +
                                                     repeat(" else false", 10000))),

@@ -8,7 +8,8 @@
 using namespace culture;
 
 TEST_CASE("seat: the alteroceptive expansion matches the one worked out by hand") {
-    const auto out = compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
+    const auto out =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
     INFO(out.render());
     REQUIRE(out.ok());
     const model::Culture& c = *out.culture;
@@ -20,8 +21,8 @@ TEST_CASE("seat: the alteroceptive expansion matches the one worked out by hand"
 
     // Canonical order: motion [H.pro, H.opp], then [H.pro, H.opp, F.pro, F.opp] per argument.
     const std::vector<std::string> names = {
-        "Seat.H.pro",  "Seat.H.opp",        "Older.H.pro",       "Older.H.opp",
-        "Older.F.pro", "Older.F.opp",       "WorseHealth.H.pro", "WorseHealth.H.opp",
+        "Seat.H.pro",        "Seat.H.opp",       "Older.H.pro",       "Older.H.opp",
+        "Older.F.pro",       "Older.F.opp",      "WorseHealth.H.pro", "WorseHealth.H.opp",
         "WorseHealth.F.pro", "WorseHealth.F.opp"};
     REQUIRE(c.nodes.size() == 10);
     for (model::NodeId id = 0; id < 10; ++id) {
@@ -66,7 +67,8 @@ TEST_CASE("seat: the alteroceptive expansion matches the one worked out by hand"
 }
 
 TEST_CASE("seat: costs, sentences, disclosure, agents and population") {
-    const auto out = compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
+    const auto out =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
     REQUIRE(out.ok());
     const model::Culture& c = *out.culture;
     CHECK(c.name == "seat");
@@ -93,7 +95,8 @@ TEST_CASE("seat: costs, sentences, disclosure, agents and population") {
 }
 
 TEST_CASE("boat: the paper's table gives 14 arguments, 73 attacks, 54 nodes") {
-    const auto out = compiler::compile_file(CULTURE_EXAMPLES_DIR "/boat.culture", test::test_options());
+    const auto out =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/boat.culture", test::test_options());
     INFO(out.render());
     REQUIRE(out.ok());
     CHECK(out.culture->arguments.size() == 14);

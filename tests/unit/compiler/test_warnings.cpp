@@ -67,9 +67,8 @@ argument DivZero "d" { fact: 10 / (self.x - other.x) > 3 attacks M }
 
 TEST_CASE("the example cultures compile without warnings") {
     for (const char* name : {"seat", "boat"}) {
-        const auto out = compiler::compile_file(std::string(CULTURE_EXAMPLES_DIR) + "/" + name +
-                                                    ".culture",
-                                                test::test_options());
+        const auto out = compiler::compile_file(
+            std::string(CULTURE_EXAMPLES_DIR) + "/" + name + ".culture", test::test_options());
         INFO(out.render());
         CHECK(out.ok());
         CHECK(out.warning_count() == 0);

@@ -122,3 +122,14 @@ TEST_CASE("an unlimited budget prints no denominator") {
         seat_dialogue(c, 1, 0, dialogue::kUnlimitedBudget, {"Older.H.opp"});
     CHECK(explain::explain(c, t).find("Belle has spent 2)") != std::string::npos);
 }
+
+TEST_CASE("per-feature accounting: a move costs the features it newly discloses") {
+    model::Culture c = test::seat_culture();
+    c.accounting = model::Accounting::PerFeature;
+    c.features[0].cost = 5; // age
+    const explain::Transcript t = seat_dialogue(c, 1, 0, 4, {});
+    // Belle cannot afford her age (5 > 4) but can afford health (3): defensive picks it anyway.
+    const std::string text = explain::explain(c, t);
+    CHECK(text.find("Belle: I may have a more serious health condition; my health is minor. "
+                    "(health disclosed, cost 3, Belle has spent 3/4)") != std::string::npos);
+}

@@ -74,4 +74,6 @@ TEST_CASE("validate_chunk accepts well-formed chunks and names what is wrong") {
     CHECK(broken({op(Opcode::LOAD_SELF), 0, 0, op(Opcode::RETURN), op(Opcode::RETURN)}, 1)
               .find("RETURN before the chunk end") != std::string::npos);
     CHECK(broken({}, 1).find("empty") != std::string::npos);
+    CHECK(broken({op(Opcode::PUSH_CONST), 1, 0, 0, 0, op(Opcode::RETURN)}, 4000000000U)
+              .find("claims max_stack 4000000000") != std::string::npos);
 }

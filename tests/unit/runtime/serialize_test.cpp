@@ -132,6 +132,18 @@ TEST_CASE("load errors say what is wrong and where") {
     model::Culture huge = rich_culture();
     huge.arguments[1].fact_cost = 2000000000;
     CHECK(message(model::serialize(huge)).find("add up to more than") != std::string::npos);
+    // The disclosure rule the two dialogue paths rely on.
+    model::Culture peeking = rich_culture();
+    peeking.arguments[2].hypothesis = peeking.arguments[2].fact; // reads other.health
+    CHECK(message(model::serialize(peeking)).find("hypothesis verifier reads `other`") !=
+          std::string::npos);
+    model::Culture silent = rich_culture();
+    silent.arguments[1].fact_discloses.clear();
+    CHECK(message(model::serialize(silent)).find("fact_discloses misses") != std::string::npos);
+    // Node attacks that are not the expansion of the argument attacks.
+    model::Culture tampered = rich_culture();
+    tampered.node_attacks.pop_back();
+    CHECK(message(model::serialize(tampered)).find("not the expansion") != std::string::npos);
     // An argument naming a chunk that does not exist.
     model::Culture d = rich_culture();
     d.arguments[2].fact = 99;

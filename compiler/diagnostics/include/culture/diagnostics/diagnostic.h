@@ -42,7 +42,7 @@ struct Diagnostic {
 // Collects diagnostics; stops accepting errors beyond a limit so that garbage input cannot
 // produce megabytes of output (the limit itself is reported once, as E057).
 class Diagnostics {
-public:
+  public:
     explicit Diagnostics(std::size_t max_errors = 100) : max_errors_(max_errors) {}
     Diagnostic& report(Code code, SourceRange range, std::string message);
     Diagnostic& report_unplaced(Code code, std::string message);
@@ -53,7 +53,7 @@ public:
     const std::vector<Diagnostic>& all() const { return list_; }
     std::vector<Diagnostic> take() { return std::move(list_); }
 
-private:
+  private:
     std::vector<Diagnostic> list_;
     Diagnostic sink_; // receives reports beyond the limit
     std::size_t errors_ = 0;

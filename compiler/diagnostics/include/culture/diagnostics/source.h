@@ -25,7 +25,7 @@ struct LineColumn {
 
 // One loaded file: its display name, its text, and where each line starts.
 class SourceFile {
-public:
+  public:
     SourceFile(std::string name, std::string text);
     const std::string& name() const { return name_; }
     const std::string& text() const { return text_; }
@@ -34,7 +34,7 @@ public:
     std::string_view line_text(std::uint32_t line) const;
     std::uint32_t line_count() const { return static_cast<std::uint32_t>(line_starts_.size()); }
 
-private:
+  private:
     std::string name_;
     std::string text_;
     std::vector<std::uint32_t> line_starts_;
@@ -42,12 +42,12 @@ private:
 
 // Every file a compilation read: the main file first (FileId 0), then imported modules.
 class SourceManager {
-public:
+  public:
     FileId add(std::string name, std::string text);
     const SourceFile& file(FileId id) const { return files_.at(id); }
     std::size_t size() const { return files_.size(); }
 
-private:
+  private:
     std::vector<SourceFile> files_;
 };
 

@@ -65,8 +65,8 @@ int arity(Op op);
 struct Expr {
     Op op = Op::Const;
     Type type;
-    std::int32_t value = 0;   // Const
-    FeatureId feature = 0;    // LoadSelf, LoadOther
+    std::int32_t value = 0; // Const
+    FeatureId feature = 0;  // LoadSelf, LoadOther
     std::array<ExprId, 3> operands{kNoExpr, kNoExpr, kNoExpr};
     std::uint32_t height = 1; // 1 + the tallest operand
     SourceRange range;        // the source expression (possibly inside a helper or template)

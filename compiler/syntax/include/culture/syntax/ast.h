@@ -123,9 +123,9 @@ struct ArgumentDecl {
     SourceRange sentence_range;
     bool motion = false;
     CostSpec cost;
-    ExprPtr hypothesis;              // optional (default true)
-    ExprPtr fact;                    // required for arguments, absent for motions
-    bool uses_template = false;      // `= TEMPLATE(ARGS)`
+    ExprPtr hypothesis;         // optional (default true)
+    ExprPtr fact;               // required for arguments, absent for motions
+    bool uses_template = false; // `= TEMPLATE(ARGS)`
     Ident template_name;
     std::vector<ExprPtr> template_args;
     SourceRange template_range;

@@ -13,7 +13,8 @@ std::string disassemble(const Culture& culture, ChunkId chunk);
 std::string disassemble_all(const Culture& culture);
 
 // Checks a chunk is well formed: known opcodes, operands in bounds, feature ids valid, stack
-// never underflows, ends in RETURN with depth 1 before it. Returns an error message or empty.
+// never underflows, ends in RETURN with depth 1 before it, max_stack covers the deepest point
+// and is at most the chunk's size. Returns an error message or empty.
 std::string validate_chunk(const Culture& culture, ChunkId chunk);
 
 } // namespace culture::model
