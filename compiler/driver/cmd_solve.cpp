@@ -39,8 +39,7 @@ std::string witness_line(const argu::ReadResult& read, const argu::Extension& e)
 }
 
 // --check: verifies an answer's witness against the definitions, independently of the search.
-bool witness_holds(const argu::Framework& af, argu::Semantics semantics,
-                   const argu::Extension& e) {
+bool witness_holds(const argu::Framework& af, argu::Semantics semantics, const argu::Extension& e) {
     return argu::is_extension(af, semantics, argu::to_bitset(af, e));
 }
 
@@ -64,8 +63,7 @@ int run_solve(const SolveOptions& opt) {
     }
     const std::optional<argu::Task> task = argu::parse_task(opt.problem);
     if (!task) {
-        fmt::print(stderr, "culture solve: unknown problem \"{}\" (see --problems)\n",
-                   opt.problem);
+        fmt::print(stderr, "culture solve: unknown problem \"{}\" (see --problems)\n", opt.problem);
         return 2;
     }
     if (opt.file.empty()) {
@@ -102,7 +100,8 @@ int run_solve(const SolveOptions& opt) {
         }
         const argu::Bitset set = argu::to_bitset(af, e);
         const bool ok = witness_holds(af, task->semantics, e) &&
-                        (!must_have || set.test(*must_have)) && (!must_lack || !set.test(*must_lack));
+                        (!must_have || set.test(*must_have)) &&
+                        (!must_lack || !set.test(*must_lack));
         if (!ok) {
             fmt::print(stderr, "culture solve: check failed: {} is not a valid witness\n",
                        witness_line(read, e));
@@ -122,8 +121,7 @@ int run_solve(const SolveOptions& opt) {
         if (d.witness) {
             fmt::print("{}\n", witness_line(read, *d.witness));
             const bool credulous = task->mode == argu::Mode::Credulous;
-            verify(*d.witness, credulous ? query : std::nullopt,
-                   credulous ? std::nullopt : query);
+            verify(*d.witness, credulous ? query : std::nullopt, credulous ? std::nullopt : query);
         }
     } else if (task->mode == argu::Mode::SomeExtension) {
         const std::optional<argu::Extension> e = argu::some_extension(af, task->semantics);

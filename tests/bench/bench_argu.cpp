@@ -7,6 +7,7 @@
 // Usage: bench_argu [conformance folder] [--quick]
 
 #include "culture/argu/acceptance.h"
+#include "culture/argu/grounded.h"
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
 #include "culture/random/random_culture.h"
@@ -31,7 +32,9 @@ double seconds_since(Clock::time_point t) {
 }
 
 // CPU seconds of this process: the figure that matters on a shared machine ("per core").
-double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_now() {
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -71,9 +74,8 @@ void bench_workload(int cultures, int agents, int repeats) {
         inst.af = argu::Framework::from_culture(inst.culture);
         nodes += inst.af.size();
         attacks += inst.af.attack_count();
-        const auto population =
-            random::random_agents(inst.culture, static_cast<std::size_t>(agents),
-                                  static_cast<std::uint64_t>(5000 + k));
+        const auto population = random::random_agents(
+            inst.culture, static_cast<std::size_t>(agents), static_cast<std::uint64_t>(5000 + k));
         argu::Bitset active(inst.af.size());
         for (const auto& p : population) {
             for (const auto& o : population) {
@@ -108,12 +110,17 @@ void bench_workload(int cultures, int agents, int repeats) {
                static_cast<double>(attacks) / cultures, agents, queries);
     fmt::print("  DS-PR motion.H.pro: median {:.0f} queries/s wall, {:.0f} per CPU-second, over "
                "{} runs; proponent wins {:.1f}%; exact search needed in {} of {} ({:.3f}%)\n",
-               median(rates), median(cpu_rates), repeats, 100.0 * static_cast<double>(yes) / static_cast<double>(queries),
-               searched, queries, 100.0 * static_cast<double>(searched) / static_cast<double>(queries));
+               median(rates), median(cpu_rates), repeats,
+               100.0 * static_cast<double>(yes) / static_cast<double>(queries), searched, queries,
+               100.0 * static_cast<double>(searched) / static_cast<double>(queries));
 }
 
 void bench_conformance(const std::filesystem::path& dir, int repeats) {
     std::vector<argu::Framework> afs;
+    if (!std::filesystem::is_directory(dir)) {
+        fmt::print("conformance ds-pr: {} not found, skipped\n", dir.string());
+        return;
+    }
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
         if (e.path().extension() == ".apx") {
             auto r = argu::read_framework(e.path(), argu::Format::Apx);
@@ -148,48 +155,51 @@ void bench_conformance(const std::filesystem::path& dir, int repeats) {
                afs.size(), queries, median(rates), median(cpu_rates), repeats, searched);
 }
 
-// A generated framework of ICCMA size in the style of the competition's Barabási–Albert family:
-// each new argument links to `links` earlier ones chosen by preferential attachment; a link
-// points back (new attacks old) except with probability `cycle`, which closes cycles.
-argu::Framework iccma_size(std::uint32_t n, std::uint32_t links, double cycle, std::uint64_t seed) {
+// A generated framework of ICCMA size: `attacks` attacks between uniformly random arguments
+// (Erdős–Rényi style, sparse), which leaves many cycles for the exact search.
+argu::Framework iccma_size(std::uint32_t n, std::size_t attack_count, std::uint64_t seed) {
     random::Rng rng(seed);
     std::vector<argu::Attack> attacks;
-    std::vector<argu::NodeId> ends{0}; // every link end once: a uniform pick is preferential
-    for (argu::NodeId x = 1; x < n; ++x) {
-        for (std::uint32_t k = 0; k < links; ++k) {
-            const argu::NodeId y = ends[rng.below(ends.size())];
-            if (rng.unit() < cycle) {
-                attacks.push_back({y, x});
-            } else {
-                attacks.push_back({x, y});
-            }
-            ends.push_back(y);
-        }
-        ends.push_back(x);
+    for (std::size_t k = 0; k < attack_count; ++k) {
+        attacks.push_back(
+            {static_cast<argu::NodeId>(rng.below(n)), static_cast<argu::NodeId>(rng.below(n))});
     }
     return argu::Framework(n, attacks);
 }
 
 void bench_iccma(int repeats) {
-    const argu::Framework af = iccma_size(20000, 2, 0.3, 11);
+    const argu::Framework af = iccma_size(20000, 50000, 11);
+    // The query: the undecided argument (grounded neither accepts nor rejects it) with the most
+    // undecided ancestors, so that the exact search does the work.
+    argu::Workspace probe;
+    argu::grounded_labelling(af, probe);
+    argu::NodeId query = 0;
+    std::size_t undecided = 0;
+    for (argu::NodeId x = 0; x < af.size(); ++x) {
+        if (!probe.in.test(x) && !probe.out.test(x)) {
+            ++undecided;
+            query = x;
+        }
+    }
     std::vector<double> times, witness_times;
     bool accepted = false;
     std::uint64_t searched = 0;
     for (int r = 0; r < repeats; ++r) {
         argu::Workspace ws;
         auto start = Clock::now();
-        accepted = argu::sceptically_preferred(af, 1, ws);
+        accepted = argu::sceptically_preferred(af, query, ws);
         times.push_back(seconds_since(start));
         searched = ws.searches;
         start = Clock::now();
-        argu::decide(af, argu::Task{argu::Mode::Sceptical, argu::Semantics::Preferred}, 1);
+        argu::decide(af, argu::Task{argu::Mode::Sceptical, argu::Semantics::Preferred}, query);
         witness_times.push_back(seconds_since(start));
     }
-    fmt::print("ICCMA-size (BA-style, 30% back links): {} arguments, {} attacks: DS-PR of "
-               "argument 2 = {} ({}): median {:.3f} ms, with witness {:.3f} ms\n",
-               af.size(), af.attack_count(), accepted ? "YES" : "NO",
-               searched ? "exact search" : "grounded", 1e3 * median(times),
-               1e3 * median(witness_times));
+    fmt::print(
+        "ICCMA-size (random, 2.5 attacks per argument): {} arguments, {} attacks, {} undecided by "
+        "grounded: DS-PR of argument {} = {} ({}): median {:.3f} ms, with witness {:.3f} "
+        "ms\n",
+        af.size(), af.attack_count(), undecided, query + 1, accepted ? "YES" : "NO",
+        searched ? "exact search" : "grounded", 1e3 * median(times), 1e3 * median(witness_times));
 }
 
 } // namespace

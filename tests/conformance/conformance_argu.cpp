@@ -61,16 +61,19 @@ void run_ds_pr(const fs::path& dir, Tally& tally) {
         const ReadResult& read = load(dir / instance);
         const auto query = find_argument(read, argument);
         const bool yes = expected == "YES";
-        const std::string what = fmt::format("ds-pr {} {} expected {}", instance, argument, expected);
+        const std::string what =
+            fmt::format("ds-pr {} {} expected {}", instance, argument, expected);
         if (!query) {
             tally.record(false, what + " (argument not found)");
             continue;
         }
         const bool hot = sceptically_preferred(read.framework, *query, ws);
-        const Decision d = decide(read.framework, Task{Mode::Sceptical, Semantics::Preferred}, *query);
+        const Decision d =
+            decide(read.framework, Task{Mode::Sceptical, Semantics::Preferred}, *query);
         bool ok = hot == yes && d.accepted == yes;
         if (!yes) {
-            ok = ok && d.witness && is_preferred(read.framework, to_bitset(read.framework, *d.witness)) &&
+            ok = ok && d.witness &&
+                 is_preferred(read.framework, to_bitset(read.framework, *d.witness)) &&
                  !to_bitset(read.framework, *d.witness).test(*query);
         }
         tally.record(ok, what);
@@ -87,7 +90,8 @@ void run_small(const fs::path& dir, Tally& tally) {
         const ReadResult& read = load(entry.path());
         const Framework& af = read.framework;
         const BruteForce bf(af);
-        const std::vector<culture::argu::testing::Set>* ext[] = {&bf.complete, &bf.preferred, &bf.stable};
+        const std::vector<culture::argu::testing::Set>* ext[] = {&bf.complete, &bf.preferred,
+                                                                 &bf.stable};
         const Semantics sem[] = {Semantics::Complete, Semantics::Preferred, Semantics::Stable};
         for (NodeId q = 0; q < af.size(); ++q) {
             for (int s = 0; s < 3; ++s) {

@@ -17,8 +17,7 @@ const Bitset& everything(const Framework& af, Workspace& ws) {
 
 } // namespace
 
-bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query,
-                           Workspace& ws) {
+bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query, Workspace& ws) {
     grounded_labelling(af, active, ws);
     ws.last_path = Workspace::Path::Grounded;
     if (ws.in.test(query)) {
@@ -37,8 +36,7 @@ bool sceptically_preferred(const Framework& af, NodeId query, Workspace& ws) {
     return sceptically_preferred(af, everything(af, ws), query, ws);
 }
 
-bool credulously_preferred(const Framework& af, const Bitset& active, NodeId query,
-                           Workspace& ws) {
+bool credulously_preferred(const Framework& af, const Bitset& active, NodeId query, Workspace& ws) {
     grounded_labelling(af, active, ws);
     ws.last_path = Workspace::Path::Grounded;
     if (ws.in.test(query)) {

@@ -16,7 +16,7 @@ namespace culture::argu {
 using InSet = std::vector<NodeId>; // ascending
 
 class CompleteSearch {
-public:
+  public:
     explicit CompleteSearch(const Framework& af, bool stable = false);
 
     const LabellingVars& vars() const { return vars_; }
@@ -37,7 +37,7 @@ public:
     static constexpr NodeId kNone = ~NodeId{0};
     void forbid_subsets_of(const InSet& set, NodeId except = kNone);
 
-private:
+  private:
     const Framework& af_;
     SatSolver sat_;
     LabellingVars vars_;

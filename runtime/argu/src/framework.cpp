@@ -11,8 +11,8 @@ Framework::Framework(std::uint32_t size, std::span<const Attack> attacks) : size
     for (const Attack& a : sorted) {
         if (a.attacker >= size || a.target >= size) {
             throw std::invalid_argument("attack (" + std::to_string(a.attacker) + ", " +
-                                        std::to_string(a.target) + ") names an argument >= " +
-                                        std::to_string(size));
+                                        std::to_string(a.target) +
+                                        ") names an argument >= " + std::to_string(size));
         }
     }
     auto by_attacker = [](const Attack& x, const Attack& y) {

@@ -29,7 +29,8 @@ void propagate(const Framework& af, const Bitset* active, Workspace& ws) {
                 inactive &= (std::uint64_t{1} << (n % 64)) - 1;
             }
             for (; inactive != 0; inactive &= inactive - 1) {
-                const auto i = static_cast<NodeId>(k * 64 + static_cast<std::size_t>(std::countr_zero(inactive)));
+                const auto i = static_cast<NodeId>(
+                    k * 64 + static_cast<std::size_t>(std::countr_zero(inactive)));
                 for (NodeId t : af.targets(i)) {
                     --ws.live_attackers[t];
                 }

@@ -25,7 +25,8 @@ LineReader::Status LineReader::next(std::string& line) {
     line.clear();
     bool any = false;
     for (;;) {
-        std::string_view chunk = from_memory_ ? text_ : std::string_view(buffer_ + begin_, end_ - begin_);
+        std::string_view chunk =
+            from_memory_ ? text_ : std::string_view(buffer_ + begin_, end_ - begin_);
         if (chunk.empty()) {
             if (!fill()) {
                 if (!from_memory_ && std::ferror(file_)) {

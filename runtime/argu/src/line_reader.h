@@ -9,7 +9,7 @@
 namespace culture::argu {
 
 class LineReader {
-public:
+  public:
     static constexpr std::size_t kMaxLine = 1 << 20;
 
     explicit LineReader(std::FILE* file) : file_(file) {}
@@ -20,7 +20,7 @@ public:
     Status next(std::string& line);
     std::uint64_t line_number() const { return line_number_; }
 
-private:
+  private:
     bool fill();
 
     std::FILE* file_ = nullptr;

@@ -18,7 +18,9 @@ struct Located {
     std::uint64_t line;
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && is_space(s.front())) {
@@ -73,7 +75,7 @@ std::string excerpt(std::string_view line) {
 }
 
 class Reader {
-public:
+  public:
     Reader(LineReader& lines, std::string file, Format format)
         : lines_(lines), file_(std::move(file)) {
         result_.format = format;
@@ -101,7 +103,7 @@ public:
         return std::move(result_);
     }
 
-private:
+  private:
     bool failed() const { return result_.error.has_value(); }
 
     void fail(std::uint64_t line, std::string message) {
@@ -122,8 +124,9 @@ private:
         case LineReader::Status::End:
             return false;
         case LineReader::Status::TooLong:
-            fail(lines_.line_number(), fmt::format("line longer than {} bytes; not a framework file",
-                                                   LineReader::kMaxLine));
+            fail(lines_.line_number(),
+                 fmt::format("line longer than {} bytes; not a framework file",
+                             LineReader::kMaxLine));
             return false;
         case LineReader::Status::ReadError:
             fail(lines_.line_number(), "read error");
@@ -148,9 +151,9 @@ private:
             const std::size_t count = split(line, tok, 3);
             if (!header) {
                 if (count != 3 || tok[0] != "p" || tok[1] != "af") {
-                    return fail(lines_.line_number(),
-                                fmt::format("expected the header \"p af N\", found \"{}\"",
-                                            excerpt(line)));
+                    return fail(
+                        lines_.line_number(),
+                        fmt::format("expected the header \"p af N\", found \"{}\"", excerpt(line)));
                 }
                 const auto parsed = parse_uint(tok[2]);
                 if (!parsed || *parsed > kMaxArguments) {
@@ -285,9 +288,9 @@ private:
             const std::size_t count = split(line, tok, 2);
             if (!attacks) {
                 if (count != 1) {
-                    return fail(lines_.line_number(),
-                                fmt::format("expected one argument name, found \"{}\"",
-                                            excerpt(line)));
+                    return fail(
+                        lines_.line_number(),
+                        fmt::format("expected one argument name, found \"{}\"", excerpt(line)));
                 }
                 if (!declare(tok[0])) {
                     return;
@@ -391,7 +394,7 @@ ReadResult read_framework(const std::filesystem::path& path, Format format) {
         return r;
     }
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                          &std::fclose);
+                                                         &std::fclose);
     if (!file) {
         ReadResult r;
         r.error = ReadError{path.string(), 0, "cannot open the file"};

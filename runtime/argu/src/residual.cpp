@@ -25,8 +25,7 @@ Residual undecided_ancestors(const Framework& af, const Bitset& active, NodeId q
             }
         }
     }
-    Residual r{Framework(static_cast<std::uint32_t>(ws.residual.size()), attacks),
-               ws.residual, 0};
+    Residual r{Framework(static_cast<std::uint32_t>(ws.residual.size()), attacks), ws.residual, 0};
     for (NodeId x : ws.residual) {
         ws.local_id[x] = kNoLocal;
     }

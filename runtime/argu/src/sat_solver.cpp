@@ -8,7 +8,8 @@ namespace culture::argu {
 
 SatSolver::SatSolver() : solver_(std::make_unique<CaDiCaL::Solver>()) {
     solver_->set("quiet", 1); // CaDiCaL would otherwise print "c ..." lines into our answers
-    if (const char* cfg = std::getenv("CULTURE_SAT_CONFIG")) solver_->configure(cfg);
+    if (const char* cfg = std::getenv("CULTURE_SAT_CONFIG"))
+        solver_->configure(cfg);
 }
 SatSolver::~SatSolver() = default;
 
@@ -30,6 +31,8 @@ bool SatSolver::solve(std::span<const int> assumptions) {
     return result == 10;
 }
 
-bool SatSolver::value(int var) const { return solver_->val(var) > 0; }
+bool SatSolver::value(int var) const {
+    return solver_->val(var) > 0;
+}
 
 } // namespace culture::argu

@@ -15,7 +15,7 @@ class Solver;
 namespace culture::argu {
 
 class SatSolver {
-public:
+  public:
     SatSolver();
     ~SatSolver();
     SatSolver(const SatSolver&) = delete;
@@ -26,13 +26,15 @@ public:
     int vars() const { return vars_; }
 
     void add_clause(std::span<const int> lits);
-    void add_clause(std::initializer_list<int> lits) { add_clause(std::span(lits.begin(), lits.size())); }
+    void add_clause(std::initializer_list<int> lits) {
+        add_clause(std::span(lits.begin(), lits.size()));
+    }
     // True iff satisfiable under the assumptions (which hold for this call only).
     bool solve(std::span<const int> assumptions = {});
     // The value of a variable in the last model.
     bool value(int var) const;
 
-private:
+  private:
     std::unique_ptr<CaDiCaL::Solver> solver_;
     int vars_ = 0;
 };

@@ -32,8 +32,12 @@ struct WholeSearch {
     }
 };
 
-Decision yes(std::optional<Extension> witness = std::nullopt) { return {true, std::move(witness)}; }
-Decision no(std::optional<Extension> witness = std::nullopt) { return {false, std::move(witness)}; }
+Decision yes(std::optional<Extension> witness = std::nullopt) {
+    return {true, std::move(witness)};
+}
+Decision no(std::optional<Extension> witness = std::nullopt) {
+    return {false, std::move(witness)};
+}
 
 Decision decide_grounded(const Framework& af, Mode mode, NodeId query) {
     Workspace ws;
@@ -95,6 +99,9 @@ Decision decide_sceptical_preferred(const Framework& af, NodeId query) {
             std::sort(start.begin(), start.end());
             return no(std::move(start));
         }
+    }
+    if (undecided == 0) {
+        return no(std::move(start)); // the grounded extension is the only complete one
     }
     // Any preferred superset of grounded + the local extension keeps the query out
     // (directionality), so growing on the whole framework gives the witness.

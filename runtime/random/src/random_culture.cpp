@@ -68,8 +68,8 @@ struct CodeWriter {
     model::Culture& c;
 
     model::ChunkId begin(std::string label, std::uint32_t max_stack) {
-        c.chunks.push_back({std::move(label), static_cast<std::uint32_t>(c.code.size()), 0,
-                            max_stack, {}});
+        c.chunks.push_back(
+            {std::move(label), static_cast<std::uint32_t>(c.code.size()), 0, max_stack, {}});
         return static_cast<model::ChunkId>(c.chunks.size() - 1);
     }
     void op(Opcode o) { c.code.push_back(static_cast<std::uint8_t>(o)); }

@@ -41,9 +41,8 @@ struct BruteForce {
             }
         }
         for (Set s : admissible) {
-            const bool maximal = std::none_of(admissible.begin(), admissible.end(), [&](Set t) {
-                return t != s && (t & s) == s;
-            });
+            const bool maximal = std::none_of(admissible.begin(), admissible.end(),
+                                              [&](Set t) { return t != s && (t & s) == s; });
             if (maximal) {
                 preferred.push_back(s);
             }

@@ -18,10 +18,10 @@ std::string error_of(std::string_view text, Format format) {
 } // namespace
 
 TEST_CASE("i23, apx and tgf describe the same framework") {
-    const ReadResult i23 = read_framework_text("# c\np af 3\n1 2\n2 3\n# x\n3 3\n", Format::I23, "a");
-    const ReadResult apx =
-        read_framework_text("arg(a).\narg(b).\narg(c).\natt(a,b).\natt(b, c).\natt(c,c).\n",
-                            Format::Apx, "b");
+    const ReadResult i23 =
+        read_framework_text("# c\np af 3\n1 2\n2 3\n# x\n3 3\n", Format::I23, "a");
+    const ReadResult apx = read_framework_text(
+        "arg(a).\narg(b).\narg(c).\natt(a,b).\natt(b, c).\natt(c,c).\n", Format::Apx, "b");
     const ReadResult tgf = read_framework_text("a\nb\nc\n#\na b\nb c\nc c", Format::Tgf, "c");
     for (const ReadResult* r : {&i23, &apx, &tgf}) {
         REQUIRE_FALSE(r->error);
@@ -56,8 +56,8 @@ TEST_CASE("malformed i23 files name the line and the problem") {
     CHECK(error_of("p af 2\n1 -2\n", Format::I23).find("t.af:2:") == 0);
     CHECK(error_of(std::string("p af 2\n1\0 2\n", 12), Format::I23).find("t.af:2: error: binary") ==
           0);
-    CHECK(error_of(std::string((1 << 20) + 10, 'x'), Format::I23).find("t.af:1: error: line longer") ==
-          0);
+    CHECK(error_of(std::string((1 << 20) + 10, 'x'), Format::I23)
+              .find("t.af:1: error: line longer") == 0);
 }
 
 TEST_CASE("malformed apx and tgf files name the line and the problem") {
@@ -65,8 +65,9 @@ TEST_CASE("malformed apx and tgf files name the line and the problem") {
           "t.af:2: error: attack names the undeclared argument \"b\"");
     CHECK(error_of("arg(a).\narg(a).\n", Format::Apx) ==
           "t.af:2: error: argument \"a\" is declared twice");
-    CHECK(error_of("arg(a).\natt(a,a).\natt(a,a).\n", Format::Apx).find("t.af:3: error: duplicate") ==
-          0);
+    CHECK(
+        error_of("arg(a).\natt(a,a).\natt(a,a).\n", Format::Apx).find("t.af:3: error: duplicate") ==
+        0);
     CHECK(error_of("arg(a\n", Format::Apx).find("t.af:1: error: expected") == 0);
     CHECK(error_of("arg(a).\nfoo.\n", Format::Apx).find("t.af:2:") == 0);
     CHECK(error_of("a\n#\na b\n", Format::Tgf).find("t.af:3: error: attack names") == 0);

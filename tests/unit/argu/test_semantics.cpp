@@ -44,8 +44,8 @@ TEST_CASE("decide, witnesses and the hot path agree with brute force") {
             for (Semantics s : kAll) {
                 const auto exts = extensions_of(bf, s);
                 for (Mode mode : {Mode::Credulous, Mode::Sceptical}) {
-                    const bool expected =
-                        mode == Mode::Credulous ? BruteForce::in_some(exts, q) : BruteForce::in_all(exts, q);
+                    const bool expected = mode == Mode::Credulous ? BruteForce::in_some(exts, q)
+                                                                  : BruteForce::in_all(exts, q);
                     const Decision d = decide(af, Task{mode, s}, q);
                     INFO("round " << round << " n " << af.size() << " query " << q << " task "
                                   << task_name(Task{mode, s}));

@@ -18,14 +18,12 @@ namespace culture::argu {
 
 // DS-PR: is `query` in every preferred extension of af restricted to `active`?
 // `query` must be active.
-bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query,
-                           Workspace& ws);
+bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query, Workspace& ws);
 bool sceptically_preferred(const Framework& af, NodeId query, Workspace& ws);
 
 // DC-PR = DC-CO = DC-AD: is `query` in some preferred (equivalently complete, admissible)
 // extension?
-bool credulously_preferred(const Framework& af, const Bitset& active, NodeId query,
-                           Workspace& ws);
+bool credulously_preferred(const Framework& af, const Bitset& active, NodeId query, Workspace& ws);
 bool credulously_preferred(const Framework& af, NodeId query, Workspace& ws);
 
 // DS-CO = DC-GR = DS-GR: is `query` in the grounded extension?

@@ -12,7 +12,7 @@
 namespace culture::argu {
 
 class Bitset {
-public:
+  public:
     Bitset() = default;
     explicit Bitset(std::size_t size, bool value = false) { resize(size, value); }
 
@@ -77,7 +77,7 @@ public:
 
     friend bool operator==(const Bitset&, const Bitset&) = default;
 
-private:
+  private:
     // Keeps the bits past size() zero so that count() and == need no masking.
     void trim() {
         if (size_ % 64 != 0 && !words_.empty()) {

@@ -18,7 +18,7 @@ using NodeId = std::uint32_t;
 using model::Attack;
 
 class Framework {
-public:
+  public:
     Framework() = default;
     // Builds from n arguments and attacks over 0..n-1. Duplicate attacks are merged. Throws
     // std::invalid_argument when an attack names an argument >= n (the file readers report
@@ -44,10 +44,10 @@ public:
     // Every attack, sorted by (attacker, target).
     std::vector<Attack> attack_list() const;
 
-private:
+  private:
     std::uint32_t size_ = 0;
     std::vector<std::uint32_t> in_begin_{0}, out_begin_{0}; // size + 1 offsets each
-    std::vector<NodeId> attackers_, targets_;                // both sorted within a node
+    std::vector<NodeId> attackers_, targets_;               // both sorted within a node
     Bitset self_attacking_;
 };
 

@@ -17,7 +17,7 @@ namespace culture::argu {
 
 enum class Format : std::uint8_t { I23, Apx, Tgf };
 
-std::optional<Format> parse_format(std::string_view name); // "i23", "apx", "tgf"
+std::optional<Format> parse_format(std::string_view name);          // "i23", "apx", "tgf"
 std::optional<Format> format_of(const std::filesystem::path& path); // by extension
 
 struct ReadError {
@@ -31,7 +31,7 @@ struct ReadResult {
     Framework framework;
     Format format = Format::I23;
     std::vector<std::string> names; // names[id] from apx / tgf files; empty for i23 (id + 1)
-    std::optional<ReadError> error;  // set on failure (framework then empty)
+    std::optional<ReadError> error; // set on failure (framework then empty)
 };
 
 ReadResult read_framework(const std::filesystem::path& path, Format format);

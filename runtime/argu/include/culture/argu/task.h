@@ -10,10 +10,10 @@ namespace culture::argu {
 
 enum class Semantics : std::uint8_t { Complete, Preferred, Stable, Grounded };
 enum class Mode : std::uint8_t {
-    Credulous,       // DC: is the argument in some extension?
-    Sceptical,       // DS: is the argument in every extension?
-    SomeExtension,   // SE: one extension, or none
-    EveryExtension,  // EE: all extensions
+    Credulous,      // DC: is the argument in some extension?
+    Sceptical,      // DS: is the argument in every extension?
+    SomeExtension,  // SE: one extension, or none
+    EveryExtension, // EE: all extensions
 };
 
 struct Task {

@@ -29,7 +29,7 @@ struct Workspace {
     std::vector<std::uint32_t> queue;
     std::vector<std::uint32_t> local_id; // node -> index in the residual framework, or ~0
     std::vector<std::uint32_t> residual; // residual index -> node
-    Bitset all_active; // the mask of the overloads that take none
+    Bitset all_active;                   // the mask of the overloads that take none
 
     // How the last query was decided (for benchmarks and tests).
     enum class Path : std::uint8_t { Grounded, Restricted, Search } last_path = Path::Grounded;

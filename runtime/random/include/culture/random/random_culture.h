@@ -14,7 +14,7 @@
 namespace culture::random {
 
 struct RandomCultureOptions {
-    std::uint32_t arguments = 50;      // including the motion, before dropping unconnected ones
+    std::uint32_t arguments = 50; // including the motion, before dropping unconnected ones
     std::uint32_t attack_samples = 400;
     std::int32_t min_cost = 1, max_cost = 20; // one cost per non-motion argument, all 4 nodes
     model::Value feature_max = 1000;          // features are int 0..feature_max

@@ -8,7 +8,7 @@
 namespace culture::random {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed) {
         for (auto& word : state_) {
             word = splitmix64(seed);
@@ -57,7 +57,7 @@ public:
         return z ^ (z >> 31);
     }
 
-private:
+  private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     std::uint64_t state_[4]{};
 };

@@ -1,0 +1,69 @@
+#!/bin/sh
+# `culture solve` end to end: the ICCMA interface (info, --problems, answers and witnesses in the
+# 2023 form, -fo) and malformed input (clear error naming file and line, non-zero exit).
+# Usage: solve_cli.sh path/to/culture
+set -u
+CULTURE="$1"
+DIR=$(mktemp -d)
+trap 'rm -rf "$DIR"' EXIT
+failures=0
+
+# expect NAME EXPECTED_EXIT EXPECTED_STDOUT EXPECTED_STDERR_SUBSTRING -- ARGS...
+expect() {
+    name=$1 code=$2 out=$3 err=$4
+    shift 5
+    actual_out=$("$CULTURE" solve "$@" 2>"$DIR/err")
+    actual_code=$?
+    if [ "$actual_code" != "$code" ] || [ "$actual_out" != "$out" ] ||
+        ! grep -qF -- "$err" "$DIR/err"; then
+        echo "FAIL $name: exit $actual_code (want $code)"
+        echo "  stdout: $actual_out"
+        echo "  want:   $out"
+        echo "  stderr: $(cat "$DIR/err")"
+        failures=$((failures + 1))
+    fi
+}
+
+printf 'p af 3\n# 1 and 2 attack each other, 2 attacks 3\n1 2\n2 1\n2 3\n' > "$DIR/t.af"
+printf 'arg(a).\narg(b).\narg(c).\natt(a,b).\natt(b,a).\natt(b,c).\n' > "$DIR/t.apx"
+cp "$DIR/t.apx" "$DIR/t.txt"
+
+expect info 0 "culture 0.1.0
+The culture project (argumentation engine: grounded propagation, directional restriction, CEGAR over CaDiCaL)" "" --
+expect problems 0 "[DC-CO,DC-PR,DC-ST,DC-GR,DS-CO,DS-PR,DS-ST,DS-GR,SE-CO,SE-PR,SE-ST,SE-GR,EE-CO,EE-PR,EE-ST,EE-GR]" "" -- --problems
+expect formats 0 "[i23,apx,tgf]" "" -- --formats
+expect ds-pr-no 0 "NO
+w 2" "" -- -p DS-PR -f "$DIR/t.af" -a 3
+expect dc-pr-yes 0 "YES
+w 1 3" "" -- -p DC-PR -f "$DIR/t.af" -a 3 --check
+expect ds-pr-apx 0 "NO
+w b" "" -- -p DS-PR -f "$DIR/t.apx" -a c
+expect fo-apx 0 "YES
+w a c" "" -- -p DC-ST -f "$DIR/t.txt" -fo apx -a c
+expect se-gr-empty 0 "w" "" -- -p SE-GR -f "$DIR/t.af"
+expect ee-st 0 "w 1 3
+w 2" "" -- -p EE-ST -f "$DIR/t.af"
+expect check 0 "NO
+w 2" "c check: witness verified" -- -p DS-PR -f "$DIR/t.af" -a 3 --check
+
+printf 'p af x\n' > "$DIR/bad-header.af"
+expect bad-header 1 "" "bad-header.af:1: error:" -- -p DS-PR -f "$DIR/bad-header.af" -a 1
+printf 'p af 2\n1 3\n' > "$DIR/range.af"
+expect out-of-range 1 "" "range.af:2: error: argument \"3\" is not in 1..2" -- -p DS-PR -f "$DIR/range.af" -a 1
+printf 'p af 2\n1 2\n1 2\n' > "$DIR/dup.af"
+expect duplicate 1 "" "dup.af:3: error: duplicate attack 1 -> 2 (first on line 2)" -- -p SE-PR -f "$DIR/dup.af"
+printf 'p af 2\n1' > "$DIR/truncated.af"
+expect truncated 1 "" "truncated.af:2: error: expected an attack" -- -p SE-PR -f "$DIR/truncated.af"
+head -c 100000 /dev/urandom > "$DIR/binary.af"
+expect binary 1 "" "binary.af:" -- -p SE-PR -f "$DIR/binary.af"
+expect missing 1 "" "cannot open the file" -- -p SE-PR -f "$DIR/none.af"
+expect unknown-task 2 "" "unknown problem" -- -p XX-PR -f "$DIR/t.af"
+expect no-argument 2 "" "needs an argument" -- -p DS-PR -f "$DIR/t.af"
+expect bad-argument 2 "" "no argument \"4\"" -- -p DS-PR -f "$DIR/t.af" -a 4
+expect bad-format 2 "" "unknown format" -- -p SE-PR -f "$DIR/t.af" -fo xml
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures failure(s)"
+    exit 1
+fi
+echo "culture solve: all cases pass"
