@@ -36,7 +36,7 @@ fuzz: deps
 	cmake --build build-fuzz -j $(JOBS) --target fuzz_compile
 	mkdir -p build-fuzz/corpus build-fuzz/artifacts
 	cp examples/*.culture stdlib/std/*.culture tests/golden/*/*.culture build-fuzz/corpus/ 2>/dev/null || true
-	./build-fuzz/tests/fuzz/fuzz_compile -max_total_time=$${FUZZ_SECONDS:-60} -max_len=4096 \
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ./build-fuzz/tests/fuzz/fuzz_compile -max_total_time=$${FUZZ_SECONDS:-60} -max_len=4096 \
 	  -timeout=5 -rss_limit_mb=2048 -dict=tests/fuzz/culture.dict -artifact_prefix=build-fuzz/artifacts/ \
 	  build-fuzz/corpus
 

@@ -80,6 +80,19 @@ def gen_deep_if() -> bytes:
             b"argument A \"a\" {\n    fact: " + expr + b"\n    attacks M\n}\n")
 
 
+def gen_long_operator_chains() -> bytes:
+    # Flat chains of 3,000 `and`, `or` and `+` operands: must be rejected (E004, the tree is
+    # too tall) in linear time; walking a chain's operands by index is quadratic.
+    n = 3000
+    terms_and = b" and ".join([b"self.x > 0"] * n)
+    terms_or = b" or ".join([b"self.x > 0"] * n)
+    terms_add = b" + ".join([b"self.x"] * n)
+    return (b"culture chains\nfeature x: int 0..9\nmotion M \"m\"\n"
+            b"argument A \"a\" { fact: " + terms_and + b" attacks M }\n"
+            b"argument B \"b\" { fact: " + terms_or + b" attacks M }\n"
+            b"argument C \"c\" { fact: " + terms_add + b" > 3 attacks M }\n")
+
+
 def gen_binary_garbage() -> bytes:
     # Deterministic random bytes, NULs and invalid UTF-8 included.
     rng = random.Random(20240501)
@@ -121,6 +134,7 @@ GENERATED = {
     "deep_parens": gen_deep_parens,
     "deep_not": gen_deep_not,
     "deep_if": gen_deep_if,
+    "long_operator_chains": gen_long_operator_chains,
     "binary_garbage": gen_binary_garbage,
     "garbage_after_header": gen_garbage_after_header,
     "too_many_errors": gen_too_many_errors,

@@ -8,12 +8,12 @@ namespace culture::exporter {
 
 namespace {
 
-nlohmann::json location(const model::SourceLocation& l) {
+nlohmann::ordered_json location(const model::SourceLocation& l) {
     return {{"line", l.line}, {"column", l.column}};
 }
 
-nlohmann::json feature_names(const model::Culture& c, const std::vector<model::FeatureId>& ids) {
-    nlohmann::json out = nlohmann::json::array();
+nlohmann::ordered_json feature_names(const model::Culture& c, const std::vector<model::FeatureId>& ids) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (model::FeatureId f : ids) {
         out.push_back(c.features.at(f).name);
     }
@@ -23,7 +23,7 @@ nlohmann::json feature_names(const model::Culture& c, const std::vector<model::F
 } // namespace
 
 std::string write_json(const model::Culture& c) {
-    nlohmann::json features = nlohmann::json::array();
+    nlohmann::ordered_json features = nlohmann::ordered_json::array();
     for (const model::Feature& f : c.features) {
         constexpr const char* kinds[] = {"enum", "int", "bool"};
         features.push_back({{"name", f.name},
@@ -34,7 +34,7 @@ std::string write_json(const model::Culture& c) {
                             {"cost", f.cost},
                             {"location", location(f.location)}});
     }
-    nlohmann::json chunks = nlohmann::json::array();
+    nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
     for (model::ChunkId id = 0; id < c.chunks.size(); ++id) {
         const model::Chunk& ch = c.chunks[id];
         chunks.push_back({{"id", id},
@@ -43,10 +43,10 @@ std::string write_json(const model::Culture& c) {
                           {"location", location(ch.location)},
                           {"disassembly", model::disassemble(c, id)}});
     }
-    nlohmann::json arguments = nlohmann::json::array();
+    nlohmann::ordered_json arguments = nlohmann::ordered_json::array();
     for (model::ArgumentId id = 0; id < c.arguments.size(); ++id) {
         const model::Argument& a = c.arguments[id];
-        nlohmann::json arg = {{"id", id},
+        nlohmann::ordered_json arg = {{"id", id},
                               {"name", a.name},
                               {"sentence", a.sentence},
                               {"motion", a.motion},
@@ -61,11 +61,11 @@ std::string write_json(const model::Culture& c) {
         }
         arguments.push_back(std::move(arg));
     }
-    nlohmann::json attacks = nlohmann::json::array();
+    nlohmann::ordered_json attacks = nlohmann::ordered_json::array();
     for (const model::Attack& a : c.attacks) {
         attacks.push_back({c.arguments.at(a.attacker).name, c.arguments.at(a.target).name});
     }
-    nlohmann::json nodes = nlohmann::json::array();
+    nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
         const model::Node& n = c.nodes[id];
         nodes.push_back({{"id", id + 1},
@@ -78,11 +78,11 @@ std::string write_json(const model::Culture& c) {
                          {"verifier", c.chunks.at(c.node_chunk(id)).label},
                          {"discloses", feature_names(c, c.node_discloses(id))}});
     }
-    nlohmann::json node_attacks = nlohmann::json::array();
+    nlohmann::ordered_json node_attacks = nlohmann::ordered_json::array();
     for (const model::Attack& a : c.node_attacks) {
         node_attacks.push_back({a.attacker + 1, a.target + 1});
     }
-    nlohmann::json out = {
+    nlohmann::ordered_json out = {
         {"culture", c.name},
         {"description", c.description},
         {"source", c.source_path},

@@ -60,6 +60,23 @@ std::string value_name(const Culture& c, Type t, std::int32_t v) {
 
 namespace {
 
+// A string as a literal: quotes, backslashes and newlines escaped, so one item stays one line.
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char ch : text) {
+        if (ch == '"' || ch == '\\') {
+            out.push_back('\\');
+            out.push_back(ch);
+        } else if (ch == '\n') {
+            out += "\\n";
+        } else {
+            out.push_back(ch);
+        }
+    }
+    out += '"';
+    return out;
+}
+
 void dump_expr_into(const Culture& c, ExprId id, std::string& out) {
     const Expr& e = c.exprs.at(id);
     switch (e.op) {
@@ -96,7 +113,7 @@ std::string dump_expr(const Culture& c, ExprId id) {
 }
 
 std::string dump(const Culture& c) {
-    std::string out = fmt::format("culture {} \"{}\"\n", c.name, c.description);
+    std::string out = fmt::format("culture {} {}\n", c.name, quoted(c.description));
     out += fmt::format("accounting {}\n",
                        c.accounting == Accounting::PerArgument ? "per_argument" : "per_feature");
     if (c.budget) {
@@ -118,12 +135,12 @@ std::string dump(const Culture& c) {
     for (std::size_t i = 0; i < c.arguments.size(); ++i) {
         const Argument& a = c.arguments[i];
         if (a.motion) {
-            out += fmt::format("motion {} {} cost {} \"{}\"\n", i, a.name, a.hypothesis_cost,
-                               a.sentence);
+            out += fmt::format("motion {} {} cost {} {}\n", i, a.name, a.hypothesis_cost,
+                               quoted(a.sentence));
             continue;
         }
-        out += fmt::format("argument {} {} cost {}/{} \"{}\"\n", i, a.name, a.hypothesis_cost,
-                           a.fact_cost, a.sentence);
+        out += fmt::format("argument {} {} cost {}/{} {}\n", i, a.name, a.hypothesis_cost,
+                           a.fact_cost, quoted(a.sentence));
         out += "  hypothesis: " + dump_expr(c, a.hypothesis) + "\n";
         out += "  fact: " + dump_expr(c, a.fact) + "\n";
     }
