@@ -99,7 +99,13 @@ void run(CompileOutput& out, const CompileOptions& options) {
     if (options.dump_ast) {
         out.ast_dump = syntax::dump_ast(module, main);
     }
-    if (!diags.has_errors()) {
+    // Checking a tree the parser had to repair would report phantom errors; structural errors
+    // the builder found (duplicates, misplaced headers) leave a sound tree, so checking goes on.
+    const bool syntax_failed =
+        std::any_of(diags.all().begin(), diags.all().end(), [](const Diagnostic& d) {
+            return d.severity == Severity::Error && d.code >= "E001" && d.code <= "E007";
+        });
+    if (!syntax_failed && !diags.saturated()) {
         sema::CheckOptions check_options;
         check_options.import_path = import_search_path(options);
         check_options.warnings = options.warnings;

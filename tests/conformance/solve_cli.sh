@@ -15,7 +15,7 @@ expect() {
     actual_out=$("$CULTURE" solve "$@" 2>"$DIR/err")
     actual_code=$?
     if [ "$actual_code" != "$code" ] || [ "$actual_out" != "$out" ] ||
-        ! grep -qF -- "$err" "$DIR/err"; then
+        { [ -n "$err" ] && ! grep -qF -- "$err" "$DIR/err"; }; then
         echo "FAIL $name: exit $actual_code (want $code)"
         echo "  stdout: $actual_out"
         echo "  want:   $out"

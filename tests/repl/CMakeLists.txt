@@ -12,3 +12,10 @@ add_test(NAME play_golden
 add_test(NAME repl_tmux
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tmux_test.sh $<TARGET_FILE:culture>
           ${CMAKE_SOURCE_DIR}/examples/seat.culture)
+# The list of strategies grows, so an unknown strategy is checked by its message's start and
+# its exit code rather than by a golden file.
+add_test(NAME play_unknown_strategy
+  COMMAND sh -c "\"$1\" play \"$2\" --pro belle --opp cadence --strategy sneaky 2>&1; echo exit=$?"
+          sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR}/examples/seat.culture)
+set_tests_properties(play_unknown_strategy PROPERTIES
+  PASS_REGULAR_EXPRESSION "culture play: error: unknown strategy 'sneaky' \\(strategies: random, min_cost, offensive, defensive.*exit=2")

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Drives `culture repl` under a real terminal (tmux): tab completion of commands and names,
-# line editing (Ctrl-A to the start of the line), history (Up), an error that does not end the
-# session, and `quit`. Usage: tmux_test.sh CULTURE_BINARY CULTURE_FILE
+# line editing (Ctrl-A to the start of the line), history (Up), Ctrl-C and an error that do not
+# end the session, and `quit`. Usage: tmux_test.sh CULTURE_BINARY CULTURE_FILE
 set -eu
 binary=$1
 culture=$2
@@ -79,6 +79,12 @@ tmux -L "$socket" send-keys -t "$session" "move Older.H.o" Tab
 expect "move Older.H.opp"
 tmux -L "$socket" send-keys -t "$session" Enter
 expect "Belle: I may be older than you; my age is 60."
+
+# Ctrl-C does not end the session.
+tmux -L "$socket" send-keys -t "$session" C-c
+sleep 0.2
+tmux -L "$socket" send-keys -t "$session" "info" Enter
+expect "accounting per_argument"
 
 # A bad command is an error, not the end.
 tmux -L "$socket" send-keys -t "$session" "bogus" Enter

@@ -12,7 +12,8 @@ nlohmann::ordered_json location(const model::SourceLocation& l) {
     return {{"line", l.line}, {"column", l.column}};
 }
 
-nlohmann::ordered_json feature_names(const model::Culture& c, const std::vector<model::FeatureId>& ids) {
+nlohmann::ordered_json feature_names(const model::Culture& c,
+                                     const std::vector<model::FeatureId>& ids) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (model::FeatureId f : ids) {
         out.push_back(c.features.at(f).name);
@@ -46,14 +47,15 @@ std::string write_json(const model::Culture& c) {
     nlohmann::ordered_json arguments = nlohmann::ordered_json::array();
     for (model::ArgumentId id = 0; id < c.arguments.size(); ++id) {
         const model::Argument& a = c.arguments[id];
-        nlohmann::ordered_json arg = {{"id", id},
-                              {"name", a.name},
-                              {"sentence", a.sentence},
-                              {"motion", a.motion},
-                              {"hypothesis_cost", a.hypothesis_cost},
-                              {"hypothesis", c.chunks.at(a.hypothesis).label},
-                              {"hypothesis_discloses", feature_names(c, a.hypothesis_discloses)},
-                              {"location", location(a.location)}};
+        nlohmann::ordered_json arg = {
+            {"id", id},
+            {"name", a.name},
+            {"sentence", a.sentence},
+            {"motion", a.motion},
+            {"hypothesis_cost", a.hypothesis_cost},
+            {"hypothesis", c.chunks.at(a.hypothesis).label},
+            {"hypothesis_discloses", feature_names(c, a.hypothesis_discloses)},
+            {"location", location(a.location)}};
         if (!a.motion) {
             arg["fact_cost"] = a.fact_cost;
             arg["fact"] = c.chunks.at(a.fact).label;

@@ -1,15 +1,12 @@
 #include "sat_solver.h"
 
 #include <cadical.hpp>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace culture::argu {
 
 SatSolver::SatSolver() : solver_(std::make_unique<CaDiCaL::Solver>()) {
     solver_->set("quiet", 1); // CaDiCaL would otherwise print "c ..." lines into our answers
-    if (const char* cfg = std::getenv("CULTURE_SAT_CONFIG"))
-        solver_->configure(cfg);
 }
 SatSolver::~SatSolver() = default;
 

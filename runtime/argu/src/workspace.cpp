@@ -1,10 +1,6 @@
 #include "culture/argu/workspace.h"
 
-#include "sat_solver.h"
-
 namespace culture::argu {
-
-class SatBackend {};
 
 Workspace::Workspace() = default;
 Workspace::~Workspace() = default;

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cctype>
+#include <optional>
 
 namespace culture::explain {
 
@@ -26,8 +26,8 @@ std::string_view strip_full_stop(std::string_view s) {
 // does not look like a verb in the third person singular.
 std::optional<std::string> verb_base(std::string_view word) {
     constexpr std::array<std::string_view, 14> not_verbs{
-        "this", "its", "his", "hers", "yours", "ours", "theirs", "less",
-        "plus", "thus", "always", "perhaps", "sometimes", "towards"};
+        "this", "its",  "his",  "hers",   "yours",   "ours",      "theirs",
+        "less", "plus", "thus", "always", "perhaps", "sometimes", "towards"};
     if (word.size() < 4 || word.back() != 's' || word.find_first_of("'()") != std::string::npos ||
         std::isupper(static_cast<unsigned char>(word.front())) != 0) {
         return std::nullopt;
@@ -106,8 +106,7 @@ std::string as_hypothesis(std::string_view sentence) {
         const std::size_t stop = std::min(s.find(' ', begin), s.size());
         const std::string_view word = s.substr(begin, stop - begin);
         if (std::optional<std::string> base = verb_base(word)) {
-            return std::string(s.substr(0, begin)) + "may " + *base +
-                   std::string(s.substr(stop));
+            return std::string(s.substr(0, begin)) + "may " + *base + std::string(s.substr(stop));
         }
         start = s.find(' ', begin);
     }

@@ -2,6 +2,7 @@
 
 #include "culture/repl/line_editor.h"
 
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <unistd.h>
@@ -20,6 +21,8 @@ int run_interactive(Session& session, const RunOptions& options) {
     if (options.banner) {
         print_banner(std::cout);
     }
+    // Ctrl-C must not throw away the session and its agents: only `quit` or Ctrl-D end it.
+    const auto previous = std::signal(SIGINT, SIG_IGN);
     LineEditor editor([&session](std::string_view line,
                                  std::string_view word) { return session.complete(line, word); },
                       default_history_file());
@@ -34,6 +37,7 @@ int run_interactive(Session& session, const RunOptions& options) {
         }
         std::cout.flush();
     }
+    std::signal(SIGINT, previous);
     return 0;
 }
 

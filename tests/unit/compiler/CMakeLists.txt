@@ -11,6 +11,7 @@ add_executable(compiler_tests
   test_warnings.cpp
   test_robustness.cpp
   test_export.cpp
+  test_mutations.cpp
 )
 target_link_libraries(compiler_tests PRIVATE culture_compiler culture_export culture_model
   doctest::doctest fmt::fmt culture_warnings)

@@ -17,7 +17,7 @@
 namespace culture::argu {
 
 // DS-PR: is `query` in every preferred extension of af restricted to `active`?
-// `query` must be active.
+// An inactive query is in no extension (false).
 bool sceptically_preferred(const Framework& af, const Bitset& active, NodeId query, Workspace& ws);
 bool sceptically_preferred(const Framework& af, NodeId query, Workspace& ws);
 

@@ -6,12 +6,9 @@
 #include "culture/argu/bitset.h"
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace culture::argu {
-
-class SatBackend; // reserved: exact-search state kept between queries (src/)
 
 // Marks a node that is not in the current residual framework (Workspace::local_id).
 inline constexpr std::uint32_t kNoLocal = ~std::uint32_t{0};
@@ -32,10 +29,8 @@ struct Workspace {
     Bitset all_active;                   // the mask of the overloads that take none
 
     // How the last query was decided (for benchmarks and tests).
-    enum class Path : std::uint8_t { Grounded, Restricted, Search } last_path = Path::Grounded;
+    enum class Path : std::uint8_t { Grounded, Search } last_path = Path::Grounded;
     std::uint64_t searches = 0; // queries that needed the exact search, since construction
-
-    std::unique_ptr<SatBackend> sat;
 
     // Makes every per-node buffer at least n long.
     void prepare(std::uint32_t n);
