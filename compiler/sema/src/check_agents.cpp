@@ -125,7 +125,8 @@ void Checker::check_population(const syntax::Module& main) {
                 break;
             }
             dist.kind = ir::Distribution::Kind::Weighted;
-            dist.weights.assign(static_cast<std::size_t>(feature.max - feature.min + 1), 0.0);
+            dist.weights.assign(
+                static_cast<std::size_t>(std::int64_t{feature.max} - feature.min + 1), 0.0);
             std::vector<const syntax::Literal*> seen(dist.weights.size(), nullptr);
             double total = 0;
             for (const syntax::Distribution::Weight& w : d.weights) {

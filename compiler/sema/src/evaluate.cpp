@@ -34,6 +34,12 @@ bool is_top(Interval i) {
     return i.lo < -kBig || i.hi > kBig;
 }
 
+constexpr std::int64_t kInt32Span = std::int64_t{1} << 31;
+
+std::int64_t magnitude(Interval i) {
+    return std::max(i.lo < 0 ? -i.lo : i.lo, i.hi < 0 ? -i.hi : i.hi);
+}
+
 class IntervalEvaluator {
   public:
     explicit IntervalEvaluator(const ir::Culture& c) : c_(c) {}
@@ -106,7 +112,8 @@ class IntervalEvaluator {
         case Op::Sub:
             return top ? kTop : clamp(a.lo - b.hi, a.hi - b.lo);
         case Op::Mul: {
-            if (top) {
+            // Past 2^31 a product could overflow 64 bits: give up rather than reason about it.
+            if (top || magnitude(a) > kInt32Span || magnitude(b) > kInt32Span) {
                 return kTop;
             }
             const std::int64_t p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
@@ -225,6 +232,9 @@ class ConcreteEvaluator {
         case Op::Sub:
             return *a - *b;
         case Op::Mul:
+            if (*a > kInt32Span || *a < -kInt32Span || *b > kInt32Span || *b < -kInt32Span) {
+                return std::nullopt;
+            }
             return *a * *b;
         case Op::Div:
             return *b == 0 ? std::nullopt : std::optional<std::int64_t>(*a / *b);
@@ -301,7 +311,8 @@ bool never_holds(const ir::Culture& culture, ExprId expr) {
     std::uint64_t combinations = 1;
     for (const auto& [other, f] : loads) {
         const ir::Feature& feature = culture.features[f];
-        combinations *= static_cast<std::uint64_t>(feature.max - feature.min) + 1;
+        // In 64 bits: the domain of an int32 feature can hold 2^32 values.
+        combinations *= static_cast<std::uint64_t>(std::int64_t{feature.max} - feature.min) + 1;
         if (combinations > kMaxCombinations) {
             return false;
         }

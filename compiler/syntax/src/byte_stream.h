@@ -16,6 +16,10 @@ class ByteStream : public antlr4::ANTLRInputStream {
         for (char c : bytes) {
             _data.push_back(static_cast<char32_t>(static_cast<unsigned char>(c)));
         }
+        // A UTF-8 byte order mark is read as whitespace (offsets stay byte offsets).
+        if (bytes.substr(0, 3) == "\xEF\xBB\xBF") {
+            _data[0] = _data[1] = _data[2] = U' ';
+        }
     }
 };
 

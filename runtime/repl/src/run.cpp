@@ -11,6 +11,12 @@ namespace culture::repl {
 
 namespace {
 
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void on_interrupt(int) {
+    interrupted = 1;
+}
+
 void print_banner(std::ostream& out) {
     out << "culture repl: type `help` for the commands, Tab to complete, `quit` to leave.\n";
 }
@@ -21,8 +27,9 @@ int run_interactive(Session& session, const RunOptions& options) {
     if (options.banner) {
         print_banner(std::cout);
     }
-    // Ctrl-C must not throw away the session and its agents: only `quit` or Ctrl-D end it.
-    const auto previous = std::signal(SIGINT, SIG_IGN);
+    // Ctrl-C must not throw away the session and its agents: it abandons the line being typed
+    // (libedit then returns no line, which the flag tells apart from Ctrl-D).
+    const auto previous = std::signal(SIGINT, on_interrupt);
     LineEditor editor([&session](std::string_view line,
                                  std::string_view word) { return session.complete(line, word); },
                       default_history_file());
@@ -30,6 +37,10 @@ int run_interactive(Session& session, const RunOptions& options) {
         std::optional<std::string> line = editor.read(session.prompt());
         if (!line) {
             std::cout << "\n";
+            if (interrupted != 0) {
+                interrupted = 0;
+                continue;
+            }
             break;
         }
         if (!session.execute(*line, std::cout)) {

@@ -48,10 +48,20 @@ argument A "a" {
                                    "LOAD_OTHER", "PUSH_CONST", "LT", "NOT", "AND", "OR", "RETURN"});
     CHECK(c.chunks[a.fact].max_stack == 4);
     CHECK(c.chunks[a.hypothesis].max_stack == 2);
-    // The disassembly names features and is what `culture dump --bytecode` prints.
+    // The disassembly (what `culture dump --bytecode` prints) lists the same instructions in
+    // the same order, with feature names resolved.
     const std::string text = model::disassemble(c, a.fact);
-    CHECK(text.find("LOAD_OTHER") != std::string::npos);
-    CHECK(text.find("age") != std::string::npos);
+    std::size_t at = 0;
+    for (const std::string& name : opcodes(c, a.fact)) {
+        at = text.find(name, at);
+        CHECK_MESSAGE(at != std::string::npos, name);
+        if (at == std::string::npos) {
+            break;
+        }
+        at += name.size();
+    }
+    CHECK(text.find("LOAD_OTHER  age") != std::string::npos);
+    CHECK(text.find("LOAD_OTHER  health") != std::string::npos);
     CHECK(model::validate_chunk(c, a.fact).empty());
     CHECK(model::validate_chunk(c, a.hypothesis).empty());
     // Fact disclosure: everything read through self or other; the hypothesis adds its own.

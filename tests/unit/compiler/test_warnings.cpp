@@ -87,3 +87,16 @@ argument B "b" { fact: self.x > 20 }
     CHECK(out.ok());
     CHECK(out.diagnostics.empty());
 }
+
+TEST_CASE("int32-wide domains: no overflow, no false W004/W005") {
+    const auto out = test::compile(R"(culture t
+feature big: int -2147483648..2147483647
+motion M "m"
+argument Square "a" { hypothesis: self.big * self.big > 0 fact: self.big > other.big attacks M }
+argument Exact "e" { hypothesis: self.big == 12345 fact: self.big > other.big attacks M }
+argument Modulo "f" { hypothesis: self.big % 1000 == 7 fact: self.big - other.big > 2147483000 attacks M }
+)");
+    INFO(out.render());
+    REQUIRE(out.ok());
+    CHECK(out.diagnostics.empty());
+}
