@@ -20,9 +20,21 @@ add_custom_command(
   COMMENT "Generating the culture parser with ANTLR"
   VERBATIM)
 
+# Clang rejects one inline constructor of the packaged 4.9 headers (InterpreterData() {} needs
+# a deleted Vocabulary default constructor; GCC never instantiates it). For Clang builds (the
+# fuzz target) we use a copy of the headers with that one line made `= delete`.
+set(CULTURE_ANTLR_INCLUDE ${ANTLR4_INCLUDE_DIR})
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(CULTURE_ANTLR_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/antlr4-runtime-patched)
+  file(COPY ${ANTLR4_INCLUDE_DIR}/ DESTINATION ${CULTURE_ANTLR_INCLUDE})
+  file(READ ${ANTLR4_INCLUDE_DIR}/misc/InterpreterDataReader.h CULTURE_IDR)
+  string(REPLACE "InterpreterData() {};" "InterpreterData() = delete;" CULTURE_IDR "${CULTURE_IDR}")
+  file(WRITE ${CULTURE_ANTLR_INCLUDE}/misc/InterpreterDataReader.h "${CULTURE_IDR}")
+endif()
+
 add_library(culture_grammar STATIC ${CULTURE_GRAMMAR_SOURCES})
-target_include_directories(culture_grammar SYSTEM PUBLIC ${CULTURE_GRAMMAR_OUT}
-  ${ANTLR4_INCLUDE_DIR})
+target_include_directories(culture_grammar SYSTEM BEFORE PUBLIC ${CULTURE_GRAMMAR_OUT}
+  ${CULTURE_ANTLR_INCLUDE})
 # The 4.7.2 generator writes u8"" literals into std::string tables (C++17 meaning).
 target_compile_options(culture_grammar PRIVATE -w -fno-char8_t)
 target_link_libraries(culture_grammar PUBLIC antlr4_shared)

@@ -287,6 +287,12 @@ def run_case(culture: str, case: Case, update: bool, scratch: Path) -> bool:
     return False
 
 
+# Codes no input can trigger today, with the reason; coverage reports them instead of failing.
+UNREACHABLE = {
+    "E051": "a motion has no `attacks` clause in Culture.g4, so no motion attacks a motion",
+}
+
+
 def coverage() -> bool:
     """Every code in compiler/diagnostics.def appears in at least one bad/generated expectation."""
     table = (ROOT / "compiler" / "diagnostics.def").read_text()
@@ -294,11 +300,18 @@ def coverage() -> bool:
     seen = set()
     for path in list((HERE / "bad").glob("*.expected")) + list((HERE / "generated").glob("*.expected")):
         seen.update(re.findall(r"(?:error|warning)\[(\w+)\]", path.read_text()))
-    missing = [code for code in codes if code not in seen]
+    for code, reason in UNREACHABLE.items():
+        if code in seen:
+            print(f"coverage: {code} is listed as unreachable but a case emits it; drop it from "
+                  f"UNREACHABLE")
+            return False
+        print(f"coverage: {code} not exercised: {reason}")
+    missing = [code for code in codes if code not in seen and code not in UNREACHABLE]
     if missing:
         print("FAIL coverage: no bad case emits " + ", ".join(missing))
         return False
-    print(f"coverage: all {len(codes)} diagnostic codes are exercised")
+    print(f"coverage: {len(codes) - len(UNREACHABLE)} of {len(codes)} diagnostic codes are "
+          f"exercised")
     return True
 
 
