@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace culture::driver {
 
@@ -20,6 +21,7 @@ namespace {
 struct ReplOptions {
     std::string file;
     std::string script;
+    std::string agents_file;
     bool echo = false;
 };
 
@@ -29,6 +31,15 @@ int run_repl(const ReplOptions& opt, const Context& ctx) {
         return 1;
     }
     repl::Session session(std::move(*culture));
+    if (!opt.agents_file.empty()) {
+        // The same as typing `load FILE` first; a bad file is a usage error.
+        std::ostringstream loaded;
+        session.execute(fmt::format("load \"{}\"", opt.agents_file), loaded);
+        if (session.error_count() != 0) {
+            fmt::print(stderr, "culture repl: --agents: {}", loaded.str().substr(7));
+            return 2;
+        }
+    }
     repl::RunOptions run;
     run.echo = opt.echo;
     if (!opt.script.empty()) {
@@ -48,6 +59,8 @@ void register_repl(CLI::App& app, Context& ctx) {
     auto opt = std::make_shared<ReplOptions>();
     CLI::App* cmd = app.add_subcommand("repl", "Explore a culture interactively (type `help`)");
     cmd->add_option("file", opt->file, "The culture (.culture or .cbin)")->required();
+    cmd->add_option("--agents", opt->agents_file,
+                    "JSON file of agent descriptions to load first (as the `load` command)");
     cmd->add_option("--script", opt->script, "Run the commands of a file instead of stdin");
     cmd->add_flag("--echo", opt->echo,
                   "When not interactive, print each command after \"> \" before its answer");

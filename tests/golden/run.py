@@ -184,7 +184,7 @@ def discover():
 def commands_of(text: bytes):
     """The `// run: ARGS` directives of a case, or the default `check`."""
     found = []
-    for line in text.decode("utf-8", errors="replace").splitlines()[:40]:
+    for line in text.decode("utf-8", errors="replace").lstrip("\ufeff").splitlines()[:40]:
         match = re.match(r"\s*//\s*run:\s*(.*\S)\s*$", line)
         if match:
             found.append(match.group(1))

@@ -10,6 +10,7 @@ home=$(mktemp -d)
 session=repl
 cleanup() {
     tmux -L "$socket" kill-server 2>/dev/null || true
+    rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$socket"
     rm -rf "$home"
 }
 trap cleanup EXIT
