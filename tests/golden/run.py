@@ -288,9 +288,7 @@ def run_case(culture: str, case: Case, update: bool, scratch: Path) -> bool:
 
 
 # Codes no input can trigger today, with the reason; coverage reports them instead of failing.
-UNREACHABLE = {
-    "E051": "a motion has no `attacks` clause in Culture.g4, so no motion attacks a motion",
-}
+UNREACHABLE: dict[str, str] = {}
 
 
 def coverage() -> bool:

@@ -4,8 +4,12 @@
 
 namespace culture::model {
 
-std::string_view form_letter(Form f) { return f == Form::Hypothesis ? "H" : "F"; }
-std::string_view role_name(Role r) { return r == Role::Pro ? "pro" : "opp"; }
+std::string_view form_letter(Form f) {
+    return f == Form::Hypothesis ? "H" : "F";
+}
+std::string_view role_name(Role r) {
+    return r == Role::Pro ? "pro" : "opp";
+}
 
 std::string Culture::node_name(NodeId id) const {
     const Node& n = nodes.at(id);

@@ -7,8 +7,8 @@ namespace culture::model {
 namespace {
 
 struct NodeIds {
-    NodeId h[2]{};       // hypothesis, by role
-    NodeId f[2]{};       // fact, by role (motions have none)
+    NodeId h[2]{}; // hypothesis, by role
+    NodeId f[2]{}; // fact, by role (motions have none)
     bool motion = false;
 };
 
@@ -53,7 +53,8 @@ void expand(Culture& culture) {
         }
     }
     auto key = [](const Attack& x) { return std::pair{x.attacker, x.target}; };
-    std::sort(out.begin(), out.end(), [&](const Attack& x, const Attack& y) { return key(x) < key(y); });
+    std::sort(out.begin(), out.end(),
+              [&](const Attack& x, const Attack& y) { return key(x) < key(y); });
     out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 

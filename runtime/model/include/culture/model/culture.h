@@ -35,8 +35,8 @@ struct Feature {
     FeatureKind kind = FeatureKind::Int;
     // Enum: value names in ascending order of importance (value = index). Bool: {"false","true"}.
     std::vector<std::string> values;
-    Value min = 0; // smallest value of the domain (0 for enums and bools)
-    Value max = 0; // largest value of the domain (values.size() - 1 for enums, 1 for bools)
+    Value min = 0;         // smallest value of the domain (0 for enums and bools)
+    Value max = 0;         // largest value of the domain (values.size() - 1 for enums, 1 for bools)
     std::int32_t cost = 0; // privacy cost of disclosing this feature (per-feature accounting)
     SourceLocation location;
 };
@@ -59,7 +59,9 @@ struct LineEntry {
 enum class Form : std::uint8_t { Hypothesis, Fact };
 enum class Role : std::uint8_t { Pro, Opp };
 
-inline constexpr Role adversary(Role r) { return r == Role::Pro ? Role::Opp : Role::Pro; }
+inline constexpr Role adversary(Role r) {
+    return r == Role::Pro ? Role::Opp : Role::Pro;
+}
 
 struct Argument {
     std::string name;
@@ -136,7 +138,7 @@ struct Culture {
     std::vector<Argument> arguments; // base culture A, declaration order
     std::vector<Attack> attacks;     // base culture R over ArgumentId, sorted, unique
 
-    std::vector<Node> nodes;         // expansion A_x, canonical order
+    std::vector<Node> nodes;          // expansion A_x, canonical order
     std::vector<Attack> node_attacks; // expansion R_x over NodeId, sorted, unique
 
     std::vector<std::uint8_t> code;
