@@ -7,6 +7,18 @@
 
 namespace culture::dialogue {
 
+// Every argument whose verifier fails under full information goes, hypotheses included: a
+// hypothesis its speaker may not raise (a self-check such as "my vessel is not brand new") is no
+// reason at all once everything is known. In the paper's random cultures hypotheses always
+// verify, so this is exactly its "remove the failing verified facts".
+void remove_failing(std::span<const Word> verdicts, argu::Bitset& active) {
+    for (std::size_t n = 0; n < active.size(); ++n) {
+        if (!vm::test_bit(verdicts.data(), static_cast<NodeId>(n))) {
+            active.reset(n);
+        }
+    }
+}
+
 struct ObjectiveOracle::State {
     const DialogueTables* tables;
     argu::Framework framework;
@@ -14,18 +26,10 @@ struct ObjectiveOracle::State {
     argu::Bitset active;
     vm::VerdictEvaluator evaluator;
     std::vector<Word> verdicts;
-    std::vector<NodeId> facts;
 
     explicit State(const DialogueTables& t)
         : tables(&t), framework(argu::Framework::from_culture(t.culture())),
-          active(t.nodes(), true), evaluator(t.culture()), verdicts(t.words()) {
-        const auto& nodes = t.culture().nodes;
-        for (NodeId n = 0; n < nodes.size(); ++n) {
-            if (nodes[n].form == model::Form::Fact) {
-                facts.push_back(n);
-            }
-        }
-    }
+          active(t.nodes(), true), evaluator(t.culture()), verdicts(t.words()) {}
 };
 
 ObjectiveOracle::ObjectiveOracle(const DialogueTables& tables)
@@ -37,11 +41,7 @@ ObjectiveOracle& ObjectiveOracle::operator=(ObjectiveOracle&&) noexcept = defaul
 Role ObjectiveOracle::outcome(std::span<const Word> verdicts, NodeId opening) {
     State& s = *state_;
     s.active.set_all();
-    for (NodeId f : s.facts) {
-        if (!vm::test_bit(verdicts.data(), f)) {
-            s.active.reset(f);
-        }
-    }
+    remove_failing(verdicts, s.active);
     return argu::sceptically_preferred(s.framework, s.active, opening, s.workspace) ? Role::Pro
                                                                                     : Role::Opp;
 }

@@ -11,17 +11,13 @@ namespace culture::repl {
 
 namespace {
 
-// The expanded framework restricted to a pair: verified facts that fail for it are removed.
+// The expanded framework restricted to a pair (the one omega is decided on).
 argu::Bitset active_for_pair(const SessionState& s, const model::Agent& pro,
                              const model::Agent& opp) {
     vm::VerdictEvaluator verdicts(s.culture);
     const std::vector<vm::Word> bits = verdicts.evaluate(pro.values, opp.values);
     argu::Bitset active(s.framework.size(), true);
-    for (model::NodeId n = 0; n < s.culture.nodes.size(); ++n) {
-        if (s.culture.nodes[n].form == model::Form::Fact && !vm::test_bit(bits.data(), n)) {
-            active.reset(n);
-        }
-    }
+    dialogue::remove_failing(bits, active);
     return active;
 }
 

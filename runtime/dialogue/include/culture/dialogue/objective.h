@@ -1,14 +1,24 @@
 #pragma once
-// omega, the objectively fair outcome (REFERENCE.md): under full information, remove every
-// verified fact whose verifier fails for the pair, then the proponent wins iff motion.H.pro is
-// sceptically accepted under preferred semantics (computed by culture_argu).
+// omega, the objectively fair outcome: under full information, remove every expanded argument
+// whose verifier fails for the pair (REFERENCE.md says verified facts; this project also removes
+// hypotheses whose self-check fails, which coincides with it when hypotheses always verify, as
+// in the paper's random cultures), then the proponent wins iff motion.H.pro is sceptically
+// accepted under preferred semantics (computed by culture_argu).
 
 #include "culture/dialogue/tables.h"
 
 #include <memory>
 #include <span>
 
+namespace culture::argu {
+class Bitset;
+}
+
 namespace culture::dialogue {
+
+// The pair's framework under full information: every node set in `active` whose verifier bit in
+// `verdicts` is clear is reset. Shared by omega and the REPL's pair queries.
+void remove_failing(std::span<const Word> verdicts, argu::Bitset& active);
 
 // Holds the argumentation solver's workspace: use one oracle per thread.
 class ObjectiveOracle {
