@@ -13,4 +13,5 @@ target_link_libraries(bench_dialogue PRIVATE culture_dialogue culture_random cul
 # bench_argu: the argumentation engine on the experiments' workload, the conformance frameworks
 # and an ICCMA-size framework (medians; run from the repository root).
 add_executable(bench_argu bench_argu.cpp)
-target_link_libraries(bench_argu PRIVATE culture_argu culture_random fmt::fmt culture_warnings)
+target_link_libraries(bench_argu PRIVATE culture_argu culture_dialogue culture_random fmt::fmt
+  culture_warnings)

@@ -10,8 +10,10 @@
 #include "culture/argu/grounded.h"
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
+#include "culture/dialogue/objective.h"
 #include "culture/random/random_culture.h"
 #include "culture/random/rng.h"
+#include "culture/vm/verdicts.h"
 
 #include <algorithm>
 #include <chrono>
@@ -41,23 +43,12 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// The verified fact of argument i holds for the speaker iff its value is strictly greater
-// (the generator's fact verifier `self.f_i > other.f_i`, evaluated directly here).
-void mask_for_pair(const model::Culture& c, const model::Agent& pro, const model::Agent& opp,
+// The pair's framework as omega sees it: the culture's own verifiers run by the VM, failing
+// arguments removed by the rule the dialogue runtime uses (built outside the timed loop).
+void mask_for_pair(vm::VerdictEvaluator& verdicts, const model::Agent& pro, const model::Agent& opp,
                    argu::Bitset& active) {
     active.set_all();
-    for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
-        const model::Node& node = c.nodes[id];
-        if (node.form != model::Form::Fact) {
-            continue;
-        }
-        const model::FeatureId f = c.arguments[node.argument].fact_discloses[0];
-        const model::Agent& self = node.role == model::Role::Pro ? pro : opp;
-        const model::Agent& other = node.role == model::Role::Pro ? opp : pro;
-        if (!(self.values[f] > other.values[f])) {
-            active.reset(id);
-        }
-    }
+    dialogue::remove_failing(verdicts.evaluate(pro.values, opp.values), active);
 }
 
 void bench_workload(int cultures, int agents, int repeats) {
@@ -77,10 +68,11 @@ void bench_workload(int cultures, int agents, int repeats) {
         const auto population = random::random_agents(
             inst.culture, static_cast<std::size_t>(agents), static_cast<std::uint64_t>(5000 + k));
         argu::Bitset active(inst.af.size());
+        vm::VerdictEvaluator verdicts(inst.culture);
         for (const auto& p : population) {
             for (const auto& o : population) {
                 if (&p != &o) {
-                    mask_for_pair(inst.culture, p, o, active);
+                    mask_for_pair(verdicts, p, o, active);
                     inst.masks.push_back(active);
                 }
             }
