@@ -18,6 +18,12 @@ option(CULTURE_WERROR "Treat warnings as errors" OFF)
 option(CULTURE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CULTURE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# ccache, when installed, makes rebuilds across several checkouts of the tree cheap.
+find_program(CULTURE_CCACHE ccache)
+if(CULTURE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CULTURE_CCACHE})
+endif()
+
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
