@@ -197,7 +197,7 @@ void bench_iccma(int repeats) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::filesystem::path conformance = "../shared/conformance";
+    std::filesystem::path conformance = "tests/conformance/data";
     bool quick = false;
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--quick") {

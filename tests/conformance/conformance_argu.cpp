@@ -1,8 +1,9 @@
-// Conformance of the argumentation engine against the shared data set:
+// Conformance of the argumentation engine against the data set in tests/conformance/data:
 //   ds-pr/  59 frameworks of 100 arguments with µ-toksia's DS-PR answers (answers.tsv);
 //   small/  32 frameworks of 10 arguments, every task checked against brute force.
 // Every query goes through both the hot path (acceptance.h) and the witness path (solve.h);
-// the witnesses are verified too. Prints the agreement; exits 1 unless it is 100%.
+// the witnesses are verified too. Prints the agreement; exits 1 unless it is 100%, and also when
+// a part of the data set is missing or empty (a fresh clone must run every check).
 // Usage: conformance_argu <conformance folder>
 
 #include "../unit/argu/brute_force.h"
@@ -124,16 +125,18 @@ int main(int argc, char** argv) {
     }
     const fs::path root = argv[1];
     Tally ds_pr, small;
-    if (fs::exists(root / "ds-pr" / "answers.tsv")) {
-        run_ds_pr(root / "ds-pr", ds_pr);
+    for (const fs::path& needed : {root / "ds-pr" / "answers.tsv", root / "small"}) {
+        if (!fs::exists(needed)) {
+            fmt::print(stderr, "conformance: {} is missing\n", needed.string());
+            return 1;
+        }
     }
-    if (fs::exists(root / "small")) {
-        run_small(root / "small", small);
-    }
+    run_ds_pr(root / "ds-pr", ds_pr);
+    run_small(root / "small", small);
     fmt::print("ds-pr (µ-toksia answers): {}/{} agree\n", ds_pr.agree, ds_pr.queries);
     fmt::print("small (brute force, DC/DS x CO/PR/ST): {}/{} agree\n", small.agree, small.queries);
     const bool all = ds_pr.agree == ds_pr.queries && small.agree == small.queries &&
-                     ds_pr.queries + small.queries > 0;
+                     ds_pr.queries > 0 && small.queries > 0;
     fmt::print("{}\n", all ? "conformance: 100%" : "conformance: FAILED");
     return all ? 0 : 1;
 }
