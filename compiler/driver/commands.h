@@ -30,5 +30,8 @@ void register_export(CLI::App& app, Context& ctx); // culture export
 void register_solve(CLI::App& app, Context& ctx);  // culture solve (ICCMA interface)
 void register_play(CLI::App& app, Context& ctx);   // culture play
 void register_repl(CLI::App& app, Context& ctx);   // culture repl
+void register_export_results(CLI::App& app, Context& ctx); // culture export-results
+void register_merge(CLI::App& app, Context& ctx);          // culture merge
+void register_report(CLI::App& app, Context& ctx);         // culture report
 
 } // namespace culture::driver

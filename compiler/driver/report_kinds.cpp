@@ -1,0 +1,35 @@
+#include "report_kinds.h"
+
+#include <iterator>
+
+namespace culture::driver {
+
+namespace {
+
+// One line per study kind.
+const ReportKind kKinds[] = {
+    {"none", nullptr}, // placeholder until a study kind registers (keeps the array non-empty)
+};
+
+} // namespace
+
+const ReportKind* find_report_kind(const std::string& kind) {
+    for (const ReportKind& k : kKinds) {
+        if (k.render != nullptr && kind == k.kind) {
+            return &k;
+        }
+    }
+    return nullptr;
+}
+
+std::string report_kind_names() {
+    std::string out;
+    for (const ReportKind& k : kKinds) {
+        if (k.render != nullptr) {
+            out += (out.empty() ? "" : ", ") + std::string(k.kind);
+        }
+    }
+    return out.empty() ? "none" : out;
+}
+
+} // namespace culture::driver

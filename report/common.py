@@ -1,0 +1,63 @@
+"""Helpers shared by the per-kind figure modules: CSV reading, the project's colours and
+line styles per strategy, and saving a figure as PNG and SVG."""
+import csv
+import os
+
+import matplotlib.pyplot as plt
+
+# One colour and marker per strategy, the same in every figure.
+STYLE = {
+    "random": ("#7f7f7f", "o"),
+    "min_cost": ("#1f77b4", "s"),
+    "offensive": ("#d62728", "^"),
+    "defensive": ("#2ca02c", "D"),
+    "cornering": ("#9467bd", "v"),
+    "prudent": ("#8c564b", "P"),
+    "assured": ("#e377c2", "X"),
+}
+
+
+def style(name, index=0):
+    fallback = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return STYLE.get(name, (fallback[index % len(fallback)], "o"))
+
+
+def read_csv(path):
+    """Rows of a CSV file as dicts; numbers converted where they parse."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        for key, value in row.items():
+            try:
+                row[key] = int(value)
+            except ValueError:
+                try:
+                    row[key] = float(value)
+                except ValueError:
+                    pass
+    return rows
+
+
+def by(rows, key):
+    """Groups rows by a column, keeping first-seen order."""
+    groups = {}
+    for row in rows:
+        groups.setdefault(row[key], []).append(row)
+    return groups
+
+
+def save(fig, out_dir, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=150)
+    plt.close(fig)
+
+
+def band(ax, rows, x, mean, low, high, label, index=0):
+    """A mean curve with its confidence band."""
+    colour, marker = style(label, index)
+    xs = [r[x] for r in rows]
+    ax.plot(xs, [r[mean] for r in rows], color=colour, label=label, linewidth=1.5,
+            marker=marker, markevery=max(1, len(xs) // 10), markersize=4)
+    ax.fill_between(xs, [r[low] for r in rows], [r[high] for r in rows], color=colour,
+                    alpha=0.25, linewidth=0)

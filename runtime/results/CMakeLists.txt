@@ -1,0 +1,18 @@
+# culture_results: the SQLite results store of studies (resume, merge, digest), CSV export,
+# statistics (Boost.Math) and the bridge to the plotting scripts under report/.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(Boost 1.74 REQUIRED)
+
+add_library(culture_results
+  src/store.cpp
+  src/stats.cpp
+  src/export.cpp
+  src/plot.cpp
+)
+target_include_directories(culture_results PUBLIC include)
+target_link_libraries(culture_results PRIVATE PkgConfig::SQLITE3 PkgConfig::XXHASH Boost::headers
+  fmt::fmt culture_warnings)
+target_compile_definitions(culture_results PRIVATE
+  CULTURE_REPORT_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/report")

@@ -1,0 +1,172 @@
+#include "culture/results/export.h"
+#include "culture/results/store.h"
+
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+using namespace culture::results;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& name)
+        : path(fs::temp_directory_path() /
+               ("culture_results_" + name + "_" + std::to_string(::getpid()))) {
+        fs::remove_all(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+RunInfo info(const std::string& seed = "1", const std::string& shard = "1/1") {
+    RunInfo i;
+    i.kind = "demo";
+    i.params = {{"seed", seed, false}, {"trials", "4", false}, {"shard", shard, true}};
+    i.tables = {{"rates", {"trial", "budget"}, {"wins", "losses"}}, {"totals", {"trial"}, {"n"}}};
+    return i;
+}
+
+UnitRows unit(std::int64_t t) {
+    return {t, {{t, 0, 10 * t, 1, t, 1, 10 * t + 1, 2}, {t, 100 + t}}};
+}
+
+} // namespace
+
+TEST_CASE("units are committed with their rows and listed for resume") {
+    TempDir dir("basic");
+    {
+        Store s = Store::create(dir.path, info());
+        s.add(unit(2));
+        s.add(unit(0));
+        CHECK(s.pending() == 2);
+        s.commit();
+        CHECK(s.pending() == 0);
+        CHECK(s.done_units() == std::vector<std::int64_t>{0, 2});
+        s.add(unit(3)); // never committed: lost with the process
+    }
+    Store again = Store::resume(dir.path, info());
+    CHECK(again.done_units() == std::vector<std::int64_t>{0, 2});
+    CHECK(again.rows("totals") == std::vector<std::int64_t>{0, 100, 2, 102});
+    const Store read = Store::open(dir.path);
+    CHECK(read.info().kind == "demo");
+    CHECK(read.info().params.size() == 3);
+    CHECK(read.info().tables == info().tables);
+}
+
+TEST_CASE("create refuses an existing store; resume refuses other parameters, naming them") {
+    TempDir dir("refuse");
+    { Store::create(dir.path, info()); }
+    CHECK_THROWS_WITH_AS(Store::create(dir.path, info()),
+                         doctest::Contains("already holds a results store"), StoreError);
+    RunInfo other = info("7", "2/3");
+    try {
+        Store::resume(dir.path, other);
+        FAIL("resume accepted other parameters");
+    } catch (const StoreError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("seed (stored 1, now 7)") != std::string::npos);
+        CHECK(m.find("shard (stored 1/1, now 2/3)") != std::string::npos);
+        CHECK(m.find("trials") == std::string::npos);
+    }
+    RunInfo kind = info();
+    kind.kind = "other";
+    CHECK_THROWS_AS(Store::resume(dir.path, kind), StoreError);
+    CHECK_THROWS_WITH_AS(Store::open(dir.path / "nothing"), doctest::Contains("no results store"),
+                         StoreError);
+}
+
+TEST_CASE("a file that is not a store is refused") {
+    TempDir dir("garbage");
+    fs::create_directories(dir.path);
+    std::ofstream(dir.path / kStoreFile) << "not sqlite at all, just some text";
+    CHECK_THROWS_WITH_AS(Store::open(dir.path), doctest::Contains("not a culture results store"),
+                         StoreError);
+}
+
+TEST_CASE("the digest ignores order, shard and batching; merge unites shards") {
+    TempDir a("a"), b("b"), whole("whole"), merged("merged");
+    {
+        Store s = Store::create(a.path, info("1", "1/2"));
+        s.add(unit(1));
+        s.add(unit(0));
+        s.commit();
+    }
+    {
+        Store s = Store::create(b.path, info("1", "2/2"));
+        s.add(unit(3));
+        s.commit();
+        s.add(unit(2));
+        s.commit();
+    }
+    {
+        Store s = Store::create(whole.path, info());
+        for (int t = 0; t < 4; ++t) {
+            s.add(unit(t));
+        }
+        s.commit();
+    }
+    {
+        Store m = Store::create(merged.path, info("1", "merged"));
+        CHECK(m.merge_from(a.path) == 2);
+        CHECK(m.merge_from(b.path) == 2);
+        CHECK(m.merge_from(b.path) == 0); // already there
+    }
+    CHECK(Store::open(merged.path).content_digest() == Store::open(whole.path).content_digest());
+    CHECK(Store::open(a.path).content_digest() != Store::open(whole.path).content_digest());
+
+    TempDir c("c");
+    { Store::create(c.path, info("9")); }
+    Store m = Store::resume(merged.path, info("1", "merged"));
+    CHECK_THROWS_WITH_AS(m.merge_from(c.path), doctest::Contains("seed (1 vs 9)"), StoreError);
+}
+
+TEST_CASE("a full disk stops the batch with a clear error and keeps what was committed") {
+    TempDir dir("full");
+    StoreOptions tiny;
+    tiny.max_pages = 12;
+    Store s = Store::create(dir.path, info(), tiny);
+    s.add(unit(0));
+    s.commit();
+    bool failed = false;
+    for (std::int64_t t = 1; t < 5000 && !failed; t += 200) {
+        for (std::int64_t k = t; k < t + 200; ++k) {
+            s.add(unit(k));
+        }
+        try {
+            s.commit();
+        } catch (const StoreError& e) {
+            failed = true;
+            CHECK(std::string(e.what()).find("disk is full") != std::string::npos);
+        }
+    }
+    REQUIRE(failed);
+    const std::vector<std::int64_t> kept = Store::open(dir.path).done_units();
+    CHECK(!kept.empty());
+    CHECK(kept.front() == 0);
+    // Whole batches only: the count of units is 1 + a multiple of 200.
+    CHECK(kept.size() % 200 == 1);
+    CHECK(Store::open(dir.path).rows("totals").size() == 2 * kept.size());
+}
+
+TEST_CASE("CSV export") {
+    TempDir dir("csv");
+    {
+        Store s = Store::create(dir.path, info());
+        s.add(unit(1));
+        s.commit();
+    }
+    const Store s = Store::open(dir.path);
+    export_csv(s, "rates", dir.path / "rates.csv");
+    std::ifstream in(dir.path / "rates.csv");
+    std::string text, line;
+    while (std::getline(in, line)) {
+        text += line + "\n";
+    }
+    CHECK(text == "trial,budget,wins,losses\n1,0,10,1\n1,1,11,2\n");
+    CHECK_THROWS_WITH_AS(export_csv(s, "nope", dir.path / "x.csv"),
+                         doctest::Contains("tables: rates, totals"), StoreError);
+}
