@@ -11,6 +11,7 @@ add_library(culture_argu
   src/encoding.cpp
   src/framework.cpp
   src/grounded.cpp
+  src/ideal.cpp
   src/line_reader.cpp
   src/read.cpp
   src/residual.cpp

@@ -91,23 +91,29 @@ void run_small(const fs::path& dir, Tally& tally) {
         const ReadResult& read = load(entry.path());
         const Framework& af = read.framework;
         const BruteForce bf(af);
-        const std::vector<culture::argu::testing::Set>* ext[] = {&bf.complete, &bf.preferred,
-                                                                 &bf.stable};
-        const Semantics sem[] = {Semantics::Complete, Semantics::Preferred, Semantics::Stable};
+        const std::vector<culture::argu::testing::Set> ideal{bf.ideal};
+        const std::pair<Semantics, const std::vector<culture::argu::testing::Set>*> sems[] = {
+            {Semantics::Admissible, &bf.admissible},
+            {Semantics::Complete, &bf.complete},
+            {Semantics::Preferred, &bf.preferred},
+            {Semantics::Stable, &bf.stable},
+            {Semantics::SemiStable, &bf.semi_stable},
+            {Semantics::Stage, &bf.stage},
+            {Semantics::Ideal, &ideal}};
         for (NodeId q = 0; q < af.size(); ++q) {
-            for (int s = 0; s < 3; ++s) {
+            for (const auto& [sem, exts] : sems) {
                 for (Mode mode : {Mode::Credulous, Mode::Sceptical}) {
-                    const bool expected = mode == Mode::Credulous ? BruteForce::in_some(*ext[s], q)
-                                                                  : BruteForce::in_all(*ext[s], q);
-                    const Decision d = decide(af, Task{mode, sem[s]}, q);
+                    const bool expected = mode == Mode::Credulous ? BruteForce::in_some(*exts, q)
+                                                                  : BruteForce::in_all(*exts, q);
+                    const Decision d = decide(af, Task{mode, sem}, q);
                     bool ok = d.accepted == expected;
                     if (d.witness) {
                         const Bitset w = to_bitset(af, *d.witness);
-                        ok = ok && is_extension(af, sem[s], w) &&
+                        ok = ok && is_extension(af, sem, w) &&
                              w.test(q) == (mode == Mode::Credulous);
                     }
                     tally.record(ok, fmt::format("small {} {} {}", entry.path().filename().string(),
-                                                 read.names[q], task_name(Task{mode, sem[s]})));
+                                                 read.names[q], task_name(Task{mode, sem})));
                 }
             }
             tally.record(sceptically_preferred(af, q, ws) == BruteForce::in_all(bf.preferred, q),
@@ -134,7 +140,8 @@ int main(int argc, char** argv) {
     run_ds_pr(root / "ds-pr", ds_pr);
     run_small(root / "small", small);
     fmt::print("ds-pr (µ-toksia answers): {}/{} agree\n", ds_pr.agree, ds_pr.queries);
-    fmt::print("small (brute force, DC/DS x CO/PR/ST): {}/{} agree\n", small.agree, small.queries);
+    fmt::print("small (brute force, DC/DS x AD/CO/PR/ST/SST/STG/ID): {}/{} agree\n", small.agree,
+               small.queries);
     const bool all = ds_pr.agree == ds_pr.queries && small.agree == small.queries &&
                      ds_pr.queries > 0 && small.queries > 0;
     fmt::print("{}\n", all ? "conformance: 100%" : "conformance: FAILED");

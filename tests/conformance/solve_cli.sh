@@ -30,7 +30,7 @@ cp "$DIR/t.apx" "$DIR/t.txt"
 
 expect info 0 "culture 0.1.0
 The culture project (argumentation engine: grounded propagation, directional restriction, CEGAR over CaDiCaL)" "" --
-expect problems 0 "[DC-CO,DC-PR,DC-ST,DC-GR,DS-CO,DS-PR,DS-ST,DS-GR,SE-CO,SE-PR,SE-ST,SE-GR,EE-CO,EE-PR,EE-ST,EE-GR]" "" -- --problems
+expect problems 0 "[DC-AD,DC-CO,DC-PR,DC-ST,DC-SST,DC-STG,DC-ID,DC-GR,DS-AD,DS-CO,DS-PR,DS-ST,DS-SST,DS-STG,DS-ID,DS-GR,SE-AD,SE-CO,SE-PR,SE-ST,SE-SST,SE-STG,SE-ID,SE-GR,EE-CO,EE-PR,EE-ST,EE-GR]" "" -- --problems
 expect formats 0 "[i23,apx,tgf]" "" -- --formats
 expect ds-pr-no 0 "NO
 w 2" "" -- -p DS-PR -f "$DIR/t.af" -a 3
@@ -43,6 +43,22 @@ w a c" "" -- -p DC-ST -f "$DIR/t.txt" -fo apx -a c
 expect se-gr-empty 0 "w" "" -- -p SE-GR -f "$DIR/t.af"
 expect ee-st 0 "w 1 3
 w 2" "" -- -p EE-ST -f "$DIR/t.af"
+# 1 <-> 2, 2 -> 3, and 3 attacks itself: the range of {1} is {1, 2}, {2} is stable (it attacks
+# 1 and 3), so {2} is the one semi-stable and stage extension; the ideal extension is empty.
+printf 'p af 3\n1 2\n2 1\n2 3\n3 3\n' > "$DIR/s.af"
+expect ds-sst 0 "YES" "" -- -p DS-SST -f "$DIR/s.af" -a 2
+expect dc-sst-no 0 "NO" "" -- -p DC-SST -f "$DIR/s.af" -a 1
+expect se-stg 0 "w 2" "" -- -p SE-STG -f "$DIR/s.af" --check
+expect dc-pr-1 0 "YES
+w 1" "" -- -p DC-PR -f "$DIR/s.af" -a 1 --check
+expect ds-id 0 "NO
+w" "" -- -p DS-ID -f "$DIR/s.af" -a 2 --check
+expect se-id 0 "w" "" -- -p SE-ID -f "$DIR/s.af"
+expect ds-ad 0 "NO
+w" "" -- -p DS-AD -f "$DIR/t.af" -a 1 --check
+expect dc-ad 0 "YES
+w 1 3" "" -- -p DC-AD -f "$DIR/t.af" -a 3 --check
+expect ee-unsupported 2 "" "unknown problem" -- -p EE-SST -f "$DIR/t.af"
 expect check 0 "NO
 w 2" "c check: witness verified" -- -p DS-PR -f "$DIR/t.af" -a 3 --check
 

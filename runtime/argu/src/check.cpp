@@ -115,8 +115,76 @@ bool is_preferred(const Framework& af, const Bitset& set) {
     return !search.find(assumptions).has_value();
 }
 
+namespace {
+
+// No extension of `base` has a range strictly larger than the range of `set`.
+bool range_is_maximal(const Framework& af, Base base, const Bitset& set) {
+    const Bitset attacked = attacked_by(af, set);
+    CompleteSearch search(af, base, true);
+    std::vector<int> assumptions, outside;
+    for (NodeId x = 0; x < af.size(); ++x) {
+        if (set.test(x) || attacked.test(x)) {
+            assumptions.push_back(search.vars().range(x));
+        } else {
+            outside.push_back(search.vars().range(x));
+        }
+    }
+    if (outside.empty()) {
+        return true; // the range is everything
+    }
+    search.sat().add_clause(outside);
+    return !search.find(assumptions).has_value();
+}
+
+} // namespace
+
+bool is_semi_stable(const Framework& af, const Bitset& set) {
+    return is_complete(af, set) && range_is_maximal(af, Base::Complete, set);
+}
+
+bool is_stage(const Framework& af, const Bitset& set) {
+    return set.size() == af.size() && is_conflict_free(af, set) &&
+           range_is_maximal(af, Base::ConflictFree, set);
+}
+
+bool is_ideal(const Framework& af, const Bitset& set) {
+    if (!is_admissible(af, set)) {
+        return false;
+    }
+    // Arguments out in some complete labelling, one question each.
+    Bitset safe(af.size(), true);
+    for (NodeId x = 0; x < af.size(); ++x) {
+        CompleteSearch search(af);
+        const int out = search.vars().out(x);
+        if (search.find(std::span(&out, 1))) {
+            safe.reset(x);
+        }
+    }
+    // The largest admissible subset of the safe arguments, by dropping until nothing changes.
+    Bitset largest = safe;
+    for (bool changed = true; changed;) {
+        changed = false;
+        const Bitset attacked = attacked_by(af, largest);
+        for (NodeId x = 0; x < af.size(); ++x) {
+            if (largest.test(x) && (attacked.test(x) || !defended(af, attacked, x))) {
+                largest.reset(x);
+                changed = true;
+            }
+        }
+    }
+    return set == largest;
+}
+
 bool is_extension(const Framework& af, Semantics semantics, const Bitset& set) {
     switch (semantics) {
+    case Semantics::Admissible:
+        return is_admissible(af, set);
+    case Semantics::SemiStable:
+        return is_semi_stable(af, set);
+    case Semantics::Stage:
+        return is_stage(af, set);
+    case Semantics::Ideal:
+        return is_ideal(af, set);
     case Semantics::Complete:
         return is_complete(af, set);
     case Semantics::Preferred:

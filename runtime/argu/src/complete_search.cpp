@@ -4,11 +4,88 @@
 
 namespace culture::argu {
 
-CompleteSearch::CompleteSearch(const Framework& af, bool stable)
-    : af_(af), vars_(encode_complete(af, sat_)), member_(af.size(), 0) {
-    if (stable) {
+CompleteSearch::CompleteSearch(const Framework& af, Base base, bool with_range)
+    : af_(af), vars_(base == Base::ConflictFree ? encode_conflict_free(af, sat_)
+                                                : encode_complete(af, sat_)),
+      member_(af.size(), 0) {
+    if (base == Base::Stable) {
         add_stable_clauses(af, vars_, sat_);
     }
+    if (with_range) {
+        add_range_clauses(af, vars_, sat_);
+    }
+}
+
+std::vector<int> CompleteSearch::all_in_range() const {
+    std::vector<int> lits;
+    for (NodeId x = 0; x < af_.size(); ++x) {
+        lits.push_back(vars_.range(x));
+    }
+    return lits;
+}
+
+std::optional<InSet> CompleteSearch::maximal(int target, Objective objective) {
+    const int selector = sat_.new_var();
+    std::vector<int> assumptions, clause;
+    std::vector<char> in_objective(af_.size(), 0); // the candidate's objective set
+    InSet candidate;
+    auto record = [&] {
+        candidate = model_in_set(af_, vars_, sat_);
+        for (NodeId x = 0; x < af_.size(); ++x) {
+            in_objective[x] = sat_.value(objective_var(x, objective)) ? 1 : 0;
+        }
+    };
+    // The selector, the target if asked, and the candidate's objective set.
+    auto assume_candidate = [&](bool with_target) {
+        assumptions.assign(1, selector);
+        if (with_target && target != 0) {
+            assumptions.push_back(target);
+        }
+        for (NodeId x = 0; x < af_.size(); ++x) {
+            if (in_objective[x]) {
+                assumptions.push_back(objective_var(x, objective));
+            }
+        }
+    };
+    // "Some objective variable outside the candidate's set", under the selector. It rules out
+    // the objective subsets of a set that is not maximal, which no later candidate needs.
+    auto rule_out_candidate = [&] {
+        clause.assign(1, -selector);
+        for (NodeId x = 0; x < af_.size(); ++x) {
+            if (!in_objective[x]) {
+                clause.push_back(objective_var(x, objective));
+            }
+        }
+        sat_.add_clause(clause);
+    };
+    std::optional<InSet> result;
+    for (;;) {
+        assumptions.assign(1, selector);
+        if (target != 0) {
+            assumptions.push_back(target);
+        }
+        if (!sat_.solve(assumptions)) {
+            break; // every extension with the target lies under a larger one without it
+        }
+        record();
+        // Grow while keeping the target.
+        for (;;) {
+            rule_out_candidate();
+            assume_candidate(true);
+            if (!sat_.solve(assumptions)) {
+                break;
+            }
+            record();
+        }
+        // Maximal with the target; is any extension at all strictly larger?
+        assume_candidate(false);
+        if (!sat_.solve(assumptions)) {
+            result = std::move(candidate);
+            break;
+        }
+    }
+    sat_.add_clause({-selector});
+    return result;
 }
 
 std::optional<InSet> CompleteSearch::find(std::span<const int> assumptions) {

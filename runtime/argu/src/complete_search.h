@@ -15,14 +15,20 @@ namespace culture::argu {
 
 using InSet = std::vector<NodeId>; // ascending
 
+// What a maximal search maximises: the in-set (preferred) or the range (semi-stable, stage).
+enum class Objective : std::uint8_t { In, Range };
+
 class CompleteSearch {
   public:
-    explicit CompleteSearch(const Framework& af, bool stable = false);
+    // Searches the labellings of `base`; `with_range` adds the range variables (needed by
+    // maximal(.., Objective::Range) and all_in_range()).
+    explicit CompleteSearch(const Framework& af, Base base = Base::Complete,
+                            bool with_range = false);
 
     const LabellingVars& vars() const { return vars_; }
     SatSolver& sat() { return sat_; }
 
-    // A complete (stable, if so built) extension satisfying the assumptions, or nullopt.
+    // An extension of the base satisfying the assumptions, or nullopt.
     std::optional<InSet> find(std::span<const int> assumptions = {});
 
     // A complete extension strictly containing `set` and satisfying the assumptions.
@@ -37,7 +43,21 @@ class CompleteSearch {
     static constexpr NodeId kNone = ~NodeId{0};
     void forbid_subsets_of(const InSet& set, NodeId except = kNone);
 
+    // An extension satisfying `target` (a literal, 0 for none) whose objective set is maximal
+    // among all extensions of the base, or nullopt when none satisfies it: µ-toksia's CEGAR.
+    // Find a candidate with the target, grow its objective set while keeping the target, then
+    // ask for any strictly larger one; the clauses that rule out what was seen are switched on
+    // by a fresh selector and retired at the end, so the search can be reused.
+    std::optional<InSet> maximal(int target, Objective objective);
+
+    // The assumptions "every argument is in the range" (a stable labelling), for find().
+    std::vector<int> all_in_range() const;
+
   private:
+    int objective_var(NodeId x, Objective objective) const {
+        return objective == Objective::In ? vars_.in(x) : vars_.range(x);
+    }
+
     const Framework& af_;
     SatSolver sat_;
     LabellingVars vars_;

@@ -6,6 +6,8 @@
 #include "residual.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace culture::argu {
 
@@ -18,10 +20,10 @@ struct WholeSearch {
     Extension grounded;
     std::unique_ptr<CompleteSearch> search;
 
-    WholeSearch(const Framework& af, bool stable) {
+    WholeSearch(const Framework& af, Base base, bool with_range = false) {
         grounded_labelling(af, ws);
         grounded = ws.in.to_vector();
-        search = std::make_unique<CompleteSearch>(af, stable);
+        search = std::make_unique<CompleteSearch>(af, base, with_range);
         for (NodeId x = 0; x < af.size(); ++x) {
             if (ws.in.test(x)) {
                 search->sat().add_clause({search->vars().in(x)});
@@ -66,7 +68,7 @@ Decision decide_credulous_admissible(const Framework& af, Semantics semantics, N
             return no();
         }
     }
-    WholeSearch whole(af, false);
+    WholeSearch whole(af, Base::Complete);
     const int with_query = whole.search->vars().in(query);
     std::optional<InSet> witness = whole.search->find(std::span(&with_query, 1));
     if (semantics == Semantics::Preferred) {
@@ -105,12 +107,12 @@ Decision decide_sceptical_preferred(const Framework& af, NodeId query) {
     }
     // Any preferred superset of grounded + the local extension keeps the query out
     // (directionality), so growing on the whole framework gives the witness.
-    WholeSearch whole(af, false);
+    WholeSearch whole(af, Base::Complete);
     return no(whole.search->grow(std::move(start)));
 }
 
 Decision decide_stable(const Framework& af, Mode mode, NodeId query) {
-    WholeSearch whole(af, true);
+    WholeSearch whole(af, Base::Stable);
     const int lit = whole.search->vars().in(query);
     if (mode == Mode::Credulous) {
         std::optional<InSet> e = whole.search->find(std::span(&lit, 1));
@@ -121,12 +123,61 @@ Decision decide_stable(const Framework& af, Mode mode, NodeId query) {
     return e ? no(std::move(e)) : yes();
 }
 
+// Semi-stable (base Complete) and stage (base ConflictFree): the extensions whose range is
+// maximal. When a stable extension exists they are exactly the stable ones (a stable
+// extension's range is everything), which one call settles; otherwise µ-toksia's CEGAR.
+Decision decide_range_maximal(const Framework& af, Base base, Mode mode, NodeId query) {
+    CompleteSearch search(af, base, true);
+    const int lit = mode == Mode::Credulous ? search.vars().in(query) : -search.vars().in(query);
+    std::optional<InSet> e;
+    std::vector<int> stable = search.all_in_range();
+    if (search.find(stable)) {
+        stable.push_back(lit);
+        e = search.find(stable);
+    } else {
+        e = search.maximal(lit, Objective::Range);
+    }
+    if (mode == Mode::Credulous) {
+        return e ? yes(std::move(e)) : no();
+    }
+    return e ? no(std::move(e)) : yes();
+}
+
+std::optional<Extension> some_range_maximal(const Framework& af, Base base) {
+    CompleteSearch search(af, base, true);
+    if (std::optional<InSet> stable = search.find(search.all_in_range())) {
+        return stable;
+    }
+    return search.maximal(0, Objective::Range);
+}
+
+Decision decide_ideal(const Framework& af, Mode mode, NodeId query) {
+    Extension ideal = ideal_extension(af);
+    const bool in = std::binary_search(ideal.begin(), ideal.end(), query);
+    // The ideal extension is unique: it is the witness both ways.
+    if (mode == Mode::Credulous) {
+        return in ? yes(std::move(ideal)) : no();
+    }
+    return in ? yes() : no(std::move(ideal));
+}
+
 } // namespace
 
 Decision decide(const Framework& af, Task task, NodeId query) {
     switch (task.semantics) {
     case Semantics::Grounded:
         return decide_grounded(af, task.mode, query);
+    case Semantics::Admissible:
+        if (task.mode == Mode::Sceptical) {
+            return no(Extension{}); // the empty set is admissible and contains nothing
+        }
+        return decide_credulous_admissible(af, Semantics::Complete, query);
+    case Semantics::SemiStable:
+        return decide_range_maximal(af, Base::Complete, task.mode, query);
+    case Semantics::Stage:
+        return decide_range_maximal(af, Base::ConflictFree, task.mode, query);
+    case Semantics::Ideal:
+        return decide_ideal(af, task.mode, query);
     case Semantics::Complete:
         if (task.mode == Mode::Sceptical) {
             return decide_grounded(af, task.mode, query); // DS-CO: the grounded extension
@@ -145,6 +196,13 @@ Decision decide(const Framework& af, Task task, NodeId query) {
 
 std::optional<Extension> some_extension(const Framework& af, Semantics semantics) {
     switch (semantics) {
+    case Semantics::SemiStable:
+        return some_range_maximal(af, Base::Complete);
+    case Semantics::Stage:
+        return some_range_maximal(af, Base::ConflictFree);
+    case Semantics::Ideal:
+        return ideal_extension(af);
+    case Semantics::Admissible:
     case Semantics::Grounded:
     case Semantics::Complete: {
         Workspace ws;
@@ -152,11 +210,11 @@ std::optional<Extension> some_extension(const Framework& af, Semantics semantics
         return ws.in.to_vector();
     }
     case Semantics::Preferred: {
-        WholeSearch whole(af, false);
+        WholeSearch whole(af, Base::Complete);
         return whole.search->grow(whole.grounded);
     }
     case Semantics::Stable: {
-        WholeSearch whole(af, true);
+        WholeSearch whole(af, Base::Stable);
         return whole.search->find();
     }
     }
@@ -165,11 +223,15 @@ std::optional<Extension> some_extension(const Framework& af, Semantics semantics
 
 std::size_t each_extension(const Framework& af, Semantics semantics,
                            const std::function<bool(const Extension&)>& visit) {
+    if (!is_supported(Task{Mode::EveryExtension, semantics})) {
+        throw std::invalid_argument("no enumeration for EE-" +
+                                    std::string(semantics_name(semantics)));
+    }
     if (semantics == Semantics::Grounded) {
         visit(*some_extension(af, semantics));
         return 1;
     }
-    WholeSearch whole(af, semantics == Semantics::Stable);
+    WholeSearch whole(af, semantics == Semantics::Stable ? Base::Stable : Base::Complete);
     CompleteSearch& search = *whole.search;
     std::size_t count = 0;
     std::vector<int> clause;

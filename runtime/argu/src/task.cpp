@@ -1,5 +1,6 @@
 #include "culture/argu/task.h"
 
+#include <algorithm>
 #include <array>
 
 namespace culture::argu {
@@ -12,35 +13,51 @@ constexpr std::array<std::pair<std::string_view, Mode>, 4> kModes{{
     {"SE", Mode::SomeExtension},
     {"EE", Mode::EveryExtension},
 }};
-constexpr std::array<std::pair<std::string_view, Semantics>, 4> kSemantics{{
+constexpr std::array<std::pair<std::string_view, Semantics>, 8> kSemantics{{
+    {"AD", Semantics::Admissible},
     {"CO", Semantics::Complete},
     {"PR", Semantics::Preferred},
     {"ST", Semantics::Stable},
+    {"SST", Semantics::SemiStable},
+    {"STG", Semantics::Stage},
+    {"ID", Semantics::Ideal},
     {"GR", Semantics::Grounded},
 }};
+
+// Enumeration is offered where the engine has a dedicated procedure.
+bool enumerable(Semantics s) {
+    return s == Semantics::Complete || s == Semantics::Preferred || s == Semantics::Stable ||
+           s == Semantics::Grounded;
+}
 
 } // namespace
 
 std::optional<Task> parse_task(std::string_view name) {
-    if (name.size() != 5 || name[2] != '-') {
+    const std::size_t dash = name.find('-');
+    if (dash == std::string_view::npos) {
         return std::nullopt;
     }
-    std::optional<Mode> mode;
-    std::optional<Semantics> semantics;
-    for (auto [text, m] : kModes) {
-        if (name.substr(0, 2) == text) {
-            mode = m;
-        }
+    const auto mode = std::find_if(kModes.begin(), kModes.end(),
+                                   [&](const auto& m) { return m.first == name.substr(0, dash); });
+    const auto sem = std::find_if(kSemantics.begin(), kSemantics.end(),
+                                  [&](const auto& s) { return s.first == name.substr(dash + 1); });
+    if (mode == kModes.end() || sem == kSemantics.end()) {
+        return std::nullopt;
     }
+    const Task task{mode->second, sem->second};
+    if (!is_supported(task)) {
+        return std::nullopt;
+    }
+    return task;
+}
+
+std::string_view semantics_name(Semantics semantics) {
     for (auto [text, s] : kSemantics) {
-        if (name.substr(3) == text) {
-            semantics = s;
+        if (s == semantics) {
+            return text;
         }
     }
-    if (!mode || !semantics) {
-        return std::nullopt;
-    }
-    return Task{*mode, *semantics};
+    return "?";
 }
 
 std::string task_name(Task task) {
@@ -51,19 +68,21 @@ std::string task_name(Task task) {
         }
     }
     out += '-';
-    for (auto [text, s] : kSemantics) {
-        if (s == task.semantics) {
-            out += text;
-        }
-    }
+    out += semantics_name(task.semantics);
     return out;
+}
+
+bool is_supported(Task task) {
+    return task.mode != Mode::EveryExtension || enumerable(task.semantics);
 }
 
 std::vector<Task> supported_tasks() {
     std::vector<Task> out;
     for (auto [mtext, m] : kModes) {
         for (auto [stext, s] : kSemantics) {
-            out.push_back({m, s});
+            if (is_supported({m, s})) {
+                out.push_back({m, s});
+            }
         }
     }
     return out;

@@ -17,8 +17,8 @@ struct BruteForce {
     std::uint32_t n = 0;
     std::vector<Set> attackers; // attackers[x]: who attacks x
     std::vector<Set> targets;   // targets[x]: whom x attacks
-    std::vector<Set> complete, preferred, stable;
-    Set grounded = 0;
+    std::vector<Set> admissible, complete, preferred, stable, semi_stable, stage;
+    Set grounded = 0, ideal = 0;
 
     explicit BruteForce(const Framework& af) : n(af.size()), attackers(n, 0), targets(n, 0) {
         for (NodeId x = 0; x < n; ++x) {
@@ -27,8 +27,11 @@ struct BruteForce {
                 attackers[t] |= Set{1} << x;
             }
         }
-        std::vector<Set> admissible;
+        std::vector<Set> conflict_free;
         for (Set s = 0; s < (Set{1} << n); ++s) {
+            if (is_conflict_free(s)) {
+                conflict_free.push_back(s);
+            }
             if (!is_admissible(s)) {
                 continue;
             }
@@ -52,6 +55,36 @@ struct BruteForce {
         for (Set s : complete) {
             grounded &= s;
         }
+        semi_stable = range_maximal(complete);
+        stage = range_maximal(conflict_free);
+        // The largest admissible set inside every preferred extension (admissible sets are
+        // closed under union within it, so the union of all such sets).
+        Set in_all_preferred = full();
+        for (Set s : preferred) {
+            in_all_preferred &= s;
+        }
+        for (Set s : admissible) {
+            if ((s & in_all_preferred) == s) {
+                ideal |= s;
+            }
+        }
+    }
+
+    Set range(Set s) const { return s | attacked(s); }
+    // The members of `sets` whose range no other member's range strictly contains.
+    std::vector<Set> range_maximal(const std::vector<Set>& sets) const {
+        std::vector<Set> out;
+        for (Set s : sets) {
+            const Set r = range(s);
+            const bool maximal = std::none_of(sets.begin(), sets.end(), [&](Set t) {
+                const Set rt = range(t);
+                return rt != r && (rt & r) == r;
+            });
+            if (maximal) {
+                out.push_back(s);
+            }
+        }
+        return out;
     }
 
     Set full() const { return n == 32 ? ~Set{0} : (Set{1} << n) - 1; }

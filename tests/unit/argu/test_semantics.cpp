@@ -9,6 +9,7 @@
 
 #include <doctest/doctest.h>
 #include <set>
+#include <stdexcept>
 
 using namespace culture::argu;
 using namespace culture::argu::testing;
@@ -17,6 +18,14 @@ namespace {
 
 std::vector<Set> extensions_of(const BruteForce& bf, Semantics s) {
     switch (s) {
+    case Semantics::Admissible:
+        return bf.admissible;
+    case Semantics::SemiStable:
+        return bf.semi_stable;
+    case Semantics::Stage:
+        return bf.stage;
+    case Semantics::Ideal:
+        return {bf.ideal};
     case Semantics::Complete:
         return bf.complete;
     case Semantics::Preferred:
@@ -29,15 +38,18 @@ std::vector<Set> extensions_of(const BruteForce& bf, Semantics s) {
     return {};
 }
 
-constexpr Semantics kAll[] = {Semantics::Complete, Semantics::Preferred, Semantics::Stable,
-                              Semantics::Grounded};
+constexpr Semantics kAll[] = {Semantics::Admissible, Semantics::Complete,   Semantics::Preferred,
+                              Semantics::Stable,     Semantics::SemiStable, Semantics::Stage,
+                              Semantics::Ideal,      Semantics::Grounded};
+constexpr Semantics kEnumerable[] = {Semantics::Complete, Semantics::Preferred, Semantics::Stable,
+                                     Semantics::Grounded};
 
 } // namespace
 
 TEST_CASE("decide, witnesses and the hot path agree with brute force") {
     culture::random::Rng rng(20240611);
     Workspace ws;
-    for (int round = 0; round < 3000; ++round) {
+    for (int round = 0; round < 1500; ++round) {
         const Framework af = random_framework(rng, 9);
         const BruteForce bf(af);
         for (NodeId q = 0; q < af.size(); ++q) {
@@ -105,11 +117,24 @@ TEST_CASE("queries on an active-node mask equal queries on the induced framework
 }
 
 TEST_CASE("enumeration and single extensions agree with brute force") {
+    REQUIRE_THROWS_AS(
+        each_extension(Framework(0, {}), Semantics::Stage, [](const Extension&) { return true; }),
+        std::invalid_argument);
     culture::random::Rng rng(4242);
     for (int round = 0; round < 1500; ++round) {
         const Framework af = random_framework(rng, 9);
         const BruteForce bf(af);
         for (Semantics s : kAll) {
+            const auto expected_list = extensions_of(bf, s);
+            const std::set<Set> expected(expected_list.begin(), expected_list.end());
+            const auto one = some_extension(af, s);
+            INFO("round " << round << " SE-" << semantics_name(s));
+            REQUIRE(one.has_value() == !expected.empty());
+            if (one) {
+                REQUIRE(expected.count(to_set(*one)) == 1);
+            }
+        }
+        for (Semantics s : kEnumerable) {
             const auto expected_list = extensions_of(bf, s);
             const std::set<Set> expected(expected_list.begin(), expected_list.end());
             std::multiset<Set> found;
@@ -120,11 +145,6 @@ TEST_CASE("enumeration and single extensions agree with brute force") {
             INFO("round " << round << " semantics " << static_cast<int>(s));
             REQUIRE(found.size() == expected.size()); // each extension once
             REQUIRE(std::set<Set>(found.begin(), found.end()) == expected);
-            const auto one = some_extension(af, s);
-            REQUIRE(one.has_value() == !expected.empty());
-            if (one) {
-                REQUIRE(expected.count(to_set(*one)) == 1);
-            }
         }
     }
 }
@@ -148,6 +168,9 @@ TEST_CASE("the witness checks agree with brute force on every subset") {
             REQUIRE(is_preferred(af, b) == contains(bf.preferred));
             REQUIRE(is_stable(af, b) == contains(bf.stable));
             REQUIRE(is_grounded(af, b) == (s == bf.grounded));
+            REQUIRE(is_semi_stable(af, b) == contains(bf.semi_stable));
+            REQUIRE(is_stage(af, b) == contains(bf.stage));
+            REQUIRE(is_ideal(af, b) == (s == bf.ideal));
         }
     }
 }

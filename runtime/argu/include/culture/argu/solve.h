@@ -28,8 +28,12 @@ Decision decide(const Framework& af, Task task, NodeId query);
 // SE-*: one extension, or nullopt when there is none (only possible for stable).
 std::optional<Extension> some_extension(const Framework& af, Semantics semantics);
 
-// EE-*: calls `visit` on every extension (each once, in no promised order) until it returns
-// false. Returns the number visited.
+// The ideal extension: the largest admissible set contained in every preferred extension.
+Extension ideal_extension(const Framework& af);
+
+// EE-* (CO, PR, ST, GR; see is_supported): calls `visit` on every extension (each once, in no
+// promised order) until it returns false. Returns the number visited. Throws std::invalid_argument
+// for other semantics.
 std::size_t each_extension(const Framework& af, Semantics semantics,
                            const std::function<bool(const Extension&)>& visit);
 
