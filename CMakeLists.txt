@@ -5,6 +5,7 @@ project(culture VERSION 0.1.0 LANGUAGES CXX)
 #
 #   culture (driver) ──> compiler libs ──> culture_grammar (ANTLR, generated)
 #          │                   └─────────> culture_model
+#          ├──────────> culture_sim   ──> runtime libs (the boat simulator)
 #          └──────────> runtime libs  ──> culture_model
 #
 # The runtime never links the compiler: it loads compiled cultures (.cbin).
@@ -59,6 +60,7 @@ set(CULTURE_STDLIB_DIR "${CMAKE_SOURCE_DIR}/stdlib")
 enable_testing()
 
 add_subdirectory(runtime)
+add_subdirectory(sim)
 add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(tests)

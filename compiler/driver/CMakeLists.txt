@@ -20,3 +20,6 @@ target_link_libraries(culture PRIVATE culture_repl culture_explain culture_dialo
 # Results stores of studies: export-results, merge, report (dispatch on the study kind).
 target_sources(culture PRIVATE cmd_results.cpp report_kinds.cpp)
 target_link_libraries(culture PRIVATE culture_results)
+# `culture sim`: the boat simulator.
+target_sources(culture PRIVATE cmd_sim.cpp)
+target_link_libraries(culture PRIVATE culture_sim)

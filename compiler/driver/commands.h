@@ -33,5 +33,6 @@ void register_repl(CLI::App& app, Context& ctx);   // culture repl
 void register_export_results(CLI::App& app, Context& ctx); // culture export-results
 void register_merge(CLI::App& app, Context& ctx);          // culture merge
 void register_report(CLI::App& app, Context& ctx);         // culture report
+void register_sim(CLI::App& app, Context& ctx);            // culture sim (the boat simulator)
 
 } // namespace culture::driver

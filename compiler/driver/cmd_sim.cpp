@@ -1,0 +1,161 @@
+// `culture sim FILE ...`: the speedboat simulator (sim/README.md). One trial with a summary, an
+// SVG of its trajectories and an HTML replay; or, with --trials, a study of many trials per
+// strategy into a results folder that `culture report` turns into figures.
+//
+// A culture without a motion or a population is refused (exit 1, saying what is missing); bad
+// options exit 2.
+
+#include "commands.h"
+#include "culture/sim/negotiate.h"
+#include "culture/sim/replay.h"
+#include "culture/sim/scenario.h"
+#include "culture/sim/svg.h"
+#include "culture/sim/trial.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <memory>
+
+namespace culture::driver {
+
+namespace {
+
+struct SimOptions {
+    std::string file;
+    std::uint64_t seed = 1;
+    std::uint64_t trial = 0;
+    std::string strategy = "defensive";
+    std::int32_t budget = 0; // 0: the culture's `budget`
+    std::string html, svg;
+};
+
+struct UsageError {
+    std::string message;
+};
+
+// Writes `text` to `path`, or says why it could not.
+bool write_file(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+        fmt::print(stderr, "culture sim: error: cannot write '{}'\n", path);
+        return false;
+    }
+    return true;
+}
+
+double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics::*field) {
+    double sum = 0.0;
+    for (const sim::BoatMetrics& b : boats) {
+        sum += b.*field;
+    }
+    return boats.empty() ? 0.0 : sum / static_cast<double>(boats.size());
+}
+
+int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_t budget) {
+    const sim::SimParams params;
+    sim::Negotiator negotiator(culture, opt.strategy, budget);
+    const sim::Scenario scenario =
+        sim::head_on_parade(params.scenario, sim::trial_seed(opt.seed, opt.trial, 0));
+    const auto count = static_cast<std::uint32_t>(scenario.boats.size());
+    const std::vector<model::Agent> boats = negotiator.draw_boats(opt.seed, opt.trial, count);
+    sim::Negotiator::Worker worker(negotiator);
+    const sim::Verdicts verdicts = negotiator.negotiate(boats, opt.seed, opt.trial, worker);
+    auto workspace = std::make_unique<sim::TrialWorkspace>();
+    const sim::TrialResult result = sim::evaluate_trial(scenario, verdicts, params, *workspace);
+
+    fmt::print("trial {} (seed {}): {} boats, strategy {}, budget {} per boat (2g = {})\n",
+               opt.trial, opt.seed, count, opt.strategy, budget, 2 * budget);
+    fmt::print("dialogues {}, ended by concession {}, winner differs from omega {}\n",
+               result.dialogues, result.conceded, result.unfair_winner);
+    for (sim::RunKind kind : sim::kRunKinds) {
+        const sim::RunSummary& r = result.runs[static_cast<std::size_t>(kind)];
+        fmt::print("{:<10} {:>6} steps ({:.0f} s), {}/{} arrived{}, collisions {}, min "
+                   "separation {:.1f} m\n",
+                   sim::run_kind_name(kind), r.steps, r.steps / params.run.hz, r.arrived, count,
+                   r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, r.min_separation);
+    }
+    fmt::print("means per boat: |lat acc| {:.2f} m/s, |yaw rate| {:.3f} rad, |lat jerk| {:.2f} "
+               "m/s^2; Frechet N-O {:.1f} m, N-S {:.1f} m, S-O {:.1f} m\n",
+               mean(result.boats, &sim::BoatMetrics::lat_accel_area),
+               mean(result.boats, &sim::BoatMetrics::yaw_rate_area),
+               mean(result.boats, &sim::BoatMetrics::lat_jerk_area),
+               mean(result.boats, &sim::BoatMetrics::objective_unfairness),
+               mean(result.boats, &sim::BoatMetrics::subjective_unfairness),
+               mean(result.boats, &sim::BoatMetrics::subjectivity_gap));
+
+    sim::ReplayInput replay{culture, scenario,     boats,  verdicts, result,    *workspace,
+                            params,  opt.strategy, budget, opt.seed, opt.trial, {}};
+    if (!opt.html.empty()) {
+        const auto& nominal = workspace->runs[static_cast<std::size_t>(sim::RunKind::Nominal)];
+        for (std::uint32_t a = 0; a < count; ++a) {
+            for (std::uint32_t b = a + 1; b < count; ++b) {
+                if (nominal.pairs[sim::pair_index(a, b, count)].met != sim::kNever) {
+                    replay.transcripts.emplace_back(
+                        std::pair{a, b}, negotiator.transcript(boats, a, b, opt.seed, opt.trial));
+                }
+            }
+        }
+    }
+    if (!opt.svg.empty() && !write_file(opt.svg, sim::trajectories_svg(replay))) {
+        return 1;
+    }
+    if (!opt.html.empty() && !write_file(opt.html, sim::replay_html(replay))) {
+        return 1;
+    }
+    return 0;
+}
+
+int run_sim(const SimOptions& opt, const Context& ctx) {
+    std::optional<model::Culture> loaded = load_culture(opt.file, ctx);
+    if (!loaded) {
+        return 1;
+    }
+    try {
+        std::int32_t budget = opt.budget;
+        if (budget == 0) {
+            if (!loaded->default_budget) {
+                throw UsageError{"give --budget (the culture declares no `budget`)"};
+            }
+            budget = *loaded->default_budget;
+        }
+        if (budget < 0) {
+            throw UsageError{fmt::format("--budget {} is negative", budget)};
+        }
+        return run_single(opt, *loaded, budget);
+    } catch (const sim::CultureError& e) {
+        fmt::print(stderr, "culture sim: error: {}\n", e.what());
+        return 1;
+    } catch (const std::invalid_argument& e) {
+        fmt::print(stderr, "culture sim: error: {}\n", e.what());
+        return 2;
+    } catch (const UsageError& e) {
+        fmt::print(stderr, "culture sim: error: {}\n", e.message);
+        return 2;
+    }
+}
+
+} // namespace
+
+void register_sim(CLI::App& app, Context& ctx) {
+    auto opt = std::make_shared<SimOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "sim", "Simulate speedboats negotiating right of way with the culture's dialogues");
+    cmd->add_option("file", opt->file,
+                    "The culture (.culture or .cbin): needs a motion and a "
+                    "population")
+        ->required();
+    cmd->add_option("--seed", opt->seed, "Seed of the trials (default 1)");
+    cmd->add_option("--trial", opt->trial, "Which trial of the seed to simulate (default 0)");
+    cmd->add_option("--strategy", opt->strategy,
+                    "Both boats' dialogue strategy (default defensive)");
+    cmd->add_option("--budget", opt->budget,
+                    "Privacy budget g per boat (default: the culture's `budget`)");
+    cmd->add_option("--html", opt->html, "Write a self-contained HTML replay of the trial");
+    cmd->add_option("--svg", opt->svg, "Write the trial's trajectories as SVG");
+    cmd->callback([opt, &ctx] { ctx.exit_code = run_sim(*opt, ctx); });
+}
+
+} // namespace culture::driver

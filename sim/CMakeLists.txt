@@ -1,0 +1,28 @@
+# culture_sim: the speedboat simulator of the paper's section 6 (vessel model, controller,
+# potential fields, scenario, runs, metrics, Frechet distances) and its adapter from a culture to
+# the pairs' verdicts (negotiate.cpp, the only file that knows of cultures). Links the runtime,
+# never the compiler.
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(culture_sim
+  src/boat.cpp
+  src/controller.cpp
+  src/field.cpp
+  src/scenario.cpp
+  src/run.cpp
+  src/frechet.cpp
+  src/trial.cpp
+  src/negotiate.cpp
+)
+target_include_directories(culture_sim PUBLIC include)
+target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_model culture_dialogue culture_vm
+  culture_explain culture_random PRIVATE culture_repl culture_warnings)
+
+# The replay page is written as a plain HTML file and compiled in as one string.
+set(CULTURE_REPLAY_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CULTURE_REPLAY_PAGE})
+file(READ ${CULTURE_REPLAY_PAGE} CULTURE_REPLAY_HTML)
+configure_file(src/replay_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp @ONLY)
+target_sources(culture_sim PRIVATE src/svg.cpp src/replay.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp)
+target_link_libraries(culture_sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

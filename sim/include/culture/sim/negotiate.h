@@ -1,0 +1,82 @@
+#pragma once
+// From a culture to the simulator's verdicts: each boat of a trial is an agent drawn from the
+// culture's population, and each pair of boats plays one privacy-aware dialogue on the culture's
+// (first) motion, the lower-numbered boat proposing, both players with the same strategy and
+// per-boat budget g. The verdict keeps the winner, omega's winner, whether the loser conceded,
+// and z / 2g. The simulator sees nothing else of the culture.
+//
+// A culture the simulator cannot use is refused with a CultureError saying what is missing: no
+// motion, no population, a population whose constraints reject every draw.
+
+#include "culture/dialogue/fast.h"
+#include "culture/dialogue/objective.h"
+#include "culture/dialogue/strategy.h"
+#include "culture/dialogue/tables.h"
+#include "culture/explain/transcript.h"
+#include "culture/model/culture.h"
+#include "culture/sim/verdict.h"
+#include "culture/vm/verdicts.h"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace culture::sim {
+
+struct CultureError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The seed of everything random in trial `trial` of a run seeded `seed`, for purpose `stream`
+// (scenario, agent i, dialogue of pair p): never depends on thread order.
+std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream);
+
+class Negotiator {
+  public:
+    // `budget` is g, per boat (> 0). Throws CultureError (unusable culture) or
+    // std::invalid_argument (unknown strategy, budget <= 0).
+    Negotiator(const model::Culture& culture, const std::string& strategy, std::int32_t budget);
+    ~Negotiator();
+
+    const model::Culture& culture() const { return *culture_; }
+    std::int32_t budget() const { return budget_; }
+    const std::string& strategy_name() const { return strategy_name_; }
+
+    // Per-thread state of the dialogues.
+    class Worker {
+      public:
+        explicit Worker(const Negotiator& negotiator);
+        ~Worker();
+
+      private:
+        friend class Negotiator;
+        vm::VerdictEvaluator evaluator_;
+        dialogue::FastDialogue dialogue_;
+        dialogue::ObjectiveOracle oracle_;
+        std::vector<vm::Word> bits_;
+    };
+
+    // The trial's boats, agent i drawn with trial_seed(seed, trial, 1 + i).
+    std::vector<model::Agent> draw_boats(std::uint64_t seed, std::uint64_t trial,
+                                         std::uint32_t count) const;
+    // One verdict per pair of `boats`.
+    Verdicts negotiate(const std::vector<model::Agent>& boats, std::uint64_t seed,
+                       std::uint64_t trial, Worker& worker) const;
+    // The same dialogue as negotiate() for the pair (a, b), played move by move for its
+    // explanation (slow path, for the replay).
+    explain::Transcript transcript(const std::vector<model::Agent>& boats, std::uint32_t a,
+                                   std::uint32_t b, std::uint64_t seed, std::uint64_t trial) const;
+
+  private:
+    std::uint64_t dialogue_seed(std::uint64_t seed, std::uint64_t trial, std::uint32_t a,
+                                std::uint32_t b, std::uint32_t boats) const;
+    const model::Culture* culture_;
+    std::string strategy_name_;
+    std::int32_t budget_;
+    dialogue::DialogueTables tables_;
+    std::unique_ptr<dialogue::Strategy> strategy_;
+    dialogue::NodeId opening_ = 0;
+};
+
+} // namespace culture::sim

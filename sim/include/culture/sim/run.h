@@ -1,0 +1,70 @@
+#pragma once
+// One run of the world: every boat steps at the fixed rate under its field until all are done
+// (near their goal and slow) or the step limit is reached. The rules of right of way depend on
+// the run's kind:
+//   Nominal     the dialogue's loser avoids the winner from the activation radius
+//               r_act = r_max - z/(2g) (r_max - r_crit) on; the winner diverts inside r_crit;
+//   Subjective  as Nominal, but a loser that conceded for privacy (agree to disagree) does not
+//               give way;
+//   Objective   omega decides every conflict at cost 0, so the loser avoids from r_max.
+// A dialogue happens (is recorded) when a pair first comes within r_max. A field stays active
+// until the pair is out of r_max; a boat is pushed only while the pair closes in, or inside
+// r_crit, so that it returns to its course once the other boat is passed.
+//
+// RunRecord holds all buffers: reuse one per thread and the run allocates nothing.
+
+#include "culture/sim/boat.h"
+#include "culture/sim/params.h"
+#include "culture/sim/scenario.h"
+#include "culture/sim/verdict.h"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+namespace culture::sim {
+
+enum class RunKind : std::uint8_t { Nominal, Subjective, Objective };
+inline constexpr std::array<RunKind, 3> kRunKinds{RunKind::Nominal, RunKind::Subjective,
+                                                  RunKind::Objective};
+std::string_view run_kind_name(RunKind kind); // "nominal", "subjective", "objective"
+
+inline constexpr std::uint32_t kNever = std::numeric_limits<std::uint32_t>::max();
+
+struct PathSample {
+    float x, y, heading, speed;
+};
+
+struct BoatTrack {
+    std::vector<PathSample> path;     // every path_every steps from step 0, plus the last step
+    std::vector<float> lat_accel;     // m/s^2 per step while under way
+    std::vector<float> yaw_rate;      // rad/s per step while under way
+    std::uint32_t done_step = kNever; // step at which it arrived
+};
+
+struct PairEvents {
+    std::uint32_t met = kNever;       // first step within r_max (the dialogue)
+    std::uint32_t activated = kNever; // step the loser's avoidance began
+    std::uint32_t critical = kNever;  // first step within r_crit
+    float min_distance = std::numeric_limits<float>::infinity();
+    std::uint32_t collisions = 0;
+};
+
+struct RunRecord {
+    RunKind kind = RunKind::Nominal;
+    std::uint32_t steps = 0;      // steps simulated
+    bool hit_step_limit = false;  // some boat had not arrived at max_steps
+    std::uint32_t arrived = 0;    // boats done
+    std::uint32_t collisions = 0; // entries into collision_radius, all pairs
+    double min_separation = std::numeric_limits<double>::infinity();
+    std::vector<BoatTrack> boats;
+    std::vector<PairEvents> pairs; // by pair_index
+};
+
+// Runs `kind` on the scenario with the pairs' verdicts. Reuses `record`'s buffers.
+void run_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind,
+               const SimParams& params, RunRecord& record);
+
+} // namespace culture::sim

@@ -1,0 +1,120 @@
+#include "culture/sim/replay.h"
+
+#include "culture/explain/explain.h"
+#include "culture/explain/values.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace culture::sim {
+
+extern const char* const kReplayTemplate; // replay/replay.html, compiled in
+
+namespace {
+
+double rounded(double x, double unit) {
+    return std::round(x / unit) * unit;
+}
+
+int step_or_minus(std::uint32_t step) {
+    return step == kNever ? -1 : static_cast<int>(step);
+}
+
+nlohmann::json run_json(const RunRecord& run) {
+    nlohmann::json r;
+    r["kind"] = run_kind_name(run.kind);
+    r["steps"] = run.steps;
+    r["arrived"] = run.arrived;
+    r["collisions"] = run.collisions;
+    r["hit_step_limit"] = run.hit_step_limit;
+    nlohmann::json paths = nlohmann::json::array(), done = nlohmann::json::array();
+    for (const BoatTrack& t : run.boats) {
+        nlohmann::json flat = nlohmann::json::array();
+        for (const PathSample& s : t.path) {
+            flat.push_back(rounded(s.x, 0.1));
+            flat.push_back(rounded(s.y, 0.1));
+            flat.push_back(rounded(s.heading, 0.001));
+            flat.push_back(rounded(s.speed, 0.1));
+        }
+        paths.push_back(std::move(flat));
+        done.push_back(step_or_minus(t.done_step));
+    }
+    r["paths"] = std::move(paths);
+    r["done"] = std::move(done);
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const PairEvents& e : run.pairs) {
+        pairs.push_back({{"met", step_or_minus(e.met)},
+                         {"activated", step_or_minus(e.activated)},
+                         {"critical", step_or_minus(e.critical)}});
+    }
+    r["pairs"] = std::move(pairs);
+    return r;
+}
+
+} // namespace
+
+std::string replay_html(const ReplayInput& in) {
+    const SimParams& p = in.params;
+    nlohmann::json data;
+    data["culture"] = in.culture.name;
+    data["strategy"] = in.strategy;
+    data["budget"] = in.budget;
+    data["seed"] = in.seed;
+    data["trial"] = in.trial;
+    data["world"] = {{"length", p.scenario.length},
+                     {"width", p.scenario.width},
+                     {"r_max", p.field.r_max},
+                     {"r_crit", p.field.r_crit},
+                     {"hz", p.run.hz},
+                     {"path_every", p.run.path_every}};
+    nlohmann::json boats = nlohmann::json::array();
+    for (std::size_t i = 0; i < in.scenario.boats.size(); ++i) {
+        const BoatPlan& plan = in.scenario.boats[i];
+        boats.push_back({{"west", plan.from_west},
+                         {"start", {plan.start.x(), plan.start.y()}},
+                         {"goal", {plan.goal.x(), plan.goal.y()}},
+                         {"description", explain::format_values(in.culture, in.boats[i].values)}});
+    }
+    data["boats"] = std::move(boats);
+    nlohmann::json runs = nlohmann::json::array();
+    for (const RunRecord& run : in.workspace.runs) {
+        runs.push_back(run_json(run));
+    }
+    data["runs"] = std::move(runs);
+    const auto n = static_cast<std::uint32_t>(in.scenario.boats.size());
+    nlohmann::json dialogues = nlohmann::json::array();
+    for (const auto& [pair, transcript] : in.transcripts) {
+        const auto [a, b] = pair;
+        const std::size_t index = pair_index(a, b, n);
+        const PairVerdict& v = in.verdicts[index];
+        const double r_act = p.field.r_max - v.spent_share * (p.field.r_max - p.field.r_crit);
+        dialogues.push_back(
+            {{"a", a},
+             {"b", b},
+             {"pair", index},
+             {"winner", v.winner == 0 ? a : b},
+             {"objective", v.objective == 0 ? a : b},
+             {"conceded", v.conceded},
+             {"z", transcript.spent(model::Role::Pro) + transcript.spent(model::Role::Opp)},
+             {"r_act", r_act},
+             {"text", explain::explain(in.culture, transcript)}});
+    }
+    data["dialogues"] = std::move(dialogues);
+
+    std::string json = data.dump();
+    // Inside <script>, "</" could end the element early.
+    for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at)) {
+        json.replace(at, 2, "<\\/");
+    }
+    std::string page = kReplayTemplate;
+    const std::string marker = "/*REPLAY_DATA*/null";
+    const std::size_t at = page.find(marker);
+    if (at == std::string::npos) {
+        throw std::logic_error("the replay template has lost its data marker");
+    }
+    page.replace(at, marker.size(), json);
+    return page;
+}
+
+} // namespace culture::sim

@@ -1,0 +1,102 @@
+// Browser test of the `culture sim --html` replay, in headless Chromium driven by playwright-core:
+// the page loads without console errors, shows 16 boats, scrubbing moves them, the run toggles
+// change the drawn paths, and a click on a dialogue shows its explanation.
+//
+//   node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]
+import { chromium } from "playwright-core";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+
+const [page_file, shots] = process.argv.slice(2);
+if (!page_file) {
+  console.error("usage: node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]");
+  process.exit(2);
+}
+const failures = [];
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (!ok) failures.push(what);
+}
+
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), "culture-chromium-"));
+// A fresh profile (--user-data-dir) every run.
+const browser = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  headless: true,
+  viewport: { width: 1500, height: 720 },
+  args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
+});
+try {
+  const page = browser.pages()[0] || await browser.newPage();
+  const errors = [];
+  const requests = [];
+  page.on("console", m => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", e => errors.push(String(e)));
+  page.on("request", r => { if (!r.url().startsWith("file:")) requests.push(r.url()); });
+  await page.goto("file://" + path.resolve(page_file));
+  await page.waitForFunction(() => window.replay !== undefined, null, { timeout: 10000 });
+
+  check(await page.evaluate(() => window.replay.boats) === 16, "the replay shows 16 boats");
+  const canvas = async () => page.evaluate(() => document.getElementById("water").toDataURL());
+
+  // Scrubbing: move the slider (as a user does) and compare the boats' screen positions.
+  const scrub = page.locator("#scrub");
+  await scrub.fill("2000");
+  const early = await page.evaluate(() => window.replay.positions());
+  await scrub.fill("6000");
+  const later = await page.evaluate(() => window.replay.positions());
+  const moved = early.filter((p, i) => Math.hypot(p[0] - later[i][0], p[1] - later[i][1]) > 5).length;
+  check(await page.evaluate(() => window.replay.time()) === 6000, "the slider sets the time");
+  check(moved >= 12, `scrubbing moves the boats (${moved} of 16 moved)`);
+  if (shots) await page.screenshot({ path: path.join(shots, "replay-nominal.png") });
+
+  // Toggles: the Subjective and Objective paths appear and disappear.
+  const nominalOnly = await canvas();
+  await page.locator("#show-objective").check();
+  const withObjective = await canvas();
+  check(withObjective !== nominalOnly, "the Objective toggle changes the drawing");
+  check(JSON.stringify(await page.evaluate(() => window.replay.visibleRuns())) ===
+        JSON.stringify(["nominal", "objective"]), "the Objective toggle shows that run");
+  await page.locator("#show-subjective").check();
+  await page.locator("#show-nominal").uncheck();
+  const withoutNominal = await canvas();
+  check(withoutNominal !== withObjective, "the Nominal toggle changes the drawing");
+  await page.locator("#show-nominal").check();
+  if (shots) await page.screenshot({ path: path.join(shots, "replay-all-runs.png") });
+
+  // A click on a dialogue shows its explanation and jumps to when it started.
+  const count = await page.evaluate(() => window.replay.dialogues);
+  check(count > 0, `the trial has dialogues (${count})`);
+  await page.locator("#dialogues div").nth(Math.min(3, count - 1)).click();
+  const text = await page.locator("#explanation").textContent();
+  check(/right of way/i.test(text) && /r_act/.test(text),
+        "a click on a dialogue shows its explanation");
+  check(await page.locator("#dialogues div.selected").count() === 1, "the dialogue is selected");
+
+  // A click on a boat on the water shows its description and dialogues.
+  const [bx, by] = (await page.evaluate(() => window.replay.positions()))[0];
+  const box = await page.locator("#water").boundingBox();
+  await page.mouse.click(box.x + bx, box.y + by);
+  check(/^Boat 0/.test(await page.locator("#selection").textContent()), "a click on a boat selects it");
+
+  // Play advances the clock.
+  const before = await page.evaluate(() => window.replay.time());
+  await page.locator("#play").click();
+  await page.waitForTimeout(600);
+  await page.locator("#play").click();
+  check(await page.evaluate(() => window.replay.time()) > before, "play advances the replay");
+  if (shots) await page.screenshot({ path: path.join(shots, "replay-dialogue.png") });
+
+  check(errors.length === 0, `no console errors (${errors.join(" | ")})`);
+  check(requests.length === 0, `no network requests (${requests.join(" ")})`);
+} finally {
+  await browser.close();
+  fs.rmSync(profile, { recursive: true, force: true });
+}
+if (failures.length) {
+  console.error(`${failures.length} check(s) failed`);
+  process.exit(1);
+}
+console.log("all replay checks passed");

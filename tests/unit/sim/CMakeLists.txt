@@ -1,0 +1,12 @@
+# Unit tests of the boat simulator: vessel model, field, Frechet distance, runs and trials on the
+# example cultures (compiled here, so the test links the compiler; culture_sim itself does not).
+add_executable(sim_tests
+  main.cpp
+  boat_test.cpp
+  frechet_test.cpp
+  trial_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE culture_sim culture_compiler doctest::doctest
+  culture_warnings)
+target_compile_definitions(sim_tests PRIVATE CULTURE_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+add_test(NAME sim_unit COMMAND sim_tests)

@@ -1,0 +1,158 @@
+#include "culture/compiler/compile.h"
+#include "culture/sim/negotiate.h"
+#include "culture/sim/scenario.h"
+#include "culture/sim/trial.h"
+
+#include <doctest/doctest.h>
+#include <memory>
+#include <string>
+
+using namespace culture;
+
+namespace {
+
+model::Culture load(const std::string& name) {
+    compiler::CompileOutput out =
+        compiler::compile_file(std::string(CULTURE_EXAMPLES_DIR) + "/" + name);
+    REQUIRE(out.culture.has_value());
+    return std::move(*out.culture);
+}
+
+struct Trial {
+    sim::Scenario scenario;
+    std::vector<model::Agent> boats;
+    sim::Verdicts verdicts;
+    sim::TrialResult result;
+};
+
+Trial run_trial(const sim::Negotiator& negotiator, std::uint64_t seed, std::uint64_t trial,
+                sim::TrialWorkspace& ws, const sim::SimParams& params = {}) {
+    Trial t;
+    t.scenario = sim::head_on_parade(params.scenario, sim::trial_seed(seed, trial, 0));
+    t.boats = negotiator.draw_boats(seed, trial, 16);
+    sim::Negotiator::Worker worker(negotiator);
+    t.verdicts = negotiator.negotiate(t.boats, seed, trial, worker);
+    t.result = sim::evaluate_trial(t.scenario, t.verdicts, params, ws);
+    return t;
+}
+
+} // namespace
+
+TEST_CASE("the head-on parade: 8 boats a side, 1 km apart, starts and goals in the band") {
+    const sim::ScenarioParams p;
+    const sim::Scenario s = sim::head_on_parade(p, 3);
+    REQUIRE(s.boats.size() == 16);
+    for (std::size_t i = 0; i < s.boats.size(); ++i) {
+        CHECK(s.boats[i].from_west == (i < 8));
+        CHECK(std::abs(s.boats[i].start.y()) <= p.band);
+        CHECK(std::abs(s.boats[i].goal.y()) <= p.band);
+        CHECK((s.boats[i].goal.x() > s.boats[i].start.x()) == s.boats[i].from_west);
+        for (std::size_t j = 0; j < i; ++j) {
+            CHECK(std::abs(s.boats[i].start.x() - s.boats[j].start.x()) >= 1000.0);
+        }
+    }
+    sim::ScenarioParams crowded = p;
+    crowded.per_side = 20;
+    CHECK_THROWS_AS(sim::head_on_parade(crowded, 1), std::invalid_argument);
+}
+
+TEST_CASE("a boat trial: everyone arrives, nobody collides, and it is reproducible") {
+    const model::Culture boat = load("boat.culture");
+    const sim::Negotiator negotiator(boat, "defensive", 30);
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    const Trial a = run_trial(negotiator, 7, 0, *ws);
+    for (const sim::RunSummary& r : a.result.runs) {
+        CHECK(r.arrived == 16);
+        CHECK_FALSE(r.hit_step_limit);
+        CHECK(r.collisions == 0);
+        CHECK(r.min_separation > 20.0);
+    }
+    // Every west boat meets every east boat head-on: at least 64 dialogues.
+    CHECK(a.result.dialogues >= 64);
+    CHECK(a.result.boats.size() == 16);
+    for (const sim::BoatMetrics& m : a.result.boats) {
+        CHECK(m.lat_accel_area > 0.0);
+        CHECK(m.subjectivity_gap >= 0.0);
+    }
+    // With no concession, the Subjective run is the Nominal one.
+    if (a.result.conceded == 0) {
+        for (const sim::BoatMetrics& m : a.result.boats) {
+            CHECK(m.subjective_unfairness == 0.0);
+        }
+    }
+    const Trial b = run_trial(negotiator, 7, 0, *ws);
+    CHECK(b.result.runs[0].steps == a.result.runs[0].steps);
+    for (std::size_t i = 0; i < 16; ++i) {
+        CHECK(b.result.boats[i].lat_jerk_area == a.result.boats[i].lat_jerk_area);
+        CHECK(b.result.boats[i].objective_unfairness == a.result.boats[i].objective_unfairness);
+    }
+    const Trial c = run_trial(negotiator, 7, 1, *ws);
+    CHECK(c.scenario.boats[0].start.y() != a.scenario.boats[0].start.y());
+}
+
+TEST_CASE("the loser gives way from the activation radius of the paper's definition") {
+    // One pair, head-on on the same line: boat 0 wins, all of both budgets spent (z = 2g), so
+    // r_act = r_crit; then nothing spent, so r_act = r_max.
+    sim::SimParams params;
+    sim::Scenario s;
+    s.boats.push_back({{0.0, 0.0}, {6000.0, 0.0}, true});
+    s.boats.push_back({{3000.0, 0.0}, {-3000.0, 0.0}, false});
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    for (const double share : {1.0, 0.5, 0.0}) {
+        sim::Verdicts v(1);
+        v[0].winner = 0;
+        v[0].objective = 1;
+        v[0].spent_share = share;
+        sim::run_world(s, v, sim::RunKind::Nominal, params, ws->runs[0]);
+        const sim::RunRecord& r = ws->runs[0];
+        REQUIRE(r.pairs[0].activated != sim::kNever);
+        // Closing at about 60 m/s: the path sample at or before the activation step (at most
+        // half a second, 30 m, earlier) gives the distance.
+        const double r_act =
+            params.field.r_max - share * (params.field.r_max - params.field.r_crit);
+        const sim::PathSample& loser =
+            r.boats[1].path[r.pairs[0].activated / params.run.path_every];
+        const sim::PathSample& winner =
+            r.boats[0].path[r.pairs[0].activated / params.run.path_every];
+        const double gap = std::abs(loser.x - winner.x);
+        CHECK(gap >= r_act - 4.0); // one step closes about 3 m
+        CHECK(gap <= r_act + 35.0);
+        CHECK(r.collisions == 0);
+    }
+    // The Objective run follows omega (boat 1 wins): boat 0 gives way from r_max.
+    sim::Verdicts v(1);
+    v[0].objective = 1;
+    sim::run_world(s, v, sim::RunKind::Objective, params, ws->runs[2]);
+    CHECK(ws->runs[2].pairs[0].activated == ws->runs[2].pairs[0].met);
+    // In the Subjective run a conceded loser does not give way at all.
+    v[0].conceded = true;
+    sim::run_world(s, v, sim::RunKind::Subjective, params, ws->runs[1]);
+    CHECK(ws->runs[1].pairs[0].activated == sim::kNever);
+}
+
+TEST_CASE("another culture with a motion and a population drives the boats just as well") {
+    const model::Culture corridor = load("corridor.culture");
+    const sim::Negotiator negotiator(corridor, "min_cost", 6);
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    const Trial t = run_trial(negotiator, 3, 0, *ws);
+    CHECK(t.result.runs[0].arrived == 16);
+    CHECK(t.result.dialogues >= 64);
+    CHECK(t.boats[0].values.size() == corridor.features.size());
+}
+
+TEST_CASE("cultures the simulator cannot use are refused, saying what is missing") {
+    model::Culture boat = load("boat.culture");
+    model::Culture no_population = boat;
+    no_population.population.declared = false;
+    CHECK_THROWS_WITH_AS(sim::Negotiator(no_population, "defensive", 30),
+                         doctest::Contains("declares no population"), sim::CultureError);
+    model::Culture no_motion = boat;
+    for (model::Argument& a : no_motion.arguments) {
+        a.motion = false;
+    }
+    CHECK_THROWS_WITH_AS(sim::Negotiator(no_motion, "defensive", 30),
+                         doctest::Contains("has no motion"), sim::CultureError);
+    CHECK_THROWS_WITH_AS(sim::Negotiator(boat, "sneaky", 30), doctest::Contains("strategies:"),
+                         std::invalid_argument);
+    CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", 0), std::invalid_argument);
+}
