@@ -13,10 +13,14 @@ add_library(culture_sim
   src/frechet.cpp
   src/trial.cpp
   src/negotiate.cpp
+  src/study.cpp
+  src/report.cpp
 )
 target_include_directories(culture_sim PUBLIC include)
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_model culture_dialogue culture_vm
-  culture_explain culture_random PRIVATE culture_repl culture_warnings)
+  culture_explain culture_random culture_results PRIVATE culture_repl culture_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(culture_sim PRIVATE Threads::Threads)
 
 # The replay page is written as a plain HTML file and compiled in as one string.
 set(CULTURE_REPLAY_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.html)

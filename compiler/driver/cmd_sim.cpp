@@ -9,13 +9,19 @@
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/study.h"
 #include "culture/sim/svg.h"
 #include "culture/sim/trial.h"
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <memory>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
 
 namespace culture::driver {
 
@@ -28,6 +34,13 @@ struct SimOptions {
     std::string strategy = "defensive";
     std::int32_t budget = 0; // 0: the culture's `budget`
     std::string html, svg;
+    // The study (--trials).
+    std::uint32_t trials = 0;
+    std::string strategies = "random,min_cost,offensive,defensive";
+    std::string out;
+    unsigned threads = 0; // 0: all cores
+    bool resume = false, quiet = false;
+    std::uint32_t privacy_agents = 1600, privacy_dialogues = 48000;
 };
 
 struct UsageError {
@@ -108,6 +121,65 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
     return 0;
 }
 
+// A progress bar on stderr, redrawn in place.
+void draw_progress(std::uint64_t done, std::uint64_t total, double seconds) {
+    const double share = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
+    const std::size_t width = 30;
+    const auto filled = static_cast<std::size_t>(share * static_cast<double>(width));
+    const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    fmt::print(stderr, "\r[{}{}] {}/{} units, {:.1f}/s, ETA {:.0f} s ", std::string(filled, '#'),
+               std::string(width - filled, '.'), done, total, rate, eta);
+}
+
+int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_t budget) {
+    if (opt.out.empty()) {
+        throw UsageError{"--trials needs --out DIR (the results store)"};
+    }
+    if (!opt.html.empty() || !opt.svg.empty()) {
+        throw UsageError{"--html and --svg show one trial; leave out --trials"};
+    }
+    sim::StudyOptions study;
+    study.culture_label = std::filesystem::path(opt.file).filename().string();
+    study.seed = opt.seed;
+    study.trials = opt.trials;
+    study.budget = budget;
+    study.strategies.clear();
+    std::stringstream list(opt.strategies);
+    for (std::string name; std::getline(list, name, ',');) {
+        if (name.empty()) {
+            throw UsageError{fmt::format("--strategies '{}' has an empty name", opt.strategies)};
+        }
+        study.strategies.push_back(name);
+    }
+    study.privacy_agents = opt.privacy_agents;
+    study.privacy_dialogues = opt.privacy_dialogues;
+    study.threads =
+        opt.threads != 0 ? opt.threads : std::max(1U, std::thread::hardware_concurrency());
+    study.resume = opt.resume;
+    const bool bar = !opt.quiet && isatty(fileno(stderr)) != 0;
+    const auto start = std::chrono::steady_clock::now();
+    const sim::StudyTimings t =
+        sim::run_study(culture, study, opt.out, [&](std::uint64_t done, std::uint64_t total) {
+            if (bar) {
+                draw_progress(
+                    done, total,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                        .count());
+            }
+        });
+    if (bar) {
+        fmt::print(stderr, "\n");
+    }
+    fmt::print("{} units run ({} already done) in {:.1f} s with {} threads into {}/{}\n",
+               t.units_run, t.units_skipped, t.wall, study.threads, opt.out, results::kStoreFile);
+    fmt::print("CPU seconds: dialogues {:.2f}, physics {:.2f}, Frechet {:.2f}, privacy "
+               "experiment {:.2f}, storage {:.2f}\n",
+               t.dialogues, t.physics, t.frechet, t.privacy, t.storage);
+    fmt::print("figures: culture report {}\n", opt.out);
+    return 0;
+}
+
 int run_sim(const SimOptions& opt, const Context& ctx) {
     std::optional<model::Culture> loaded = load_culture(opt.file, ctx);
     if (!loaded) {
@@ -124,7 +196,10 @@ int run_sim(const SimOptions& opt, const Context& ctx) {
         if (budget < 0) {
             throw UsageError{fmt::format("--budget {} is negative", budget)};
         }
-        return run_single(opt, *loaded, budget);
+        return opt.trials > 0 ? run_trials(opt, *loaded, budget) : run_single(opt, *loaded, budget);
+    } catch (const results::StoreError& e) {
+        fmt::print(stderr, "culture sim: error: {}\n", e.what());
+        return 1;
     } catch (const sim::CultureError& e) {
         fmt::print(stderr, "culture sim: error: {}\n", e.what());
         return 1;
@@ -155,6 +230,21 @@ void register_sim(CLI::App& app, Context& ctx) {
                     "Privacy budget g per boat (default: the culture's `budget`)");
     cmd->add_option("--html", opt->html, "Write a self-contained HTML replay of the trial");
     cmd->add_option("--svg", opt->svg, "Write the trial's trajectories as SVG");
+    cmd->add_option("--trials", opt->trials,
+                    "Run a study of this many trials per strategy into --out (then `culture "
+                    "report DIR`)");
+    cmd->add_option("--strategies", opt->strategies,
+                    "Study: comma-separated strategies (default random,min_cost,offensive,"
+                    "defensive)");
+    cmd->add_option("--out", opt->out, "Study: the results folder");
+    cmd->add_option("--threads", opt->threads, "Study: worker threads (default: all cores)");
+    cmd->add_flag("--resume", opt->resume,
+                  "Study: continue an interrupted run in --out (same parameters)");
+    cmd->add_flag("--quiet", opt->quiet, "Study: no progress bar");
+    cmd->add_option("--privacy-agents", opt->privacy_agents,
+                    "Study: agents drawn for the privacy-efficiency experiment (default 1600)");
+    cmd->add_option("--privacy-dialogues", opt->privacy_dialogues,
+                    "Study: unrestricted dialogues per strategy in it (default 48000; 0: none)");
     cmd->callback([opt, &ctx] { ctx.exit_code = run_sim(*opt, ctx); });
 }
 

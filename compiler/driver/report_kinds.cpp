@@ -1,5 +1,7 @@
 #include "report_kinds.h"
 
+#include "culture/sim/study.h"
+
 #include <iterator>
 
 namespace culture::driver {
@@ -8,7 +10,7 @@ namespace {
 
 // One line per study kind.
 const ReportKind kKinds[] = {
-    {"none", nullptr}, // placeholder until a study kind registers (keeps the array non-empty)
+    {culture::sim::kStudyKind, culture::sim::render_report}, // culture sim --trials
 };
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "culture/repl/population.h"
 #include "culture/repl/transcript.h"
 
+#include <algorithm>
 #include <string>
 
 namespace culture::sim {
@@ -89,23 +90,36 @@ std::uint64_t Negotiator::dialogue_seed(std::uint64_t seed, std::uint64_t trial,
     return trial_seed(seed, trial, 1'000'000 + pair_index(a, b, boats));
 }
 
+PairVerdict Negotiator::play(const model::Agent& pro, const model::Agent& opp, std::int32_t budget,
+                             std::uint64_t dialogue_seed, Worker& w, std::int32_t* cost,
+                             bool with_objective) const {
+    w.evaluator_.evaluate(pro.values, opp.values, w.bits_);
+    const dialogue::FastResult r = w.dialogue_.play(
+        w.bits_, {budget, budget}, *strategy_, *strategy_, dialogue_seed, {pro.values, opp.values});
+    PairVerdict v;
+    v.winner = r.winner == model::Role::Pro ? 0 : 1;
+    if (with_objective) {
+        v.objective = w.oracle_.outcome(w.bits_, opening_) == model::Role::Pro ? 0 : 1;
+    }
+    v.conceded = r.end == dialogue::EndKind::Conceded;
+    const std::int32_t z = r.spent[0] + r.spent[1];
+    v.spent_share = budget == dialogue::kUnlimitedBudget
+                        ? 0.0
+                        : std::min(1.0, static_cast<double>(z) / (2.0 * budget));
+    if (cost != nullptr) {
+        *cost = z;
+    }
+    return v;
+}
+
 Verdicts Negotiator::negotiate(const std::vector<model::Agent>& boats, std::uint64_t seed,
                                std::uint64_t trial, Worker& w) const {
     const auto n = static_cast<std::uint32_t>(boats.size());
     Verdicts verdicts(pair_count(n));
     for (std::uint32_t a = 0; a < n; ++a) {
         for (std::uint32_t b = a + 1; b < n; ++b) {
-            const auto& pro = boats[a].values;
-            const auto& opp = boats[b].values;
-            w.evaluator_.evaluate(pro, opp, w.bits_);
-            const dialogue::FastResult r =
-                w.dialogue_.play(w.bits_, {budget_, budget_}, *strategy_, *strategy_,
-                                 dialogue_seed(seed, trial, a, b, n), {pro, opp});
-            PairVerdict& v = verdicts[pair_index(a, b, n)];
-            v.winner = r.winner == model::Role::Pro ? 0 : 1;
-            v.objective = w.oracle_.outcome(w.bits_, opening_) == model::Role::Pro ? 0 : 1;
-            v.conceded = r.end == dialogue::EndKind::Conceded;
-            v.spent_share = static_cast<double>(r.spent[0] + r.spent[1]) / (2.0 * budget_);
+            verdicts[pair_index(a, b, n)] =
+                play(boats[a], boats[b], budget_, dialogue_seed(seed, trial, a, b, n), w);
         }
     }
     return verdicts;

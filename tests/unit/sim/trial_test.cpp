@@ -1,11 +1,15 @@
 #include "culture/compiler/compile.h"
+#include "culture/results/store.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/study.h"
 #include "culture/sim/trial.h"
 
 #include <doctest/doctest.h>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <unistd.h>
 
 using namespace culture;
 
@@ -155,4 +159,46 @@ TEST_CASE("cultures the simulator cannot use are refused, saying what is missing
     CHECK_THROWS_WITH_AS(sim::Negotiator(boat, "sneaky", 30), doctest::Contains("strategies:"),
                          std::invalid_argument);
     CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", 0), std::invalid_argument);
+}
+
+TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishes the work") {
+    const model::Culture boat = load("boat.culture");
+    sim::StudyOptions o;
+    o.culture_label = "boat.culture";
+    o.trials = 2;
+    o.strategies = {"min_cost", "defensive"};
+    o.privacy_agents = 40;
+    o.privacy_dialogues = 300;
+    const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                       ("culture-sim-study-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root);
+    o.threads = 1;
+    const sim::StudyTimings one = sim::run_study(boat, o, root / "one");
+    CHECK(one.units_run == 2 * 2 + 2);
+    o.threads = 2;
+    sim::run_study(boat, o, root / "two");
+    const auto digest = [](const std::filesystem::path& dir) {
+        return results::Store::open(dir).content_digest();
+    };
+    CHECK(digest(root / "one") == digest(root / "two"));
+    // A store of the first trials only, resumed with more trials, is refused (other parameters);
+    // resumed with the same ones it has nothing left to do and keeps its content.
+    o.resume = true;
+    const sim::StudyTimings again = sim::run_study(boat, o, root / "two");
+    CHECK(again.units_run == 0);
+    CHECK(again.units_skipped == 6);
+    CHECK(digest(root / "two") == digest(root / "one"));
+    o.trials = 3;
+    CHECK_THROWS_WITH_AS(sim::run_study(boat, o, root / "two"), doctest::Contains("trials"),
+                         results::StoreError);
+    // A new run refuses to overwrite a store.
+    o.resume = false;
+    o.trials = 2;
+    CHECK_THROWS_AS(sim::run_study(boat, o, root / "one"), results::StoreError);
+    // The privacy experiment's histogram holds every dialogue.
+    const results::Store store = results::Store::open(root / "one");
+    std::int64_t dialogues = 0;
+    store.for_each_row("privacy", [&](std::span<const std::int64_t> row) { dialogues += row[3]; });
+    CHECK(dialogues == 2 * 300);
+    std::filesystem::remove_all(root);
 }

@@ -57,6 +57,13 @@ class Negotiator {
         std::vector<vm::Word> bits_;
     };
 
+    // One dialogue: `pro` proposes, both with this negotiator's strategy and budget `budget`
+    // (kUnlimitedBudget: an unrestricted dialogue). Returns the verdict (omega only if
+    // `with_objective`: it is the expensive part); `cost` gets z.
+    PairVerdict play(const model::Agent& pro, const model::Agent& opp, std::int32_t budget,
+                     std::uint64_t dialogue_seed, Worker& worker, std::int32_t* cost = nullptr,
+                     bool with_objective = true) const;
+
     // The trial's boats, agent i drawn with trial_seed(seed, trial, 1 + i).
     std::vector<model::Agent> draw_boats(std::uint64_t seed, std::uint64_t trial,
                                          std::uint32_t count) const;

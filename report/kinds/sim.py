@@ -1,0 +1,113 @@
+"""Figures of the boat study (`culture sim --trials`), after the paper's section 6:
+global-results      per-boat metrics per strategy (box plots) with Welch t-test stars;
+compare-trajec      one boat's Nominal, Subjective and Objective paths in one trial;
+privacy-efficiency  the ECDF of the privacy cost of unrestricted dialogues, per strategy.
+"""
+import os
+
+import matplotlib.pyplot as plt
+
+from common import by, read_csv, save, style
+
+PANELS = [
+    ("lat_accel", "|lateral acceleration| area (m/s)"),
+    ("yaw_rate", "|yaw rate| area (rad)"),
+    ("lat_jerk", "|lateral jerk| area (m/s²)"),
+    ("objective_unfairness", "objective unfairness (m)"),
+    ("subjective_unfairness", "subjective unfairness (m)"),
+    ("subjectivity_gap", "subjectivity gap (m)"),
+]
+
+
+def stars(p):
+    return "***" if p < 0.001 else "**" if p < 0.01 else "*" if p < 0.05 else None
+
+
+def global_results(data_dir, out_dir):
+    rows = read_csv(os.path.join(data_dir, "boat_metrics.csv"))
+    welch = read_csv(os.path.join(data_dir, "welch.csv"))
+    strategies = list(by(rows, "strategy").keys())
+    values = {}
+    for r in rows:
+        values.setdefault(r["metric"], {}).setdefault(r["strategy"], []).append(r["value"])
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    for ax, (metric, label) in zip(axes.flat, PANELS):
+        data = [values.get(metric, {}).get(s, [0.0]) for s in strategies]
+        box = ax.boxplot(data, patch_artist=True, showfliers=True, widths=0.6,
+                         flierprops={"markersize": 2, "alpha": 0.4})
+        for k, patch in enumerate(box["boxes"]):
+            patch.set_facecolor(style(strategies[k], k)[0])
+            patch.set_alpha(0.6)
+        ax.set_xticks(range(1, len(strategies) + 1))
+        ax.set_xticklabels(strategies, fontsize=8)
+        ax.set_title(label, fontsize=10)
+        # Welch stars between significantly different pairs, as brackets above the boxes.
+        top = max(max(d) for d in data)
+        span = top - min(min(d) for d in data) or 1.0
+        level = 0
+        for w in welch:
+            if w["metric"] != metric:
+                continue
+            mark = stars(w["p"])
+            if not mark:
+                continue
+            a, b = strategies.index(w["a"]) + 1, strategies.index(w["b"]) + 1
+            y = top + span * (0.06 + 0.08 * level)
+            ax.plot([a, a, b, b], [y - span * 0.02, y, y, y - span * 0.02], color="black",
+                    linewidth=0.8)
+            ax.text((a + b) / 2, y, mark, ha="center", va="bottom", fontsize=8)
+            level += 1
+        ax.set_ylim(top=top + span * (0.12 + 0.08 * level))
+    fig.suptitle("Boat study: per-boat ride quality (top) and trajectory disagreement (bottom); "
+                 "Welch's t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
+    save(fig, out_dir, "global-results")
+
+
+def compare_trajec(data_dir, out_dir):
+    rows = read_csv(os.path.join(data_dir, "compare_path.csv"))
+    meta = read_csv(os.path.join(data_dir, "compare_meta.csv"))[0]
+    fig, ax = plt.subplots(figsize=(11, 3.6))
+    looks = {"nominal": ("-", 2.0, "Nominal"), "subjective": ("--", 1.5, "Subjective (hypothetical)"),
+             "objective": (":", 2.0, "Objective (hypothetical)")}
+    for run, group in by(rows, "run").items():
+        line, width, label = looks[run]
+        ax.plot([r["x"] / 1000 for r in group], [r["y"] for r in group], line, linewidth=width,
+                label=label)
+    ax.set_xlabel("x (km)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"Boat {meta['boat']}, trial {meta['trial']}, strategy {meta['strategy']}: "
+                 "the three runs' paths", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out_dir, "compare-trajec")
+
+
+def privacy_efficiency(data_dir, out_dir):
+    rows = read_csv(os.path.join(data_dir, "privacy.csv"))
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    for k, (strategy, group) in enumerate(by(rows, "strategy").items()):
+        group.sort(key=lambda r: r["cost"])
+        total = sum(r["dialogues"] for r in group)
+        xs, ys, seen = [0], [0.0], 0
+        for r in group:
+            xs.append(r["cost"])
+            ys.append(seen / total)
+            seen += r["dialogues"]
+            xs.append(r["cost"])
+            ys.append(seen / total)
+        colour, _ = style(strategy, k)
+        ax.plot(xs, ys, color=colour, label=strategy, linewidth=1.6)
+    ax.set_xlabel("privacy cost z of the dialogue (both agents)")
+    ax.set_ylabel("share of dialogues with cost <= z")
+    ax.set_title("Boat culture: unrestricted dialogues", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out_dir, "privacy-efficiency")
+
+
+def plot(data_dir, out_dir):
+    global_results(data_dir, out_dir)
+    compare_trajec(data_dir, out_dir)
+    if os.path.exists(os.path.join(data_dir, "privacy.csv")) and \
+            len(read_csv(os.path.join(data_dir, "privacy.csv"))) > 0:
+        privacy_efficiency(data_dir, out_dir)

@@ -1,0 +1,242 @@
+// `culture report` for the boat study: tables under data/, figures by report/kinds/sim.py,
+// summary.md with means, 99% confidence intervals and Welch's t-tests.
+#include "culture/results/export.h"
+#include "culture/results/plot.h"
+#include "culture/results/stats.h"
+#include "culture/sim/study.h"
+
+#include <array>
+#include <fmt/format.h>
+#include <map>
+#include <sstream>
+
+namespace culture::sim {
+
+namespace {
+
+struct Metric {
+    const char* name;   // as in the CSV and the figure
+    const char* label;  // for people
+    std::size_t column; // in a row of the `boat` table
+    double unit;        // stored integer x unit = value
+};
+
+// Columns of the boat table: unit, boat, strategy, trial, then the values in this order.
+constexpr std::array<Metric, 6> kMetrics{{
+    {"lat_accel", "area under |lateral acceleration| (m/s)", 4, 1e-6},
+    {"yaw_rate", "area under |yaw rate| (rad)", 5, 1e-6},
+    {"lat_jerk", "area under |lateral jerk| (m/s^2)", 6, 1e-6},
+    {"objective_unfairness", "objective unfairness, Frechet(N, O) (m)", 7, 1e-3},
+    {"subjective_unfairness", "subjective unfairness, Frechet(N, S) (m)", 8, 1e-3},
+    {"subjectivity_gap", "subjectivity gap, Frechet(S, O) (m)", 9, 1e-3},
+}};
+constexpr std::size_t kBoatWidth = 11;
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        out.push_back(item);
+    }
+    return out;
+}
+
+std::string stars(double p) {
+    return p < 0.001 ? "***" : p < 0.01 ? "**" : p < 0.05 ? "*" : "n.s.";
+}
+
+std::string number(double v) {
+    return fmt::format("{:.6g}", v);
+}
+
+} // namespace
+
+void render_report(const results::Store& store, const std::filesystem::path& out) {
+    const results::RunInfo& info = store.info();
+    const std::vector<std::string> strategies = split(info.param("strategies")->value);
+    const std::filesystem::path data = out / "data";
+    std::filesystem::create_directories(data);
+
+    // values[metric][strategy]: one value per boat and trial.
+    std::vector<std::vector<std::vector<double>>> values(
+        kMetrics.size(), std::vector<std::vector<double>>(strategies.size()));
+    std::vector<std::vector<std::string>> long_rows;
+    // Trial 0: per strategy and boat, N-O + N-S, to pick the boat of the trajectory figure.
+    std::map<std::pair<std::int64_t, std::int64_t>, double> trial0;
+    std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> trial0_unit;
+    store.for_each_row("boat", [&](std::span<const std::int64_t> row) {
+        const auto s = static_cast<std::size_t>(row[2]);
+        for (std::size_t m = 0; m < kMetrics.size(); ++m) {
+            const double v = static_cast<double>(row[kMetrics[m].column]) * kMetrics[m].unit;
+            values[m][s].push_back(v);
+            long_rows.push_back({strategies[s], kMetrics[m].name, number(v)});
+        }
+        if (row[3] == 0) {
+            trial0[{row[2], row[1]}] = static_cast<double>(row[7] + row[8]);
+            trial0_unit[{row[2], row[1]}] = row[0];
+        }
+    });
+    (void)kBoatWidth;
+    results::write_csv(data / "boat_metrics.csv", {"strategy", "metric", "value"}, long_rows);
+
+    std::vector<std::vector<std::string>> summary_rows, welch_rows;
+    std::string md = fmt::format(
+        "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
+        "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
+        "Lower is better.\n\n| metric | {} |\n|---|{}\n",
+        info.param("culture")->value, info.param("trials")->value, info.param("budget")->value,
+        2 * std::stoi(info.param("budget")->value), info.param("seed")->value,
+        results::join(strategies, " | "), [&] {
+            std::string line;
+            for (std::size_t s = 0; s < strategies.size(); ++s) {
+                line += "---|";
+            }
+            return line;
+        }());
+    for (std::size_t m = 0; m < kMetrics.size(); ++m) {
+        md += fmt::format("| {} |", kMetrics[m].label);
+        for (std::size_t s = 0; s < strategies.size(); ++s) {
+            const results::Summary sum = results::summarize(values[m][s], 0.99);
+            summary_rows.push_back({kMetrics[m].name, strategies[s], std::to_string(sum.n),
+                                    number(sum.mean), number(sum.low), number(sum.high)});
+            md += fmt::format(" {:.4g} ± {:.2g} |", sum.mean, sum.half_width());
+        }
+        md += "\n";
+    }
+    md += "\nWelch's t-tests (two-sided; the lower mean named): \n\n| metric | pair | lower | "
+          "p | |\n|---|---|---|---|---|\n";
+    for (std::size_t m = 0; m < kMetrics.size(); ++m) {
+        for (std::size_t a = 0; a < strategies.size(); ++a) {
+            for (std::size_t b = a + 1; b < strategies.size(); ++b) {
+                const results::Welch w = results::welch_test(values[m][a], values[m][b]);
+                const double ma = results::summarize(values[m][a]).mean;
+                const double mb = results::summarize(values[m][b]).mean;
+                welch_rows.push_back({kMetrics[m].name, strategies[a], strategies[b], number(ma),
+                                      number(mb), number(w.t), number(w.p)});
+                md += fmt::format("| {} | {} vs {} | {} | {:.2g} | {} |\n", kMetrics[m].name,
+                                  strategies[a], strategies[b],
+                                  ma <= mb ? strategies[a] : strategies[b], w.p, stars(w.p));
+            }
+        }
+    }
+    results::write_csv(data / "summary.csv", {"metric", "strategy", "n", "mean", "low", "high"},
+                       summary_rows);
+    results::write_csv(data / "welch.csv", {"metric", "a", "b", "mean_a", "mean_b", "t", "p"},
+                       welch_rows);
+
+    // Trial outcomes: step limits, collisions, dialogues.
+    struct Totals {
+        std::int64_t trials = 0, dialogues = 0, conceded = 0, unfair = 0;
+        std::array<std::int64_t, 3> limit{}, collisions{}, steps{};
+        double min_separation = 1e18;
+    };
+    std::vector<Totals> totals(strategies.size());
+    store.for_each_row("trial", [&](std::span<const std::int64_t> row) {
+        Totals& t = totals[static_cast<std::size_t>(row[1])];
+        ++t.trials;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::size_t base = 3 + 5 * k;
+            t.steps[k] += row[base];
+            t.limit[k] += row[base + 1];
+            t.collisions[k] += row[base + 3];
+        }
+        if (row[7] >= 0) {
+            t.min_separation = std::min(t.min_separation, static_cast<double>(row[7]) * 1e-3);
+        }
+        t.dialogues += row[18];
+        t.conceded += row[19];
+        t.unfair += row[20];
+    });
+    std::vector<std::vector<std::string>> trial_rows;
+    md += "\nTrials (N / S / O = Nominal / Subjective / Objective runs):\n\n| strategy | trials | "
+          "dialogues | ended by concession | winner not omega's | step limit reached N/S/O | "
+          "collisions N/S/O | min separation N (m) | mean steps N |\n|---|---|---|---|---|---|---|"
+          "---|---|\n";
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+        const Totals& t = totals[s];
+        trial_rows.push_back({strategies[s], std::to_string(t.trials), std::to_string(t.dialogues),
+                              std::to_string(t.conceded), std::to_string(t.unfair),
+                              std::to_string(t.limit[0]), std::to_string(t.collisions[0]),
+                              std::to_string(t.collisions[1]), std::to_string(t.collisions[2])});
+        md += fmt::format("| {} | {} | {} | {} ({:.1f}%) | {} ({:.1f}%) | {}/{}/{} | {}/{}/{} | "
+                          "{:.1f} | {:.0f} |\n",
+                          strategies[s], t.trials, t.dialogues, t.conceded,
+                          100.0 * static_cast<double>(t.conceded) /
+                              static_cast<double>(std::max<std::int64_t>(t.dialogues, 1)),
+                          t.unfair,
+                          100.0 * static_cast<double>(t.unfair) /
+                              static_cast<double>(std::max<std::int64_t>(t.dialogues, 1)),
+                          t.limit[0], t.limit[1], t.limit[2], t.collisions[0], t.collisions[1],
+                          t.collisions[2], t.min_separation,
+                          static_cast<double>(t.steps[0]) /
+                              static_cast<double>(std::max<std::int64_t>(t.trials, 1)));
+    }
+    results::write_csv(data / "trials.csv",
+                       {"strategy", "trials", "dialogues", "conceded", "unfair_winner",
+                        "step_limit_nominal", "collisions_nominal", "collisions_subjective",
+                        "collisions_objective"},
+                       trial_rows);
+
+    // The trajectory figure: trial 0 of min_cost (else the first strategy), the boat whose
+    // Nominal path differs most from the others.
+    std::int64_t pick_s = 0;
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+        if (strategies[s] == "min_cost") {
+            pick_s = static_cast<std::int64_t>(s);
+        }
+    }
+    std::int64_t pick_boat = 0;
+    double best = -1;
+    for (const auto& [key, v] : trial0) {
+        if (key.first == pick_s && v > best) {
+            best = v;
+            pick_boat = key.second;
+        }
+    }
+    std::vector<std::vector<std::string>> path_rows;
+    const auto unit_it = trial0_unit.find({pick_s, pick_boat});
+    if (unit_it != trial0_unit.end()) {
+        static constexpr const char* kRuns[] = {"nominal", "subjective", "objective"};
+        store.for_each_row("path", [&](std::span<const std::int64_t> row) {
+            if (row[0] == unit_it->second && row[2] == pick_boat) {
+                path_rows.push_back({kRuns[row[1]], std::to_string(row[3]),
+                                     number(static_cast<double>(row[4]) * 0.1),
+                                     number(static_cast<double>(row[5]) * 0.1)});
+            }
+        });
+    }
+    results::write_csv(data / "compare_path.csv", {"run", "sample", "x", "y"}, path_rows);
+    results::write_csv(
+        data / "compare_meta.csv", {"strategy", "boat", "trial"},
+        {{strategies[static_cast<std::size_t>(pick_s)], std::to_string(pick_boat), "0"}});
+
+    // The privacy-efficiency ECDF.
+    std::vector<std::vector<std::string>> privacy_rows;
+    store.for_each_row("privacy", [&](std::span<const std::int64_t> row) {
+        privacy_rows.push_back({strategies[static_cast<std::size_t>(row[2])],
+                                std::to_string(row[1]), std::to_string(row[3])});
+    });
+    results::write_csv(data / "privacy.csv", {"strategy", "cost", "dialogues"}, privacy_rows);
+
+    std::vector<std::string> figures{"global-results", "compare-trajec"};
+    if (!privacy_rows.empty()) {
+        figures.push_back("privacy-efficiency");
+    }
+    results::run_plots(kStudyKind, data, out, figures);
+    md += "\nFigures: `global-results` (per-boat metrics, Welch stars), `compare-trajec` (one "
+          "boat's Nominal, Subjective and Objective paths)";
+    md += privacy_rows.empty() ? ".\n"
+                               : ", `privacy-efficiency` (privacy cost of unrestricted "
+                                 "dialogues, ECDF per strategy).\n";
+    for (const char* fact : {"seconds_wall", "seconds_physics", "seconds_dialogues",
+                             "seconds_frechet", "seconds_privacy", "threads"}) {
+        if (auto v = store.fact(fact)) {
+            md += fmt::format("{}{} {}", fact == std::string("seconds_wall") ? "\nRun: " : ", ",
+                              fact, *v);
+        }
+    }
+    md += "\n";
+    results::write_text(out / "summary.md", md);
+}
+
+} // namespace culture::sim

@@ -1,0 +1,346 @@
+#include "culture/sim/study.h"
+
+#include "culture/dialogue/tables.h"
+#include "culture/model/serialize.h"
+#include "culture/random/rng.h"
+#include "culture/sim/negotiate.h"
+#include "culture/sim/scenario.h"
+#include "culture/sim/trial.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fmt/format.h>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace culture::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Unit numbers: trial t of strategy s is s * trials + t; the privacy experiment of strategy s
+// is kPrivacyUnit + s.
+constexpr std::int64_t kPrivacyUnit = 1'000'000'000;
+// The "trial" whose seeds draw the privacy experiment's population and pairs.
+constexpr std::uint64_t kPrivacyTrial = 0xFFFF'FFFF;
+
+// Table order in UnitRows::rows.
+enum Table : std::size_t { kTrialTable, kBoatTable, kPathTable, kPrivacyTable };
+
+std::int64_t fixed(double value, double unit) {
+    return std::isfinite(value) ? std::llround(value / unit) : -1;
+}
+
+std::string culture_digest(const model::Culture& culture) {
+    std::uint64_t h = 0xcbf29ce484222325ULL; // FNV-1a over the compiled culture
+    for (std::uint8_t byte : model::serialize(culture)) {
+        h = (h ^ byte) * 0x100000001b3ULL;
+    }
+    return fmt::format("{:016x}", h);
+}
+
+struct Shared {
+    const model::Culture& culture;
+    const StudyOptions& options;
+    SimParams params;
+    std::vector<std::unique_ptr<Negotiator>> negotiators; // by strategy
+};
+
+// Everything one thread needs.
+struct Worker {
+    std::vector<std::unique_ptr<Negotiator::Worker>> dialogue; // by strategy
+    std::unique_ptr<TrialWorkspace> trial = std::make_unique<TrialWorkspace>();
+    double dialogue_seconds = 0, privacy_seconds = 0;
+};
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int64_t unit) {
+    const StudyOptions& o = shared.options;
+    const auto s = static_cast<std::size_t>(unit / o.trials);
+    const auto trial = static_cast<std::uint64_t>(unit % o.trials);
+    const Negotiator& negotiator = *shared.negotiators[s];
+    const Scenario scenario = head_on_parade(shared.params.scenario, trial_seed(o.seed, trial, 0));
+    const auto n = static_cast<std::uint32_t>(scenario.boats.size());
+    const Clock::time_point start = Clock::now();
+    const std::vector<model::Agent> boats = negotiator.draw_boats(o.seed, trial, n);
+    const Verdicts verdicts = negotiator.negotiate(boats, o.seed, trial, *worker.dialogue[s]);
+    worker.dialogue_seconds += seconds_since(start);
+    const TrialResult r = evaluate_trial(scenario, verdicts, shared.params, *worker.trial);
+
+    results::UnitRows rows;
+    rows.unit = unit;
+    rows.rows.resize(4);
+    auto& t = rows.rows[kTrialTable];
+    t = {unit, static_cast<std::int64_t>(s), static_cast<std::int64_t>(trial)};
+    for (const RunSummary& run : r.runs) {
+        t.insert(t.end(), {run.steps, run.hit_step_limit ? 1 : 0, run.arrived, run.collisions,
+                           fixed(run.min_separation, 1e-3)});
+    }
+    t.insert(t.end(), {r.dialogues, r.conceded, r.unfair_winner});
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const BoatMetrics& m = r.boats[i];
+        rows.rows[kBoatTable].insert(
+            rows.rows[kBoatTable].end(),
+            {unit, i, static_cast<std::int64_t>(s), static_cast<std::int64_t>(trial),
+             fixed(m.lat_accel_area, 1e-6), fixed(m.yaw_rate_area, 1e-6),
+             fixed(m.lat_jerk_area, 1e-6), fixed(m.objective_unfairness, 1e-3),
+             fixed(m.subjective_unfairness, 1e-3), fixed(m.subjectivity_gap, 1e-3),
+             fixed(m.min_separation, 1e-3)});
+    }
+    if (trial < o.path_trials) {
+        auto& p = rows.rows[kPathTable];
+        for (std::size_t k = 0; k < 3; ++k) {
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const BoatTrack& track = worker.trial->runs[k].boats[i];
+                const std::uint32_t every = shared.params.run.frechet_every;
+                std::int64_t sample = 0;
+                for (std::size_t j = 0; j < track.path.size(); j += every, ++sample) {
+                    p.insert(p.end(), {unit, static_cast<std::int64_t>(k), i, sample,
+                                       fixed(track.path[j].x, 0.1), fixed(track.path[j].y, 0.1)});
+                }
+            }
+        }
+    }
+    return rows;
+}
+
+// Unrestricted dialogues between random pairs of the privacy population: how much privacy each
+// needed, as a histogram of z.
+results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::int64_t unit,
+                                   const std::vector<model::Agent>& agents) {
+    const StudyOptions& o = shared.options;
+    const auto s = static_cast<std::size_t>(unit - kPrivacyUnit);
+    const Clock::time_point start = Clock::now();
+    random::Rng rng(trial_seed(o.seed, kPrivacyTrial, 0));
+    std::vector<std::int64_t> histogram;
+    for (std::uint32_t k = 0; k < o.privacy_dialogues; ++k) {
+        const auto a = static_cast<std::size_t>(rng.below(agents.size()));
+        auto b = static_cast<std::size_t>(rng.below(agents.size() - 1));
+        b += b >= a ? 1 : 0;
+        std::int32_t z = 0;
+        shared.negotiators[s]->play(agents[a], agents[b], dialogue::kUnlimitedBudget,
+                                    trial_seed(o.seed, kPrivacyTrial, 1'000'000 + k),
+                                    *worker.dialogue[s], &z, false);
+        if (histogram.size() <= static_cast<std::size_t>(z)) {
+            histogram.resize(static_cast<std::size_t>(z) + 1, 0);
+        }
+        ++histogram[static_cast<std::size_t>(z)];
+    }
+    results::UnitRows rows;
+    rows.unit = unit;
+    rows.rows.resize(4);
+    for (std::size_t z = 0; z < histogram.size(); ++z) {
+        if (histogram[z] > 0) {
+            rows.rows[kPrivacyTable].insert(
+                rows.rows[kPrivacyTable].end(),
+                {unit, static_cast<std::int64_t>(z), static_cast<std::int64_t>(s), histogram[z]});
+        }
+    }
+    worker.privacy_seconds += seconds_since(start);
+    return rows;
+}
+
+} // namespace
+
+results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o) {
+    results::RunInfo info;
+    info.kind = kStudyKind;
+    std::string strategies;
+    for (const std::string& s : o.strategies) {
+        strategies += (strategies.empty() ? "" : ",") + s;
+    }
+    info.params = {
+        {"culture", o.culture_label},
+        {"culture_digest", culture_digest(culture)},
+        {"seed", std::to_string(o.seed)},
+        {"trials", std::to_string(o.trials)},
+        {"strategies", strategies},
+        {"budget", std::to_string(o.budget)},
+        {"privacy_agents", std::to_string(o.privacy_agents)},
+        {"privacy_dialogues", std::to_string(o.privacy_dialogues)},
+        {"path_trials", std::to_string(o.path_trials)},
+        {"model", "boat-1"}, // bump when the model's constants or rules change
+    };
+    const std::vector<std::string> run_columns{"steps", "step_limit", "arrived", "collisions",
+                                               "min_separation_mm"};
+    results::TableSchema trial{"trial", {"unit"}, {"strategy", "trial"}};
+    for (const char* run : {"nominal", "subjective", "objective"}) {
+        for (const std::string& c : run_columns) {
+            trial.values.push_back(std::string(run) + "_" + c);
+        }
+    }
+    trial.values.insert(trial.values.end(), {"dialogues", "conceded", "unfair_winner"});
+    info.tables = {
+        trial,
+        {"boat",
+         {"unit", "boat"},
+         {"strategy", "trial", "lat_accel_area_u", "yaw_rate_area_u", "lat_jerk_area_u",
+          "objective_unfairness_mm", "subjective_unfairness_mm", "subjectivity_gap_mm",
+          "min_separation_mm"}},
+        {"path", {"unit", "run", "boat", "sample"}, {"x_dm", "y_dm"}},
+        {"privacy", {"unit", "cost"}, {"strategy", "dialogues"}},
+    };
+    return info;
+}
+
+StudyTimings run_study(const model::Culture& culture, const StudyOptions& o,
+                       const std::filesystem::path& out,
+                       const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+    if (o.trials == 0 || o.trials > 1'000'000) {
+        throw std::invalid_argument("--trials must be between 1 and 1000000");
+    }
+    if (o.strategies.empty()) {
+        throw std::invalid_argument("--strategies names no strategy");
+    }
+    if (std::set<std::string>(o.strategies.begin(), o.strategies.end()).size() !=
+        o.strategies.size()) {
+        throw std::invalid_argument("--strategies names a strategy twice");
+    }
+    if (o.privacy_dialogues > 0 && o.privacy_agents < 2) {
+        throw std::invalid_argument("the privacy experiment needs at least 2 agents");
+    }
+    Shared shared{culture, o, SimParams{}, {}};
+    for (const std::string& s : o.strategies) {
+        shared.negotiators.push_back(std::make_unique<Negotiator>(culture, s, o.budget));
+    }
+    const results::RunInfo info = study_info(culture, o);
+    results::Store store =
+        o.resume ? results::Store::resume(out, info) : results::Store::create(out, info);
+
+    // The units still to do.
+    const std::vector<std::int64_t> done_list = store.done_units();
+    const std::set<std::int64_t> done(done_list.begin(), done_list.end());
+    std::vector<std::int64_t> todo;
+    const auto strategies = static_cast<std::int64_t>(o.strategies.size());
+    if (o.privacy_dialogues > 0) {
+        for (std::int64_t s = 0; s < strategies; ++s) {
+            if (!done.count(kPrivacyUnit + s)) {
+                todo.push_back(kPrivacyUnit + s);
+            }
+        }
+    }
+    for (std::int64_t u = 0; u < strategies * o.trials; ++u) {
+        if (!done.count(u)) {
+            todo.push_back(u);
+        }
+    }
+    StudyTimings timings;
+    timings.units_skipped = done.size();
+    const std::uint64_t total = done.size() + todo.size();
+    std::vector<model::Agent> privacy_agents;
+    if (o.privacy_dialogues > 0) {
+        privacy_agents = shared.negotiators[0]->draw_boats(o.seed, kPrivacyTrial, o.privacy_agents);
+    }
+
+    const Clock::time_point wall_start = Clock::now();
+    std::mutex mutex;
+    std::condition_variable ready;
+    std::vector<results::UnitRows> finished;
+    std::exception_ptr failure;
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    const unsigned threads =
+        std::max(1U, std::min<unsigned>(o.threads, static_cast<unsigned>(todo.size())));
+    std::vector<Worker> workers(threads);
+    for (Worker& w : workers) {
+        for (const auto& n : shared.negotiators) {
+            w.dialogue.push_back(std::make_unique<Negotiator::Worker>(*n));
+        }
+    }
+    auto work = [&](Worker& w) {
+        try {
+            for (std::size_t k = next++; k < todo.size() && !stop; k = next++) {
+                results::UnitRows rows = todo[k] >= kPrivacyUnit
+                                             ? run_privacy_unit(shared, w, todo[k], privacy_agents)
+                                             : run_trial_unit(shared, w, todo[k]);
+                const std::lock_guard lock(mutex);
+                finished.push_back(std::move(rows));
+                ready.notify_one();
+            }
+        } catch (...) {
+            const std::lock_guard lock(mutex);
+            if (!failure) {
+                failure = std::current_exception();
+            }
+            stop = true;
+            ready.notify_one();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) {
+        pool.emplace_back(work, std::ref(workers[t]));
+    }
+    // `threads` threads work; the calling thread commits what they finished (every 8 units or
+    // half a second).
+    std::thread own(work, std::ref(workers[0]));
+    std::uint64_t committed = done.size();
+    if (progress) {
+        progress(committed, total);
+    }
+    try {
+        while (committed < total) {
+            std::vector<results::UnitRows> batch;
+            {
+                std::unique_lock lock(mutex);
+                ready.wait_for(lock, std::chrono::milliseconds(500),
+                               [&] { return failure || finished.size() >= 8; });
+                if (failure) {
+                    break;
+                }
+                batch.swap(finished);
+            }
+            if (batch.empty()) {
+                continue;
+            }
+            const Clock::time_point store_start = Clock::now();
+            for (results::UnitRows& rows : batch) {
+                store.add(std::move(rows));
+            }
+            store.commit();
+            timings.storage += seconds_since(store_start);
+            committed += batch.size();
+            timings.units_run += batch.size();
+            if (progress) {
+                progress(committed, total);
+            }
+        }
+    } catch (...) {
+        stop = true;
+        own.join();
+        for (std::thread& t : pool) {
+            t.join();
+        }
+        throw;
+    }
+    own.join();
+    for (std::thread& t : pool) {
+        t.join();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+    timings.wall = seconds_since(wall_start);
+    for (const Worker& w : workers) {
+        timings.dialogues += w.dialogue_seconds;
+        timings.privacy += w.privacy_seconds;
+        timings.physics += w.trial->physics_seconds;
+        timings.frechet += w.trial->frechet_seconds;
+    }
+    store.set_fact("seconds_wall", fmt::format("{:.3f}", timings.wall));
+    store.set_fact("seconds_physics", fmt::format("{:.3f}", timings.physics));
+    store.set_fact("seconds_dialogues", fmt::format("{:.3f}", timings.dialogues));
+    store.set_fact("seconds_frechet", fmt::format("{:.3f}", timings.frechet));
+    store.set_fact("seconds_privacy", fmt::format("{:.3f}", timings.privacy));
+    store.set_fact("threads", std::to_string(threads));
+    return timings;
+}
+
+} // namespace culture::sim

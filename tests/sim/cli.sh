@@ -1,0 +1,38 @@
+#!/bin/sh
+# `culture sim` end to end (ctest sim/cli): one trial with its SVG and replay, a small study and
+# its report, and the refusals. Usage: cli.sh CULTURE_BINARY SOURCE_DIR WORK_DIR
+set -eu
+culture=$1
+src=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
+  --html "$work/trial.html" --svg "$work/trial.svg" > "$work/trial.txt"
+grep -q "16/16 arrived" "$work/trial.txt" || fail "the trial summary"
+grep -q "<polyline" "$work/trial.svg" || fail "the SVG has no paths"
+grep -q "window.replay" "$work/trial.html" || fail "the replay page"
+
+"$culture" sim "$src/examples/boat.culture" --trials 1 --strategies min_cost,defensive \
+  --budget 30 --privacy-agents 50 --privacy-dialogues 200 --threads 2 --quiet \
+  --out "$work/study" > "$work/study.txt"
+"$culture" report "$work/study" > /dev/null 2>&1 || fail "culture report"
+for figure in global-results compare-trajec privacy-efficiency; do
+  [ -s "$work/study/report/$figure.png" ] || fail "figure $figure.png"
+  [ -s "$work/study/report/$figure.svg" ] || fail "figure $figure.svg"
+done
+grep -q "defensive" "$work/study/report/summary.md" || fail "summary.md"
+
+# Refusals: an unknown strategy (exit 2), a study without --out (exit 2), an existing store.
+status=0; "$culture" sim "$src/examples/boat.culture" --strategy sneaky --budget 30 \
+  2> "$work/err.txt" > /dev/null || status=$?
+[ "$status" -eq 2 ] && grep -q "unknown strategy 'sneaky'" "$work/err.txt" || fail "unknown strategy"
+status=0; "$culture" sim "$src/examples/boat.culture" --trials 2 --budget 30 2> "$work/err.txt" \
+  > /dev/null || status=$?
+[ "$status" -eq 2 ] && grep -q "needs --out" "$work/err.txt" || fail "--trials without --out"
+status=0; "$culture" sim "$src/examples/boat.culture" --trials 1 --budget 30 --quiet \
+  --out "$work/study" 2> "$work/err.txt" > /dev/null || status=$?
+[ "$status" -eq 1 ] || fail "a second run into an existing store must be refused"
+echo "sim cli: ok"
