@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <ctime>
 #include <fmt/format.h>
 #include <memory>
 #include <mutex>
@@ -62,6 +63,12 @@ double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+double thread_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int64_t unit) {
     const StudyOptions& o = shared.options;
     const auto s = static_cast<std::size_t>(unit / o.trials);
@@ -69,10 +76,10 @@ results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int6
     const Negotiator& negotiator = *shared.negotiators[s];
     const Scenario scenario = head_on_parade(shared.params.scenario, trial_seed(o.seed, trial, 0));
     const auto n = static_cast<std::uint32_t>(scenario.boats.size());
-    const Clock::time_point start = Clock::now();
+    const double start = thread_seconds();
     const std::vector<model::Agent> boats = negotiator.draw_boats(o.seed, trial, n);
     const Verdicts verdicts = negotiator.negotiate(boats, o.seed, trial, *worker.dialogue[s]);
-    worker.dialogue_seconds += seconds_since(start);
+    worker.dialogue_seconds += thread_seconds() - start;
     const TrialResult r = evaluate_trial(scenario, verdicts, shared.params, *worker.trial);
 
     results::UnitRows rows;
@@ -118,7 +125,7 @@ results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::in
                                    const std::vector<model::Agent>& agents) {
     const StudyOptions& o = shared.options;
     const auto s = static_cast<std::size_t>(unit - kPrivacyUnit);
-    const Clock::time_point start = Clock::now();
+    const double start = thread_seconds();
     random::Rng rng(trial_seed(o.seed, kPrivacyTrial, 0));
     std::vector<std::int64_t> histogram;
     for (std::uint32_t k = 0; k < o.privacy_dialogues; ++k) {
@@ -144,7 +151,7 @@ results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::in
                 {unit, static_cast<std::int64_t>(z), static_cast<std::int64_t>(s), histogram[z]});
         }
     }
-    worker.privacy_seconds += seconds_since(start);
+    worker.privacy_seconds += thread_seconds() - start;
     return rows;
 }
 

@@ -1,16 +1,17 @@
 #include "culture/sim/trial.h"
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 namespace culture::sim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
+// CPU time of the calling thread: the breakdown stays meaningful on a loaded machine.
+double thread_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::uint32_t under_way(const RunRecord& run, std::uint32_t boat) {
@@ -53,14 +54,14 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
                            const SimParams& params, TrialWorkspace& ws) {
     const auto n = static_cast<std::uint32_t>(scenario.boats.size());
     TrialResult result;
-    const Clock::time_point physics_start = Clock::now();
+    const double physics_start = thread_seconds();
     for (RunKind kind : kRunKinds) {
         const auto k = static_cast<std::size_t>(kind);
         run_world(scenario, verdicts, kind, params, ws.runs[k]);
         const RunRecord& r = ws.runs[k];
         result.runs[k] = {r.steps, r.hit_step_limit, r.arrived, r.collisions, r.min_separation};
     }
-    ws.physics_seconds += seconds_since(physics_start);
+    ws.physics_seconds += thread_seconds() - physics_start;
 
     const RunRecord& nominal = ws.runs[static_cast<std::size_t>(RunKind::Nominal)];
     const RunRecord& subjective = ws.runs[static_cast<std::size_t>(RunKind::Subjective)];
@@ -73,7 +74,7 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
         }
     }
 
-    const Clock::time_point frechet_start = Clock::now();
+    const double frechet_start = thread_seconds();
     const std::uint32_t every = params.run.frechet_every;
     auto frechet = [&](const RunRecord& x, const RunRecord& y, std::uint32_t boat) {
         resample(x.boats[boat], every, ws.resampled[0]);
@@ -99,7 +100,7 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
             }
         }
     }
-    ws.frechet_seconds += seconds_since(frechet_start);
+    ws.frechet_seconds += thread_seconds() - frechet_start;
     return result;
 }
 

@@ -15,3 +15,7 @@ target_link_libraries(bench_dialogue PRIVATE culture_dialogue culture_random cul
 add_executable(bench_argu bench_argu.cpp)
 target_link_libraries(bench_argu PRIVATE culture_argu culture_dialogue culture_random fmt::fmt
   culture_warnings)
+
+# bench_sim: one boat-simulator trial by phase (dialogues, physics, Frechet), one core.
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE culture_sim culture_compiler fmt::fmt culture_warnings)

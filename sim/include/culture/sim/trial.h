@@ -57,7 +57,7 @@ struct TrialWorkspace {
     std::array<RunRecord, 3> runs; // by RunKind
     FrechetSolver frechet;
     std::array<std::vector<Eigen::Vector2d>, 2> resampled;
-    // Seconds spent, accumulated over trials (not part of any result).
+    // CPU seconds of the thread, accumulated over trials (not part of any result).
     double physics_seconds = 0.0, frechet_seconds = 0.0;
 };
 
