@@ -14,6 +14,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 grep -q "16/16 arrived" "$work/trial.txt" || fail "the trial summary"
 grep -q "<polyline" "$work/trial.svg" || fail "the SVG has no paths"
 grep -q "window.replay" "$work/trial.html" || fail "the replay page"
+# Another culture with a motion and a population drives the boats just as well.
+"$culture" sim "$src/examples/corridor.culture" --seed 2 --budget 6 > "$work/corridor.txt"
+grep -q "nominal .* 16/16 arrived" "$work/corridor.txt" || fail "the corridor culture's trial"
 
 "$culture" sim "$src/examples/boat.culture" --trials 1 --strategies min_cost,defensive \
   --budget 30 --privacy-agents 50 --privacy-dialogues 200 --threads 2 --quiet \
