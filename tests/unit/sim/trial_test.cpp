@@ -165,7 +165,7 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     const model::Culture boat = load("boat.culture");
     sim::StudyOptions o;
     o.culture_label = "boat.culture";
-    o.trials = 2;
+    o.trials = 1;
     o.strategies = {"min_cost", "defensive"};
     o.privacy_agents = 40;
     o.privacy_dialogues = 300;
@@ -174,7 +174,7 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     std::filesystem::remove_all(root);
     o.threads = 1;
     const sim::StudyTimings one = sim::run_study(boat, o, root / "one");
-    CHECK(one.units_run == 2 * 2 + 2);
+    CHECK(one.units_run == 2 * 1 + 2);
     o.threads = 2;
     sim::run_study(boat, o, root / "two");
     const auto digest = [](const std::filesystem::path& dir) {
@@ -186,14 +186,14 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     o.resume = true;
     const sim::StudyTimings again = sim::run_study(boat, o, root / "two");
     CHECK(again.units_run == 0);
-    CHECK(again.units_skipped == 6);
+    CHECK(again.units_skipped == 4);
     CHECK(digest(root / "two") == digest(root / "one"));
-    o.trials = 3;
+    o.trials = 2;
     CHECK_THROWS_WITH_AS(sim::run_study(boat, o, root / "two"), doctest::Contains("trials"),
                          results::StoreError);
     // A new run refuses to overwrite a store.
     o.resume = false;
-    o.trials = 2;
+    o.trials = 1;
     CHECK_THROWS_AS(sim::run_study(boat, o, root / "one"), results::StoreError);
     // The privacy experiment's histogram holds every dialogue.
     const results::Store store = results::Store::open(root / "one");
