@@ -37,10 +37,19 @@ typeExpr
     ;
 
 featureDecl   : FEATURE IDENT ':' typeExpr featureOption* ;
-featureOption : COST signedInt | DEFAULT literal ;
+// `label "..."` and `unit "..." [, "..."]` are contextual words (checked by the AST builder),
+// so that `label` and `unit` stay free as feature and argument names.
+featureOption
+    : COST signedInt                                  # costOption
+    | DEFAULT literal                                 # defaultOption
+    | IDENT STRING (',' STRING)?                      # textOption
+    ;
 
 motionDecl   : MOTION IDENT STRING costSpec? attacksClause* ;
-argumentDecl : ARGUMENT IDENT STRING costSpec? (argumentBody | templateUse) ;
+argumentDecl : ARGUMENT IDENT STRING hypothesisSentence? costSpec? (argumentBody | templateUse) ;
+// What the speaker says when raising the hypothesis ("I may be older than you."): optional, the
+// explanation derives it from the sentence otherwise.
+hypothesisSentence : HYPOTHESIS STRING ;
 costSpec
     : COST signedInt                                  # uniformCost
     | COST HYPOTHESIS signedInt ',' FACT signedInt    # splitCost
@@ -69,7 +78,9 @@ params    : param (',' param)* ;
 param     : IDENT ':' paramType ;
 paramType : FEATURE | INT_KW | BOOL | IDENT ;
 
-agentDecl  : AGENT IDENT '{' (assignment (',' assignment)* ','?)? '}' ;
+// `agent city_bus "City bus" budget 10 { ... }`: an optional display name and privacy budget.
+agentDecl  : AGENT IDENT STRING? agentBudget? '{' (assignment (',' assignment)* ','?)? '}' ;
+agentBudget : BUDGET signedInt ;
 assignment : IDENT '=' literal ;
 
 populationDecl : POPULATION '{' populationItem* '}' ;

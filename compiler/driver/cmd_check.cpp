@@ -1,6 +1,7 @@
 // culture check FILE: compile, print every diagnostic, exit 0 (no errors) or 1.
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/explain/explain.h"
 
 #include <fmt/format.h>
 
@@ -22,10 +23,13 @@ void register_check(CLI::App& app, Context& ctx) {
         const bool failed = !out.ok() || (*werror && out.warning_count() > 0);
         if (!*quiet && out.ok()) {
             const model::Culture& c = *out.culture;
-            fmt::print("{}: ok ({} features, {} arguments, {} attacks, {} expanded nodes, "
-                       "{} warnings)\n",
-                       *file, c.features.size(), c.arguments.size(), c.attacks.size(),
-                       c.nodes.size(), out.warning_count());
+            using explain::count_phrase;
+            fmt::print("{}: ok ({}, {}, {}, {}, {})\n", *file,
+                       count_phrase(c.features.size(), "feature", "features"),
+                       count_phrase(c.arguments.size(), "argument", "arguments"),
+                       count_phrase(c.attacks.size(), "attack", "attacks"),
+                       count_phrase(c.nodes.size(), "expanded node", "expanded nodes"),
+                       count_phrase(out.warning_count(), "warning", "warnings"));
         }
         ctx.exit_code = failed ? 1 : 0;
     });

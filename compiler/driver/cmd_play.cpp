@@ -106,14 +106,19 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
         const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, rng);
         const model::Agent opp = resolve_agent(culture, opt.opp, "opp", pool, rng);
 
-        const std::int32_t fallback =
-            culture.default_budget ? *culture.default_budget : dialogue::kUnlimitedBudget;
-        const std::int32_t shared =
-            opt.budget.empty() ? fallback : parse_budget(opt.budget, "--budget");
-        const std::int32_t pro_budget =
-            opt.pro_budget.empty() ? shared : parse_budget(opt.pro_budget, "--pro-budget");
-        const std::int32_t opp_budget =
-            opt.opp_budget.empty() ? shared : parse_budget(opt.opp_budget, "--opp-budget");
+        // --pro-budget, else --budget, else the agent's own `budget`, else the culture's.
+        auto budget_for = [&](const model::Agent& agent, const std::string& own,
+                              std::string_view option) {
+            if (!own.empty()) {
+                return parse_budget(own, option);
+            }
+            if (!opt.budget.empty()) {
+                return parse_budget(opt.budget, "--budget");
+            }
+            return culture.budget_of(agent).value_or(dialogue::kUnlimitedBudget);
+        };
+        const std::int32_t pro_budget = budget_for(pro, opt.pro_budget, "--pro-budget");
+        const std::int32_t opp_budget = budget_for(opp, opt.opp_budget, "--opp-budget");
 
         const std::string pro_name = opt.pro_strategy.empty() ? opt.strategy : opt.pro_strategy;
         const std::string opp_name = opt.opp_strategy.empty() ? opt.strategy : opt.opp_strategy;
@@ -164,13 +169,13 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
                                                        : std::to_string(b);
             };
             fmt::print("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
-                       explain::display_name(pro.name), budget_text(pro_budget), pro_name,
-                       explain::display_name(opp.name), budget_text(opp_budget), opp_name);
+                       explain::display_name(pro), budget_text(pro_budget), pro_name,
+                       explain::display_name(opp), budget_text(opp_budget), opp_name);
             for (const auto& [spec, agent] :
                  {std::pair{&opt.pro, &pro}, std::pair{&opt.opp, &opp}}) {
                 if (spec->empty() || *spec == "draw") {
                     fmt::print("{} was drawn from the population (seed {}): {}\n",
-                               explain::display_name(agent->name), opt.seed,
+                               explain::display_name(*agent), opt.seed,
                                explain::format_values(culture, agent->values));
                 }
             }
@@ -203,7 +208,7 @@ void register_play(CLI::App& app, Context& ctx) {
     cmd->add_option("--opp-strategy", opt->opp_strategy, "The opponent's strategy");
     cmd->add_option("--budget", opt->budget,
                     "Both players' privacy budget: an integer >= 0 or `unlimited` (default: the "
-                    "culture's `budget`, else unlimited)");
+                    "agent's `budget`, else the culture's, else unlimited)");
     cmd->add_option("--pro-budget", opt->pro_budget, "The proponent's budget");
     cmd->add_option("--opp-budget", opt->opp_budget, "The opponent's budget");
     cmd->add_option("--motion", opt->motion, "The motion to dispute (default: the first)");

@@ -1,6 +1,7 @@
 # culture_explain: a dialogue rendered as text a person can read, and as JSON.
 add_library(culture_explain
   src/explain.cpp
+  src/hypothesis.cpp
   src/json.cpp
   src/phrasing.cpp
   src/transcript.cpp

@@ -79,7 +79,7 @@ expect "seat[cadence vs belle, belle to move]>"
 tmux -L "$socket" send-keys -t "$session" "move Older.H.o" Tab
 expect "move Older.H.opp"
 tmux -L "$socket" send-keys -t "$session" Enter
-expect "Belle: I may be older than you; my age is 60."
+expect "Belle: I may be older than you; my age is 60 years."
 
 # Ctrl-C does not end the session.
 tmux -L "$socket" send-keys -t "$session" C-c

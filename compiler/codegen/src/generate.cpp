@@ -67,6 +67,9 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
         m.min = f.min;
         m.max = f.max;
         m.cost = f.cost;
+        m.label = f.label;
+        m.unit = f.unit;
+        m.unit_plural = f.unit_plural;
         m.location = emitter.location(f.range, {});
     }
 
@@ -74,6 +77,7 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
         model::Argument& m = out.arguments.emplace_back();
         m.name = a.name;
         m.sentence = a.sentence;
+        m.hypothesis_sentence = a.hypothesis_sentence;
         m.motion = a.motion;
         m.hypothesis_cost = a.hypothesis_cost;
         m.fact_cost = a.motion ? 0 : a.fact_cost;
@@ -98,7 +102,12 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
     }
 
     for (const ir::Agent& a : c.agents) {
-        out.agents.push_back({a.name, a.values, emitter.location(a.range, {})});
+        model::Agent& m = out.agents.emplace_back();
+        m.name = a.name;
+        m.display_name = a.display_name;
+        m.budget = a.budget;
+        m.values = a.values;
+        m.location = emitter.location(a.range, {});
     }
 
     out.population.declared = c.population.declared;

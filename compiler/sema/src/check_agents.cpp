@@ -14,9 +14,17 @@ void Checker::check_agents(const syntax::Module& main) {
             report(Code::E020, a.name.range, fmt::format("agent `{}` declared twice", a.name.text));
             note("first declared here", it->second);
         }
-        ir::Agent agent;
+        ir::Agent& agent = out.agents.emplace_back();
         agent.name = a.name.text;
+        agent.display_name = a.display_name;
         agent.range = a.name.range;
+        if (a.budget) {
+            if (*a.budget < 0) {
+                report(Code::E017, a.budget_range, "a privacy budget cannot be negative");
+            } else {
+                agent.budget = static_cast<std::int32_t>(*a.budget);
+            }
+        }
         agent.values.assign(nf, 0);
         std::vector<const syntax::Ident*> given(nf, nullptr);
         for (const syntax::AgentDecl::Assignment& v : a.values) {
@@ -51,7 +59,6 @@ void Checker::check_agents(const syntax::Module& main) {
                      out.features[f].range);
             }
         }
-        out.agents.push_back(std::move(agent));
     }
 }
 

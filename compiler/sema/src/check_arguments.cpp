@@ -31,6 +31,7 @@ void Checker::check_arguments(const syntax::Module& main) {
         ir::Argument& arg = out.arguments.emplace_back();
         arg.name = a.name.text;
         arg.sentence = a.sentence;
+        arg.hypothesis_sentence = a.hypothesis_sentence;
         arg.motion = a.motion;
         arg.range = a.name.range;
         if (a.cost.present) {

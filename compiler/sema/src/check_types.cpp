@@ -232,6 +232,9 @@ void Checker::check_features(const syntax::Module& main) {
             }
             feature.cost = static_cast<std::int32_t>(*f.cost);
         }
+        feature.label = f.label;
+        feature.unit = f.unit;
+        feature.unit_plural = f.unit_plural;
         out.features.push_back(std::move(feature));
         if (f.default_value && type) {
             out.features.back().default_value =

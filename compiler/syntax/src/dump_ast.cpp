@@ -188,6 +188,15 @@ class AstPrinter {
             if (f.default_value) {
                 out += " default " + literal(*f.default_value);
             }
+            if (!f.label.empty()) {
+                out += " label " + quote(f.label);
+            }
+            if (!f.unit.empty()) {
+                out += " unit " + quote(f.unit);
+                if (f.unit_plural != f.unit) {
+                    out += ", " + quote(f.unit_plural);
+                }
+            }
             out += fmt::format(" {}\n", pos(f.range));
         }
         for (const TemplateDecl& t : m.templates) {
@@ -207,6 +216,9 @@ class AstPrinter {
         for (const ArgumentDecl& a : m.arguments) {
             out += fmt::format("{} {} {}", a.motion ? "motion" : "argument", a.name.text,
                                quote(a.sentence));
+            if (!a.hypothesis_sentence.empty()) {
+                out += " hypothesis " + quote(a.hypothesis_sentence);
+            }
             if (a.cost.present) {
                 out += a.cost.split ? fmt::format(" cost hypothesis {}, fact {}", a.cost.hypothesis,
                                                   a.cost.fact)
@@ -233,7 +245,14 @@ class AstPrinter {
             }
         }
         for (const AgentDecl& a : m.agents) {
-            out += fmt::format("agent {} {{", a.name.text);
+            out += fmt::format("agent {}", a.name.text);
+            if (!a.display_name.empty()) {
+                out += " " + quote(a.display_name);
+            }
+            if (a.budget) {
+                out += fmt::format(" budget {}", *a.budget);
+            }
+            out += " {";
             for (std::size_t i = 0; i < a.values.size(); ++i) {
                 out += fmt::format("{}{} = {}", i ? ", " : " ", a.values[i].feature.text,
                                    literal(a.values[i].value));

@@ -183,26 +183,61 @@ FeatureDecl Transformer::transformFeature(P::FeatureDeclContext& ctx) {
     out.name = ident(ctx.IDENT());
     out.type = transformTypeExpr(ctx.typeExpr());
     out.range = range(&ctx);
+    SourceRange label_range, unit_range;
     for (P::FeatureOptionContext* option : ctx.featureOption()) {
-        if (option == nullptr) {
-            continue;
-        }
-        if (option->COST() != nullptr) {
+        if (auto* c = dynamic_cast<P::CostOptionContext*>(option)) {
             if (out.cost) {
                 diags_.report(Code::E043, range(option), "the feature's cost is given twice");
                 diags_.note("first given here", out.cost_range);
             }
-            out.cost = transformSignedInt(option->signedInt());
+            out.cost = transformSignedInt(c->signedInt());
             out.cost_range = range(option);
-        } else if (option->DEFAULT() != nullptr) {
+        } else if (auto* d = dynamic_cast<P::DefaultOptionContext*>(option)) {
             if (out.default_value) {
                 diags_.report(Code::E043, range(option), "the feature's default is given twice");
                 diags_.note("first given here", out.default_value->range);
             }
-            out.default_value = transformLiteral(option->literal());
+            out.default_value = transformLiteral(d->literal());
+        } else if (auto* t = dynamic_cast<P::TextOptionContext*>(option)) {
+            transformTextOption(*t, out, label_range, unit_range);
         }
     }
     return out;
+}
+
+// `label "..."` or `unit "..." [, "..."]`: words only this position gives a meaning.
+void Transformer::transformTextOption(P::TextOptionContext& ctx, FeatureDecl& out,
+                                      SourceRange& label_range, SourceRange& unit_range) {
+    const std::string_view word = text(ctx.IDENT());
+    const std::vector<antlr4::tree::TerminalNode*> strings = ctx.STRING();
+    const SourceRange where = range(&ctx);
+    auto twice = [&](std::string_view what, SourceRange first) {
+        diags_.report(Code::E043, where, fmt::format("the feature's {} is given twice", what));
+        diags_.note("first given here", first);
+    };
+    if (word == "label") {
+        if (strings.size() > 1) {
+            diags_.report(Code::E001, range(strings[1]),
+                          "a label is one string; only `unit` takes a singular and a plural");
+        }
+        if (!out.label.empty()) {
+            twice("label", label_range);
+        }
+        out.label = transformString(strings.at(0));
+        label_range = where;
+    } else if (word == "unit") {
+        if (!out.unit.empty()) {
+            twice("unit", unit_range);
+        }
+        out.unit = transformString(strings.at(0));
+        out.unit_plural = strings.size() > 1 ? transformString(strings[1]) : out.unit;
+        unit_range = where;
+    } else {
+        diags_.report(Code::E001, range(ctx.IDENT()),
+                      fmt::format("unknown feature option `{}`: a feature takes `cost N`, "
+                                  "`default VALUE`, `label \"...\"` and `unit \"...\"`",
+                                  word));
+    }
 }
 
 CostSpec Transformer::transformCostSpec(P::CostSpecContext* ctx) {
@@ -243,6 +278,9 @@ ArgumentDecl Transformer::transformArgument(P::ArgumentDeclContext& ctx) {
     out.name = ident(ctx.IDENT());
     out.sentence = transformString(ctx.STRING());
     out.sentence_range = range(ctx.STRING());
+    if (P::HypothesisSentenceContext* h = ctx.hypothesisSentence()) {
+        out.hypothesis_sentence = transformString(h->STRING());
+    }
     out.cost = transformCostSpec(ctx.costSpec());
     out.range = range(&ctx);
     if (auto* body = ctx.argumentBody()) {
@@ -385,6 +423,13 @@ AgentDecl Transformer::transformAgent(P::AgentDeclContext& ctx) {
     AgentDecl out;
     out.name = ident(ctx.IDENT());
     out.range = range(&ctx);
+    if (ctx.STRING() != nullptr) {
+        out.display_name = transformString(ctx.STRING());
+    }
+    if (P::AgentBudgetContext* b = ctx.agentBudget()) {
+        out.budget = transformSignedInt(b->signedInt());
+        out.budget_range = range(b);
+    }
     for (P::AssignmentContext* a : ctx.assignment()) {
         if (a != nullptr) {
             out.values.push_back({ident(a->IDENT()), transformLiteral(a->literal())});

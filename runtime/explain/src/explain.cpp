@@ -1,7 +1,5 @@
 #include "culture/explain/explain.h"
 
-#include "culture/explain/values.h"
-
 #include <algorithm>
 #include <fmt/format.h>
 
@@ -27,20 +25,12 @@ std::string join(const std::vector<std::string>& items, std::string_view last_se
     return out;
 }
 
-// "military_rank" -> "military rank": identifiers in prose.
-std::string spaced(std::string_view identifier) {
-    std::string out(identifier);
-    std::replace(out.begin(), out.end(), '_', ' ');
-    return out;
-}
-
-// "my age is 60 and my health is minor".
-std::string disclosure_phrase(const model::Culture& culture, const model::Agent& speaker,
-                              const std::vector<model::FeatureId>& features) {
+// "my age is 60 years and siren on: yes".
+std::string disclosures(const model::Culture& culture, const model::Agent& speaker,
+                        const std::vector<model::FeatureId>& features) {
     std::vector<std::string> parts;
     for (model::FeatureId f : features) {
-        parts.push_back(fmt::format("my {} is {}", spaced(culture.features.at(f).name),
-                                    spaced(format_value(culture, f, speaker.values.at(f)))));
+        parts.push_back(disclosure_phrase(culture, f, speaker.values.at(f)));
     }
     return join(parts, " and ");
 }
@@ -53,9 +43,19 @@ std::string disclosed_names(const model::Culture& culture,
     }
     std::vector<std::string> names;
     for (model::FeatureId f : features) {
-        names.push_back(culture.features.at(f).name);
+        names.push_back(feature_label(culture.features.at(f)));
     }
     return join(names, " and ") + " disclosed";
+}
+
+// How the explanation names a player: the agent's display name, with its role when the same
+// agent plays both sides ("Robotaxi (proponent)").
+std::string speaker_name(const Transcript& transcript, model::Role who) {
+    const std::string name = display_name(transcript.player(who).agent);
+    if (name == display_name(transcript.player(model::adversary(who)).agent)) {
+        return fmt::format("{} ({})", name, who == model::Role::Pro ? "proponent" : "opponent");
+    }
+    return name;
 }
 
 std::string spent_phrase(const Player& player, std::int32_t spent) {
@@ -96,22 +96,22 @@ std::string role_phrase(model::Role r) {
 std::string explain_move(const model::Culture& culture, const Transcript& transcript,
                          const Move& move, std::int32_t spent_after) {
     const Player& player = transcript.player(move.player);
-    const std::string speaker = display_name(player.agent.name);
+    const std::string speaker = speaker_name(transcript, move.player);
     const model::Node& node = culture.nodes.at(move.node);
     const model::Argument& argument = culture.arguments.at(node.argument);
     std::string text;
     if (argument.motion) {
         text = fmt::format("{}.", strip_full_stop(argument.sentence));
     } else if (node.form == model::Form::Hypothesis) {
-        text = as_hypothesis(argument.sentence);
+        text = hypothesis_sentence(argument);
         if (!move.disclosed.empty()) {
-            text += "; " + disclosure_phrase(culture, player.agent, move.disclosed);
+            text += "; " + disclosures(culture, player.agent, move.disclosed);
         }
         text += ".";
     } else {
         text = fmt::format("{}, verified", strip_full_stop(argument.sentence));
         if (!move.disclosed.empty()) {
-            text += ": " + disclosure_phrase(culture, player.agent, move.disclosed);
+            text += ": " + disclosures(culture, player.agent, move.disclosed);
         }
         text += ".";
     }
@@ -129,13 +129,13 @@ std::string explain_end(const model::Culture& culture, const Transcript& transcr
         const model::Role next = transcript.moves.empty()
                                      ? model::Role::Pro
                                      : model::adversary(transcript.moves.back().player);
-        return fmt::format("(The dialogue goes on: {} to move.)\n",
-                           display_name(transcript.player(next).agent.name));
+        return fmt::format("(The dialogue goes on: {} to move.)\n", speaker_name(transcript, next));
     }
     const model::Role loser_role = model::adversary(transcript.winner);
     const Player& loser = transcript.player(loser_role);
-    const Player& winner = transcript.player(transcript.winner);
-    const std::string loser_name = display_name(loser.agent.name);
+    const std::string loser_name = speaker_name(transcript, loser_role);
+    const std::string winner_name = speaker_name(transcript, transcript.winner);
+    const bool same_agent = winner_name != display_name(transcript.player(transcript.winner).agent);
     std::string out;
     if (transcript.end == End::Conceded) {
         // One phrase per base argument (its hypothesis and fact say the same thing), at the
@@ -174,20 +174,20 @@ std::string explain_end(const model::Culture& culture, const Transcript& transcr
         out += fmt::format("{} is convinced: they have nothing left to answer {}.\n", loser_name,
                            last);
     }
-    out += fmt::format("Outcome: {} ({}) wins, {} {} after {} moves.\n",
-                       display_name(winner.agent.name), role_phrase(transcript.winner), loser_name,
-                       transcript.end == End::Conceded ? "conceded" : "was convinced",
-                       transcript.moves.size());
+    out += fmt::format("Outcome: {}{} wins, {} {} after {}.\n", winner_name,
+                       same_agent ? "" : fmt::format(" ({})", role_phrase(transcript.winner)),
+                       loser_name, transcript.end == End::Conceded ? "conceded" : "was convinced",
+                       count_phrase(transcript.moves.size(), "move", "moves"));
     if (transcript.objective) {
-        const Player& fair = transcript.player(*transcript.objective);
+        const std::string fair = speaker_name(transcript, *transcript.objective);
         if (*transcript.objective == transcript.winner) {
             out += fmt::format("Objective outcome (full information): {} should win; the dialogue "
                                "agrees.\n",
-                               display_name(fair.agent.name));
+                               fair);
         } else {
             out += fmt::format("Objective outcome (full information): {} should win; the dialogue "
                                "disagrees, unfair to {}.\n",
-                               display_name(fair.agent.name), display_name(fair.agent.name));
+                               fair, fair);
         }
     }
     return out;

@@ -2,15 +2,17 @@
 //
 //   "CULTBIN\0"  u32 format version
 //   header       name, description, source_path (strings), u8 accounting, optional budget
-//   features     count, then per feature: name, u8 kind, values, min, max, cost, location
+//   features     count, then per feature: name, u8 kind, values, min, max, cost, label, unit,
+//                unit_plural, location
 //   code         count, bytes
 //   chunks       count, then label, offset, size, max_stack, location      (each validated)
 //   lines        count, then code_offset, location                        (sorted)
-//   arguments    count, then name, sentence, u8 motion, costs, chunk ids, disclosures, location
+//   arguments    count, then name, sentence, hypothesis sentence, u8 motion, costs, chunk ids,
+//                disclosures, location
 //   attacks      count, then attacker, target                             (ArgumentId)
 //   nodes        count, then argument, u8 form, u8 role                  (canonical order)
 //   node_attacks count, then attacker, target                            (NodeId)
-//   agents       count, then name, values, location
+//   agents       count, then name, display name, optional budget, values, location
 //   population   u8 declared, distributions, constraint chunk ids
 //
 // A string is a u32 length and its bytes; a list is a u32 count and its elements; an optional is
@@ -132,6 +134,21 @@ class Reader {
         pos_ += n;
         return s;
     }
+    // A u8 flag and an i32 budget (written even when absent), which must not be negative.
+    std::optional<std::int32_t> optional_budget(std::string_view what) {
+        const std::uint8_t flag = u8(what);
+        if (flag > 1) {
+            fail(fmt::format("{} flag {} is not 0 or 1", what, flag));
+        }
+        const std::int32_t budget = i32(what);
+        if (flag == 0) {
+            return std::nullopt;
+        }
+        if (budget < 0) {
+            fail_at(offset() - 4, fmt::format("negative {} {}", what, budget));
+        }
+        return budget;
+    }
     SourceLocation location(std::string_view what) {
         SourceLocation l;
         l.line = u32(what);
@@ -170,6 +187,9 @@ void write_features(Writer& w, const std::vector<Feature>& features) {
         w.i32(f.min);
         w.i32(f.max);
         w.i32(f.cost);
+        w.str(f.label);
+        w.str(f.unit);
+        w.str(f.unit_plural);
         w.location(f.location);
     }
 }
@@ -190,7 +210,7 @@ void write_attacks(Writer& w, const std::vector<Attack>& attacks) {
 }
 
 void read_features(Reader& r, Culture& c) {
-    std::uint32_t n = r.count("feature", 23);
+    std::uint32_t n = r.count("feature", 35);
     c.features.resize(n);
     for (Feature& f : c.features) {
         std::size_t at = r.offset();
@@ -208,6 +228,9 @@ void read_features(Reader& r, Culture& c) {
         f.min = r.i32("feature min");
         f.max = r.i32("feature max");
         f.cost = r.i32("feature cost");
+        f.label = r.str("feature label");
+        f.unit = r.str("feature unit");
+        f.unit_plural = r.str("feature unit plural");
         f.location = r.location("feature location");
         if (f.min > f.max) {
             r.fail_at(at, fmt::format("feature '{}': min {} above max {}", f.name, f.min, f.max));
@@ -314,12 +337,13 @@ void check_disclosure(const Reader& r, std::size_t at, const Culture& c, const A
 }
 
 void read_arguments(Reader& r, Culture& c) {
-    std::uint32_t n = r.count("argument", 41);
+    std::uint32_t n = r.count("argument", 45);
     c.arguments.resize(n);
     for (Argument& a : c.arguments) {
         const std::size_t at = r.offset();
         a.name = r.str("argument name");
         a.sentence = r.str("argument sentence");
+        a.hypothesis_sentence = r.str("hypothesis sentence");
         std::uint8_t motion = r.u8("argument motion flag");
         if (motion > 1) {
             r.fail(fmt::format("argument '{}': motion flag {} is not 0 or 1", a.name, motion));
@@ -418,10 +442,12 @@ void check_expansion(const Reader& r, std::size_t at, const Culture& c) {
 }
 
 void read_agents(Reader& r, Culture& c) {
-    std::uint32_t n = r.count("agent", 16);
+    std::uint32_t n = r.count("agent", 25);
     c.agents.resize(n);
     for (Agent& agent : c.agents) {
         agent.name = r.str("agent name");
+        agent.display_name = r.str("agent display name");
+        agent.budget = r.optional_budget("agent budget");
         std::size_t at = r.offset();
         std::uint32_t values = r.count("agent value", 4);
         if (values != c.features.size()) {
@@ -492,17 +518,7 @@ Culture read_culture(Reader& r) {
         r.fail(fmt::format("unknown accounting {}", accounting));
     }
     c.accounting = static_cast<Accounting>(accounting);
-    std::uint8_t has_budget = r.u8("budget flag");
-    if (has_budget > 1) {
-        r.fail(fmt::format("budget flag {} is not 0 or 1", has_budget));
-    }
-    std::int32_t budget = r.i32("default budget");
-    if (has_budget == 1) {
-        if (budget < 0) {
-            r.fail_at(r.offset() - 4, fmt::format("negative default budget {}", budget));
-        }
-        c.default_budget = budget;
-    }
+    c.default_budget = r.optional_budget("default budget");
     read_features(r, c);
     std::uint32_t code = r.count("code byte", 1);
     r.bytes(c.code, code);
@@ -555,6 +571,7 @@ std::vector<std::uint8_t> serialize(const Culture& c) {
     for (const Argument& a : c.arguments) {
         w.str(a.name);
         w.str(a.sentence);
+        w.str(a.hypothesis_sentence);
         w.u8(a.motion ? 1 : 0);
         w.i32(a.hypothesis_cost);
         w.i32(a.fact_cost);
@@ -575,6 +592,9 @@ std::vector<std::uint8_t> serialize(const Culture& c) {
     w.count(c.agents.size());
     for (const Agent& agent : c.agents) {
         w.str(agent.name);
+        w.str(agent.display_name);
+        w.u8(agent.budget ? 1 : 0);
+        w.i32(agent.budget.value_or(0));
         w.count(agent.values.size());
         for (Value v : agent.values) {
             w.i32(v);

@@ -80,9 +80,8 @@ void run_start(SessionState& s, const Words& words, std::ostream& out) {
     if (pro.name == opp.name) {
         throw CommandError("PRO and OPP must be two different agents");
     }
-    const std::int32_t fallback =
-        s.culture.default_budget ? *s.culture.default_budget : dialogue::kUnlimitedBudget;
-    std::int32_t budgets[2] = {fallback, fallback};
+    std::int32_t budgets[2] = {s.culture.budget_of(pro).value_or(dialogue::kUnlimitedBudget),
+                               s.culture.budget_of(opp).value_or(dialogue::kUnlimitedBudget)};
     std::string strategies[2] = {"defensive", "defensive"};
     dialogue::DialogueConfig config;
     for (std::size_t i = 3; i < words.size();) {

@@ -49,7 +49,7 @@ void run_hyp(SessionState& s, const Words& words, std::ostream& out) {
     std::vector<vm::Slot> stack(vm::max_stack(s.culture));
     const vm::Truth t =
         vm::evaluate(s.culture, a.hypothesis, speaker.values, nothing.view(), stack);
-    const std::string phrase = a.motion ? a.sentence : explain::as_hypothesis(a.sentence);
+    const std::string phrase = a.motion ? a.sentence : explain::hypothesis_sentence(a);
     switch (t) {
     case vm::Truth::True:
         out << fmt::format("yes: {} may raise {}.H (\"{}\"), disclosing {}\n", speaker.name, a.name,

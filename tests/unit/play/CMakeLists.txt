@@ -5,6 +5,7 @@ add_executable(play_tests
   main.cpp
   agent_spec_test.cpp
   explain_test.cpp
+  phrasing_test.cpp
   population_test.cpp
   session_test.cpp
 )

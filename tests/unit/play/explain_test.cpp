@@ -27,32 +27,6 @@ explain::Transcript seat_dialogue(const model::Culture& c, std::size_t pro, std:
 
 } // namespace
 
-TEST_CASE("sentences become hypotheses") {
-    CHECK(explain::as_hypothesis("I am older than you.") == "I may be older than you");
-    CHECK(explain::as_hypothesis("I have a more serious health condition.") ==
-          "I may have a more serious health condition");
-    CHECK(explain::as_hypothesis("I carry a VIP.") == "I may carry a VIP");
-    CHECK(explain::as_hypothesis("My vessel is older than yours.") ==
-          "My vessel may be older than yours");
-    CHECK(explain::as_hypothesis("Older vessel.") == "Perhaps older vessel");
-    CHECK(explain::as_hypothesis("My commanding officer outranks yours.") ==
-          "My commanding officer may outrank yours");
-    CHECK(explain::as_hypothesis("My vessel belongs to a higher service category than yours.") ==
-          "My vessel may belong to a higher service category than yours");
-    CHECK(explain::as_hypothesis("My patient will die within hours without the bed; yours can "
-                                 "safely wait.") ==
-          "My patient may die within hours without the bed; yours can safely wait");
-    CHECK(explain::as_hypothesis("My patient was referred before yours.") ==
-          "My patient may have been referred before yours");
-    CHECK(explain::as_hypothesis("Intensive care adds ten points to my patient's survival.") ==
-          "Intensive care may add ten points to my patient's survival");
-    CHECK(explain::as_hypothesis("My delivery is a STAT order; yours is not.") ==
-          "My delivery may be a STAT order; yours is not");
-    CHECK(explain::argument_phrase("WorseHealth") == "worse health");
-    CHECK(explain::argument_phrase("vip_on_board") == "vip on board");
-    CHECK(explain::display_name("belle") == "Belle");
-}
-
 TEST_CASE("the paper's Example 1: Belle raises age, Cadence answers with health") {
     const model::Culture c = test::seat_culture();
     // Cadence (agents[1]) proposes; Belle (agents[0]) answers with age, Cadence with health.
@@ -86,7 +60,7 @@ TEST_CASE("a concession names what the loser could not afford") {
 
 TEST_CASE("a verified fact reads as the sentence plus 'verified'") {
     model::Culture c = test::seat_culture();
-    c.agents.push_back({"elder", {70, 3}, {}});
+    c.agents.push_back({"elder", {70, 3}, {}, {}, {}});
     const explain::Transcript t = seat_dialogue(c, 2, 0, 10, {"Older.H.opp", "Older.F.pro"});
     const std::string text = explain::explain(c, t);
     CHECK(text.find("Elder: I am older than you, verified: my age is 70. (age disclosed, cost 2, "

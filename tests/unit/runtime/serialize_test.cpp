@@ -26,6 +26,13 @@ model::Culture rich_culture() {
     c.population.features[1].kind = model::Distribution::Kind::Weighted;
     c.population.features[1].weights = {6, 3, 2, 1};
     c.population.constraints.push_back(c.arguments[2].hypothesis);
+    // The author's words for explanations (format version 2).
+    c.features[0].label = "age";
+    c.features[0].unit = "year";
+    c.features[0].unit_plural = "years";
+    c.arguments[1].hypothesis_sentence = "I may well be older than you.";
+    c.agents[0].display_name = "Belle B.";
+    c.agents[1].budget = 7;
     return c;
 }
 
@@ -60,6 +67,14 @@ TEST_CASE("a culture survives the .cbin round trip field by field") {
     CHECK(back.attacks == c.attacks);
     CHECK(back.node_attacks == c.node_attacks);
     CHECK(back.agents[1].values == c.agents[1].values);
+    CHECK(back.features[0].label == "age");
+    CHECK(back.features[0].unit == "year");
+    CHECK(back.features[0].unit_plural == "years");
+    CHECK(back.features[1].label.empty());
+    CHECK(back.arguments[1].hypothesis_sentence == "I may well be older than you.");
+    CHECK(back.agents[0].display_name == "Belle B.");
+    CHECK(back.agents[0].budget == std::nullopt);
+    CHECK(back.agents[1].budget == 7);
     CHECK(back.population.features[1].weights == c.population.features[1].weights);
     CHECK(back.population.constraints == c.population.constraints);
     CHECK(model::serialize(back) == bytes);

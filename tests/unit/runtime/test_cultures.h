@@ -130,8 +130,8 @@ inline model::Culture seat_culture() {
     c.attacks = {{1, 0}, {2, 0}, {2, 1}};
     model::expand(c);
 
-    c.agents.push_back({"belle", {60, 1}, {}});
-    c.agents.push_back({"cadence", {45, 3}, {}});
+    c.agents.push_back({"belle", {60, 1}, {}, {}, {}});
+    c.agents.push_back({"cadence", {45, 3}, {}, {}, {}});
     return c;
 }
 

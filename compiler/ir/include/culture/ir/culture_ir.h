@@ -84,12 +84,14 @@ struct Feature {
     std::int32_t min = 0, max = 0; // domain bounds (ranks for enums, 0..1 for bools)
     std::int32_t cost = 0;
     std::optional<std::int32_t> default_value;
+    std::string label, unit, unit_plural; // for explanations; empty when not given
     SourceRange range;
 };
 
 struct Argument {
     std::string name;
     std::string sentence;
+    std::string hypothesis_sentence; // empty: explanations derive it from `sentence`
     bool motion = false;
     std::int32_t hypothesis_cost = 0;
     std::int32_t fact_cost = 0;
@@ -107,7 +109,9 @@ struct Attack {
 
 struct Agent {
     std::string name;
-    std::vector<std::int32_t> values; // one per feature
+    std::string display_name;           // empty: explanations derive it from `name`
+    std::optional<std::int32_t> budget; // the agent's own privacy budget
+    std::vector<std::int32_t> values;   // one per feature
     SourceRange range;
 };
 

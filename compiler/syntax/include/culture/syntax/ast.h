@@ -92,6 +92,9 @@ struct FeatureDecl {
     std::optional<std::int64_t> cost;
     SourceRange cost_range;
     std::optional<Literal> default_value;
+    // How explanations name the feature and its values: `label "number of passengers"`,
+    // `unit "passenger", "passengers"` (singular, plural; one string serves both).
+    std::string label, unit, unit_plural;
     SourceRange range;
 };
 
@@ -121,6 +124,7 @@ struct ArgumentDecl {
     Ident name;
     std::string sentence;
     SourceRange sentence_range;
+    std::string hypothesis_sentence; // `hypothesis "..."` after the sentence; empty: derived
     bool motion = false;
     CostSpec cost;
     ExprPtr hypothesis;         // optional (default true)
@@ -162,6 +166,9 @@ struct AgentDecl {
         Literal value;
     };
     Ident name;
+    std::string display_name;          // `agent city_bus "City bus"`; empty: from the name
+    std::optional<std::int64_t> budget; // `agent x budget 10 { ... }`
+    SourceRange budget_range;
     std::vector<Assignment> values;
     SourceRange range;
 };

@@ -14,7 +14,7 @@
 namespace culture::model {
 
 // Bumped whenever the .cbin layout or the opcode encoding changes.
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2;
 
 using FeatureId = std::uint32_t;  // index into Culture::features
 using ArgumentId = std::uint32_t; // index into Culture::arguments (base culture)
@@ -39,6 +39,9 @@ struct Feature {
     Value max = 0;         // largest value of the domain (values.size() - 1 for enums, 1 for bools)
     std::int32_t cost = 0; // privacy cost of disclosing this feature (per-feature accounting)
     SourceLocation location;
+    // How explanations name it: a noun phrase ("number of passengers") and the unit of its
+    // values, singular and plural ("passenger", "passengers"). Empty when the author gave none.
+    std::string label, unit, unit_plural;
 };
 
 // A verifier: a straight-line bytecode program in Culture::code[offset, offset + size).
@@ -66,6 +69,9 @@ inline constexpr Role adversary(Role r) {
 struct Argument {
     std::string name;
     std::string sentence; // human sentence for explanations, e.g. "I am older than you."
+    // What raising the hypothesis says ("I may be older than you."); empty: derived from
+    // `sentence` by explain::as_hypothesis.
+    std::string hypothesis_sentence;
     bool motion = false;
     std::int32_t hypothesis_cost = 0; // tau of Name.H.* under per-argument accounting
     std::int32_t fact_cost = 0;       // tau of Name.F.* (unused for motions)
@@ -104,6 +110,8 @@ struct Agent {
     std::string name;
     std::vector<Value> values;
     SourceLocation location;
+    std::string display_name;           // "City bus"; empty: explanations derive it from name
+    std::optional<std::int32_t> budget; // the agent's own privacy budget, when declared
 };
 
 // How a random agent's feature is drawn.
@@ -160,6 +168,11 @@ struct Culture {
     std::optional<ArgumentId> find_argument(std::string_view wanted) const;
     std::optional<FeatureId> find_feature(std::string_view wanted) const;
     std::optional<std::size_t> find_agent(std::string_view wanted) const;
+    // The privacy budget an agent plays with when no option overrides it: its own `budget`,
+    // else the culture's; nullopt means unlimited.
+    std::optional<std::int32_t> budget_of(const Agent& agent) const {
+        return agent.budget ? agent.budget : default_budget;
+    }
     // The first node of a base argument in canonical order (its H.pro).
     NodeId first_node(ArgumentId id) const;
 };
