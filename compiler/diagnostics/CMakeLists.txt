@@ -4,6 +4,7 @@ add_library(culture_diagnostics
   src/source.cpp
   src/diagnostic.cpp
   src/render.cpp
+  src/suggest.cpp
 )
 target_include_directories(culture_diagnostics PUBLIC include ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(culture_diagnostics PUBLIC fmt::fmt PRIVATE culture_warnings)

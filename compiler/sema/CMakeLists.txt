@@ -9,6 +9,7 @@ add_library(culture_sema
   src/check_agents.cpp
   src/evaluate.cpp
   src/warnings.cpp
+  src/stdlib_hint.cpp
 )
 target_include_directories(culture_sema PUBLIC include PRIVATE src)
 target_link_libraries(culture_sema PUBLIC culture_ir culture_syntax PRIVATE fmt::fmt

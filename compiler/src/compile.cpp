@@ -64,7 +64,7 @@ namespace {
 // errors" notice (unplaced) stays last; other unplaced diagnostics come first.
 void sort_by_position(std::vector<Diagnostic>& list) {
     auto key = [](const Diagnostic& d) {
-        const bool last = d.code == "E057";
+        const bool last = d.code == diagnostics::Code::E057;
         return std::tuple{last, d.has_range, d.range.file, d.range.begin};
     };
     std::stable_sort(list.begin(), list.end(),
@@ -103,7 +103,8 @@ void run(CompileOutput& out, const CompileOptions& options) {
     // the builder found (duplicates, misplaced headers) leave a sound tree, so checking goes on.
     const bool syntax_failed =
         std::any_of(diags.all().begin(), diags.all().end(), [](const Diagnostic& d) {
-            return d.severity == Severity::Error && d.code >= "E001" && d.code <= "E007";
+            return d.severity == Severity::Error && d.code >= diagnostics::Code::E001 &&
+                   d.code <= diagnostics::Code::E007;
         });
     if (!syntax_failed && !diags.saturated()) {
         sema::CheckOptions check_options;
@@ -140,7 +141,7 @@ CompileOutput compile_file(const std::filesystem::path& path, const CompileOptio
         CompileOutput out;
         out.sources.add(path.string(), "");
         Diagnostic d;
-        d.code = "E006";
+        d.code = diagnostics::Code::E006;
         d.message = "cannot read `" + path.string() + "`";
         d.has_range = false;
         out.diagnostics.push_back(std::move(d));

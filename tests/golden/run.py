@@ -291,9 +291,27 @@ def run_case(culture: str, case: Case, update: bool, scratch: Path) -> bool:
 UNREACHABLE: dict[str, str] = {}
 
 
+def readme_table_matches(table: str) -> bool:
+    """compiler/README.md's code table says exactly what compiler/diagnostics.def says."""
+    entries = re.findall(r'^DIAGNOSTIC\((\w+),\s*(\w+),\s*"((?:[^"\\]|\\.)*)"\)', table, flags=re.M)
+    want = [f"| {code} | {severity.lower()} | {text.replace(chr(92) + chr(34), chr(34))} |"
+            for code, severity, text in entries]
+    readme = (ROOT / "compiler" / "README.md").read_text()
+    have = [line.strip() for line in readme.splitlines() if re.match(r"^\| [EW]\d{3} \|", line)]
+    if have != want:
+        print("FAIL coverage: compiler/README.md's code table differs from compiler/diagnostics.def;"
+              " the table should read:")
+        print("\n".join(want))
+        return False
+    return True
+
+
 def coverage() -> bool:
-    """Every code in compiler/diagnostics.def appears in at least one bad/generated expectation."""
+    """Every code in compiler/diagnostics.def appears in at least one bad/generated expectation,
+    and compiler/README.md's table of codes matches the .def file."""
     table = (ROOT / "compiler" / "diagnostics.def").read_text()
+    if not readme_table_matches(table):
+        return False
     codes = re.findall(r"^DIAGNOSTIC\((\w+),", table, flags=re.M)
     seen = set()
     for path in list((HERE / "bad").glob("*.expected")) + list((HERE / "generated").glob("*.expected")):

@@ -43,18 +43,19 @@ Diagnostic& Diagnostics::report(Code code, SourceRange range, std::string messag
         }
         ++errors_;
         if (errors_ == max_errors_) {
-            list_.push_back(
-                {severity, std::string(code_name(code)), std::move(message), range, {}, true});
+            list_.push_back({severity, code, std::move(message), range, {}, true});
+            last_index_ = list_.size() - 1;
             list_.push_back({Severity::Error,
-                             "E057",
+                             Code::E057,
                              "too many errors (" + std::to_string(max_errors_) + "); stopping",
                              range,
                              {},
                              false});
-            return list_[list_.size() - 2];
+            return list_[last_index_];
         }
     }
-    list_.push_back({severity, std::string(code_name(code)), std::move(message), range, {}, true});
+    list_.push_back({severity, code, std::move(message), range, {}, true});
+    last_index_ = list_.size() - 1;
     return list_.back();
 }
 
@@ -68,7 +69,7 @@ void Diagnostics::note(std::string message, SourceRange range) {
     if (last_dropped_ || list_.empty()) {
         return;
     }
-    list_.back().notes.push_back({std::move(message), range, true});
+    list_[last_index_].notes.push_back({std::move(message), range, true});
 }
 
 } // namespace culture::diagnostics

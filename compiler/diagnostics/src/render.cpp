@@ -115,7 +115,7 @@ std::string render(const Diagnostic& d, const SourceManager& sources, bool color
     const std::string where =
         placed ? location(sources, d.range) : (sources.size() ? sources.file(0).name() : "culture");
     out += fmt::format("{}: {}{}[{}]{}: {}\n", where, color ? severity_color(d.severity) : "",
-                       severity_word(d.severity), d.code, color ? "\x1b[0m" : "",
+                       severity_word(d.severity), code_name(d.code), color ? "\x1b[0m" : "",
                        printable(d.message));
     if (placed) {
         render_excerpt(out, sources.file(d.range.file), d.range, color, d.severity);

@@ -13,6 +13,9 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
     ModuleLoader loader(options.import_path, sources, diags);
     loader.load_imports(main);
     Checker checker(sources, diags);
+    for (const std::filesystem::path& folder : options.import_path) {
+        checker.import_path.push_back(folder.string());
+    }
     for (const syntax::Module* module : loader.modules()) {
         checker.declare_module_items(*module);
     }

@@ -65,7 +65,10 @@ void Checker::check_arguments(const syntax::Module& main) {
                            ? fmt::format("`{}` is a helper (def), not a template; write the "
                                          "verifiers in a body: {{ fact: {}(...) }}",
                                          a.template_name.text, a.template_name.text)
-                           : fmt::format("unknown template `{}`", a.template_name.text));
+                           : fmt::format("unknown template `{}`{}", a.template_name.text,
+                                         stdlib_hint(a.template_name.text).empty()
+                                             ? suggest(a.template_name.text, templates)
+                                             : stdlib_hint(a.template_name.text)));
                 continue;
             }
             const syntax::TemplateDecl& tmpl = *t->second;
@@ -85,10 +88,12 @@ void Checker::check_arguments(const syntax::Module& main) {
             hypothesis_ctx.where = arg.hypothesis_range =
                 tmpl.hypothesis ? tmpl.hypothesis->range : a.template_range;
             fact_ctx.where = arg.fact_range = tmpl.fact->range;
+            expansions.push_back({a.template_range, fmt::format("template `{}`", tmpl.name.text)});
             if (tmpl.hypothesis) {
                 arg.hypothesis = check_verifier(*tmpl.hypothesis, bound, hypothesis_ctx);
             }
             arg.fact = check_verifier(*tmpl.fact, bound, fact_ctx);
+            expansions.pop_back();
             continue;
         }
         if (a.hypothesis) {

@@ -29,7 +29,8 @@ void Checker::check_attacks(const syntax::Module& main) {
                                    name.text));
             } else {
                 report(Code::E052, name.range,
-                       fmt::format("unknown attack target `{}`", name.text));
+                       fmt::format("unknown attack target `{}`{}", name.text,
+                                   suggest(name.text, arguments)));
             }
             return std::nullopt;
         }

@@ -168,7 +168,8 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         }
         auto f = features.find(name.text);
         if (f == features.end()) {
-            report(Code::E022, name.range, fmt::format("unknown feature `{}`", name.text));
+            report(Code::E022, name.range,
+                   fmt::format("unknown feature `{}`{}", name.text, suggest(name.text, features)));
             return std::nullopt;
         }
         return f->second;
@@ -197,9 +198,13 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                        fmt::format("`{}` is a feature; read it as `self.{}` or `other.{}`",
                                    e.name.text, e.name.text, e.name.text));
             } else {
+                std::vector<std::string> known = names_of(enum_values);
+                for (const Binding& b : env.params) {
+                    known.push_back(b.name);
+                }
                 report(Code::E023, e.range,
-                       fmt::format("unknown name `{}`: not a parameter nor a value of any enum",
-                                   e.name.text));
+                       fmt::format("unknown name `{}`: not a parameter nor a value of any enum{}",
+                                   e.name.text, diagnostics::did_you_mean(e.name.text, known)));
             }
             return ir::kNoExpr;
         }
@@ -211,7 +216,9 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                 }
             }
             report(Code::E023, e.range,
-                   fmt::format("`{}` is not a value of {}", e.name.text, type_name(*hint)));
+                   fmt::format(
+                       "`{}` is not a value of {}{}", e.name.text, type_name(*hint),
+                       diagnostics::did_you_mean(e.name.text, out.enums[hint->enum_id].values)));
             note(fmt::format("{} is declared here", type_name(*hint)),
                  out.enums[hint->enum_id].range);
             return ir::kNoExpr;
@@ -302,7 +309,16 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                        fmt::format("`{}` is a template: use it as `argument X \"...\" = {}(...)`",
                                    name, name));
             } else {
-                report(Code::E021, e.name.range, fmt::format("unknown helper `{}`", name));
+                std::vector<std::string> known = names_of(defs);
+                for (const char* builtin : {"min", "max", "abs", "lowest", "highest"}) {
+                    known.emplace_back(builtin);
+                }
+                std::string hint_text = stdlib_hint(name);
+                if (hint_text.empty()) {
+                    hint_text = diagnostics::did_you_mean(name, known);
+                }
+                report(Code::E021, e.name.range,
+                       fmt::format("unknown helper `{}`{}", name, hint_text));
             }
             return ir::kNoExpr;
         }
@@ -326,7 +342,9 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
             return ir::kNoExpr;
         }
         ctx.calls.push_back(&def);
+        expansions.push_back({e.range, fmt::format("helper `{}`", name)});
         const ExprId body = check_expr(*def.body, bound, ctx, hint);
+        expansions.pop_back();
         ctx.calls.pop_back();
         return body;
     }

@@ -9,6 +9,35 @@ namespace culture::sema {
 diagnostics::Diagnostic* Checker::report(Code code, SourceRange range, std::string message) {
     const std::uint64_t key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
                               (std::uint64_t{range.file} << 32) ^ range.begin;
+    // Inside a helper or template expanded for the culture, the author's line is the use
+    // site (the outermost one); the place inside the module becomes a note, as rustc does for
+    // macros. Errors in the call's own arguments are outside every expansion's range.
+    if (!expansions.empty() && code_severity(code) == diagnostics::Severity::Error) {
+        const Expansion& use = expansions.front();
+        const bool in_arguments = range.file == use.site.file && range.begin >= use.site.begin &&
+                                  range.end <= use.site.end;
+        if (!in_arguments) {
+            const std::uint64_t use_key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
+                                          (std::uint64_t{use.site.file} << 32) ^ use.site.begin;
+            last_suppressed_ = !reported_.insert(use_key).second;
+            if (last_suppressed_) {
+                return nullptr;
+            }
+            diagnostics::Diagnostic* d = &diags_.report(code, use.site, std::move(message));
+            // "helper `a`, then helper `b`"; a long chain names its two ends.
+            std::string chain = expansions.front().what;
+            if (expansions.size() > 3) {
+                chain += fmt::format(", {} more, then {}", expansions.size() - 2,
+                                     expansions.back().what);
+            } else {
+                for (std::size_t i = 1; i < expansions.size(); ++i) {
+                    chain += ", then " + expansions[i].what;
+                }
+            }
+            diags_.note(fmt::format("the error is inside {}, here", chain), range);
+            return d;
+        }
+    }
     last_suppressed_ = !reported_.insert(key).second;
     if (last_suppressed_) {
         return nullptr;

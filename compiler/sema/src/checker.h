@@ -9,9 +9,11 @@
 //   check_agents.cpp     agents and the population
 
 #include "culture/diagnostics/diagnostic.h"
+#include "culture/diagnostics/suggest.h"
 #include "culture/ir/culture_ir.h"
 #include "culture/syntax/ast.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -114,6 +116,33 @@ class Checker {
     std::unordered_map<std::string, ir::ArgumentId> arguments;
     std::unordered_map<std::string, std::vector<EnumValue>> enum_values;
     std::vector<SourceRange> argument_names; // the name of each argument, for notes
+
+    // The keys of a symbol table, for "did you mean" (diagnostics/suggest.h).
+    template <typename Map> static std::vector<std::string> names_of(const Map& map) {
+        std::vector<std::string> out;
+        out.reserve(map.size());
+        for (const auto& entry : map) {
+            out.push_back(entry.first);
+        }
+        std::sort(out.begin(), out.end()); // deterministic ties
+        return out;
+    }
+    // "; did you mean `x`?" over the names of a table (empty when nothing is close).
+    template <typename Map> static std::string suggest(std::string_view wanted, const Map& map) {
+        return diagnostics::did_you_mean(wanted, names_of(map));
+    }
+    // A hint for a helper or template that a standard module declares but the culture does
+    // not import: "; `higher` is in std.compare: add `import std.compare`".
+    std::string stdlib_hint(const std::string& name) const;
+    std::vector<std::string> import_path; // where modules are looked up, for stdlib_hint
+
+    // The helper calls and template uses being expanded, outermost (the author's line) first:
+    // report() places errors inside them at the use site.
+    struct Expansion {
+        SourceRange site;
+        std::string what; // "template `exclusive`", "helper `higher`"
+    };
+    std::vector<Expansion> expansions;
 
   private:
     diagnostics::SourceManager& sources_;

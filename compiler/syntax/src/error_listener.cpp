@@ -2,6 +2,8 @@
 
 #include "CultureParser.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fmt/format.h>
 #include <set>
 
@@ -93,6 +95,40 @@ std::string expected_list(antlr4::Parser& parser) {
     return out;
 }
 
+// A hint for the mistakes authors make most: a keyword where a name goes, `=` for `==`.
+std::string hint(antlr4::Parser& parser, antlr4::Token* offending) {
+    if (offending == nullptr || offending->getType() == antlr4::Token::EOF) {
+        return {};
+    }
+    antlr4::misc::IntervalSet expected;
+    try {
+        expected = parser.getExpectedTokens();
+    } catch (...) {
+        return {};
+    }
+    const std::string text = offending->getText();
+    const auto type = offending->getType();
+    const bool word = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_';
+    });
+    if (word && type != CultureParser::IDENT &&
+        expected.contains(static_cast<size_t>(CultureParser::IDENT))) {
+        return fmt::format(" (`{}` is a reserved word of the language and cannot be a name; "
+                           "rename it, for example `{}_`)",
+                           text, text);
+    }
+    if (text == "=") {
+        // Where `=` itself is not expected, it is a comparison written as in mathematics.
+        for (ssize_t t : expected.toList()) {
+            if (parser.getVocabulary().getLiteralName(static_cast<size_t>(t)) == "'='") {
+                return {};
+            }
+        }
+        return " (to compare, write `==`)";
+    }
+    return {};
+}
+
 } // namespace
 
 void ErrorListener::syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* offending,
@@ -116,6 +152,7 @@ void ErrorListener::syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* o
         if (!missing && !expected.empty()) {
             text += fmt::format("; expected {}", expected);
         }
+        text += hint(*parser, offending);
     } else {
         text = message; // lexer: cannot happen (BAD_CHAR catches everything), kept for safety
     }

@@ -58,7 +58,18 @@ bool starts_item(std::size_t type) {
     }
 }
 
-std::string describe_byte(unsigned char c) {
+std::string describe_byte(unsigned char c, bool hint) {
+    // Operators of other languages, with the word this one uses.
+    switch (hint ? c : 0) {
+    case '&':
+        return "unexpected character `&`: write `and` (as in `a and b`)";
+    case '|':
+        return "unexpected character `|`: write `or` (as in `a or b`)";
+    case '!':
+        return "unexpected character `!`: write `not` (as in `not a`); `!=` means not equal";
+    default:
+        break;
+    }
     if (c >= 0x21 && c < 0x7f) {
         return fmt::format("unexpected character `{}`", static_cast<char>(c));
     }
@@ -86,8 +97,13 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
         if (bad_run != nullptr) {
             const auto begin = static_cast<std::uint32_t>(bad_run->getStartIndex());
             const auto c = static_cast<unsigned char>(text[begin]);
-            std::string message = describe_byte(c);
-            if (bad_end - begin > 1) {
+            // The operator hints fit a lone `&`, `|` or `!`, not a run of garbage.
+            std::string message = describe_byte(c, bad_end - begin <= 2);
+            const bool doubled = bad_end - begin == 2 && text[begin + 1] == text[begin];
+            if (doubled && (c == '&' || c == '|')) {
+                message = c == '&' ? "unexpected `&&`: write `and` (as in `a and b`)"
+                                   : "unexpected `||`: write `or` (as in `a or b`)";
+            } else if (bad_end - begin > 1) {
                 message += fmt::format(" (and {} more bad bytes)", bad_end - begin - 1);
             }
             diags.report(Code::E002, {id, begin, begin + 1}, std::move(message));

@@ -23,14 +23,14 @@ inline compiler::CompileOutput compile(std::string_view text,
 inline std::vector<std::string> codes(const compiler::CompileOutput& out) {
     std::vector<std::string> list;
     for (const auto& d : out.diagnostics) {
-        list.push_back(d.code);
+        list.emplace_back(diagnostics::code_name(d.code));
     }
     return list;
 }
 
 inline bool has_code(const compiler::CompileOutput& out, std::string_view code) {
     for (const auto& d : out.diagnostics) {
-        if (d.code == code) {
+        if (diagnostics::code_name(d.code) == code) {
             return true;
         }
     }

@@ -1,6 +1,7 @@
 // Malformed input of any kind gives diagnostics, never a crash or a hang.
 #include "helpers.h"
 
+#include <algorithm>
 #include <doctest/doctest.h>
 #include <random>
 
@@ -92,4 +93,23 @@ TEST_CASE("an unreadable file is E006") {
     const auto out = compiler::compile_file("/nonexistent/dir/x.culture", test::test_options());
     CHECK(test::codes(out) == std::vector<std::string>{"E006"});
     CHECK(out.render().find("error[E006]") != std::string::npos);
+}
+
+TEST_CASE("at the error limit, notes stay with their error, not with E057") {
+    // 102 duplicate arguments: each duplicate is E020 with the note "first declared here".
+    std::string source = "culture t\nmotion M \"m\"\nargument A \"a\" { fact: true attacks M }\n";
+    for (int i = 0; i < 102; ++i) {
+        source += "argument A \"a\" { fact: true attacks M }\n";
+    }
+    const auto out = test::compile(source);
+    const auto limit =
+        std::find_if(out.diagnostics.begin(), out.diagnostics.end(),
+                     [](const auto& d) { return d.code == diagnostics::Code::E057; });
+    REQUIRE(limit != out.diagnostics.end());
+    CHECK(limit->notes.empty());
+    for (const auto& d : out.diagnostics) {
+        if (d.code == diagnostics::Code::E020) {
+            CHECK(d.notes.size() == 1);
+        }
+    }
 }

@@ -84,7 +84,8 @@ argument A "a" { fact: older(age, age)  attacks Seat }
 argument B "b" { fact: older(self.age > 1)  attacks Seat }
 argument C "c" { fact: loop(age)  attacks Seat }
 )");
-    CHECK(codes(out) == std::vector<std::string>{"E035", "E033", "E034"});
+    // The recursion is reported where C uses the helper (with a note into `loop`).
+    CHECK(codes(out) == std::vector<std::string>{"E033", "E034", "E035"});
 }
 
 TEST_CASE("population constraints read only self; distributions fit their features") {

@@ -32,7 +32,7 @@ struct Note {
 
 struct Diagnostic {
     Severity severity = Severity::Error;
-    std::string code; // "E021"
+    Code code = Code::E001; // code_name(code) is "E021"
     std::string message;
     SourceRange range;
     std::vector<Note> notes;
@@ -59,6 +59,9 @@ class Diagnostics {
     std::size_t errors_ = 0;
     std::size_t max_errors_;
     bool last_dropped_ = false;
+    // Where note() attaches: the last diagnostic reported, which is not the list's last
+    // element once the E057 notice follows it.
+    std::size_t last_index_ = 0;
 };
 
 // `file:line:col: error[E021]: message`, the source line, a caret underline, then the notes.
