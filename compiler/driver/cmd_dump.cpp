@@ -3,6 +3,7 @@
 #include "compile_support.h"
 #include "culture/export/export.h"
 #include "culture/model/disassemble.h"
+#include "culture/model/serialize.h"
 
 #include <fmt/format.h>
 
@@ -40,6 +41,15 @@ void register_dump(CLI::App& app, Context& ctx) {
             fmt::print("{}",
                        args->af ? exporter::write_af(*culture) : model::disassemble_all(*culture));
             ctx.exit_code = 0;
+            return;
+        }
+        if (model::looks_compiled(args->file)) {
+            // A .cbin keeps no AST or IR: only the stages after codegen can be shown.
+            fmt::print(stderr,
+                       "culture dump: error: {} is a compiled culture (.cbin); --{} needs the "
+                       ".culture source (--af and --bytecode read a .cbin)\n",
+                       args->file, args->ast ? "ast" : "ir");
+            ctx.exit_code = 1;
             return;
         }
         compiler::CompileOptions options = compile_options(ctx);

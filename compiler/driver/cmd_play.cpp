@@ -7,6 +7,7 @@
 // name the culprit and the valid choices and exit 2.
 
 #include "commands.h"
+#include "compile_support.h"
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
@@ -195,6 +196,7 @@ void register_play(CLI::App& app, Context& ctx) {
     CLI::App* cmd = app.add_subcommand(
         "play", "Play one dialogue between two agents and explain it (or print it as JSON)");
     cmd->add_option("file", opt->file, "The culture (.culture or .cbin)")->required();
+    add_import_option(cmd, ctx);
     cmd->add_option("--pro", opt->pro,
                     "Proponent: an agent's name, NAME:feature=value,..., or `draw` (default: "
                     "drawn from the population with --seed)");

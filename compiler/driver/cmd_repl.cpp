@@ -4,6 +4,7 @@
 // exits 1 if any command failed.
 
 #include "commands.h"
+#include "compile_support.h"
 #include "culture/repl/agent_spec.h"
 #include "culture/repl/run.h"
 #include "culture/repl/session.h"
@@ -59,6 +60,7 @@ void register_repl(CLI::App& app, Context& ctx) {
     auto opt = std::make_shared<ReplOptions>();
     CLI::App* cmd = app.add_subcommand("repl", "Explore a culture interactively (type `help`)");
     cmd->add_option("file", opt->file, "The culture (.culture or .cbin)")->required();
+    add_import_option(cmd, ctx);
     cmd->add_option("--agents", opt->agents_file,
                     "JSON file of agent descriptions to load first (as the `load` command)");
     cmd->add_option("--script", opt->script, "Run the commands of a file instead of stdin");

@@ -6,6 +6,7 @@
 // options exit 2.
 
 #include "commands.h"
+#include "compile_support.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
 #include "culture/sim/scenario.h"
@@ -222,6 +223,7 @@ void register_sim(CLI::App& app, Context& ctx) {
                     "The culture (.culture or .cbin): needs a motion and a "
                     "population")
         ->required();
+    add_import_option(cmd, ctx);
     cmd->add_option("--seed", opt->seed, "Seed of the trials (default 1)");
     cmd->add_option("--trial", opt->trial, "Which trial of the seed to simulate (default 0)");
     cmd->add_option("--strategy", opt->strategy,

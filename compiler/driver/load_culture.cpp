@@ -20,7 +20,9 @@ compiler::CompileOptions compile_options(const Context& ctx) {
 void add_import_option(CLI::App* cmd, Context& ctx) {
     cmd->add_option("-I,--import-path", ctx.import_paths,
                     "Extra folders searched for imported modules (before $CULTURE_PATH and the "
-                    "stdlib)");
+                    "stdlib); repeat -I for several")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 void print_diagnostics(const compiler::CompileOutput& out) {
