@@ -1,6 +1,7 @@
 # culture_grammar: the parser ANTLR generates from Culture.g4 at build time (Debian's antlr4
 # 4.7.2 tool; its output builds against the packaged C++ runtime 4.9). Generated code gets
-# relaxed warnings and is seen only by compiler/syntax (the AST builder).
+# relaxed warnings and is seen only by compiler/syntax (the AST builder). lazy_init.cmake moves
+# the generated one-time initialisation from start-up to first use (see there).
 find_package(antlr4-runtime REQUIRED)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 
@@ -16,7 +17,11 @@ add_custom_command(
   OUTPUT ${CULTURE_GRAMMAR_SOURCES} ${CULTURE_GRAMMAR_HEADERS}
   COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -no-listener -no-visitor -package culture_grammar
           -Xexact-output-dir -o ${CULTURE_GRAMMAR_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/Culture.g4
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Culture.g4
+  COMMAND ${CMAKE_COMMAND} -DFILE=${CULTURE_GRAMMAR_OUT}/CultureLexer.cpp -DCLASS=CultureLexer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lazy_init.cmake
+  COMMAND ${CMAKE_COMMAND} -DFILE=${CULTURE_GRAMMAR_OUT}/CultureParser.cpp -DCLASS=CultureParser
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lazy_init.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Culture.g4 ${CMAKE_CURRENT_SOURCE_DIR}/lazy_init.cmake
   COMMENT "Generating the culture parser with ANTLR"
   VERBATIM)
 
@@ -37,5 +42,7 @@ target_include_directories(culture_grammar SYSTEM BEFORE PUBLIC ${CULTURE_GRAMMA
   ${CULTURE_ANTLR_INCLUDE})
 # The 4.7.2 generator writes u8"" literals into std::string tables (C++17 meaning).
 target_compile_options(culture_grammar PRIVATE -w -fno-char8_t)
-target_link_libraries(culture_grammar PUBLIC antlr4_shared)
+# The static runtime: a shared one costs every process of the driver (`culture solve` included)
+# thousands of symbol relocations at start-up.
+target_link_libraries(culture_grammar PUBLIC antlr4_static)
 set_target_properties(culture_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)

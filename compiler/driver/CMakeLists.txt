@@ -12,6 +12,11 @@ add_executable(culture
 target_include_directories(culture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(culture PRIVATE culture_model culture_argu CLI11::CLI11 fmt::fmt culture_warnings)
 set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Start-up is most of a one-query `culture solve`: the C++ runtime linked in saves the dynamic
+# loader its symbol lookups (the sanitizers need the shared one).
+if(NOT CULTURE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(culture PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 # The compiler's subcommands (check, build, dump, export).
 target_link_libraries(culture PRIVATE culture_compiler culture_export)
 # `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).

@@ -142,9 +142,34 @@ void bench_conformance(const std::filesystem::path& dir, int repeats) {
         cpu_rates.push_back(static_cast<double>(queries) / (cpu_now() - cpu));
         searched = ws.searches;
     }
-    fmt::print("conformance ds-pr: {} frameworks, {} queries: median {:.0f} queries/s wall, {:.0f} "
-               "per CPU-second, over {} runs (exact search in {})\n",
+    fmt::print("conformance ds-pr, one query at a time (hot path): {} frameworks, {} queries: "
+               "median {:.0f} queries/s wall, {:.0f} per CPU-second, over {} runs (exact search in "
+               "{})\n",
                afs.size(), queries, median(rates), median(cpu_rates), repeats, searched);
+    // Every argument of each framework through one FrameworkQueries (built inside the timing):
+    // the in-process figure compared with other solvers' in-process rates.
+    rates.clear();
+    cpu_rates.clear();
+    std::size_t kept = 0;
+    for (int r = 0; r < repeats; ++r) {
+        queries = kept = 0;
+        const auto start = Clock::now();
+        const double cpu = cpu_now();
+        for (const auto& af : afs) {
+            argu::FrameworkQueries many(af);
+            for (argu::NodeId q = 0; q < af.size(); ++q) {
+                many.sceptically_preferred(q);
+                ++queries;
+            }
+            kept += many.known_preferred();
+        }
+        rates.push_back(static_cast<double>(queries) / seconds_since(start));
+        cpu_rates.push_back(static_cast<double>(queries) / (cpu_now() - cpu));
+    }
+    fmt::print("conformance ds-pr, one FrameworkQueries per framework: {} queries: median {:.0f} "
+               "queries/s wall, {:.0f} per CPU-second, over {} runs ({} preferred extensions "
+               "kept)\n",
+               queries, median(rates), median(cpu_rates), repeats, kept);
 }
 
 // A generated framework of ICCMA size: `attacks` attacks between uniformly random arguments

@@ -53,6 +53,7 @@ void run_ds_pr(const fs::path& dir, Tally& tally) {
     std::ifstream answers(dir / "answers.tsv");
     std::string line;
     Workspace ws;
+    std::map<std::string, FrameworkQueries> queries; // one per instance, across its answers
     while (std::getline(answers, line)) {
         std::istringstream fields(line);
         std::string instance, argument, expected;
@@ -69,9 +70,11 @@ void run_ds_pr(const fs::path& dir, Tally& tally) {
             continue;
         }
         const bool hot = sceptically_preferred(read.framework, *query, ws);
+        auto many = queries.try_emplace(instance, read.framework).first;
+        const bool kept = many->second.sceptically_preferred(*query);
         const Decision d =
             decide(read.framework, Task{Mode::Sceptical, Semantics::Preferred}, *query);
-        bool ok = hot == yes && d.accepted == yes;
+        bool ok = hot == yes && kept == yes && d.accepted == yes;
         if (!yes) {
             ok = ok && d.witness &&
                  is_preferred(read.framework, to_bitset(read.framework, *d.witness)) &&

@@ -7,6 +7,12 @@ namespace culture::argu {
 
 SatSolver::SatSolver() : solver_(std::make_unique<CaDiCaL::Solver>()) {
     solver_->set("quiet", 1); // CaDiCaL would otherwise print "c ..." lines into our answers
+    // The searches make many short incremental calls on small, structured formulas. Staying in
+    // CaDiCaL's stable mode (no switching to the focused mode's frequent restarts) and without
+    // chronological backtracking halves the instructions of a dense 100-argument DS-PR query
+    // (callgrind, five conformance queries: 280 M instructions before, 134 M after).
+    solver_->set("stabilizeonly", 1);
+    solver_->set("chrono", 0);
 }
 SatSolver::~SatSolver() = default;
 

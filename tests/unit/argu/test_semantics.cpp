@@ -52,7 +52,9 @@ TEST_CASE("decide, witnesses and the hot path agree with brute force") {
     for (int round = 0; round < 1500; ++round) {
         const Framework af = random_framework(rng, 9);
         const BruteForce bf(af);
+        FrameworkQueries many(af);
         for (NodeId q = 0; q < af.size(); ++q) {
+            REQUIRE(many.sceptically_preferred(q) == BruteForce::in_all(bf.preferred, q));
             for (Semantics s : kAll) {
                 const auto exts = extensions_of(bf, s);
                 for (Mode mode : {Mode::Credulous, Mode::Sceptical}) {
@@ -76,6 +78,10 @@ TEST_CASE("decide, witnesses and the hot path agree with brute force") {
             REQUIRE(sceptically_preferred(af, q, ws) == BruteForce::in_all(bf.preferred, q));
             REQUIRE(credulously_preferred(af, q, ws) == BruteForce::in_some(bf.preferred, q));
             REQUIRE(grounded_accepted(af, q, ws) == (((bf.grounded >> q) & 1U) != 0));
+        }
+        // Again, in the other order, now mostly answered by the kept extensions.
+        for (NodeId q = af.size(); q-- > 0;) {
+            REQUIRE(many.sceptically_preferred(q) == BruteForce::in_all(bf.preferred, q));
         }
     }
 }
