@@ -1,4 +1,5 @@
 # Runtime libraries. None of them links the compiler.
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(vm)
 add_subdirectory(explain)

@@ -70,7 +70,7 @@ std::string strategy_list() {
 
 model::Agent resolve_agent(const model::Culture& culture, const std::string& spec,
                            std::string_view role, const std::vector<model::Agent>& pool,
-                           random::Rng& rng) {
+                           base::Rng& rng) {
     if (spec.empty() || spec == "draw") {
         repl::Parsed<model::Agent> drawn = repl::draw_agent(culture, std::string(role), rng);
         if (auto* error = std::get_if<repl::SpecError>(&drawn)) {
@@ -103,7 +103,7 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
             }
         }
         // One generator for both draws: the proponent is drawn first.
-        random::Rng rng(opt.seed);
+        base::Rng rng(opt.seed);
         const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, rng);
         const model::Agent opp = resolve_agent(culture, opt.opp, "opp", pool, rng);
 

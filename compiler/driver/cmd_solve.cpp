@@ -98,7 +98,7 @@ int run_solve(const SolveOptions& opt) {
         if (!opt.check) {
             return;
         }
-        const argu::Bitset set = argu::to_bitset(af, e);
+        const base::Bitset set = argu::to_bitset(af, e);
         const bool ok = witness_holds(af, task->semantics, e) &&
                         (!must_have || set.test(*must_have)) &&
                         (!must_lack || !set.test(*must_lack));

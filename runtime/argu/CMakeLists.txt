@@ -22,4 +22,4 @@ add_library(culture_argu
 )
 target_include_directories(culture_argu PUBLIC include PRIVATE src)
 target_include_directories(culture_argu SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})
-target_link_libraries(culture_argu PUBLIC culture_model PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)
+target_link_libraries(culture_argu PUBLIC culture_model culture_base PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)

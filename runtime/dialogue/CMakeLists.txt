@@ -13,7 +13,7 @@ add_library(culture_dialogue
   src/objective.cpp
 )
 target_include_directories(culture_dialogue PUBLIC include)
-target_link_libraries(culture_dialogue PUBLIC culture_vm culture_random PRIVATE culture_argu
+target_link_libraries(culture_dialogue PUBLIC culture_vm culture_base PRIVATE culture_argu
   culture_warnings)
 
 # The fast path counts bits in its inner loop; without POPCNT, std::popcount is a libgcc call.

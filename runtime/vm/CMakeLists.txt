@@ -5,4 +5,4 @@ add_library(culture_vm
   src/verdicts.cpp
 )
 target_include_directories(culture_vm PUBLIC include)
-target_link_libraries(culture_vm PUBLIC culture_model PRIVATE culture_warnings)
+target_link_libraries(culture_vm PUBLIC culture_model culture_base PRIVATE culture_warnings)

@@ -1,7 +1,7 @@
 #include "culture/sim/negotiate.h"
 
 #include "culture/dialogue/dialogue.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/repl/population.h"
 #include "culture/repl/transcript.h"
 
@@ -12,11 +12,11 @@ namespace culture::sim {
 
 std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream) {
     std::uint64_t x = seed;
-    std::uint64_t h = random::Rng::splitmix64(x);
+    std::uint64_t h = base::splitmix64(x);
     x = h ^ (trial * 0x9e3779b97f4a7c15ULL);
-    h = random::Rng::splitmix64(x);
+    h = base::splitmix64(x);
     x = h ^ (stream * 0xc2b2ae3d27d4eb4fULL);
-    return random::Rng::splitmix64(x);
+    return base::splitmix64(x);
 }
 
 namespace {
@@ -74,7 +74,7 @@ std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64
     std::vector<model::Agent> boats;
     boats.reserve(count);
     for (std::uint32_t i = 0; i < count; ++i) {
-        random::Rng rng(trial_seed(seed, trial, 1 + i));
+        base::Rng rng(trial_seed(seed, trial, 1 + i));
         auto drawn = repl::draw_agent(*culture_, "boat" + std::to_string(i), rng);
         if (auto* error = std::get_if<repl::SpecError>(&drawn)) {
             throw CultureError("culture '" + culture_->name +

@@ -1,6 +1,6 @@
 #include "culture/sim/scenario.h"
 
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 
 #include <stdexcept>
 #include <string>
@@ -18,7 +18,7 @@ Scenario head_on_parade(const ScenarioParams& p, std::uint64_t seed) {
     if (2.0 * p.band >= p.width) {
         throw std::invalid_argument("the lateral band is wider than the water");
     }
-    random::Rng rng(seed);
+    base::Rng rng(seed);
     auto lateral = [&] { return (2.0 * rng.unit() - 1.0) * p.band; };
     Scenario s;
     const double west_goal = p.margin, east_goal = p.length - p.margin;

@@ -2,7 +2,7 @@
 
 #include "culture/dialogue/tables.h"
 #include "culture/model/serialize.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
 #include "culture/sim/trial.h"
@@ -126,7 +126,7 @@ results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::in
     const StudyOptions& o = shared.options;
     const auto s = static_cast<std::size_t>(unit - kPrivacyUnit);
     const double start = thread_seconds();
-    random::Rng rng(trial_seed(o.seed, kPrivacyTrial, 0));
+    base::Rng rng(trial_seed(o.seed, kPrivacyTrial, 0));
     std::vector<std::int64_t> histogram;
     for (std::uint32_t k = 0; k < o.privacy_dialogues; ++k) {
         const auto a = static_cast<std::size_t>(rng.below(agents.size()));

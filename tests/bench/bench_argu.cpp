@@ -12,7 +12,7 @@
 #include "culture/argu/solve.h"
 #include "culture/dialogue/objective.h"
 #include "culture/random/random_culture.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/vm/verdicts.h"
 
 #include <algorithm>
@@ -46,7 +46,7 @@ double median(std::vector<double> v) {
 // The pair's framework as omega sees it: the culture's own verifiers run by the VM, failing
 // arguments removed by the rule the dialogue runtime uses (built outside the timed loop).
 void mask_for_pair(vm::VerdictEvaluator& verdicts, const model::Agent& pro, const model::Agent& opp,
-                   argu::Bitset& active) {
+                   base::Bitset& active) {
     active.set_all();
     dialogue::remove_failing(verdicts.evaluate(pro.values, opp.values), active);
 }
@@ -55,7 +55,7 @@ void bench_workload(int cultures, int agents, int repeats) {
     struct Instance {
         model::Culture culture;
         argu::Framework af;
-        std::vector<argu::Bitset> masks;
+        std::vector<base::Bitset> masks;
     };
     std::vector<Instance> instances;
     std::size_t nodes = 0, attacks = 0;
@@ -67,7 +67,7 @@ void bench_workload(int cultures, int agents, int repeats) {
         attacks += inst.af.attack_count();
         const auto population = random::random_agents(
             inst.culture, static_cast<std::size_t>(agents), static_cast<std::uint64_t>(5000 + k));
-        argu::Bitset active(inst.af.size());
+        base::Bitset active(inst.af.size());
         vm::VerdictEvaluator verdicts(inst.culture);
         for (const auto& p : population) {
             for (const auto& o : population) {
@@ -87,7 +87,7 @@ void bench_workload(int cultures, int agents, int repeats) {
         const auto start = Clock::now();
         const double cpu = cpu_now();
         for (const Instance& inst : instances) {
-            for (const argu::Bitset& mask : inst.masks) {
+            for (const base::Bitset& mask : inst.masks) {
                 yes += argu::sceptically_preferred(inst.af, mask, 0, ws) ? 1U : 0U;
                 ++queries;
             }
@@ -175,7 +175,7 @@ void bench_conformance(const std::filesystem::path& dir, int repeats) {
 // A generated framework of ICCMA size: `attacks` attacks between uniformly random arguments
 // (Erdős–Rényi style, sparse), which leaves many cycles for the exact search.
 argu::Framework iccma_size(std::uint32_t n, std::size_t attack_count, std::uint64_t seed) {
-    random::Rng rng(seed);
+    base::Rng rng(seed);
     std::vector<argu::Attack> attacks;
     for (std::size_t k = 0; k < attack_count; ++k) {
         attacks.push_back(

@@ -17,7 +17,7 @@ class RandomStrategy final : public Strategy {
     std::string_view name() const override { return "random"; }
     bool uniform() const override { return true; }
     NodeId choose(const MoveContext&, std::span<const NodeId> affordable,
-                  DialogueRng& rng) const override {
+                  base::Rng& rng) const override {
         return affordable[static_cast<std::size_t>(rng.below(affordable.size()))];
     }
 };
@@ -31,7 +31,7 @@ class MinCostStrategy final : public Strategy {
           static_(tables.accounting() == model::Accounting::PerArgument) {}
     std::string_view name() const override { return "min_cost"; }
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                  DialogueRng& rng) const override {
+                  base::Rng& rng) const override {
         if (static_) {
             return ranked_.choose(context, affordable, rng);
         }
@@ -75,7 +75,7 @@ class CorneringStrategy final : public Strategy {
     bool budget_blind() const override { return false; }
 
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                  DialogueRng&) const override {
+                  base::Rng&) const override {
         const DialogueTables& t = *context.tables;
         const Role adversary = model::adversary(context.mover);
         const auto rank = defensive_.ranking();
@@ -137,7 +137,7 @@ class PrudentStrategy final : public Strategy {
     bool budget_blind() const override { return false; }
 
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                  DialogueRng&) const override {
+                  base::Rng&) const override {
         const auto rank = defensive_.ranking();
         NodeId best = affordable.front();
         int best_traps = std::numeric_limits<int>::max();
@@ -226,7 +226,7 @@ class AssuredStrategy final : public Strategy {
               return std::int64_t{tables.attacks_received(n)};
           }) {
         const model::Culture& c = tables.culture();
-        DialogueRng rng(0x5eed);
+        base::Rng rng(0x5eed);
         references_.resize(kReferences * c.features.size());
         for (std::size_t r = 0; r < kReferences; ++r) {
             for (std::size_t f = 0; f < c.features.size(); ++f) {
@@ -239,7 +239,7 @@ class AssuredStrategy final : public Strategy {
     std::string_view name() const override { return "assured"; }
 
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                  DialogueRng& rng) const override {
+                  base::Rng& rng) const override {
         if (context.self.empty()) {
             return defensive_.choose(context, affordable, rng);
         }

@@ -80,7 +80,7 @@ std::vector<NodeId> Dialogue::legal_moves() const {
     for (std::uint32_t w = 0; w < t.words(); ++w) {
         Word candidates =
             attackers[w] & own[w] & ~uttered_[w] & ~attacked_[w] & ~t.self_attacking()[w];
-        vm::for_each_bit(&candidates, 1, [&](std::uint32_t bit) {
+        base::for_each_bit(&candidates, 1, [&](std::uint32_t bit) {
             NodeId n = w * 64 + bit;
             if (verifies_for_mover(n)) {
                 out.push_back(n);
@@ -114,16 +114,16 @@ std::optional<std::string> Dialogue::why_not(NodeId n) const {
         return fmt::format("{} is the {}'s argument, and the {} is to move", name,
                            role_label(t.role(n)), role_label(mover_));
     }
-    if (vm::test_bit(uttered_.data(), n)) {
+    if (base::test_bit(uttered_.data(), n)) {
         return fmt::format("{} was already uttered", name);
     }
     if (!t.attacks(n, last_move())) {
         return fmt::format("{} does not attack the last move, {}", name, c.node_name(last_move()));
     }
-    if (vm::test_bit(t.self_attacking(), n)) {
+    if (base::test_bit(t.self_attacking(), n)) {
         return fmt::format("{} attacks itself", name);
     }
-    if (vm::test_bit(attacked_.data(), n)) {
+    if (base::test_bit(attacked_.data(), n)) {
         for (const MoveRecord& m : moves_) {
             if (t.attacks(m.node, n)) {
                 return fmt::format("{} is attacked by {}, already uttered", name,
@@ -200,12 +200,12 @@ void Dialogue::utter(NodeId n) {
     record.spent_after = spent_[speaker];
     for (model::FeatureId f : c.node_discloses(n)) {
         model::Value v = players_[speaker].description[f];
-        bool fresh = !vm::test_bit(disclosed_[speaker].data(), f);
-        vm::set_bit(disclosed_[speaker].data(), f);
+        bool fresh = !base::test_bit(disclosed_[speaker].data(), f);
+        base::set_bit(disclosed_[speaker].data(), f);
         knowledge_[listener].learn(f, v);
         record.disclosed.push_back({f, v, fresh});
     }
-    vm::set_bit(uttered_.data(), n);
+    base::set_bit(uttered_.data(), n);
     const Word* hits = t.targets_of(n);
     for (std::uint32_t w = 0; w < t.words(); ++w) {
         attacked_[w] |= hits[w];

@@ -100,9 +100,9 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
         for (std::uint32_t w = 0; w < words_; ++w) {
             available_[w] &= ~hits[w];
         }
-        vm::clear_bit(available_.data(), n);
+        base::clear_bit(available_.data(), n);
         if (full_context) {
-            vm::set_bit(uttered_.data(), n);
+            base::set_bit(uttered_.data(), n);
             for (std::uint32_t w = 0; w < words_; ++w) {
                 attacked_[w] |= hits[w];
             }
@@ -131,7 +131,7 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
     NodeId last = opening_;
     int mover = 1;
     // Seeded lazily: only strategies without a ranking draw from it.
-    std::optional<DialogueRng> rng;
+    std::optional<base::Rng> rng;
 
     for (;;) {
         const auto m = static_cast<std::size_t>(mover);
@@ -146,7 +146,7 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
             // role test never fails on an expanded culture; it guards hand-made ones.)
             const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
             for (NodeId n : ranked[m]->of(last)) {
-                if (!vm::test_bit(available_.data(), n) || !vm::test_bit(own, n)) {
+                if (!base::test_bit(available_.data(), n) || !base::test_bit(own, n)) {
                     continue;
                 }
                 any_legal = true;
@@ -239,7 +239,7 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
                     }
                 } else {
                     std::uint32_t listed = 0;
-                    vm::for_each_bit(affordable_words_.data(), words_,
+                    base::for_each_bit(affordable_words_.data(), words_,
                                      [&](std::uint32_t n) { affordable_[listed++] = n; });
                     MoveContext ctx;
                     ctx.tables = &t;

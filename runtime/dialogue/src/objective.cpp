@@ -11,19 +11,15 @@ namespace culture::dialogue {
 // hypothesis its speaker may not raise (a self-check such as "my vessel is not brand new") is no
 // reason at all once everything is known. In the paper's random cultures hypotheses always
 // verify, so this is exactly its "remove the failing verified facts".
-void remove_failing(std::span<const Word> verdicts, argu::Bitset& active) {
-    for (std::size_t n = 0; n < active.size(); ++n) {
-        if (!vm::test_bit(verdicts.data(), static_cast<NodeId>(n))) {
-            active.reset(n);
-        }
-    }
+void remove_failing(std::span<const Word> verdicts, base::Bitset& active) {
+    active.and_with(verdicts);
 }
 
 struct ObjectiveOracle::State {
     const DialogueTables* tables;
     argu::Framework framework;
     argu::Workspace workspace;
-    argu::Bitset active;
+    base::Bitset active;
     vm::VerdictEvaluator evaluator;
     std::vector<Word> verdicts;
 

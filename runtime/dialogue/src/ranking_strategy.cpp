@@ -25,18 +25,18 @@ RankingStrategy::RankingStrategy(std::string name, const DialogueTables& tables,
     ranked_.begin.assign(std::size_t{n} + 1, 0);
     for (NodeId target = 0; target < n; ++target) {
         ranked_.begin[target + 1] =
-            ranked_.begin[target] + vm::count_bits(tables.attackers_of(target), tables.words());
+            ranked_.begin[target] + base::count_bits(tables.attackers_of(target), tables.words());
     }
     ranked_.nodes.resize(ranked_.begin[n]);
     std::vector<std::uint32_t> fill(ranked_.begin.begin(), ranked_.begin.end() - 1);
     for (NodeId attacker : order) {
-        vm::for_each_bit(tables.targets_of(attacker), tables.words(),
+        base::for_each_bit(tables.targets_of(attacker), tables.words(),
                          [&](std::uint32_t target) { ranked_.nodes[fill[target]++] = attacker; });
     }
 }
 
 NodeId RankingStrategy::choose(const MoveContext&, std::span<const NodeId> affordable,
-                               DialogueRng&) const {
+                               base::Rng&) const {
     NodeId best = affordable.front();
     for (NodeId n : affordable) {
         if (rank_[n] < rank_[best]) {

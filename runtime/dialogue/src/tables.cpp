@@ -8,8 +8,8 @@ namespace culture::dialogue {
 
 DialogueTables::DialogueTables(const model::Culture& culture)
     : culture_(&culture), nodes_(static_cast<std::uint32_t>(culture.nodes.size())),
-      words_(vm::words_for(culture.nodes.size())),
-      feature_words_(vm::words_for(culture.features.size())), accounting_(culture.accounting) {
+      words_(base::words_for(culture.nodes.size())),
+      feature_words_(base::words_for(culture.features.size())), accounting_(culture.accounting) {
     attackers_.assign(std::size_t{nodes_} * words_, 0);
     targets_.assign(std::size_t{nodes_} * words_, 0);
     role_nodes_.assign(std::size_t{2} * words_, 0);
@@ -22,23 +22,23 @@ DialogueTables::DialogueTables(const model::Culture& culture)
     for (NodeId n = 0; n < nodes_; ++n) {
         Role r = culture.nodes[n].role;
         roles_.push_back(r);
-        vm::set_bit(&role_nodes_[std::size_t(role_index(r)) * words_], n);
+        base::set_bit(&role_nodes_[std::size_t(role_index(r)) * words_], n);
         node_cost_.push_back(culture.node_cost(n));
         if (node_cost_.back() < 0) {
             throw std::invalid_argument(
                 fmt::format("{} has a negative privacy cost", culture.node_name(n)));
         }
         for (model::FeatureId f : culture.node_discloses(n)) {
-            vm::set_bit(&discloses_[std::size_t{n} * feature_words_], f);
+            base::set_bit(&discloses_[std::size_t{n} * feature_words_], f);
         }
     }
     for (const model::Attack& a : culture.node_attacks) {
-        vm::set_bit(&attackers_[std::size_t{a.target} * words_], a.attacker);
-        vm::set_bit(&targets_[std::size_t{a.attacker} * words_], a.target);
+        base::set_bit(&attackers_[std::size_t{a.target} * words_], a.attacker);
+        base::set_bit(&targets_[std::size_t{a.attacker} * words_], a.target);
         ++attacks_made_[a.attacker];
         ++attacks_received_[a.target];
         if (a.attacker == a.target) {
-            vm::set_bit(self_attacking_.data(), a.attacker);
+            base::set_bit(self_attacking_.data(), a.attacker);
         }
     }
     cost_levels_ = node_cost_;
@@ -48,7 +48,7 @@ DialogueTables::DialogueTables(const model::Culture& culture)
     for (std::size_t level = 0; level < cost_levels_.size(); ++level) {
         for (NodeId n = 0; n < nodes_; ++n) {
             if (node_cost_[n] <= cost_levels_[level]) {
-                vm::set_bit(&level_masks_[level * words_], n);
+                base::set_bit(&level_masks_[level * words_], n);
             }
         }
     }
@@ -75,8 +75,8 @@ std::int32_t DialogueTables::fresh_feature_cost(NodeId n, const Word* disclosed)
     std::int32_t total = 0;
     const Word* d = discloses(n);
     for (std::uint32_t w = 0; w < feature_words_; ++w) {
-        vm::Word fresh = d[w] & ~disclosed[w];
-        vm::for_each_bit(&fresh, 1,
+        base::Word fresh = d[w] & ~disclosed[w];
+        base::for_each_bit(&fresh, 1,
                          [&](std::uint32_t bit) { total += feature_cost_[w * 64 + bit]; });
     }
     return total;

@@ -2,7 +2,7 @@
 
 #include "culture/model/expand.h"
 #include "culture/model/opcodes.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 
 #include <algorithm>
 #include <string>
@@ -41,7 +41,7 @@ struct AttackSampler {
 
     // One sample: an attacker of higher index onto an already connected target, then the
     // transitive step (the attacker also attacks everything the target reaches).
-    void sample(Rng& rng) {
+    void sample(base::Rng& rng) {
         std::uint32_t a = 0, b = 0;
         do {
             a = static_cast<std::uint32_t>(rng.between(1, n - 1));
@@ -114,7 +114,7 @@ struct CodeWriter {
 } // namespace
 
 model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& options) {
-    Rng rng(seed);
+    base::Rng rng(seed);
     const std::uint32_t n = std::max<std::uint32_t>(options.arguments, 2);
 
     // Costs are drawn first, one per sampled argument, as the authors' generator does.
@@ -183,7 +183,7 @@ model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& op
 
 std::vector<model::Agent> random_agents(const model::Culture& culture, std::size_t count,
                                         std::uint64_t seed) {
-    Rng rng(seed);
+    base::Rng rng(seed);
     std::vector<model::Agent> agents(count);
     for (std::size_t k = 0; k < count; ++k) {
         agents[k].name = "agent" + std::to_string(k);

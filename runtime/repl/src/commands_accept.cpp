@@ -12,11 +12,11 @@ namespace culture::repl {
 namespace {
 
 // The expanded framework restricted to a pair (the one omega is decided on).
-argu::Bitset active_for_pair(const SessionState& s, const model::Agent& pro,
+base::Bitset active_for_pair(const SessionState& s, const model::Agent& pro,
                              const model::Agent& opp) {
     vm::VerdictEvaluator verdicts(s.culture);
-    const std::vector<vm::Word> bits = verdicts.evaluate(pro.values, opp.values);
-    argu::Bitset active(s.framework.size(), true);
+    const std::vector<base::Word> bits = verdicts.evaluate(pro.values, opp.values);
+    base::Bitset active(s.framework.size(), true);
     dialogue::remove_failing(bits, active);
     return active;
 }
@@ -45,7 +45,7 @@ void run_accept(SessionState& s, const Words& words, std::ostream& out) {
         throw CommandError(
             fmt::format("expected a semantics or PRO OPP after the node (usage: {})", usage));
     }
-    argu::Bitset active(s.framework.size(), true);
+    base::Bitset active(s.framework.size(), true);
     std::string where = "the whole expanded framework";
     if (rest == 2) {
         const model::Agent& pro = s.agent(words[next]);

@@ -74,7 +74,7 @@ void run_draw(SessionState& s, const Words& words, std::ostream& out) {
         throw CommandError(
             fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", words[1]));
     }
-    random::Rng rng(seed);
+    base::Rng rng(seed);
     model::Agent agent = take(draw_agent(s.culture, words[1], rng));
     s.define_agent(agent);
     out << fmt::format("drew {} (seed {})\n", agent.name, seed);

@@ -155,7 +155,7 @@ void run_moves(SessionState& s, const Words& words, std::ostream& out) {
     std::optional<model::NodeId> pick;
     const dialogue::Strategy* strategy = d.player(mover).strategy;
     if (strategy != nullptr && !affordable.empty() && strategy->name() != "random") {
-        dialogue::DialogueRng rng(0);
+        base::Rng rng(0);
         pick = strategy->choose(d.context(), affordable, rng);
     }
     for (model::NodeId n : legal) {

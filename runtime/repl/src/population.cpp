@@ -12,7 +12,7 @@ namespace {
 constexpr int kMaxDraws = 10000;
 
 model::Value draw_value(const model::Feature& feature, const model::Distribution* dist,
-                        random::Rng& rng) {
+                        base::Rng& rng) {
     if (dist == nullptr) {
         return static_cast<model::Value>(rng.between(feature.min, feature.max));
     }
@@ -47,7 +47,7 @@ model::Value draw_value(const model::Feature& feature, const model::Distribution
 
 } // namespace
 
-Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, random::Rng& rng) {
+Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, base::Rng& rng) {
     const model::Population& population = culture.population;
     const bool has_distributions =
         population.declared && population.features.size() == culture.features.size();

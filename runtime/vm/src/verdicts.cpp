@@ -25,13 +25,13 @@ bool reads_nothing(const model::Culture& c, model::ChunkId id) {
 } // namespace
 
 VerdictEvaluator::VerdictEvaluator(const model::Culture& culture)
-    : culture_(&culture), words_(words_for(culture.nodes.size())), constant_bits_(words_, 0),
+    : culture_(&culture), words_(base::words_for(culture.nodes.size())), constant_bits_(words_, 0),
       stack_(max_stack(culture)) {
     for (model::NodeId n = 0; n < culture.nodes.size(); ++n) {
         model::ChunkId chunk = culture.node_chunk(n);
         if (reads_nothing(culture, chunk)) {
             if (holds(culture, chunk, {}, {}, stack_)) {
-                set_bit(constant_bits_.data(), n);
+                base::set_bit(constant_bits_.data(), n);
             }
         } else {
             varying_nodes_.push_back(n);
@@ -49,7 +49,7 @@ void VerdictEvaluator::evaluate(std::span<const model::Value> pro,
         const bool pro_speaks = nodes[n].role == model::Role::Pro;
         if (holds(*culture_, varying_chunks_[i], pro_speaks ? pro : opp, pro_speaks ? opp : pro,
                   stack_)) {
-            set_bit(out.data(), n);
+            base::set_bit(out.data(), n);
         }
     }
 }

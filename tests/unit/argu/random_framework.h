@@ -3,13 +3,13 @@
 // dense, self-attacks, and planted odd and even cycles.
 
 #include "culture/argu/framework.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 
 #include <vector>
 
 namespace culture::argu::testing {
 
-inline Framework random_framework(random::Rng& rng, std::uint32_t max_n) {
+inline Framework random_framework(base::Rng& rng, std::uint32_t max_n) {
     const auto n = static_cast<std::uint32_t>(rng.below(max_n + 1));
     std::vector<Attack> attacks;
     if (n == 0) {

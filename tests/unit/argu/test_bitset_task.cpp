@@ -1,4 +1,4 @@
-#include "culture/argu/bitset.h"
+#include "culture/base/bitset.h"
 #include "culture/argu/framework.h"
 #include "culture/argu/task.h"
 

@@ -3,18 +3,18 @@
 #include "culture/argu/acceptance.h"
 #include "culture/model/opcodes.h"
 #include "culture/random/random_culture.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 
 #include <doctest/doctest.h>
 
 using namespace culture;
 
 TEST_CASE("the PRNG is pinned: same numbers everywhere") {
-    random::Rng rng(1);
+    base::Rng rng(1);
     // First outputs of xoshiro256** seeded by splitmix64(1); changing them changes every
     // experiment, so they are pinned.
     const std::uint64_t first = rng.next();
-    random::Rng again(1);
+    base::Rng again(1);
     REQUIRE(again.next() == first);
     REQUIRE(first == 0xb3f2af6d0fc710c5ULL);
     for (int k = 0; k < 10000; ++k) {

@@ -47,7 +47,7 @@ constexpr Semantics kEnumerable[] = {Semantics::Complete, Semantics::Preferred, 
 } // namespace
 
 TEST_CASE("decide, witnesses and the hot path agree with brute force") {
-    culture::random::Rng rng(20240611);
+    culture::base::Rng rng(20240611);
     Workspace ws;
     for (int round = 0; round < 1500; ++round) {
         const Framework af = random_framework(rng, 9);
@@ -87,7 +87,7 @@ TEST_CASE("decide, witnesses and the hot path agree with brute force") {
 }
 
 TEST_CASE("queries on an active-node mask equal queries on the induced framework") {
-    culture::random::Rng rng(77);
+    culture::base::Rng rng(77);
     Workspace ws;
     for (int round = 0; round < 2000; ++round) {
         const Framework af = random_framework(rng, 10);
@@ -126,7 +126,7 @@ TEST_CASE("enumeration and single extensions agree with brute force") {
     REQUIRE_THROWS_AS(
         each_extension(Framework(0, {}), Semantics::Stage, [](const Extension&) { return true; }),
         std::invalid_argument);
-    culture::random::Rng rng(4242);
+    culture::base::Rng rng(4242);
     for (int round = 0; round < 1500; ++round) {
         const Framework af = random_framework(rng, 9);
         const BruteForce bf(af);
@@ -156,7 +156,7 @@ TEST_CASE("enumeration and single extensions agree with brute force") {
 }
 
 TEST_CASE("the witness checks agree with brute force on every subset") {
-    culture::random::Rng rng(99);
+    culture::base::Rng rng(99);
     for (int round = 0; round < 300; ++round) {
         const Framework af = random_framework(rng, 7);
         const BruteForce bf(af);

@@ -25,7 +25,7 @@ model::Culture seat_with_population() {
 
 TEST_CASE("draws follow the distributions and are reproducible from the seed") {
     const model::Culture c = seat_with_population();
-    random::Rng a(7), b(7);
+    base::Rng a(7), b(7);
     for (int i = 0; i < 200; ++i) {
         auto x = repl::draw_agent(c, "x", a);
         auto y = repl::draw_agent(c, "x", b);
@@ -46,7 +46,7 @@ TEST_CASE("constraints reject draws; an impossible one is an error, not a hang")
                                            .push(200)
                                            .op(model::Opcode::GT)
                                            .finish("population.require#0"));
-    random::Rng rng(1);
+    base::Rng rng(1);
     auto drawn = repl::draw_agent(c, "x", rng);
     REQUIRE(std::holds_alternative<repl::SpecError>(drawn));
     CHECK(std::get<repl::SpecError>(drawn).message.find("population.require#0") !=
@@ -55,7 +55,7 @@ TEST_CASE("constraints reject draws; an impossible one is an error, not a hang")
 
 TEST_CASE("without a population every feature is uniform over its domain") {
     const model::Culture c = test::seat_culture();
-    random::Rng rng(3);
+    base::Rng rng(3);
     for (int i = 0; i < 100; ++i) {
         const model::Agent a = std::get<model::Agent>(repl::draw_agent(c, "x", rng));
         CHECK(a.values[0] >= 0);

@@ -4,7 +4,7 @@
 #include "culture/dialogue/dialogue.h"
 #include "culture/dialogue/fast.h"
 #include "culture/random/random_culture.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/vm/verdicts.h"
 #include "test_cultures.h"
 
@@ -25,7 +25,7 @@ Setup random_setup(std::uint64_t seed, bool per_feature) {
     Setup s{random::random_culture(seed), {}};
     if (per_feature) {
         s.culture.accounting = model::Accounting::PerFeature;
-        random::Rng rng(seed ^ 0xfeed);
+        base::Rng rng(seed ^ 0xfeed);
         for (auto& f : s.culture.features) {
             f.cost = static_cast<std::int32_t>(rng.between(0, 12));
         }
@@ -49,7 +49,7 @@ TEST_CASE("knowledge-based and fast dialogues agree on thousands of random dialo
              {"random", "min_cost", "offensive", "defensive", "cornering", "prudent", "assured"}) {
             strategies.push_back(make_strategy(name, tables));
         }
-        random::Rng rng(seed);
+        base::Rng rng(seed);
         for (std::size_t i = 0; i < s.agents.size(); ++i) {
             for (std::size_t j = 0; j < s.agents.size(); ++j) {
                 if (i == j) {

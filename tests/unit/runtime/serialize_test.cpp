@@ -1,6 +1,6 @@
 #include "culture/model/serialize.h"
 #include "culture/random/random_culture.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "test_cultures.h"
 
 #include <doctest/doctest.h>
@@ -101,7 +101,7 @@ TEST_CASE("every truncation of a .cbin is a LoadError naming a byte offset") {
 
 TEST_CASE("corrupted .cbin files never crash the loader") {
     auto bytes = model::serialize(rich_culture());
-    random::Rng rng(42);
+    base::Rng rng(42);
     int rejected = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         auto damaged = bytes;

@@ -1,5 +1,5 @@
 #include "culture/model/disassemble.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/vm/machine.h"
 #include "culture/vm/verdicts.h"
 #include "test_cultures.h"
@@ -110,7 +110,7 @@ TEST_CASE("overflow wraps instead of trapping") {
 
 TEST_CASE("the full-information machine agrees with the three-valued one on random programs") {
     Fixture f;
-    random::Rng rng(7);
+    base::Rng rng(7);
     const Opcode binary[] = {Opcode::ADD, Opcode::SUB, Opcode::MUL, Opcode::DIV, Opcode::MOD,
                              Opcode::MIN, Opcode::MAX, Opcode::EQ,  Opcode::NE,  Opcode::LT,
                              Opcode::LE,  Opcode::GT,  Opcode::GE,  Opcode::AND, Opcode::OR};
@@ -164,7 +164,7 @@ TEST_CASE("verdict bits follow each node's speaker") {
     vm::VerdictEvaluator eval(c);
     // pro = cadence (45, serious), opp = belle (60, minor)
     auto bits = eval.evaluate(c.agents[1].values, c.agents[0].values);
-    auto holds = [&](const char* name) { return vm::test_bit(bits.data(), *c.find_node(name)); };
+    auto holds = [&](const char* name) { return base::test_bit(bits.data(), *c.find_node(name)); };
     CHECK(holds("Seat.H.pro"));
     CHECK(holds("Older.H.pro"));
     CHECK_FALSE(holds("Older.F.pro"));
@@ -176,7 +176,7 @@ TEST_CASE("verdict bits follow each node's speaker") {
 
 TEST_CASE("garbage bytecode is either rejected by validate_chunk or runs safely") {
     Fixture f;
-    random::Rng rng(99);
+    base::Rng rng(99);
     int accepted = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         model::Culture c = f.c;

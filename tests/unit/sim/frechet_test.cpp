@@ -1,4 +1,4 @@
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/sim/frechet.h"
 
 #include <doctest/doctest.h>
@@ -10,7 +10,7 @@ using sim::FrechetSolver;
 namespace {
 
 // A path along x with a lateral detour, sampled every `step` metres.
-std::vector<Eigen::Vector2d> walk(random::Rng& rng, std::size_t n, double step, double wobble) {
+std::vector<Eigen::Vector2d> walk(base::Rng& rng, std::size_t n, double step, double wobble) {
     std::vector<Eigen::Vector2d> p;
     double y = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -33,7 +33,7 @@ TEST_CASE("known discrete Frechet distances") {
 }
 
 TEST_CASE("the banded computation equals the full recurrence") {
-    random::Rng rng(11);
+    base::Rng rng(11);
     FrechetSolver s;
     for (int trial = 0; trial < 300; ++trial) {
         const std::size_t n = 2 + rng.below(120), m = 2 + rng.below(120);

@@ -54,7 +54,7 @@ class Negotiator {
         vm::VerdictEvaluator evaluator_;
         dialogue::FastDialogue dialogue_;
         dialogue::ObjectiveOracle oracle_;
-        std::vector<vm::Word> bits_;
+        std::vector<base::Word> bits_;
     };
 
     // One dialogue: `pro` proposes, both with this negotiator's strategy and budget `budget`

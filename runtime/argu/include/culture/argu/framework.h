@@ -5,7 +5,7 @@
 // ("the expanded culture minus the facts that fail for this pair") passes an active-node mask
 // instead of building a new framework.
 
-#include "culture/argu/bitset.h"
+#include "culture/base/bitset.h"
 #include "culture/model/culture.h"
 
 #include <cstdint>
@@ -13,6 +13,9 @@
 #include <vector>
 
 namespace culture::argu {
+
+// The engine's masks and extensions are the project's one bitset.
+using base::Bitset;
 
 using NodeId = std::uint32_t;
 using model::Attack;

@@ -3,12 +3,14 @@
 // the next query on a framework of the same size allocates nothing. One Workspace per thread;
 // a Workspace may be used with different frameworks (it grows as needed).
 
-#include "culture/argu/bitset.h"
+#include "culture/base/bitset.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace culture::argu {
+
+using base::Bitset;
 
 // Marks a node that is not in the current residual framework (Workspace::local_id).
 inline constexpr std::uint32_t kNoLocal = ~std::uint32_t{0};

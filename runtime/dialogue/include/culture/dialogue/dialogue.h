@@ -22,7 +22,7 @@
 #include "culture/dialogue/move.h"
 #include "culture/dialogue/outcome.h"
 #include "culture/dialogue/player.h"
-#include "culture/dialogue/rng.h"
+#include "culture/base/rng.h"
 #include "culture/dialogue/strategy.h"
 #include "culture/dialogue/tables.h"
 #include "culture/vm/machine.h"
@@ -105,7 +105,7 @@ class Dialogue {
     std::array<std::int32_t, 2> spent_{};
     std::array<Knowledge, 2> knowledge_;
     mutable std::vector<vm::Slot> stack_;
-    DialogueRng rng_;
+    base::Rng rng_;
 };
 
 // One call: plays a whole dialogue between two strategy-driven players.

@@ -10,7 +10,7 @@
 #include <memory>
 #include <span>
 
-namespace culture::argu {
+namespace culture::base {
 class Bitset;
 }
 
@@ -18,7 +18,7 @@ namespace culture::dialogue {
 
 // The pair's framework under full information: every node set in `active` whose verifier bit in
 // `verdicts` is clear is reset. Shared by omega and the REPL's pair queries.
-void remove_failing(std::span<const Word> verdicts, argu::Bitset& active);
+void remove_failing(std::span<const Word> verdicts, base::Bitset& active);
 
 // Holds the argumentation solver's workspace: use one oracle per thread.
 class ObjectiveOracle {

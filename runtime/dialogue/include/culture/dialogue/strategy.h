@@ -25,7 +25,7 @@
 // the dialogue (uttered moves, costs spent, features disclosed, budgets), never the adversary's
 // undisclosed description.
 
-#include "culture/dialogue/rng.h"
+#include "culture/base/rng.h"
 #include "culture/dialogue/tables.h"
 
 #include <array>
@@ -79,7 +79,7 @@ class Strategy {
 
     // Picks one of `affordable` (non-empty, ascending node ids). Must return one of them.
     virtual NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                          DialogueRng& rng) const = 0;
+                          base::Rng& rng) const = 0;
 
     // Ranking strategies return one key per node (smaller = preferred, all distinct, ties
     // already broken by id): choose() is then "the affordable move of least key", and the fast
@@ -109,7 +109,7 @@ class RankingStrategy : public Strategy {
                     const std::function<std::int64_t(NodeId)>& score);
     std::string_view name() const override { return name_; }
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
-                  DialogueRng& rng) const override;
+                  base::Rng& rng) const override;
     std::span<const std::uint32_t> ranking() const override { return rank_; }
     const RankedAttackers* ranked_attackers() const override { return &ranked_; }
 

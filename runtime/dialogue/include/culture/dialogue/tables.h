@@ -6,7 +6,7 @@
 // verifier part differs (knowledge-based VM run vs. precomputed per-pair bits).
 
 #include "culture/model/culture.h"
-#include "culture/vm/bitset.h"
+#include "culture/base/bitset.h"
 
 #include <cstdint>
 #include <limits>
@@ -18,7 +18,7 @@ namespace culture::dialogue {
 
 using model::NodeId;
 using model::Role;
-using vm::Word;
+using base::Word;
 
 inline constexpr std::int32_t kUnlimitedBudget = std::numeric_limits<std::int32_t>::max();
 
@@ -43,7 +43,7 @@ class DialogueTables {
     }
     const Word* self_attacking() const { return self_attacking_.data(); }
     bool attacks(NodeId attacker, NodeId target) const {
-        return vm::test_bit(targets_of(attacker), target);
+        return base::test_bit(targets_of(attacker), target);
     }
 
     Role role(NodeId n) const { return roles_[n]; }

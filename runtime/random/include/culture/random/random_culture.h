@@ -4,7 +4,7 @@
 // connected and an attacker of higher index, then a transitive step; never-connected arguments
 // are dropped; each other argument gets one int feature f<i> in 0..1000, a fact verifier
 // `self.f_i > other.f_i` and a hypothesis that always holds; then model::expand.
-// Deterministic for a seed on every platform (culture/random/rng.h).
+// Deterministic for a seed on every platform (culture/base/rng.h).
 
 #include "culture/model/culture.h"
 

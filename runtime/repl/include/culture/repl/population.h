@@ -1,10 +1,10 @@
 #pragma once
 // Random agents drawn from a culture's `population` block: each feature from its distribution,
 // then draws that break a `require` constraint are rejected and drawn again. Deterministic for
-// a seed (culture::random::Rng).
+// a seed (culture::base::Rng).
 
 #include "culture/model/culture.h"
-#include "culture/random/rng.h"
+#include "culture/base/rng.h"
 #include "culture/repl/agent_spec.h"
 
 #include <string>
@@ -13,6 +13,6 @@ namespace culture::repl {
 
 // Draws one agent named `name`. Without a declared population every feature is uniform over its
 // domain. Fails (naming the constraint) when 10000 draws in a row are all rejected.
-Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, random::Rng& rng);
+Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, base::Rng& rng);
 
 } // namespace culture::repl

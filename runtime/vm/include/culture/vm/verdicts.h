@@ -4,12 +4,14 @@
 // fast dialogue path reads legality from these bits instead of running bytecode per move.
 
 #include "culture/model/culture.h"
-#include "culture/vm/bitset.h"
+#include "culture/base/bitset.h"
 
 #include <span>
 #include <vector>
 
 namespace culture::vm {
+
+using base::Word;
 
 // Holds a scratch stack: use one evaluator per thread.
 class VerdictEvaluator {

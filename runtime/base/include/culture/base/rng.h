@@ -5,7 +5,26 @@
 
 #include <cstdint>
 
-namespace culture::random {
+namespace culture::base {
+
+// The splitmix64 step: advances `x` and returns the next output. Also the project's way to
+// derive independent seeds (see derive_seed).
+inline std::uint64_t splitmix64(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+// A seed for sub-stream `index` of `seed`: a pure function of both, so that work split over
+// threads or shards draws the same numbers whatever the order. Chain it for nested indices
+// (derive_seed(derive_seed(run, trial), agent)).
+inline std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index) {
+    std::uint64_t x = seed;
+    const std::uint64_t mixed = splitmix64(x); // decorrelates neighbouring seeds
+    x = mixed ^ (index * 0xd1b54a32d192ed03ULL);
+    return splitmix64(x);
+}
 
 class Rng {
   public:
@@ -49,17 +68,9 @@ class Rng {
     // Uniform in [0, 1) with 53 random bits.
     double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-    // The splitmix64 step, also handy to derive independent seeds: splitmix64(s) for s = seed.
-    static std::uint64_t splitmix64(std::uint64_t& x) {
-        std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-
   private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     std::uint64_t state_[4]{};
 };
 
-} // namespace culture::random
+} // namespace culture::base
