@@ -1,12 +1,14 @@
 # Front door for people: every target installs what is missing, configures and builds.
 #   make demo   compile the example cultures and print their expansions
-#   make test   all tests, then all tests again under AddressSanitizer + UBSan
+#   make test   all tests, then all tests again under AddressSanitizer + UBSan, then the tests
+#               labelled `threaded` under ThreadSanitizer
 #   make bench  benchmarks (Release build), figures for the README
 JOBS ?= $(shell nproc)
 BUILD ?= build
 SAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
 
-.PHONY: deps build demo test test-release test-sanitize bench fuzz format golden-update
+.PHONY: deps build demo test test-release test-sanitize test-tsan bench fuzz format golden-update
 
 deps:
 	@./.ci/install-deps
@@ -18,7 +20,7 @@ build: deps
 demo: build
 	@./tests/demo.sh $(BUILD)/culture
 
-test: test-release test-sanitize
+test: test-release test-sanitize test-tsan
 
 test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -27,6 +29,12 @@ test-sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCULTURE_WERROR=ON -DCULTURE_SANITIZE=ON
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+# ThreadSanitizer builds only what the threaded tests need (target threaded_tests).
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCULTURE_WERROR=ON -DCULTURE_TSAN=ON
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target threaded_tests
+	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -L threaded
 
 bench: build
 	@./tests/bench/run.sh $(BUILD)

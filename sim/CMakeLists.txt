@@ -18,7 +18,7 @@ add_library(culture_sim
 )
 target_include_directories(culture_sim PUBLIC include)
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_model culture_dialogue culture_vm
-  culture_explain culture_base culture_results PRIVATE culture_repl culture_warnings)
+  culture_explain culture_base culture_results PRIVATE culture_agents culture_repl culture_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(culture_sim PRIVATE Threads::Threads)
 

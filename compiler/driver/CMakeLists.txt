@@ -21,7 +21,7 @@ endif()
 target_link_libraries(culture PRIVATE culture_compiler culture_export)
 # `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).
 target_sources(culture PRIVATE cmd_play.cpp cmd_repl.cpp)
-target_link_libraries(culture PRIVATE culture_repl culture_explain culture_dialogue)
+target_link_libraries(culture PRIVATE culture_repl culture_agents culture_explain culture_dialogue)
 # Results stores of studies: export-results, merge, report (dispatch on the study kind).
 target_sources(culture PRIVATE cmd_results.cpp report_kinds.cpp)
 target_link_libraries(culture PRIVATE culture_results)

@@ -8,12 +8,12 @@
 
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/agents/agent_spec.h"
+#include "culture/agents/population.h"
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
 #include "culture/explain/values.h"
-#include "culture/repl/agent_spec.h"
-#include "culture/repl/population.h"
 #include "culture/repl/transcript.h"
 
 #include <charconv>
@@ -70,16 +70,18 @@ std::string strategy_list() {
 
 model::Agent resolve_agent(const model::Culture& culture, const std::string& spec,
                            std::string_view role, const std::vector<model::Agent>& pool,
-                           base::Rng& rng) {
+                           std::uint64_t seed) {
     if (spec.empty() || spec == "draw") {
-        repl::Parsed<model::Agent> drawn = repl::draw_agent(culture, std::string(role), rng);
-        if (auto* error = std::get_if<repl::SpecError>(&drawn)) {
+        // The proponent is agent 0 and the opponent agent 1 of trial 0 (agents::agent_seed).
+        agents::Parsed<model::Agent> drawn =
+            agents::draw_agent(culture, std::string(role), seed, 0, role == "pro" ? 0 : 1);
+        if (auto* error = std::get_if<agents::SpecError>(&drawn)) {
             throw UsageError{error->message};
         }
         return std::get<model::Agent>(std::move(drawn));
     }
-    repl::Parsed<model::Agent> agent = repl::parse_agent_spec(culture, spec, pool);
-    if (auto* error = std::get_if<repl::SpecError>(&agent)) {
+    agents::Parsed<model::Agent> agent = agents::parse_agent_spec(culture, spec, pool);
+    if (auto* error = std::get_if<agents::SpecError>(&agent)) {
         throw UsageError{fmt::format("--{}: {}", role, error->message)};
     }
     return std::get<model::Agent>(std::move(agent));
@@ -94,18 +96,16 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
     try {
         std::vector<model::Agent> pool = culture.agents;
         if (!opt.agents_file.empty()) {
-            auto agents = repl::load_agents_json(culture, opt.agents_file);
-            if (auto* error = std::get_if<repl::SpecError>(&agents)) {
+            auto agents = agents::load_agents_json(culture, opt.agents_file);
+            if (auto* error = std::get_if<agents::SpecError>(&agents)) {
                 throw UsageError{"--agents: " + error->message};
             }
             for (model::Agent& a : std::get<std::vector<model::Agent>>(agents)) {
                 pool.push_back(std::move(a));
             }
         }
-        // One generator for both draws: the proponent is drawn first.
-        base::Rng rng(opt.seed);
-        const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, rng);
-        const model::Agent opp = resolve_agent(culture, opt.opp, "opp", pool, rng);
+        const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, opt.seed);
+        const model::Agent opp = resolve_agent(culture, opt.opp, "opp", pool, opt.seed);
 
         // --pro-budget, else --budget, else the agent's own `budget`, else the culture's.
         auto budget_for = [&](const model::Agent& agent, const std::string& own,

@@ -5,7 +5,7 @@
 
 #include "commands.h"
 #include "compile_support.h"
-#include "culture/repl/agent_spec.h"
+#include "culture/agents/agent_spec.h"
 #include "culture/repl/run.h"
 #include "culture/repl/session.h"
 

@@ -1,11 +1,9 @@
 # culture_repl: the REPL engine (commands over a loaded model::Culture), its terminal front end
-# (libedit) and the agent descriptions shared with `culture play`. Never links the compiler.
+# (libedit). Agents come from culture_agents. Never links the compiler.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_library(culture_repl
-  src/agent_json.cpp
-  src/agent_spec.cpp
   src/command_table.cpp
   src/commands_accept.cpp
   src/commands_agents.cpp
@@ -13,7 +11,6 @@ add_library(culture_repl
   src/commands_dialogue.cpp
   src/commands_verify.cpp
   src/line_editor.cpp
-  src/population.cpp
   src/run.cpp
   src/session.cpp
   src/session_state.cpp
@@ -22,5 +19,5 @@ add_library(culture_repl
 )
 target_include_directories(culture_repl PUBLIC include PRIVATE src)
 target_link_libraries(culture_repl
-  PUBLIC culture_model culture_explain culture_dialogue culture_vm
+  PUBLIC culture_model culture_agents culture_explain culture_dialogue culture_vm
   PRIVATE culture_argu nlohmann_json::nlohmann_json fmt::fmt PkgConfig::LIBEDIT culture_warnings)

@@ -1,8 +1,8 @@
 #include "culture/sim/negotiate.h"
 
-#include "culture/dialogue/dialogue.h"
+#include "culture/agents/population.h"
 #include "culture/base/rng.h"
-#include "culture/repl/population.h"
+#include "culture/dialogue/dialogue.h"
 #include "culture/repl/transcript.h"
 
 #include <algorithm>
@@ -74,9 +74,9 @@ std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64
     std::vector<model::Agent> boats;
     boats.reserve(count);
     for (std::uint32_t i = 0; i < count; ++i) {
-        base::Rng rng(trial_seed(seed, trial, 1 + i));
-        auto drawn = repl::draw_agent(*culture_, "boat" + std::to_string(i), rng);
-        if (auto* error = std::get_if<repl::SpecError>(&drawn)) {
+        // The project's seeding rule: boat i is agent i of the trial (agents::agent_seed).
+        auto drawn = agents::draw_agent(*culture_, "boat" + std::to_string(i), seed, trial, i);
+        if (auto* error = std::get_if<agents::SpecError>(&drawn)) {
             throw CultureError("culture '" + culture_->name +
                                "': its population cannot be drawn: " + error->message);
         }

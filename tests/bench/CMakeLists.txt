@@ -8,12 +8,14 @@ endif()
 # bench_dialogue: dialogues per second on random 50-argument cultures (play and budget sweep)
 # and the strategy comparison (conceded share, objective loss) over budgets 0..60.
 add_executable(bench_dialogue bench_dialogue.cpp)
-target_link_libraries(bench_dialogue PRIVATE culture_dialogue culture_random culture_warnings)
+target_link_libraries(bench_dialogue PRIVATE culture_experiment culture_agents culture_random
+  culture_warnings)
 
 # bench_argu: the argumentation engine on the experiments' workload, the conformance frameworks
 # and an ICCMA-size framework (medians; run from the repository root).
 add_executable(bench_argu bench_argu.cpp)
-target_link_libraries(bench_argu PRIVATE culture_argu culture_dialogue culture_random fmt::fmt
+target_link_libraries(bench_argu PRIVATE culture_argu culture_experiment culture_agents
+  culture_random fmt::fmt
   culture_warnings)
 
 # bench_sim: one boat-simulator trial by phase (dialogues, physics, Frechet), one core.

@@ -6,14 +6,15 @@
 //   3. DS-PR on one generated ICCMA-size framework (20,000 arguments), with its witness.
 // Usage: bench_argu [conformance folder] [--quick]
 
+#include "culture/agents/population.h"
 #include "culture/argu/acceptance.h"
 #include "culture/argu/grounded.h"
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
-#include "culture/dialogue/objective.h"
-#include "culture/random/random_culture.h"
 #include "culture/base/rng.h"
-#include "culture/vm/verdicts.h"
+#include "culture/dialogue/objective.h"
+#include "culture/experiment/experiment.h"
+#include "culture/random/random_culture.h"
 
 #include <algorithm>
 #include <chrono>
@@ -45,13 +46,13 @@ double median(std::vector<double> v) {
 
 // The pair's framework as omega sees it: the culture's own verifiers run by the VM, failing
 // arguments removed by the rule the dialogue runtime uses (built outside the timed loop).
-void mask_for_pair(vm::VerdictEvaluator& verdicts, const model::Agent& pro, const model::Agent& opp,
+void mask_for_pair(experiment::Worker& worker, const model::Agent& pro, const model::Agent& opp,
                    base::Bitset& active) {
     active.set_all();
-    dialogue::remove_failing(verdicts.evaluate(pro.values, opp.values), active);
+    dialogue::remove_failing(worker.verdicts(pro.values, opp.values), active);
 }
 
-void bench_workload(int cultures, int agents, int repeats) {
+void bench_workload(int cultures, int agent_count, int repeats) {
     struct Instance {
         model::Culture culture;
         argu::Framework af;
@@ -65,10 +66,12 @@ void bench_workload(int cultures, int agents, int repeats) {
         inst.af = argu::Framework::from_culture(inst.culture);
         nodes += inst.af.size();
         attacks += inst.af.attack_count();
-        const auto population = random::random_agents(
-            inst.culture, static_cast<std::size_t>(agents), static_cast<std::uint64_t>(5000 + k));
+        const auto population = std::get<std::vector<model::Agent>>(
+            agents::draw_population(inst.culture, static_cast<std::size_t>(agent_count), 5000,
+                                    static_cast<std::uint64_t>(k)));
         base::Bitset active(inst.af.size());
-        vm::VerdictEvaluator verdicts(inst.culture);
+        const experiment::Context context(inst.culture, std::nullopt, {"defensive"});
+        experiment::Worker verdicts(context);
         for (const auto& p : population) {
             for (const auto& o : population) {
                 if (&p != &o) {
@@ -99,7 +102,7 @@ void bench_workload(int cultures, int agents, int repeats) {
     fmt::print("workload: {} random cultures (mean {:.0f} nodes, {:.0f} attacks), {} agents, "
                "{} ordered pairs\n",
                cultures, static_cast<double>(nodes) / cultures,
-               static_cast<double>(attacks) / cultures, agents, queries);
+               static_cast<double>(attacks) / cultures, agent_count, queries);
     fmt::print("  DS-PR motion.H.pro: median {:.0f} queries/s wall, {:.0f} per CPU-second, over "
                "{} runs; proponent wins {:.1f}%; exact search needed in {} of {} ({:.3f}%)\n",
                median(rates), median(cpu_rates), repeats,

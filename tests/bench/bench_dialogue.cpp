@@ -9,11 +9,9 @@
 // over N random cultures, per strategy: the share of dialogues conceded for budget (subjective
 // unfairness, l_SL) and the share whose winner differs from the objective outcome (l_OL).
 
-#include "culture/dialogue/fast.h"
-#include "culture/dialogue/objective.h"
-#include "culture/dialogue/strategy.h"
+#include "culture/agents/population.h"
+#include "culture/experiment/experiment.h"
 #include "culture/random/random_culture.h"
-#include "culture/vm/verdicts.h"
 
 #include <algorithm>
 #include <chrono>
@@ -54,40 +52,46 @@ struct Trial {
     }
 };
 
-Trial make_trial(std::uint64_t seed, double* precompute_seconds) {
+// The culture of trial `seed` and its population (trial `seed` of run 1).
+Trial make_trial(std::uint64_t seed) {
     Trial t{random::random_culture(seed), {}, {}, 0};
-    t.agents = random::random_agents(t.culture, kAgents, seed * 7919 + 1);
-    vm::VerdictEvaluator eval(t.culture);
-    t.words = eval.words();
+    t.agents =
+        std::get<std::vector<model::Agent>>(agents::draw_population(t.culture, kAgents, 1, seed));
+    return t;
+}
+
+// Every ordered pair's verifier bits, by the worker.
+void precompute(Trial& t, experiment::Worker& worker, double* precompute_seconds) {
+    t.words = worker.context().words();
     t.verdicts.assign(kAgents * kAgents * t.words, 0);
     auto start = Clock::now();
     for (std::size_t i = 0; i < kAgents; ++i) {
         for (std::size_t j = 0; j < kAgents; ++j) {
             if (i != j) {
-                eval.evaluate(t.agents[i].values, t.agents[j].values,
-                              {&t.verdicts[(i * kAgents + j) * t.words], t.words});
+                worker.verdicts(t.agents[i].values, t.agents[j].values,
+                                {&t.verdicts[(i * kAgents + j) * t.words], t.words});
             }
         }
     }
     if (precompute_seconds != nullptr) {
         *precompute_seconds = seconds_since(start);
     }
-    return t;
 }
 
 void throughput(int repeats) {
-    double precompute = 0;
-    Trial t = make_trial(1, &precompute);
-    DialogueTables tables(t.culture);
-    FastDialogue fast(tables);
+    double precompute_time = 0;
+    Trial t = make_trial(1);
+    const experiment::Context ctx(t.culture);
+    experiment::Worker fast(ctx);
+    precompute(t, fast, &precompute_time);
     std::printf("culture: %zu arguments, %zu expanded nodes, %zu expanded attacks\n",
                 t.culture.arguments.size(), t.culture.nodes.size(), t.culture.node_attacks.size());
     std::printf("verifier bitsets: %.0f ns per ordered pair\n",
-                precompute * 1e9 / double(kAgents * (kAgents - 1)));
+                precompute_time * 1e9 / double(kAgents * (kAgents - 1)));
     std::printf("%-10s %14s %14s %10s %12s\n", "strategy", "play/s", "sweep eff./s", "played%",
                 "mean moves");
     for (const char* name : kStrategies) {
-        auto strategy = make_strategy(name, tables);
+        const Strategy* strategy = &ctx.strategy(name);
         std::vector<double> play_rates, sweep_rates;
         double played_share = 0, mean_moves = 0;
         for (int r = 0; r < repeats; ++r) {
@@ -137,13 +141,13 @@ void compare(int cultures) {
     std::vector<std::uint64_t> wrong_unlimited(kCount), pro_unlimited(kCount);
     std::uint64_t pairs = 0, omega_pro = 0;
     for (int c = 0; c < cultures; ++c) {
-        Trial t = make_trial(1000 + static_cast<std::uint64_t>(c), nullptr);
-        DialogueTables tables(t.culture);
-        FastDialogue fast(tables);
-        ObjectiveOracle oracle(tables);
-        std::vector<std::unique_ptr<Strategy>> strategies;
+        Trial t = make_trial(1000 + static_cast<std::uint64_t>(c));
+        const experiment::Context ctx(t.culture);
+        experiment::Worker fast(ctx);
+        precompute(t, fast, nullptr);
+        std::vector<const Strategy*> strategies;
         for (const char* name : kStrategies) {
-            strategies.push_back(make_strategy(name, tables));
+            strategies.push_back(&ctx.strategy(name));
         }
         std::vector<FastResult> results(kBudgets);
         for (std::size_t i = 0; i < kAgents; ++i) {
@@ -152,7 +156,7 @@ void compare(int cultures) {
                     continue;
                 }
                 std::span<const Word> bits(t.pair(i, j), t.words);
-                Role omega = oracle.outcome(bits, fast.opening());
+                Role omega = fast.omega(bits);
                 ++pairs;
                 omega_pro += omega == Role::Pro;
                 for (std::size_t s = 0; s < kCount; ++s) {
@@ -164,8 +168,8 @@ void compare(int cultures) {
                         conceded[s][static_cast<std::size_t>(g)] += r.end == EndKind::Conceded;
                         wrong[s][static_cast<std::size_t>(g)] += r.winner != omega;
                     }
-                    FastResult u = fast.play(bits, {kUnlimitedBudget, kUnlimitedBudget},
-                                             *strategies[s], *strategies[s], i * kAgents + j, both);
+                    FastResult u = fast.play_unrestricted(bits, *strategies[s], *strategies[s],
+                                                          i * kAgents + j, both);
                     wrong_unlimited[s] += u.winner != omega;
                     pro_unlimited[s] += u.winner == Role::Pro;
                 }

@@ -70,6 +70,7 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
         m.label = f.label;
         m.unit = f.unit;
         m.unit_plural = f.unit_plural;
+        m.default_value = f.default_value;
         m.location = emitter.location(f.range, {});
     }
 

@@ -66,10 +66,17 @@ void Checker::check_population(const syntax::Module& main) {
     const std::size_t nf = out.features.size();
     ir::Population& pop = out.population;
     pop.features.resize(nf);
+    // A feature without a distribution takes its default, else is uniform over its domain: the
+    // rule of agents::feature_distribution (runtime/agents), written into the compiled culture.
     for (FeatureId f = 0; f < nf; ++f) {
-        pop.features[f].kind = ir::Distribution::Kind::Uniform;
-        pop.features[f].low = out.features[f].min;
-        pop.features[f].high = out.features[f].max;
+        if (out.features[f].default_value) {
+            pop.features[f].kind = ir::Distribution::Kind::Fixed;
+            pop.features[f].low = pop.features[f].high = *out.features[f].default_value;
+        } else {
+            pop.features[f].kind = ir::Distribution::Kind::Uniform;
+            pop.features[f].low = out.features[f].min;
+            pop.features[f].high = out.features[f].max;
+        }
     }
     if (main.populations.empty()) {
         return;

@@ -16,6 +16,7 @@ class RandomStrategy final : public Strategy {
   public:
     std::string_view name() const override { return "random"; }
     bool uniform() const override { return true; }
+    bool budget_blind() const override { return true; }
     NodeId choose(const MoveContext&, std::span<const NodeId> affordable,
                   base::Rng& rng) const override {
         return affordable[static_cast<std::size_t>(rng.below(affordable.size()))];
@@ -30,6 +31,8 @@ class MinCostStrategy final : public Strategy {
         : ranked_("min_cost", tables, [&](NodeId n) { return tables.node_cost(n); }),
           static_(tables.accounting() == model::Accounting::PerArgument) {}
     std::string_view name() const override { return "min_cost"; }
+    // The cost depends on what the mover disclosed, never on budgets.
+    bool budget_blind() const override { return true; }
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
                   base::Rng& rng) const override {
         if (static_) {
@@ -237,6 +240,7 @@ class AssuredStrategy final : public Strategy {
         stack_size_ = vm::max_stack(c);
     }
     std::string_view name() const override { return "assured"; }
+    bool budget_blind() const override { return true; }
 
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
                   base::Rng& rng) const override {

@@ -3,7 +3,7 @@
 //   "CULTBIN\0"  u32 format version
 //   header       name, description, source_path (strings), u8 accounting, optional budget
 //   features     count, then per feature: name, u8 kind, values, min, max, cost, label, unit,
-//                unit_plural, location
+//                unit_plural, optional default, location
 //   code         count, bytes
 //   chunks       count, then label, offset, size, max_stack, location      (each validated)
 //   lines        count, then code_offset, location                        (sorted)
@@ -190,6 +190,8 @@ void write_features(Writer& w, const std::vector<Feature>& features) {
         w.str(f.label);
         w.str(f.unit);
         w.str(f.unit_plural);
+        w.u8(f.default_value ? 1 : 0);
+        w.i32(f.default_value.value_or(0));
         w.location(f.location);
     }
 }
@@ -210,7 +212,7 @@ void write_attacks(Writer& w, const std::vector<Attack>& attacks) {
 }
 
 void read_features(Reader& r, Culture& c) {
-    std::uint32_t n = r.count("feature", 35);
+    std::uint32_t n = r.count("feature", 40);
     c.features.resize(n);
     for (Feature& f : c.features) {
         std::size_t at = r.offset();
@@ -231,12 +233,24 @@ void read_features(Reader& r, Culture& c) {
         f.label = r.str("feature label");
         f.unit = r.str("feature unit");
         f.unit_plural = r.str("feature unit plural");
+        const std::uint8_t has_default = r.u8("feature default flag");
+        const std::int32_t default_value = r.i32("feature default");
+        if (has_default > 1) {
+            r.fail(fmt::format("feature '{}': default flag {} is not 0 or 1", f.name, has_default));
+        }
         f.location = r.location("feature location");
         if (f.min > f.max) {
             r.fail_at(at, fmt::format("feature '{}': min {} above max {}", f.name, f.min, f.max));
         }
         if (f.cost < 0) {
             r.fail_at(at, fmt::format("feature '{}': negative cost {}", f.name, f.cost));
+        }
+        if (has_default == 1) {
+            if (default_value < f.min || default_value > f.max) {
+                r.fail_at(at, fmt::format("feature '{}': default {} outside {}..{}", f.name,
+                                          default_value, f.min, f.max));
+            }
+            f.default_value = default_value;
         }
     }
 }

@@ -1,8 +1,8 @@
 #include "culture/random/random_culture.h"
 
+#include "culture/base/rng.h"
 #include "culture/model/expand.h"
 #include "culture/model/opcodes.h"
-#include "culture/base/rng.h"
 
 #include <algorithm>
 #include <string>
@@ -179,20 +179,6 @@ model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& op
     }
     model::expand(c);
     return c;
-}
-
-std::vector<model::Agent> random_agents(const model::Culture& culture, std::size_t count,
-                                        std::uint64_t seed) {
-    base::Rng rng(seed);
-    std::vector<model::Agent> agents(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        agents[k].name = "agent" + std::to_string(k);
-        agents[k].values.reserve(culture.features.size());
-        for (const model::Feature& f : culture.features) {
-            agents[k].values.push_back(static_cast<model::Value>(rng.between(f.min, f.max)));
-        }
-    }
-    return agents;
 }
 
 } // namespace culture::random

@@ -2,6 +2,8 @@
 // The REPL's command table: each command's name, usage, help text, what its words complete to,
 // and the function that runs it. Grouped by area in commands_<area>.cpp.
 
+#include "culture/agents/agent_spec.h"
+#include "culture/explain/values.h"
 #include "session_state.h"
 
 #include <ostream>
@@ -10,6 +12,13 @@
 #include <vector>
 
 namespace culture::repl {
+
+// The REPL speaks the vocabulary of agent descriptions and feature values.
+using agents::Parsed;
+using agents::SpecError;
+using explain::describe_domain;
+using explain::format_value;
+using explain::format_values;
 
 using Words = std::vector<std::string>; // words[0] is the command name
 

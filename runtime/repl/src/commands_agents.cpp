@@ -1,9 +1,9 @@
 // Commands that define and list agents: agents, agent, draw, load.
 
 #include "commands.h"
+#include "culture/agents/agent_spec.h"
+#include "culture/agents/population.h"
 #include "culture/explain/values.h"
-#include "culture/repl/agent_spec.h"
-#include "culture/repl/population.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -51,7 +51,7 @@ void run_agent(SessionState& s, const Words& words, std::ostream& out) {
         print_agent(s, s.agent(words[1]), out);
         return;
     }
-    model::Agent agent = take(make_agent(s.culture, words[1], assignments, base));
+    model::Agent agent = take(agents::make_agent(s.culture, words[1], assignments, base));
     const bool replaced = base != nullptr;
     s.define_agent(agent);
     out << (replaced ? "updated" : "defined") << "\n";
@@ -70,12 +70,12 @@ void run_draw(SessionState& s, const Words& words, std::ostream& out) {
     } else {
         seed = ++s.draws;
     }
-    if (!is_agent_name(words[1])) {
+    if (!agents::is_agent_name(words[1])) {
         throw CommandError(
             fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", words[1]));
     }
-    base::Rng rng(seed);
-    model::Agent agent = take(draw_agent(s.culture, words[1], rng));
+    // The REPL's draw SEED is agent 0 of trial 0 of a run seeded SEED (agents::agent_seed).
+    model::Agent agent = take(agents::draw_agent(s.culture, words[1], seed, 0, 0));
     s.define_agent(agent);
     out << fmt::format("drew {} (seed {})\n", agent.name, seed);
     print_agent(s, agent, out);
@@ -83,12 +83,12 @@ void run_draw(SessionState& s, const Words& words, std::ostream& out) {
 
 void run_load(SessionState& s, const Words& words, std::ostream& out) {
     expect_words(words, 1, 1, "load FILE.json");
-    std::vector<model::Agent> agents = take(load_agents_json(s.culture, words[1]));
-    for (model::Agent& a : agents) {
+    std::vector<model::Agent> loaded = take(agents::load_agents_json(s.culture, words[1]));
+    for (model::Agent& a : loaded) {
         print_agent(s, a, out);
         s.define_agent(std::move(a));
     }
-    out << fmt::format("loaded {} agent{}\n", agents.size(), agents.size() == 1 ? "" : "s");
+    out << fmt::format("loaded {} agent{}\n", loaded.size(), loaded.size() == 1 ? "" : "s");
 }
 
 } // namespace culture::repl

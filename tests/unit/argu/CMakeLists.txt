@@ -6,5 +6,5 @@ add_executable(argu_tests
   test_read.cpp
   test_semantics.cpp
 )
-target_link_libraries(argu_tests PRIVATE culture_argu culture_random doctest::doctest culture_warnings)
+target_link_libraries(argu_tests PRIVATE culture_argu culture_agents culture_random doctest::doctest culture_warnings)
 add_test(NAME argu_tests COMMAND argu_tests)

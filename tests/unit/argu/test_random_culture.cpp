@@ -1,9 +1,10 @@
 // The random culture generator: structure as REFERENCE.md describes, deterministic per seed.
 
+#include "culture/agents/population.h"
 #include "culture/argu/acceptance.h"
+#include "culture/base/rng.h"
 #include "culture/model/opcodes.h"
 #include "culture/random/random_culture.h"
-#include "culture/base/rng.h"
 
 #include <doctest/doctest.h>
 
@@ -66,7 +67,8 @@ TEST_CASE("random cultures and agents are deterministic for a seed") {
     REQUIRE(a.attacks == b.attacks);
     REQUIRE(a.node_attacks == b.node_attacks);
     REQUIRE(a.code == b.code);
-    const auto x = random::random_agents(a, 5, 3), y = random::random_agents(a, 5, 3);
+    const auto x = std::get<std::vector<model::Agent>>(agents::draw_population(a, 5, 3, 0));
+    const auto y = std::get<std::vector<model::Agent>>(agents::draw_population(a, 5, 3, 0));
     for (std::size_t k = 0; k < x.size(); ++k) {
         REQUIRE(x[k].values == y[k].values);
         REQUIRE(x[k].values.size() == a.features.size());

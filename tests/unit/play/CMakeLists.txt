@@ -1,12 +1,10 @@
-# Unit tests of the explanations, agent descriptions, population draws and the REPL engine.
+# Unit tests of the explanations and the REPL engine.
 # The seat culture is built by hand (tests/unit/runtime/test_cultures.h) so these tests do not
 # need the compiler.
 add_executable(play_tests
   main.cpp
-  agent_spec_test.cpp
   explain_test.cpp
   phrasing_test.cpp
-  population_test.cpp
   session_test.cpp
 )
 target_include_directories(play_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/runtime)

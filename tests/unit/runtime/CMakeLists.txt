@@ -8,6 +8,6 @@ add_executable(runtime_core_tests
   dialogue_test.cpp
   fast_path_test.cpp
 )
-target_link_libraries(runtime_core_tests PRIVATE culture_dialogue culture_vm culture_model
+target_link_libraries(runtime_core_tests PRIVATE culture_agents culture_dialogue culture_vm culture_model
   culture_random doctest::doctest culture_warnings)
 add_test(NAME runtime_core COMMAND runtime_core_tests)

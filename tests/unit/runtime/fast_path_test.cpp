@@ -1,10 +1,11 @@
 // The knowledge-based dialogue (VM against knowledge) and the fast path (verifier bits) must
 // play identical dialogues; the budget sweep must equal playing every budget.
 
+#include "culture/agents/population.h"
+#include "culture/base/rng.h"
 #include "culture/dialogue/dialogue.h"
 #include "culture/dialogue/fast.h"
 #include "culture/random/random_culture.h"
-#include "culture/base/rng.h"
 #include "culture/vm/verdicts.h"
 #include "test_cultures.h"
 
@@ -30,7 +31,7 @@ Setup random_setup(std::uint64_t seed, bool per_feature) {
             f.cost = static_cast<std::int32_t>(rng.between(0, 12));
         }
     }
-    s.agents = random::random_agents(s.culture, 8, seed + 1000);
+    s.agents = std::get<std::vector<model::Agent>>(agents::draw_population(s.culture, 8, seed, 1));
     return s;
 }
 
@@ -130,6 +131,62 @@ TEST_CASE("the budget sweep gives exactly the per-budget results") {
     }
     MESSAGE("sweep played " << played << " dialogues for " << budgets << " budgets");
     CHECK(played < budgets);
+}
+
+namespace {
+
+// A user strategy that reads budgets (the cheapest move when short of budget, the dearest
+// otherwise) and does not override budget_blind(): the sweep must not share its prefixes.
+class BudgetReader final : public Strategy {
+  public:
+    std::string_view name() const override { return "budget_reader"; }
+    NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
+                  base::Rng&) const override {
+        const bool short_of_budget = context.remaining(context.mover) < 15;
+        NodeId best = affordable.front();
+        for (NodeId n : affordable) {
+            const std::int32_t c = context.cost(context.mover, n),
+                               b = context.cost(context.mover, best);
+            if (short_of_budget ? c < b : c > b) {
+                best = n;
+            }
+        }
+        return best;
+    }
+};
+
+} // namespace
+
+TEST_CASE("a strategy is not budget-blind unless it says so; built-ins say what they are") {
+    const BudgetReader reader;
+    CHECK_FALSE(reader.budget_blind());
+    Setup s = random_setup(31, false);
+    DialogueTables tables(s.culture);
+    for (const char* name : {"random", "min_cost", "offensive", "defensive", "assured"}) {
+        CHECK(make_strategy(name, tables)->budget_blind());
+    }
+    for (const char* name : {"cornering", "prudent"}) {
+        CHECK_FALSE(make_strategy(name, tables)->budget_blind());
+    }
+    FastDialogue fast(tables);
+    vm::VerdictEvaluator verdicts(s.culture);
+    std::uint64_t played = 0;
+    for (std::size_t i = 0; i < s.agents.size(); ++i) {
+        for (std::size_t j = 0; j < s.agents.size(); ++j) {
+            if (i == j) {
+                continue;
+            }
+            auto bits = verdicts.evaluate(s.agents[i].values, s.agents[j].values);
+            std::vector<FastResult> swept(41);
+            played += fast.sweep(bits, reader, reader, 0, swept);
+            for (std::int32_t g = 0; g < 41; ++g) {
+                CAPTURE(g);
+                REQUIRE(swept[static_cast<std::size_t>(g)] ==
+                        fast.play(bits, {g, g}, reader, reader, 0));
+            }
+        }
+    }
+    CHECK(played == s.agents.size() * (s.agents.size() - 1) * 41);
 }
 
 TEST_CASE("the fast path reproduces the seat culture's hand-checked ends") {

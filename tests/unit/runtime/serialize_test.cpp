@@ -1,6 +1,7 @@
+#include "culture/agents/population.h"
+#include "culture/base/rng.h"
 #include "culture/model/serialize.h"
 #include "culture/random/random_culture.h"
-#include "culture/base/rng.h"
 #include "test_cultures.h"
 
 #include <doctest/doctest.h>
@@ -83,7 +84,7 @@ TEST_CASE("a culture survives the .cbin round trip field by field") {
 TEST_CASE("random cultures round-trip byte for byte") {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         model::Culture c = random::random_culture(seed);
-        c.agents = random::random_agents(c, 10, seed);
+        c.agents = std::get<std::vector<model::Agent>>(agents::draw_population(c, 10, seed, 0));
         auto bytes = model::serialize(c);
         CHECK(model::serialize(load_ok(bytes)) == bytes);
     }

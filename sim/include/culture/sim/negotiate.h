@@ -29,7 +29,8 @@ struct CultureError : std::runtime_error {
 };
 
 // The seed of everything random in trial `trial` of a run seeded `seed`, for purpose `stream`
-// (scenario, agent i, dialogue of pair p): never depends on thread order.
+// (scenario, dialogue of pair p): never depends on thread order. Boats come from
+// agents::draw_agent, which has the project's seeding rule for agents.
 std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream);
 
 class Negotiator {
@@ -64,7 +65,8 @@ class Negotiator {
                      std::uint64_t dialogue_seed, Worker& worker, std::int32_t* cost = nullptr,
                      bool with_objective = true) const;
 
-    // The trial's boats, agent i drawn with trial_seed(seed, trial, 1 + i).
+    // The trial's boats: boat i is agent i of trial `trial` (agents::draw_agent,
+    // agents::agent_seed).
     std::vector<model::Agent> draw_boats(std::uint64_t seed, std::uint64_t trial,
                                          std::uint32_t count) const;
     // One verdict per pair of `boats`.

@@ -97,8 +97,10 @@ class Strategy {
     // True when choose() depends on the dialogue only through the affordable set and the
     // uttered/attacked/disclosed state, not on budgets or spending: then dialogues with
     // different budgets follow the same path until affordability differs, and the budget sweep
-    // (FastDialogue::sweep) may share their prefix.
-    virtual bool budget_blind() const { return true; }
+    // (FastDialogue::sweep) may share their prefix. False by default, which is always correct
+    // (the sweep then plays every budget): a strategy that reads budgets and claimed otherwise
+    // would silently get wrong sweep results. Built-ins that never read budgets override it.
+    virtual bool budget_blind() const { return false; }
 };
 
 // A strategy that ranks nodes by a key computed once per culture.
@@ -112,6 +114,8 @@ class RankingStrategy : public Strategy {
                   base::Rng& rng) const override;
     std::span<const std::uint32_t> ranking() const override { return rank_; }
     const RankedAttackers* ranked_attackers() const override { return &ranked_; }
+    // A fixed ranking never reads budgets.
+    bool budget_blind() const override { return true; }
 
   private:
     std::string name_;

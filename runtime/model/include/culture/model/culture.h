@@ -14,7 +14,7 @@
 namespace culture::model {
 
 // Bumped whenever the .cbin layout or the opcode encoding changes.
-inline constexpr std::uint32_t kFormatVersion = 2;
+inline constexpr std::uint32_t kFormatVersion = 3;
 
 using FeatureId = std::uint32_t;  // index into Culture::features
 using ArgumentId = std::uint32_t; // index into Culture::arguments (base culture)
@@ -38,6 +38,9 @@ struct Feature {
     Value min = 0;         // smallest value of the domain (0 for enums and bools)
     Value max = 0;         // largest value of the domain (values.size() - 1 for enums, 1 for bools)
     std::int32_t cost = 0; // privacy cost of disclosing this feature (per-feature accounting)
+    // The value an agent that does not give this feature takes (JSON files, inline specs, the
+    // REPL, population draws without a distribution). nullopt: every agent must give it.
+    std::optional<Value> default_value;
     SourceLocation location;
     // How explanations name it: a noun phrase ("number of passengers") and the unit of its
     // values, singular and plural ("passenger", "passengers"). Empty when the author gave none.

@@ -1,10 +1,12 @@
 #pragma once
-// Random alteroceptive cultures and agents as the paper's authors generated them (REFERENCE.md,
+// Random alteroceptive cultures as the paper's authors generated them (REFERENCE.md,
 // "Random cultures"): argument 0 is the motion; each attack sample picks a target already
 // connected and an attacker of higher index, then a transitive step; never-connected arguments
 // are dropped; each other argument gets one int feature f<i> in 0..1000, a fact verifier
 // `self.f_i > other.f_i` and a hypothesis that always holds; then model::expand.
-// Deterministic for a seed on every platform (culture/base/rng.h).
+// Deterministic for a seed on every platform (culture/base/rng.h). Agents of these cultures
+// come from agents::draw_population, whose declared uniform population draws each feature
+// uniformly over its domain.
 
 #include "culture/model/culture.h"
 
@@ -21,9 +23,5 @@ struct RandomCultureOptions {
 };
 
 model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& options = {});
-
-// `count` agents named "agent<k>", each feature uniform over its domain.
-std::vector<model::Agent> random_agents(const model::Culture& culture, std::size_t count,
-                                        std::uint64_t seed);
 
 } // namespace culture::random

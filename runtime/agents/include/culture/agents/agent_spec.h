@@ -2,9 +2,10 @@
 // Agent descriptions given by a person rather than by the culture file: feature values written
 // as text ("age=60", "health=minor", "vip=true"), agents written on one line
 // ("belle:age=60,health=minor") and JSON files of descriptions. Shared by `culture play` and
-// the REPL so that both accept the same syntax and give the same errors.
+// the REPL so that both accept the same syntax and give the same errors. Everywhere, a feature an
+// agent does not give takes the feature's `default` (as in the .culture file's agents); only a
+// feature without a default must be given.
 
-#include "culture/explain/values.h"
 #include "culture/model/culture.h"
 
 #include <filesystem>
@@ -14,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-namespace culture::repl {
+namespace culture::agents {
 
 // A message for a person, naming what is wrong and the valid choices.
 struct SpecError {
@@ -23,10 +24,6 @@ struct SpecError {
 
 // Either a value or the reason there is none.
 template <class T> using Parsed = std::variant<T, SpecError>;
-
-using explain::describe_domain;
-using explain::format_value;
-using explain::format_values;
 
 // Reads a value of one feature: an integer inside the domain, an enum value name, or
 // true/false (also 1/0) for a bool.
@@ -41,7 +38,8 @@ std::optional<SpecError> apply_assignments(const model::Culture& culture,
                                            std::vector<bool>& given);
 
 // Builds an agent from assignments. When `base` is given (an agent of the same name that already
-// exists), unassigned features keep its values; otherwise every feature must be assigned.
+// exists), unassigned features keep its values; otherwise they take their defaults, and a
+// feature without a default must be assigned.
 Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
                                 const std::vector<std::string_view>& assignments,
                                 const model::Agent* base);
@@ -66,4 +64,4 @@ Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture
 // A valid agent name: [A-Za-z_][A-Za-z0-9_-]*.
 bool is_agent_name(std::string_view name);
 
-} // namespace culture::repl
+} // namespace culture::agents

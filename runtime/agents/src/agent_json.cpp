@@ -1,13 +1,13 @@
 // JSON files of agent descriptions, for `culture play --agents FILE` and the REPL's `load`.
 
-#include "culture/repl/agent_spec.h"
+#include "culture/agents/agent_spec.h"
 
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace culture::repl {
+namespace culture::agents {
 
 namespace {
 
@@ -109,4 +109,4 @@ Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture
     return agents;
 }
 
-} // namespace culture::repl
+} // namespace culture::agents

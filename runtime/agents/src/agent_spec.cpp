@@ -1,9 +1,13 @@
-#include "culture/repl/agent_spec.h"
+#include "culture/agents/agent_spec.h"
+
+#include "culture/explain/values.h"
 
 #include <charconv>
 #include <fmt/format.h>
 
-namespace culture::repl {
+namespace culture::agents {
+
+using explain::describe_domain;
 
 namespace {
 
@@ -132,6 +136,15 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
     std::vector<bool> given;
     if (base != nullptr) {
         agent.values = base->values;
+    } else {
+        agent.values.resize(culture.features.size(), 0);
+        given.resize(culture.features.size(), false);
+        for (model::FeatureId id = 0; id < culture.features.size(); ++id) {
+            if (culture.features[id].default_value) {
+                agent.values[id] = *culture.features[id].default_value;
+                given[id] = true;
+            }
+        }
     }
     if (auto error = apply_assignments(culture, assignments, agent.values, given)) {
         return SpecError{fmt::format("agent {}: {}", agent.name, error->message)};
@@ -194,4 +207,4 @@ Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string
     return make_agent(culture, name, assignments, base);
 }
 
-} // namespace culture::repl
+} // namespace culture::agents

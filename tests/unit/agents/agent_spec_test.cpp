@@ -1,0 +1,105 @@
+#include "culture/agents/agent_spec.h"
+#include "test_cultures.h"
+
+#include <doctest/doctest.h>
+
+using namespace culture;
+
+namespace {
+
+template <class T> std::string error_of(const agents::Parsed<T>& p) {
+    const auto* e = std::get_if<agents::SpecError>(&p);
+    return e ? e->message : std::string("(no error)");
+}
+
+} // namespace
+
+TEST_CASE("feature values are read as a person writes them") {
+    const model::Culture c = test::seat_culture();
+    CHECK(std::get<model::Value>(agents::parse_value(c, 0, "60")) == 60);
+    CHECK(std::get<model::Value>(agents::parse_value(c, 1, "serious")) == 3);
+    CHECK(error_of(agents::parse_value(c, 0, "121")) ==
+          "'121' is not a value of feature age (expected int 0..120)");
+    CHECK(error_of(agents::parse_value(c, 0, "old")).find("int 0..120") != std::string::npos);
+    CHECK(error_of(agents::parse_value(c, 1, "dying")) ==
+          "'dying' is not a value of feature health (expected one of healthy, minor, chronic, "
+          "serious)");
+}
+
+TEST_CASE("an agent on one line: a name of the pool, or name:feature=value,...") {
+    const model::Culture c = test::seat_culture();
+    auto belle = agents::parse_agent_spec(c, "belle", c.agents);
+    REQUIRE(std::holds_alternative<model::Agent>(belle));
+    CHECK(std::get<model::Agent>(belle).values == std::vector<model::Value>{60, 1});
+
+    auto dora = agents::parse_agent_spec(c, "dora:age=70,health=chronic", c.agents);
+    REQUIRE(std::holds_alternative<model::Agent>(dora));
+    CHECK(std::get<model::Agent>(dora).name == "dora");
+    CHECK(std::get<model::Agent>(dora).values == std::vector<model::Value>{70, 2});
+
+    // A name of the pool with some values changed keeps the others.
+    auto older = agents::parse_agent_spec(c, "belle:age=80", c.agents);
+    REQUIRE(std::holds_alternative<model::Agent>(older));
+    CHECK(std::get<model::Agent>(older).values == std::vector<model::Value>{80, 1});
+}
+
+TEST_CASE("bad agent descriptions name what is wrong and the choices") {
+    const model::Culture c = test::seat_culture();
+    CHECK(error_of(agents::parse_agent_spec(c, "nobody", c.agents)) ==
+          "unknown agent 'nobody' (agents: belle, cadence)");
+    CHECK(error_of(agents::parse_agent_spec(c, "x:height=3,age=2", c.agents)) ==
+          "agent x: unknown feature 'height' (features: age, health)");
+    CHECK(error_of(agents::parse_agent_spec(c, "x:age=20", c.agents)) ==
+          "agent x: missing value for health (one of healthy, minor, chronic, serious)");
+    CHECK(error_of(agents::parse_agent_spec(c, "x:age", c.agents)) ==
+          "agent x: expected feature=value, got 'age'");
+    CHECK(error_of(agents::parse_agent_spec(c, "1x:age=3,health=minor", c.agents))
+              .find("not a valid agent name") != std::string::npos);
+}
+
+TEST_CASE("JSON descriptions, as an object or an array") {
+    const model::Culture c = test::seat_culture();
+    auto object = agents::parse_agents_json(
+        c,
+        R"({"dora": {"age": 70, "health": "chronic"}, "eve": {"age": 20, "health": "healthy"}})");
+    REQUIRE(std::holds_alternative<std::vector<model::Agent>>(object));
+    const auto& list = std::get<std::vector<model::Agent>>(object);
+    REQUIRE(list.size() == 2);
+    CHECK(list[0].name == "dora");
+    CHECK(list[1].values == std::vector<model::Value>{20, 0});
+
+    auto array =
+        agents::parse_agents_json(c, R"([{"name": "fay", "age": 5, "health": "serious"}])");
+    REQUIRE(std::holds_alternative<std::vector<model::Agent>>(array));
+    CHECK(std::get<std::vector<model::Agent>>(array)[0].values == std::vector<model::Value>{5, 3});
+
+    CHECK(error_of(agents::parse_agents_json(c, "{")) == "not valid JSON");
+    CHECK(error_of(agents::parse_agents_json(c, R"({"g": {"age": 500, "health": "minor"}})")) ==
+          "agent g: '500' is not a value of feature age (expected int 0..120)");
+    CHECK(error_of(agents::parse_agents_json(c, R"([{"age": 5}])")) ==
+          "element 0: expected an object with a \"name\" string");
+    CHECK(error_of(agents::parse_agents_json(c, R"({"g": {"age": [1], "health": "minor"}})"))
+              .find("must be a number") != std::string::npos);
+}
+
+TEST_CASE("a feature an agent does not give takes its default, everywhere an agent is made") {
+    model::Culture c = test::seat_culture();
+    c.features[1].default_value = 2; // health defaults to chronic
+    // Inline spec (culture play --pro, the REPL's `agent`).
+    auto inline_agent = agents::parse_agent_spec(c, "dora:age=70", c.agents);
+    REQUIRE(std::holds_alternative<model::Agent>(inline_agent));
+    CHECK(std::get<model::Agent>(inline_agent).values == std::vector<model::Value>{70, 2});
+    // A given value wins over the default.
+    auto given = agents::parse_agent_spec(c, "dora:age=70,health=minor", c.agents);
+    CHECK(std::get<model::Agent>(given).values == std::vector<model::Value>{70, 1});
+    // JSON files.
+    auto json = agents::parse_agents_json(c, R"({"eve": {"age": 20}})");
+    REQUIRE(std::holds_alternative<std::vector<model::Agent>>(json));
+    CHECK(std::get<std::vector<model::Agent>>(json)[0].values == std::vector<model::Value>{20, 2});
+    // A feature without a default must still be given.
+    CHECK(error_of(agents::parse_agents_json(c, R"({"eve": {"health": "minor"}})")) ==
+          "agent eve: missing value for age (int 0..120)");
+    // An existing agent changed inline keeps its own value, not the default.
+    auto belle = agents::parse_agent_spec(c, "belle:age=61", c.agents);
+    CHECK(std::get<model::Agent>(belle).values == std::vector<model::Value>{61, 1});
+}
