@@ -60,7 +60,13 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
+# Eigen is found where it is used (sim/CMakeLists.txt), not required by the whole tree.
+
+# The version's one source is project(VERSION) above: culture/version.h (target culture_version)
+# gives it to the code, and tests get it as ${PROJECT_VERSION}.
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/culture/version.h @ONLY)
+add_library(culture_version INTERFACE)
+target_include_directories(culture_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 # The source tree's stdlib is compiled in as the default import path.
 set(CULTURE_STDLIB_DIR "${CMAKE_SOURCE_DIR}/stdlib")

@@ -16,3 +16,8 @@ add_subdirectory(unit/compiler)
 add_subdirectory(unit/sim)
 add_subdirectory(browser)
 add_subdirectory(sim)
+
+# The library layering (README "Architecture"): CMake links and #includes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.py
+  ${CMAKE_SOURCE_DIR})

@@ -10,7 +10,8 @@ add_executable(culture
   cmd_solve.cpp
 )
 target_include_directories(culture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(culture PRIVATE culture_model culture_argu CLI11::CLI11 fmt::fmt culture_warnings)
+target_link_libraries(culture PRIVATE culture_model culture_argu culture_version CLI11::CLI11
+  fmt::fmt culture_warnings)
 set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Start-up is most of a one-query `culture solve`: the C++ runtime linked in saves the dynamic
 # loader its symbol lookups (the sanitizers need the shared one).

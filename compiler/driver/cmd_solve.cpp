@@ -11,6 +11,7 @@
 #include "culture/argu/check.h"
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
+#include "culture/version.h"
 
 #include <fmt/format.h>
 #include <string>
@@ -57,8 +58,9 @@ int run_solve(const SolveOptions& opt) {
         return 0;
     }
     if (opt.problem.empty() && opt.file.empty()) {
-        fmt::print("culture 0.1.0\nThe culture project (argumentation engine: grounded "
-                   "propagation, directional restriction, CEGAR over CaDiCaL)\n");
+        fmt::print("culture {}\nThe culture project (argumentation engine: grounded "
+                   "propagation, directional restriction, CEGAR over CaDiCaL)\n",
+                   culture::kVersion);
         return 0;
     }
     const std::optional<argu::Task> task = argu::parse_task(opt.problem);

@@ -1,16 +1,18 @@
 // The `culture` driver: one binary, one subcommand per tool.
 
 #include "commands.h"
+#include "culture/version.h"
 
 #include <cstdio>
 #include <exception>
 #include <fmt/format.h>
+#include <string>
 #include <string_view>
 
 int main(int argc, char** argv) {
     CLI::App app{"culture: a language, compiler and runtime for privacy-aware, rule-aware "
                  "conflict resolution between agents"};
-    app.set_version_flag("--version", "culture 0.1.0");
+    app.set_version_flag("--version", std::string("culture ") + culture::kVersion);
     app.require_subcommand(1);
     culture::driver::Context ctx;
     app.add_option("-I,--import-path", ctx.import_paths,

@@ -6,4 +6,5 @@ add_test(NAME conformance_argu COMMAND conformance_argu "${CMAKE_CURRENT_SOURCE_
 set_tests_properties(conformance_argu PROPERTIES LABELS slow TIMEOUT 3000)
 
 # `culture solve` end to end: ICCMA interface and malformed files.
-add_test(NAME solve_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/solve_cli.sh $<TARGET_FILE:culture>)
+add_test(NAME solve_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/solve_cli.sh $<TARGET_FILE:culture>
+  ${PROJECT_VERSION})

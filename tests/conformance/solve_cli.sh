@@ -1,9 +1,10 @@
 #!/bin/sh
 # `culture solve` end to end: the ICCMA interface (info, --problems, answers and witnesses in the
 # 2023 form, -fo) and malformed input (clear error naming file and line, non-zero exit).
-# Usage: solve_cli.sh path/to/culture
+# Usage: solve_cli.sh path/to/culture VERSION (the project's, from CMake)
 set -u
 CULTURE="$1"
+VERSION="$2"
 DIR=$(mktemp -d)
 trap 'rm -rf "$DIR"' EXIT
 failures=0
@@ -28,9 +29,14 @@ printf 'p af 3\n# 1 and 2 attack each other, 2 attacks 3\n1 2\n2 1\n2 3\n' > "$D
 printf 'arg(a).\narg(b).\narg(c).\natt(a,b).\natt(b,a).\natt(b,c).\n' > "$DIR/t.apx"
 cp "$DIR/t.apx" "$DIR/t.txt"
 
-expect info 0 "culture 0.1.0
+expect info 0 "culture $VERSION
 The culture project (argumentation engine: grounded propagation, directional restriction, CEGAR over CaDiCaL)" "" --
 expect problems 0 "[DC-AD,DC-CO,DC-PR,DC-ST,DC-SST,DC-STG,DC-ID,DC-GR,DS-AD,DS-CO,DS-PR,DS-ST,DS-SST,DS-STG,DS-ID,DS-GR,SE-AD,SE-CO,SE-PR,SE-ST,SE-SST,SE-STG,SE-ID,SE-GR,EE-CO,EE-PR,EE-ST,EE-GR]" "" -- --problems
+# --version prints the same version.
+if [ "$("$CULTURE" --version)" != "culture $VERSION" ]; then
+    echo "FAIL --version: got '$("$CULTURE" --version)', want 'culture $VERSION'"
+    failures=$((failures + 1))
+fi
 expect formats 0 "[i23,apx,tgf]" "" -- --formats
 expect ds-pr-no 0 "NO
 w 2" "" -- -p DS-PR -f "$DIR/t.af" -a 3

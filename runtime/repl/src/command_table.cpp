@@ -30,7 +30,7 @@ const std::vector<Command>& command_table() {
         {"expansion",
          "expansion",
          "the alteroceptive expansion: nodes with ids, costs, attacks",
-         "Nodes are in canonical order (REFERENCE.md); a node can be named by its id.",
+         "Nodes are in canonical order (runtime/SEMANTICS.md); a node can be named by its id.",
          {},
          run_expansion},
         {"attackers",
@@ -104,7 +104,7 @@ const std::vector<Command>& command_table() {
          "objective PRO OPP",
          "who should win under full information",
          "Removes the facts that fail for the pair, then asks whether the motion's H.pro is\n"
-         "sceptically accepted under preferred semantics (REFERENCE.md).",
+         "sceptically accepted under preferred semantics (runtime/SEMANTICS.md).",
          {C::Agent, C::Agent},
          run_objective},
         {"start",

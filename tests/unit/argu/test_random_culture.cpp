@@ -1,4 +1,5 @@
-// The random culture generator: structure as REFERENCE.md describes, deterministic per seed.
+// The random culture generator: structure as runtime/SEMANTICS.md (section 5) describes,
+// deterministic per seed.
 
 #include "culture/agents/population.h"
 #include "culture/argu/acceptance.h"

@@ -5,6 +5,11 @@
 // left. Results are exact; nothing here is heuristic.
 //
 // Many queries on one framework (every argument of an ICCMA instance): FrameworkQueries.
+//
+// The objective outcome of a dispute (runtime/SEMANTICS.md, section 4):
+//     Bitset active(af.size(), true);
+//     for (each verified fact f that fails for the pair) active.reset(f);
+//     bool proponent_wins = sceptically_preferred(af, active, motion_pro, ws);
 
 #include "culture/argu/framework.h"
 #include "culture/argu/workspace.h"

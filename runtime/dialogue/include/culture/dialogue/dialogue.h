@@ -4,12 +4,13 @@
 // each verifier runs on the VM against the mover's knowledge (its own description plus what the
 // adversary disclosed), undisclosed features being unknown.
 //
-// Rules (REFERENCE.md): the proponent opens with motion.H.pro. A move n is legal for the mover
-// iff n is the mover's own node, attacks the adversary's last move, was never uttered, is not
-// attacked by any uttered node (either player's), does not attack itself, and its verifier holds
-// from the mover's knowledge. It is affordable iff spent + cost(n) <= budget. The player to move
-// with no affordable legal move loses: "conceded" if it had legal moves, else "convinced".
-// Uttering n discloses the speaker's features Culture::node_discloses(n) to the adversary.
+// Rules (runtime/SEMANTICS.md, section 2): the proponent opens with motion.H.pro. A move n is legal
+// for the mover iff n is the mover's own node, attacks the adversary's last move, was never
+// uttered, is not attacked by any uttered node (either player's), does not attack itself, and its
+// verifier holds from the mover's knowledge. It is affordable iff spent + cost(n) <= budget. The
+// player to move with no affordable legal move loses: "conceded" if it had legal moves, else
+// "convinced". Uttering n discloses the speaker's features Culture::node_discloses(n) to the
+// adversary.
 //
 //     DialogueTables tables(culture);
 //     auto defensive = make_strategy("defensive", tables);
@@ -18,11 +19,11 @@
 //     while (!d.ended()) { auto options = d.affordable_moves(); d.play(options[0]); }
 //     Outcome o = d.outcome();
 
+#include "culture/base/rng.h"
 #include "culture/dialogue/knowledge.h"
 #include "culture/dialogue/move.h"
 #include "culture/dialogue/outcome.h"
 #include "culture/dialogue/player.h"
-#include "culture/base/rng.h"
 #include "culture/dialogue/strategy.h"
 #include "culture/dialogue/tables.h"
 #include "culture/vm/machine.h"

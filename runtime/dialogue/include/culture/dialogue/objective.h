@@ -1,6 +1,6 @@
 #pragma once
 // omega, the objectively fair outcome: under full information, remove every expanded argument
-// whose verifier fails for the pair (REFERENCE.md says verified facts; this project also removes
+// whose verifier fails for the pair (the paper says verified facts; this project also removes
 // hypotheses whose self-check fails, which coincides with it when hypotheses always verify, as
 // in the paper's random cultures), then the proponent wins iff motion.H.pro is sceptically
 // accepted under preferred semantics (computed by culture_argu).

@@ -1,5 +1,5 @@
 #pragma once
-// How a dispute ended and how fair it was (the paper's section 4 and REFERENCE.md):
+// How a dispute ended and how fair it was (the paper's section 4 and runtime/SEMANTICS.md):
 //   winner      the adversary of the player to move who had no affordable legal move;
 //   end         Convinced: that player had no legal move at all (both agree on the outcome);
 //               Conceded: it had legal moves but could afford none ("agree to disagree");

@@ -39,7 +39,7 @@ struct Transcript {
     model::Role winner = model::Role::Pro; // meaningful when end != Ongoing
     // When end == Conceded: the loser's legal moves it could not afford, ascending.
     std::vector<model::NodeId> unaffordable;
-    // The winner under full information (REFERENCE.md), when computed.
+    // The winner under full information (runtime/SEMANTICS.md), when computed.
     std::optional<model::Role> objective;
 
     const Player& player(model::Role r) const { return r == model::Role::Pro ? pro : opp; }

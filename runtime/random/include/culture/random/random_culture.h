@@ -1,6 +1,6 @@
 #pragma once
-// Random alteroceptive cultures as the paper's authors generated them (REFERENCE.md,
-// "Random cultures"): argument 0 is the motion; each attack sample picks a target already
+// Random alteroceptive cultures as the paper's authors generated them (runtime/SEMANTICS.md,
+// section 5): argument 0 is the motion; each attack sample picks a target already
 // connected and an attacker of higher index, then a transitive step; never-connected arguments
 // are dropped; each other argument gets one int feature f<i> in 0..1000, a fact verifier
 // `self.f_i > other.f_i` and a hypothesis that always holds; then model::expand.
