@@ -23,13 +23,13 @@ struct Context {
 // diagnostics to stderr; nullopt when there were errors.
 std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx);
 
-void register_check(CLI::App& app, Context& ctx);  // culture check
-void register_build(CLI::App& app, Context& ctx);  // culture build
-void register_dump(CLI::App& app, Context& ctx);   // culture dump
-void register_export(CLI::App& app, Context& ctx); // culture export
-void register_solve(CLI::App& app, Context& ctx);  // culture solve (ICCMA interface)
-void register_play(CLI::App& app, Context& ctx);   // culture play
-void register_repl(CLI::App& app, Context& ctx);   // culture repl
+void register_check(CLI::App& app, Context& ctx);          // culture check
+void register_build(CLI::App& app, Context& ctx);          // culture build
+void register_dump(CLI::App& app, Context& ctx);           // culture dump
+void register_export(CLI::App& app, Context& ctx);         // culture export
+void register_solve(CLI::App& app, Context& ctx);          // culture solve (ICCMA interface)
+void register_play(CLI::App& app, Context& ctx);           // culture play
+void register_repl(CLI::App& app, Context& ctx);           // culture repl
 void register_export_results(CLI::App& app, Context& ctx); // culture export-results
 void register_merge(CLI::App& app, Context& ctx);          // culture merge
 void register_report(CLI::App& app, Context& ctx);         // culture report

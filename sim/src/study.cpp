@@ -1,8 +1,8 @@
 #include "culture/sim/study.h"
 
+#include "culture/base/rng.h"
 #include "culture/dialogue/tables.h"
 #include "culture/model/serialize.h"
-#include "culture/base/rng.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
 #include "culture/sim/trial.h"

@@ -28,8 +28,8 @@ class Transformer {
     std::string transformDottedName(P::DottedNameContext* ctx);
     TypeDecl transformTypeDecl(P::TypeDeclContext& ctx);
     FeatureDecl transformFeature(P::FeatureDeclContext& ctx);
-    void transformTextOption(P::TextOptionContext& ctx, FeatureDecl& out,
-                             SourceRange& label_range, SourceRange& unit_range);
+    void transformTextOption(P::TextOptionContext& ctx, FeatureDecl& out, SourceRange& label_range,
+                             SourceRange& unit_range);
     ArgumentDecl transformMotion(P::MotionDeclContext& ctx);
     ArgumentDecl transformArgument(P::ArgumentDeclContext& ctx);
     CostSpec transformCostSpec(P::CostSpecContext* ctx);

@@ -240,7 +240,7 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
                 } else {
                     std::uint32_t listed = 0;
                     base::for_each_bit(affordable_words_.data(), words_,
-                                     [&](std::uint32_t n) { affordable_[listed++] = n; });
+                                       [&](std::uint32_t n) { affordable_[listed++] = n; });
                     MoveContext ctx;
                     ctx.tables = &t;
                     ctx.mover = mover == 0 ? Role::Pro : Role::Opp;

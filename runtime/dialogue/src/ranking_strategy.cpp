@@ -31,7 +31,7 @@ RankingStrategy::RankingStrategy(std::string name, const DialogueTables& tables,
     std::vector<std::uint32_t> fill(ranked_.begin.begin(), ranked_.begin.end() - 1);
     for (NodeId attacker : order) {
         base::for_each_bit(tables.targets_of(attacker), tables.words(),
-                         [&](std::uint32_t target) { ranked_.nodes[fill[target]++] = attacker; });
+                           [&](std::uint32_t target) { ranked_.nodes[fill[target]++] = attacker; });
     }
 }
 

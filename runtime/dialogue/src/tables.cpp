@@ -77,7 +77,7 @@ std::int32_t DialogueTables::fresh_feature_cost(NodeId n, const Word* disclosed)
     for (std::uint32_t w = 0; w < feature_words_; ++w) {
         base::Word fresh = d[w] & ~disclosed[w];
         base::for_each_bit(&fresh, 1,
-                         [&](std::uint32_t bit) { total += feature_cost_[w * 64 + bit]; });
+                           [&](std::uint32_t bit) { total += feature_cost_[w * 64 + bit]; });
     }
     return total;
 }

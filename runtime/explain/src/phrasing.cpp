@@ -102,9 +102,8 @@ std::string disclosure_phrase(const model::Culture& culture, model::FeatureId fe
     // "my number of passengers is 31" reads well for a noun phrase the author chose, and for a
     // name that is one singular word ("age"); other names ("passengers", "wait_ds") and yes/no
     // values get the neutral "label: value".
-    const bool one_singular_word =
-        f.name.find('_') == std::string::npos && !f.name.empty() && f.name.back() != 's' &&
-        argument_phrase(f.name) == f.name;
+    const bool one_singular_word = f.name.find('_') == std::string::npos && !f.name.empty() &&
+                                   f.name.back() != 's' && argument_phrase(f.name) == f.name;
     if (f.kind != model::FeatureKind::Bool && (!f.label.empty() || one_singular_word)) {
         return fmt::format("my {} is {}", feature_label(f), value_phrase(culture, feature, value));
     }

@@ -1,6 +1,6 @@
-#include "culture/base/bitset.h"
 #include "culture/argu/framework.h"
 #include "culture/argu/task.h"
+#include "culture/base/bitset.h"
 
 #include <doctest/doctest.h>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-#include "culture/model/disassemble.h"
 #include "culture/base/rng.h"
+#include "culture/model/disassemble.h"
 #include "culture/vm/machine.h"
 #include "culture/vm/verdicts.h"
 #include "test_cultures.h"

@@ -166,7 +166,7 @@ struct AgentDecl {
         Literal value;
     };
     Ident name;
-    std::string display_name;          // `agent city_bus "City bus"`; empty: from the name
+    std::string display_name;           // `agent city_bus "City bus"`; empty: from the name
     std::optional<std::int64_t> budget; // `agent x budget 10 { ... }`
     SourceRange budget_range;
     std::vector<Assignment> values;

@@ -5,8 +5,8 @@
 // interactive dialogue and the fast experiment path read legality from these tables; only the
 // verifier part differs (knowledge-based VM run vs. precomputed per-pair bits).
 
-#include "culture/model/culture.h"
 #include "culture/base/bitset.h"
+#include "culture/model/culture.h"
 
 #include <cstdint>
 #include <limits>
@@ -16,9 +16,9 @@
 
 namespace culture::dialogue {
 
+using base::Word;
 using model::NodeId;
 using model::Role;
-using base::Word;
 
 inline constexpr std::int32_t kUnlimitedBudget = std::numeric_limits<std::int32_t>::max();
 

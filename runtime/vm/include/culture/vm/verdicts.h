@@ -3,8 +3,8 @@
 // verifier holds with self = the agent playing the node's role and other = its adversary. The
 // fast dialogue path reads legality from these bits instead of running bytecode per move.
 
-#include "culture/model/culture.h"
 #include "culture/base/bitset.h"
+#include "culture/model/culture.h"
 
 #include <span>
 #include <vector>
