@@ -1,18 +1,15 @@
 #include "culture/explain/explain.h"
 
+#include "sentence.h"
+
 #include <algorithm>
 #include <fmt/format.h>
 
 namespace culture::explain {
 
-namespace {
+using detail::strip_full_stop;
 
-std::string_view strip_full_stop(std::string_view s) {
-    while (!s.empty() && (s.back() == '.' || s.back() == ' ')) {
-        s.remove_suffix(1);
-    }
-    return s;
-}
+namespace {
 
 std::string join(const std::vector<std::string>& items, std::string_view last_separator) {
     std::string out;

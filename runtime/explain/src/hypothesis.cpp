@@ -13,6 +13,7 @@
 // author who wants other words writes `hypothesis "..."` after the argument's sentence.
 
 #include "culture/explain/explain.h"
+#include "sentence.h"
 
 #include <algorithm>
 #include <array>
@@ -23,14 +24,9 @@
 
 namespace culture::explain {
 
-namespace {
+using detail::strip_full_stop;
 
-std::string_view strip_full_stop(std::string_view s) {
-    while (!s.empty() && (s.back() == '.' || s.back() == ' ')) {
-        s.remove_suffix(1);
-    }
-    return s;
-}
+namespace {
 
 std::vector<std::string_view> split_words(std::string_view s) {
     std::vector<std::string_view> words;
