@@ -1,6 +1,7 @@
 # culture_argu: the argumentation reasoning engine (frameworks, grounded / complete / preferred /
-# stable semantics, acceptance, witnesses, ICCMA file readers). Links the model for
-# Framework::from_culture; the exact search uses CaDiCaL (Debian libcadical-dev, static).
+# stable semantics, acceptance, witnesses, ICCMA file readers) over plain frameworks: it knows
+# nothing of cultures (dialogue::framework_of maps one). The exact search uses CaDiCaL (Debian
+# libcadical-dev, static).
 find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
 find_path(CADICAL_INCLUDE_DIR NAMES cadical.hpp REQUIRED)
 
@@ -22,4 +23,4 @@ add_library(culture_argu
 )
 target_include_directories(culture_argu PUBLIC include PRIVATE src)
 target_include_directories(culture_argu SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})
-target_link_libraries(culture_argu PUBLIC culture_model culture_base PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)
+target_link_libraries(culture_argu PUBLIC culture_base PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)

@@ -13,8 +13,9 @@ add_library(culture_dialogue
   src/objective.cpp
 )
 target_include_directories(culture_dialogue PUBLIC include)
-target_link_libraries(culture_dialogue PUBLIC culture_vm culture_base PRIVATE culture_argu
-  culture_warnings)
+# culture_argu is public: framework_of (framework.h) returns an argu::Framework.
+target_link_libraries(culture_dialogue PUBLIC culture_vm culture_base culture_argu
+  PRIVATE culture_warnings)
 
 # The fast path counts bits in its inner loop; without POPCNT, std::popcount is a libgcc call.
 include(CheckCXXCompilerFlag)

@@ -12,6 +12,7 @@
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
 #include "culture/base/rng.h"
+#include "culture/dialogue/framework.h"
 #include "culture/dialogue/objective.h"
 #include "culture/experiment/experiment.h"
 #include "culture/random/random_culture.h"
@@ -63,7 +64,7 @@ void bench_workload(int cultures, int agent_count, int repeats) {
     for (int k = 0; k < cultures; ++k) {
         Instance inst;
         inst.culture = random::random_culture(static_cast<std::uint64_t>(1000 + k));
-        inst.af = argu::Framework::from_culture(inst.culture);
+        inst.af = dialogue::framework_of(inst.culture);
         nodes += inst.af.size();
         attacks += inst.af.attack_count();
         const auto population = std::get<std::vector<model::Agent>>(

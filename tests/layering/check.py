@@ -33,9 +33,7 @@ RULES = [
 ]
 
 # Exceptions that are known and scheduled to go (library, forbidden, why it is still there).
-ALLOWED = [
-    ("culture_argu", "culture_model", "Framework::from_culture, being moved out of culture_argu"),
-]
+ALLOWED: list[tuple[str, str, str]] = []
 
 LIB_RE = re.compile(r"add_library\(\s*([A-Za-z0-9_]+)")
 EXE_RE = re.compile(r"add_executable\(\s*([A-Za-z0-9_]+)")

@@ -44,10 +44,6 @@ Framework::Framework(std::uint32_t size, std::span<const Attack> attacks) : size
     }
 }
 
-Framework Framework::from_culture(const model::Culture& culture) {
-    return Framework(static_cast<std::uint32_t>(culture.nodes.size()), culture.node_attacks);
-}
-
 bool Framework::attacks(NodeId attacker, NodeId target) const {
     auto list = targets(attacker);
     return std::binary_search(list.begin(), list.end(), target);

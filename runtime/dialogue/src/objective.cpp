@@ -1,11 +1,22 @@
 #include "culture/dialogue/objective.h"
 
 #include "culture/argu/acceptance.h"
-#include "culture/argu/framework.h"
 #include "culture/argu/workspace.h"
+#include "culture/dialogue/framework.h"
 #include "culture/vm/verdicts.h"
 
+#include <vector>
+
 namespace culture::dialogue {
+
+argu::Framework framework_of(const model::Culture& culture) {
+    std::vector<argu::Attack> attacks;
+    attacks.reserve(culture.node_attacks.size());
+    for (const model::Attack& a : culture.node_attacks) {
+        attacks.push_back({a.attacker, a.target});
+    }
+    return argu::Framework(static_cast<argu::NodeId>(culture.nodes.size()), attacks);
+}
 
 // Every argument whose verifier fails under full information goes, hypotheses included: a
 // hypothesis its speaker may not raise (a self-check such as "my vessel is not brand new") is no
@@ -24,8 +35,8 @@ struct ObjectiveOracle::State {
     std::vector<Word> verdicts;
 
     explicit State(const DialogueTables& t)
-        : tables(&t), framework(argu::Framework::from_culture(t.culture())),
-          active(t.nodes(), true), evaluator(t.culture()), verdicts(t.words()) {}
+        : tables(&t), framework(framework_of(t.culture())), active(t.nodes(), true),
+          evaluator(t.culture()), verdicts(t.words()) {}
 };
 
 ObjectiveOracle::ObjectiveOracle(const DialogueTables& tables)

@@ -1,5 +1,7 @@
 #include "session_state.h"
 
+#include "culture/dialogue/framework.h"
+
 #include <charconv>
 #include <fmt/format.h>
 
@@ -19,7 +21,7 @@ template <class T, class Name> std::string list_names(const std::vector<T>& item
 } // namespace
 
 SessionState::SessionState(model::Culture c)
-    : culture(std::move(c)), tables(culture), framework(argu::Framework::from_culture(culture)),
+    : culture(std::move(c)), tables(culture), framework(dialogue::framework_of(culture)),
       agents(culture.agents) {}
 
 const model::Agent& SessionState::agent(std::string_view name) const {

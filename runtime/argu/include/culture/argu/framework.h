@@ -6,7 +6,6 @@
 // instead of building a new framework.
 
 #include "culture/base/bitset.h"
-#include "culture/model/culture.h"
 
 #include <cstdint>
 #include <span>
@@ -18,7 +17,14 @@ namespace culture::argu {
 using base::Bitset;
 
 using NodeId = std::uint32_t;
-using model::Attack;
+
+// One attack of a plain framework. The solver knows nothing of cultures: the dialogue library
+// maps a culture's expansion to a framework (dialogue::framework_of).
+struct Attack {
+    NodeId attacker = 0;
+    NodeId target = 0;
+    friend bool operator==(const Attack&, const Attack&) = default;
+};
 
 class Framework {
   public:
@@ -27,9 +33,6 @@ class Framework {
     // std::invalid_argument when an attack names an argument >= n (the file readers report
     // such errors with a position before getting here).
     Framework(std::uint32_t size, std::span<const Attack> attacks);
-
-    // The alteroceptive expansion of a compiled culture: nodes and node_attacks.
-    static Framework from_culture(const model::Culture& culture);
 
     std::uint32_t size() const { return size_; }
     std::size_t attack_count() const { return targets_.size(); }
