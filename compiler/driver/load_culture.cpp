@@ -18,10 +18,19 @@ compiler::CompileOptions compile_options(const Context& ctx) {
 }
 
 void add_import_option(CLI::App* cmd, Context& ctx) {
-    cmd->add_option("-I,--import-path", ctx.import_paths,
-                    "Extra folders searched for imported modules (before $CULTURE_PATH and the "
-                    "stdlib); repeat -I for several")
+    // One folder per -I: a vector option would otherwise also take the words after its value
+    // (CLI11's allow_extra_args), so `play -I lib f.culture --pro a` lost the file. Values
+    // append, so `culture -I a play -I b` searches a, then b (a plain vector option would
+    // replace the first with the second).
+    cmd->add_option_function<std::string>(
+           "-I,--import-path",
+           [&ctx](const std::string& folder) { ctx.import_paths.push_back(folder); },
+           "Extra folder searched for imported modules (before $CULTURE_PATH and the stdlib); "
+           "repeat -I for several")
+        ->type_name("DIR")
         ->expected(1)
+        ->allow_extra_args(false)
+        ->trigger_on_parse()
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 

@@ -1,6 +1,7 @@
 // The `culture` driver: one binary, one subcommand per tool.
 
 #include "commands.h"
+#include "compile_support.h"
 #include "culture/version.h"
 
 #include <cstdio>
@@ -15,8 +16,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("culture ") + culture::kVersion);
     app.require_subcommand(1);
     culture::driver::Context ctx;
-    app.add_option("-I,--import-path", ctx.import_paths,
-                   "Extra folders searched for imported modules (before the stdlib)");
+    culture::driver::add_import_option(&app, ctx);
 #define CULTURE_COMMAND(name) culture::driver::register_##name(app, ctx);
 #include "command_list.def"
 #undef CULTURE_COMMAND
