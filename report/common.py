@@ -59,5 +59,6 @@ def band(ax, rows, x, mean, low, high, label, index=0):
     xs = [r[x] for r in rows]
     ax.plot(xs, [r[mean] for r in rows], color=colour, label=label, linewidth=1.5,
             marker=marker, markevery=max(1, len(xs) // 10), markersize=4)
-    ax.fill_between(xs, [r[low] for r in rows], [r[high] for r in rows], color=colour,
-                    alpha=0.25, linewidth=0)
+    # Rates live in [0, 1]: the t interval of a few trials can overshoot, the band is clipped.
+    ax.fill_between(xs, [max(0.0, r[low]) for r in rows], [min(1.0, r[high]) for r in rows],
+                    color=colour, alpha=0.25, linewidth=0)

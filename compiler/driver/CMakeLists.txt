@@ -29,3 +29,6 @@ target_link_libraries(culture PRIVATE culture_results)
 # `culture sim`: the boat simulator.
 target_sources(culture PRIVATE cmd_sim.cpp)
 target_link_libraries(culture PRIVATE culture_sim)
+# Fairness studies: culture study (random, culture, tournament) and their report kinds.
+target_sources(culture PRIVATE cmd_study.cpp)
+target_link_libraries(culture PRIVATE culture_study)

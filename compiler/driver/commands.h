@@ -34,5 +34,6 @@ void register_export_results(CLI::App& app, Context& ctx); // culture export-res
 void register_merge(CLI::App& app, Context& ctx);          // culture merge
 void register_report(CLI::App& app, Context& ctx);         // culture report
 void register_sim(CLI::App& app, Context& ctx);            // culture sim (the boat simulator)
+void register_study(CLI::App& app, Context& ctx);          // culture study
 
 } // namespace culture::driver

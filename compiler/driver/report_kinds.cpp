@@ -1,6 +1,7 @@
 #include "report_kinds.h"
 
 #include "culture/sim/study.h"
+#include "culture/study/study.h"
 
 #include <iterator>
 
@@ -10,6 +11,9 @@ namespace {
 
 // One line per study kind.
 const ReportKind kKinds[] = {
+    {"random", study::report_random},
+    {"culture", study::report_culture},
+    {"tournament", study::report_tournament},
     {culture::sim::kStudyKind, culture::sim::render_report}, // culture sim --trials
 };
 

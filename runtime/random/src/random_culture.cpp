@@ -5,6 +5,7 @@
 #include "culture/model/opcodes.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace culture::random {
@@ -111,20 +112,66 @@ struct CodeWriter {
     }
 };
 
+// The paper's reading: a random spanning tree (each argument attacks one of lower index) makes
+// one connected component; then distinct higher -> lower attacks are added uniformly among the
+// pairs not yet taken, until `attacks` in all.
+void sample_paper(AttackSampler& sampler, std::uint64_t attacks, base::Rng& rng) {
+    const std::uint32_t n = sampler.n;
+    std::vector<char> taken(std::size_t{n} * n, 0);
+    for (std::uint32_t a = 1; a < n; ++a) {
+        const auto b = static_cast<std::uint32_t>(rng.below(a));
+        sampler.add(a, b);
+        sampler.connect(a);
+        taken[std::size_t{a} * n + b] = 1;
+    }
+    for (std::uint64_t count = n - 1; count < attacks; ++count) {
+        std::uint32_t a = 0, b = 0;
+        do {
+            a = static_cast<std::uint32_t>(rng.between(1, n - 1));
+            b = static_cast<std::uint32_t>(rng.below(a));
+        } while (taken[std::size_t{a} * n + b]);
+        taken[std::size_t{a} * n + b] = 1;
+        sampler.add(a, b);
+    }
+}
+
 } // namespace
+
+std::uint64_t paper_min_attacks(std::uint32_t arguments) {
+    return arguments < 2 ? 0 : arguments - 1;
+}
+
+std::uint64_t paper_max_attacks(std::uint32_t arguments) {
+    return std::uint64_t{arguments} * (arguments - (arguments > 0 ? 1 : 0)) / 2;
+}
 
 model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& options) {
     base::Rng rng(seed);
     const std::uint32_t n = std::max<std::uint32_t>(options.arguments, 2);
+    const bool paper = options.convention == Convention::Paper;
+    if (paper && (options.attack_samples < paper_min_attacks(n) ||
+                  options.attack_samples > paper_max_attacks(n))) {
+        throw std::invalid_argument("--attacks " + std::to_string(options.attack_samples) +
+                                    " is outside " + std::to_string(paper_min_attacks(n)) + ".." +
+                                    std::to_string(paper_max_attacks(n)) + " for " +
+                                    std::to_string(n) + " arguments");
+    }
 
-    // Costs are drawn first, one per sampled argument, as the authors' generator does.
-    std::vector<std::int32_t> cost(n, 0);
+    // Costs are drawn first, one per sampled argument (authors) or per argument form (paper).
+    std::vector<std::int32_t> cost(n, 0), fact_cost(n, 0);
     for (std::uint32_t i = 1; i < n; ++i) {
         cost[i] = static_cast<std::int32_t>(rng.between(options.min_cost, options.max_cost));
+        fact_cost[i] =
+            paper ? static_cast<std::int32_t>(rng.between(options.min_cost, options.max_cost))
+                  : cost[i];
     }
     AttackSampler sampler(n);
-    for (std::uint32_t s = 0; s < options.attack_samples; ++s) {
-        sampler.sample(rng);
+    if (paper) {
+        sample_paper(sampler, options.attack_samples, rng);
+    } else {
+        for (std::uint32_t s = 0; s < options.attack_samples; ++s) {
+            sampler.sample(rng);
+        }
     }
 
     // Keep the connected arguments, in index order, renumbered densely.
@@ -138,7 +185,7 @@ model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& op
     }
 
     model::Culture c;
-    c.name = "random" + std::to_string(seed);
+    c.name = (paper ? "paper" : "random") + std::to_string(seed);
     c.description = "Random alteroceptive culture (seed " + std::to_string(seed) + ")";
     CodeWriter code{c};
     for (std::uint32_t k = 0; k < kept.size(); ++k) {
@@ -157,7 +204,8 @@ model::Culture random_culture(std::uint64_t seed, const RandomCultureOptions& op
             feature.max = options.feature_max;
             c.features.push_back(std::move(feature));
             arg.name = "a" + std::to_string(k);
-            arg.hypothesis_cost = arg.fact_cost = cost[kept[k]];
+            arg.hypothesis_cost = cost[kept[k]];
+            arg.fact_cost = fact_cost[kept[k]];
             arg.hypothesis = code.always(arg.name + ".hypothesis");
             arg.fact = code.greater(arg.name + ".fact", f);
             arg.hypothesis_discloses = {f};

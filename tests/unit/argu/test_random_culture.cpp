@@ -80,3 +80,44 @@ TEST_CASE("random cultures and agents are deterministic for a seed") {
     }
     REQUIRE(random::random_culture(8).attacks != a.attacks);
 }
+
+TEST_CASE("random cultures in the paper's reading") {
+    random::RandomCultureOptions paper;
+    paper.convention = random::Convention::Paper;
+    bool costs_differ = false;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        const model::Culture c = random::random_culture(seed, paper);
+        INFO("seed " << seed);
+        REQUIRE(c.arguments.size() == 50); // one component: nothing is dropped
+        REQUIRE(c.attacks.size() == 400);  // distinct, no transitive step
+        std::vector<bool> attacks_lower(c.arguments.size(), false);
+        for (std::size_t k = 0; k < c.attacks.size(); ++k) {
+            const model::Attack& a = c.attacks[k];
+            REQUIRE(a.attacker > a.target);
+            attacks_lower[a.attacker] = true;
+            if (k > 0) {
+                const model::Attack& p = c.attacks[k - 1];
+                REQUIRE((p.attacker != a.attacker || p.target != a.target)); // distinct
+            }
+        }
+        for (std::size_t i = 1; i < attacks_lower.size(); ++i) {
+            REQUIRE(attacks_lower[i]); // the spanning tree: every argument reaches the motion
+        }
+        REQUIRE(c.arguments[0].hypothesis_cost == 0);
+        for (std::size_t i = 1; i < c.arguments.size(); ++i) {
+            const model::Argument& arg = c.arguments[i];
+            for (std::int32_t cost : {arg.hypothesis_cost, arg.fact_cost}) {
+                REQUIRE(cost >= 1);
+                REQUIRE(cost <= 20);
+            }
+            costs_differ = costs_differ || arg.hypothesis_cost != arg.fact_cost;
+        }
+    }
+    REQUIRE(costs_differ);
+    paper.attack_samples = 48; // fewer than a spanning tree needs
+    REQUIRE_THROWS_AS(random::random_culture(1, paper), std::invalid_argument);
+    paper.attack_samples = 1226; // more than 50 * 49 / 2
+    REQUIRE_THROWS_AS(random::random_culture(1, paper), std::invalid_argument);
+    paper.attack_samples = 1225;
+    REQUIRE(random::random_culture(1, paper).attacks.size() == 1225);
+}

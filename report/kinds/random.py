@@ -1,0 +1,84 @@
+"""Figures of a random-culture study (the paper's section 5).
+
+local_global        l_SL (left) and the objective global loss K / pairs (right) against the
+                    budget, 99% bands: the paper's figure "local_global"
+local_objective     the local objective loss l_OL against the budget
+privacy_efficiency  ECDF of the privacy cost unrestricted dialogues need: the paper's figure
+                    "privacy-efficiency-random"
+"""
+import os
+
+import matplotlib.pyplot as plt
+
+from common import band, by, read_csv, save, style
+
+LABELS = {
+    "l_SL": "subjective local loss $l_{SL}$",
+    "l_OL": "objective local loss $l_{OL}$",
+    "global": "objective global loss (DAG dissimilarity / pairs)",
+    "flips": "share of dialogues whose winner flips",
+}
+
+
+def curves(data_dir):
+    rows = [r for r in read_csv(os.path.join(data_dir, "curves.csv")) if r["budget"] >= 0]
+    return rows
+
+
+def metric_panel(ax, rows, metric):
+    rows = [r for r in rows if r["metric"] == metric]
+    for i, (strategy, group) in enumerate(by(rows, "strategy").items()):
+        group.sort(key=lambda r: r["budget"])
+        band(ax, group, "budget", "mean", "low", "high", strategy, i)
+    ax.set_xlabel("privacy budget $g$")
+    ax.set_ylabel(LABELS.get(metric, metric))
+    ax.grid(alpha=0.3)
+    ax.set_ylim(bottom=0)
+
+
+def budget_figures(data_dir, out_dir):
+    path = os.path.join(data_dir, "curves.csv")
+    rows = curves(data_dir) if os.path.exists(path) else []
+    if not rows:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    metric_panel(axes[0], rows, "l_SL")
+    metric_panel(axes[1], rows, "global")
+    axes[0].legend()
+    axes[0].set_title("subjective local fairness loss")
+    axes[1].set_title("objective global fairness loss")
+    save(fig, out_dir, "local_global")
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    metric_panel(ax, rows, "l_OL")
+    ax.legend()
+    ax.set_title("objective local fairness loss")
+    save(fig, out_dir, "local_objective")
+
+
+def privacy_figure(data_dir, out_dir):
+    path = os.path.join(data_dir, "privacy.csv")
+    if not os.path.exists(path):
+        return
+    rows = read_csv(path)
+    if not rows:
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    for i, (strategy, group) in enumerate(by(rows, "strategy").items()):
+        colour, _ = style(strategy, i)
+        group.sort(key=lambda r: r["cost"])
+        xs = [0] + [r["cost"] for r in group]
+        ys = [0] + [r["cdf"] for r in group]
+        ax.step(xs, ys, where="post", color=colour, label=strategy, linewidth=1.5)
+    ax.set_xlabel("privacy cost $z$ the unrestricted dialogue needs (larger spending of the two)")
+    ax.set_ylabel("share of dialogues with cost $\\leq z$")
+    ax.set_ylim(0, 1.01)
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    ax.set_title("privacy efficiency (ECDF)")
+    save(fig, out_dir, "privacy_efficiency")
+
+
+def plot(data_dir, out_dir):
+    budget_figures(data_dir, out_dir)
+    privacy_figure(data_dir, out_dir)

@@ -1,0 +1,37 @@
+# culture_study: fairness studies (random cultures, a culture's audit, tournaments) on the
+# experiment context, written to the results store; their reports. MPI is optional: found,
+# it enables `culture study ... --mpi`.
+add_library(culture_study
+  src/options.cpp
+  src/pool.cpp
+  src/engine.cpp
+  src/progress.cpp
+  src/gather.cpp
+  src/runner.cpp
+  src/report_common.cpp
+  src/report_random.cpp
+  src/report_culture.cpp
+  src/report_tournament.cpp
+)
+target_include_directories(culture_study PUBLIC include PRIVATE src)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(Threads REQUIRED)
+target_link_libraries(culture_study PUBLIC culture_results culture_random culture_model
+  PRIVATE culture_experiment culture_agents culture_dialogue PkgConfig::XXHASH Threads::Threads
+  fmt::fmt culture_warnings)
+target_compile_options(culture_study PRIVATE -mpopcnt)
+
+option(CULTURE_MPI "Build `culture study --mpi` when OpenMPI is found" ON)
+if(CULTURE_MPI)
+  find_package(MPI COMPONENTS CXX QUIET) # the C API, found through the CXX component (no C language here)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(culture_study PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(culture_study PRIVATE CULTURE_HAVE_MPI=1 OMPI_SKIP_MPICXX=1)
+  set(CULTURE_HAVE_MPI ON CACHE INTERNAL "")
+  message(STATUS "culture study: MPI found (${MPI_CXX_LIBRARIES})")
+else()
+  set(CULTURE_HAVE_MPI OFF CACHE INTERNAL "")
+  message(STATUS "culture study: MPI not found, --mpi disabled")
+endif()

@@ -1,0 +1,61 @@
+#pragma once
+// The parameters of a fairness study (`culture study random|culture|tournament`), their
+// validation (every bad value is refused before any work, naming the option) and their record
+// in the results store.
+
+#include "culture/random/random_culture.h"
+#include "culture/results/store.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace culture::study {
+
+enum class Kind : std::uint8_t { Random, Culture, Tournament };
+
+struct StudyOptions {
+    Kind kind = Kind::Random;
+    std::string culture_file; // culture and tournament studies
+    std::uint64_t seed = 1;
+    std::int64_t trials = 1;
+    std::int64_t agents = 50;
+    std::string budgets = "0..59"; // inclusive range LO..HI
+    bool unrestricted = false;     // random: only the unlimited-budget dialogues (privacy ECDF)
+    std::vector<std::string> strategies = {"random", "min_cost", "offensive", "defensive"};
+    random::Convention convention = random::Convention::Authors;
+    std::int64_t arguments = 50; // random cultures
+    std::int64_t attacks = 400;  // random cultures: samples (authors) / distinct attacks (paper)
+    double y1 = 2.0 / 3, y2 = 1.0 / 3; // DAG dissimilarity weights (recorded; K is derived)
+    std::string budget;                // tournament: both players' budget
+    std::string budget_pro, budget_opp;
+    // Execution: do not change the results.
+    unsigned threads = 0;      // 0 = all cores
+    std::string shard = "1/1"; // k/N
+    bool resume = false;
+    bool quiet = false;
+    bool mpi = false;
+    std::string out;
+    // Derived by validate().
+    std::int32_t budget_lo = 0, budget_hi = 59;
+    std::int32_t pro_budget = 0, opp_budget = 0; // tournament
+    std::int64_t shard_index = 0, shard_count = 1;
+};
+
+// "random", "culture", "tournament": the kind recorded in the store.
+const char* kind_name(Kind kind);
+
+// Checks every option and fills the derived fields. Returns the first problem as a message that
+// names the option (e.g. "--budgets 5..2: the range is empty (LO must be <= HI)").
+std::optional<std::string> validate(StudyOptions& options);
+
+// The parameters recorded in the store (those that decide the results; the shard may differ
+// between stores that merge), and the row tables of the study's kind.
+results::RunInfo run_info(const StudyOptions& options, std::uint64_t culture_hash);
+
+// The trials [begin, end) of shard k of N: contiguous, deterministic, covering all trials.
+std::pair<std::int64_t, std::int64_t> shard_range(std::int64_t trials, std::int64_t index,
+                                                  std::int64_t count);
+
+} // namespace culture::study

@@ -1,0 +1,32 @@
+#pragma once
+// Running a fairness study: `culture study random|culture|tournament` (the driver parses the
+// options and compiles the culture; this library does the rest) and the reports of the three
+// kinds for `culture report`.
+
+#include "culture/model/culture.h"
+#include "culture/results/store.h"
+#include "culture/study/options.h"
+
+#include <filesystem>
+
+namespace culture::study {
+
+// Runs the study into options.out (validated options; `culture` for the culture and tournament
+// kinds, null for random). Prints progress (stderr, a terminal, not --quiet) and a last line
+// with the timings; returns the exit status (0 done, 1 a store or input error, printed).
+int run_study(const StudyOptions& options, const model::Culture* culture);
+
+// Checks that a culture can be studied: a motion to open dialogues with, a population to draw
+// agents from (or features that can all be drawn). Returns the problem, naming the culture.
+std::optional<std::string> check_culture(const model::Culture& culture, const std::string& file);
+
+// The culture's arguments as recorded in the store's facts for reports: one line per argument,
+// "name<TAB>hypothesis cost<TAB>fact cost".
+std::string argument_table(const model::Culture& culture);
+
+// Reports (`culture report`): CSV tables under out/data, figures (PNG + SVG) and out/summary.md.
+void report_random(const results::Store& store, const std::filesystem::path& out);
+void report_culture(const results::Store& store, const std::filesystem::path& out);
+void report_tournament(const results::Store& store, const std::filesystem::path& out);
+
+} // namespace culture::study

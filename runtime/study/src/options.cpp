@@ -1,0 +1,217 @@
+// Validation and recording of study parameters (options.h).
+
+#include "culture/study/options.h"
+
+#include "culture/dialogue/strategy.h"
+#include "culture/dialogue/tables.h"
+
+#include <charconv>
+#include <fmt/format.h>
+
+namespace culture::study {
+
+const char* kind_name(Kind kind) {
+    switch (kind) {
+    case Kind::Random:
+        return "random";
+    case Kind::Culture:
+        return "culture";
+    case Kind::Tournament:
+        return "tournament";
+    }
+    return "?";
+}
+
+namespace {
+
+bool parse_int(std::string_view text, std::int64_t& out) {
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc{} && ptr == text.data() + text.size();
+}
+
+// A single budget: an integer >= 0 or "unlimited".
+std::optional<std::string> parse_budget(const std::string& text, const char* option,
+                                        std::int32_t& out) {
+    if (text == "unlimited") {
+        out = dialogue::kUnlimitedBudget;
+        return std::nullopt;
+    }
+    std::int64_t v = 0;
+    if (!parse_int(text, v) || v < 0 || v >= dialogue::kUnlimitedBudget) {
+        return fmt::format("{} '{}': give an integer >= 0 or `unlimited`", option, text);
+    }
+    out = static_cast<std::int32_t>(v);
+    return std::nullopt;
+}
+
+constexpr std::int64_t kMaxBudget = 100000; // a sweep is one result per budget: keep it bounded
+constexpr std::int64_t kMaxAgents = 100000;
+
+} // namespace
+
+std::optional<std::string> validate(StudyOptions& o) {
+    if (o.trials < 1) {
+        return fmt::format("--trials {}: a study needs at least one trial", o.trials);
+    }
+    if (o.agents < 2) {
+        return fmt::format("--agents {}: a study needs at least two agents (one pair)", o.agents);
+    }
+    if (o.agents > kMaxAgents) {
+        return fmt::format("--agents {}: at most {} agents", o.agents, kMaxAgents);
+    }
+    if (o.strategies.empty()) {
+        return std::string("--strategies: name at least one strategy");
+    }
+    const std::vector<std::string> known = dialogue::strategy_names();
+    for (std::size_t i = 0; i < o.strategies.size(); ++i) {
+        const std::string& s = o.strategies[i];
+        if (std::find(known.begin(), known.end(), s) == known.end()) {
+            return fmt::format("--strategies: unknown strategy '{}' (strategies: {})", s,
+                               results::join(known));
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (o.strategies[j] == s) {
+                return fmt::format("--strategies: '{}' is named twice", s);
+            }
+        }
+    }
+    // --budgets LO..HI (or a single budget).
+    const std::string& b = o.budgets;
+    const std::size_t dots = b.find("..");
+    std::int64_t lo = 0, hi = 0;
+    const bool ok = dots == std::string::npos
+                        ? parse_int(b, lo) && (hi = lo, true)
+                        : parse_int(std::string_view(b).substr(0, dots), lo) &&
+                              parse_int(std::string_view(b).substr(dots + 2), hi);
+    if (!ok) {
+        return fmt::format("--budgets '{}': give a range LO..HI of integers (e.g. 0..59)", b);
+    }
+    if (lo < 0) {
+        return fmt::format("--budgets {}: budgets are >= 0", b);
+    }
+    if (lo > hi) {
+        return fmt::format("--budgets {}: the range is empty (LO must be <= HI)", b);
+    }
+    if (hi > kMaxBudget) {
+        return fmt::format("--budgets {}: at most {} (give `--unrestricted` for unlimited "
+                           "dialogues)",
+                           b, kMaxBudget);
+    }
+    o.budget_lo = static_cast<std::int32_t>(lo);
+    o.budget_hi = static_cast<std::int32_t>(hi);
+    if (o.kind == Kind::Random) {
+        if (o.arguments < 2 || o.arguments > 10000) {
+            return fmt::format("--arguments {}: give 2..10000 (the motion included)", o.arguments);
+        }
+        const auto n = static_cast<std::uint32_t>(o.arguments);
+        if (o.convention == random::Convention::Paper) {
+            if (o.attacks < 0 ||
+                static_cast<std::uint64_t>(o.attacks) > random::paper_max_attacks(n)) {
+                return fmt::format("--attacks {}: more attacks than the index order allows ({} "
+                                   "arguments have at most {} higher -> lower pairs)",
+                                   o.attacks, n, random::paper_max_attacks(n));
+            }
+            if (static_cast<std::uint64_t>(o.attacks) < random::paper_min_attacks(n)) {
+                return fmt::format("--attacks {}: one connected component of {} arguments needs "
+                                   "at least {} attacks",
+                                   o.attacks, n, random::paper_min_attacks(n));
+            }
+        } else if (o.attacks < 0 || o.attacks > 1000000) {
+            return fmt::format("--attacks {}: give 0..1000000 attack samples", o.attacks);
+        }
+    } else if (o.culture_file.empty()) {
+        return std::string("the culture file is missing");
+    }
+    if (!(o.y2 >= 0 && o.y2 < o.y1 && o.y1 <= 1)) {
+        return fmt::format("--y1 {} --y2 {}: the DAG dissimilarity needs 0 <= y2 < y1 <= 1", o.y1,
+                           o.y2);
+    }
+    if (o.kind == Kind::Tournament) {
+        const std::string shared = o.budget.empty() ? "10" : o.budget;
+        if (auto e =
+                parse_budget(o.budget_pro.empty() ? shared : o.budget_pro,
+                             o.budget_pro.empty() ? "--budget" : "--budget-pro", o.pro_budget)) {
+            return e;
+        }
+        if (auto e =
+                parse_budget(o.budget_opp.empty() ? shared : o.budget_opp,
+                             o.budget_opp.empty() ? "--budget" : "--budget-opp", o.opp_budget)) {
+            return e;
+        }
+    }
+    // --shard k/N
+    const std::size_t slash = o.shard.find('/');
+    if (slash == std::string::npos ||
+        !parse_int(std::string_view(o.shard).substr(0, slash), o.shard_index) ||
+        !parse_int(std::string_view(o.shard).substr(slash + 1), o.shard_count) ||
+        o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count) {
+        return fmt::format("--shard '{}': give k/N with 1 <= k <= N (e.g. 2/8)", o.shard);
+    }
+    o.shard_index -= 1; // 0-based from here on
+    if (o.out.empty()) {
+        return std::string("--out: give the output folder");
+    }
+    return std::nullopt;
+}
+
+std::pair<std::int64_t, std::int64_t> shard_range(std::int64_t trials, std::int64_t index,
+                                                  std::int64_t count) {
+    return {trials * index / count, trials * (index + 1) / count};
+}
+
+results::RunInfo run_info(const StudyOptions& o, std::uint64_t culture_hash) {
+    results::RunInfo info;
+    info.kind = kind_name(o.kind);
+    auto add = [&](std::string name, std::string value, bool may_differ = false) {
+        info.params.push_back({std::move(name), std::move(value), may_differ});
+    };
+    add("seed", std::to_string(o.seed));
+    add("trials", std::to_string(o.trials));
+    add("agents", std::to_string(o.agents));
+    add("strategies", results::join(o.strategies, ","));
+    if (o.kind == Kind::Tournament) {
+        auto text = [](std::int32_t b) {
+            return b == dialogue::kUnlimitedBudget ? std::string("unlimited") : std::to_string(b);
+        };
+        add("budget_pro", text(o.pro_budget));
+        add("budget_opp", text(o.opp_budget));
+    } else {
+        add("budgets",
+            o.unrestricted ? "unrestricted" : fmt::format("{}..{}", o.budget_lo, o.budget_hi));
+        add("y1", fmt::format("{}", o.y1));
+        add("y2", fmt::format("{}", o.y2));
+    }
+    if (o.kind == Kind::Random) {
+        add("convention", o.convention == random::Convention::Paper ? "paper" : "authors");
+        add("arguments", std::to_string(o.arguments));
+        add("attacks", std::to_string(o.attacks));
+    } else {
+        add("culture", o.culture_file);
+        add("culture_hash", fmt::format("{:016x}", culture_hash));
+    }
+    add("shard", o.shard, true);
+
+    // Row tables. `strategy` (and pro/opp) index the `strategies` parameter; budget -1 is the
+    // unlimited budget.
+    info.tables.push_back(
+        {"trials",
+         {"trial"},
+         {"arguments", "nodes", "attacks", "culture_hash", "pairs", "gt_pro", "gt_arcs"}});
+    if (o.kind == Kind::Tournament) {
+        info.tables.push_back(
+            {"matches", {"trial", "pro", "opp"}, {"dialogues", "pro_wins", "conceded", "wrong"}});
+        return info;
+    }
+    info.tables.push_back({"budgets",
+                           {"trial", "strategy", "budget"},
+                           {"dialogues", "conceded", "wrong", "pro_wins", "c1", "c2", "c3",
+                            "re_arcs", "flips", "differs_unlimited"}});
+    info.tables.push_back({"privacy", {"trial", "strategy", "cost"}, {"dialogues"}});
+    if (o.kind == Kind::Culture) {
+        info.tables.push_back(
+            {"audit", {"trial", "strategy", "budget", "argument"}, {"unaffordable", "decided"}});
+    }
+    return info;
+}
+
+} // namespace culture::study

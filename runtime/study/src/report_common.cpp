@@ -1,0 +1,212 @@
+#include "report_common.h"
+
+#include "culture/results/export.h"
+#include "culture/results/stats.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <map>
+
+namespace culture::study {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t at = text.find(sep, start);
+        out.push_back(text.substr(start, at - start));
+        if (at == std::string::npos) {
+            return out;
+        }
+        start = at + 1;
+    }
+}
+
+double param_double(const results::Store& store, const char* name, double fallback) {
+    const results::Param* p = store.info().param(name);
+    return p != nullptr ? std::stod(p->value) : fallback;
+}
+
+} // namespace
+
+std::string budget_label(std::int64_t budget) {
+    return budget < 0 ? std::string("unlimited") : std::to_string(budget);
+}
+
+std::size_t BudgetSamples::metric(const std::string& name) const {
+    return static_cast<std::size_t>(std::find(metrics.begin(), metrics.end(), name) -
+                                    metrics.begin());
+}
+
+std::size_t BudgetSamples::budget_index(std::int64_t budget) const {
+    return static_cast<std::size_t>(std::find(budgets.begin(), budgets.end(), budget) -
+                                    budgets.begin());
+}
+
+const std::vector<double>& BudgetSamples::at(const std::string& name, std::size_t strategy,
+                                             std::size_t budget) const {
+    return samples.at(metric(name)).at(strategy).at(budget);
+}
+
+BudgetSamples load_budget_samples(const results::Store& store) {
+    BudgetSamples s;
+    s.strategies = split(store.info().param("strategies")->value, ',');
+    s.y1 = param_double(store, "y1", s.y1);
+    s.y2 = param_double(store, "y2", s.y2);
+    s.metrics = {"l_SL", "l_OL", "global", "pro_wins", "flips", "differs_unlimited"};
+    // First pass: the budgets present.
+    std::vector<std::int64_t> budgets;
+    store.for_each_row("budgets", [&](std::span<const std::int64_t> r) {
+        if (std::find(budgets.begin(), budgets.end(), r[2]) == budgets.end()) {
+            budgets.push_back(r[2]);
+        }
+    });
+    std::sort(budgets.begin(), budgets.end(), [](std::int64_t a, std::int64_t b) {
+        return (a < 0 ? INT64_MAX : a) < (b < 0 ? INT64_MAX : b);
+    });
+    s.budgets = budgets;
+    s.samples.assign(s.metrics.size(),
+                     std::vector<std::vector<std::vector<double>>>(
+                         s.strategies.size(), std::vector<std::vector<double>>(budgets.size())));
+    // Columns: trial strategy budget | dialogues conceded wrong pro_wins c1 c2 c3 re_arcs flips
+    // differs_unlimited.
+    store.for_each_row("budgets", [&](std::span<const std::int64_t> r) {
+        const auto strategy = static_cast<std::size_t>(r[1]);
+        const std::size_t b = s.budget_index(r[2]);
+        const auto dialogues = static_cast<double>(r[3]);
+        if (dialogues <= 0 || strategy >= s.strategies.size()) {
+            return;
+        }
+        const double pairs = dialogues / 2; // unordered pairs: both role orders are played
+        const double k = static_cast<double>(r[7]) + s.y1 * static_cast<double>(r[8]) +
+                         s.y2 * static_cast<double>(r[9]);
+        const double values[] = {static_cast<double>(r[4]) / dialogues,
+                                 static_cast<double>(r[5]) / dialogues,
+                                 k / pairs,
+                                 static_cast<double>(r[6]) / dialogues,
+                                 static_cast<double>(r[11]) / dialogues,
+                                 static_cast<double>(r[12]) / dialogues};
+        for (std::size_t m = 0; m < s.metrics.size(); ++m) {
+            s.samples[m][strategy][b].push_back(values[m]);
+        }
+    });
+    return s;
+}
+
+void write_curves(const BudgetSamples& s, const std::filesystem::path& path) {
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t m = 0; m < s.metrics.size(); ++m) {
+        for (std::size_t st = 0; st < s.strategies.size(); ++st) {
+            for (std::size_t b = 0; b < s.budgets.size(); ++b) {
+                const results::Summary sum = results::summarize(s.samples[m][st][b], 0.99);
+                rows.push_back({s.strategies[st], std::to_string(s.budgets[b]), s.metrics[m],
+                                std::to_string(sum.n), fmt::format("{:.6g}", sum.mean),
+                                fmt::format("{:.6g}", sum.low), fmt::format("{:.6g}", sum.high)});
+            }
+        }
+    }
+    results::write_csv(path, {"strategy", "budget", "metric", "n", "mean", "low", "high"}, rows);
+}
+
+bool write_privacy(const results::Store& store, const std::filesystem::path& path) {
+    const std::vector<std::string> strategies = split(store.info().param("strategies")->value, ',');
+    std::vector<std::map<std::int64_t, std::int64_t>> hist(strategies.size());
+    bool any = false;
+    store.for_each_row("privacy", [&](std::span<const std::int64_t> r) {
+        hist.at(static_cast<std::size_t>(r[1]))[r[2]] += r[3];
+        any = true;
+    });
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+        std::int64_t total = 0;
+        for (const auto& [cost, n] : hist[s]) {
+            total += n;
+        }
+        std::int64_t running = 0;
+        for (const auto& [cost, n] : hist[s]) {
+            running += n;
+            rows.push_back(
+                {strategies[s], std::to_string(cost), std::to_string(n),
+                 fmt::format("{:.6g}", static_cast<double>(running) / static_cast<double>(total))});
+        }
+    }
+    results::write_csv(path, {"strategy", "cost", "dialogues", "cdf"}, rows);
+    return any;
+}
+
+std::string budget_table(const BudgetSamples& s, const std::string& metric,
+                         const std::vector<std::int64_t>& budgets) {
+    std::vector<std::size_t> cols;
+    std::string head = "| strategy |", rule = "|---|";
+    for (std::int64_t b : budgets) {
+        const std::size_t i = s.budget_index(b);
+        if (i < s.budgets.size()) {
+            cols.push_back(i);
+            head += fmt::format(" g = {} |", budget_label(b));
+            rule += "---|";
+        }
+    }
+    std::string out = head + "\n" + rule + "\n";
+    for (std::size_t st = 0; st < s.strategies.size(); ++st) {
+        out += "| " + s.strategies[st] + " |";
+        for (std::size_t i : cols) {
+            const results::Summary sum = results::summarize(s.at(metric, st, i), 0.99);
+            out += fmt::format(" {:.4f} ± {:.4f} |", sum.mean, sum.half_width());
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+std::string welch_table(const BudgetSamples& s, const std::string& metric,
+                        const std::string& reference, const std::vector<std::int64_t>& budgets) {
+    const auto ref = static_cast<std::size_t>(
+        std::find(s.strategies.begin(), s.strategies.end(), reference) - s.strategies.begin());
+    if (ref >= s.strategies.size() || s.strategies.size() < 2) {
+        return "";
+    }
+    std::string out =
+        fmt::format("Welch's t-test, {} vs each strategy ({}): t, p\n\n| vs |", reference, metric);
+    std::string rule = "|---|";
+    std::vector<std::size_t> cols;
+    for (std::int64_t b : budgets) {
+        const std::size_t i = s.budget_index(b);
+        if (i < s.budgets.size()) {
+            cols.push_back(i);
+            out += fmt::format(" g = {} |", budget_label(b));
+            rule += "---|";
+        }
+    }
+    out += "\n" + rule + "\n";
+    for (std::size_t st = 0; st < s.strategies.size(); ++st) {
+        if (st == ref) {
+            continue;
+        }
+        out += "| " + s.strategies[st] + " |";
+        for (std::size_t i : cols) {
+            const results::Welch w = results::welch_test(s.at(metric, ref, i), s.at(metric, st, i));
+            out += fmt::format(" t = {:.2f}, p = {:.2g} |", w.t, w.p);
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+std::string run_section(const results::Store& store) {
+    std::string out = "## Run\n\n";
+    for (const results::Param& p : store.info().params) {
+        out += fmt::format("- `{}` = {}\n", p.name, p.value);
+    }
+    out += fmt::format("- units in the store: {}\n", store.done_units().size());
+    for (const char* fact : {"last_run", "last_run_phases"}) {
+        if (auto v = store.fact(fact)) {
+            out += fmt::format("- {}: {}\n", fact, *v);
+        }
+    }
+    out += fmt::format("- content digest: `{:016x}`\n", store.content_digest());
+    return out;
+}
+
+} // namespace culture::study

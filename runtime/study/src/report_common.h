@@ -1,0 +1,56 @@
+#pragma once
+// What the reports of the random and culture kinds share: the per-trial rates of the `budgets`
+// table (one sample per trial for every strategy, budget and metric), their summaries with 99%
+// intervals, Welch tests between strategies, the privacy-cost ECDF, markdown tables.
+
+#include "culture/results/store.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace culture::study {
+
+// Per-trial rates of the `budgets` table.
+struct BudgetSamples {
+    std::vector<std::string> strategies;
+    std::vector<std::int64_t> budgets; // ascending; -1 (unlimited) last
+    std::vector<std::string> metrics;  // l_SL, l_OL, global, pro_wins, flips, differs_unlimited
+    // samples[metric][strategy][budget index] = one rate per trial
+    std::vector<std::vector<std::vector<std::vector<double>>>> samples;
+    double y1 = 2.0 / 3, y2 = 1.0 / 3;
+
+    std::size_t metric(const std::string& name) const;
+    std::size_t budget_index(std::int64_t budget) const; // budgets.size() if absent
+    const std::vector<double>& at(const std::string& metric, std::size_t strategy,
+                                  std::size_t budget) const;
+};
+
+BudgetSamples load_budget_samples(const results::Store& store);
+
+// curves.csv: strategy, budget, metric, n, mean, low, high (99% t intervals).
+void write_curves(const BudgetSamples& s, const std::filesystem::path& path);
+// privacy.csv: strategy, cost, dialogues, cdf (share of dialogues needing at most `cost`).
+// Returns false if the store has no privacy rows.
+bool write_privacy(const results::Store& store, const std::filesystem::path& path);
+
+// A markdown table: rows = strategies, columns = the given budgets (those present), cells
+// "mean ± half-width" of `metric`.
+std::string budget_table(const BudgetSamples& s, const std::string& metric,
+                         const std::vector<std::int64_t>& budgets);
+// Welch's t-test of `reference` against each other strategy at the given budgets.
+std::string welch_table(const BudgetSamples& s, const std::string& metric,
+                        const std::string& reference, const std::vector<std::int64_t>& budgets);
+// The run's parameters and facts as a markdown list.
+std::string run_section(const results::Store& store);
+
+std::string budget_label(std::int64_t budget); // "unlimited" for -1
+
+} // namespace culture::study
+
+namespace culture::study {
+// The budget sections of the random and culture reports: curves.csv, privacy.csv, the figures
+// (`figures` plus the privacy ECDF when there is one) and their markdown.
+std::string report_budgets(const results::Store& store, const std::filesystem::path& out,
+                           const std::string& kind, std::vector<std::string> figures);
+} // namespace culture::study

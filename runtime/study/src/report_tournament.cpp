@@ -1,0 +1,83 @@
+// `culture report` of a tournament: for every proponent strategy x opponent strategy, the
+// proponent's win rate, l_OL (winner differs from omega) and l_SL (conceded), means over trials
+// with 99% intervals; heat maps and summary.md.
+
+#include "culture/results/export.h"
+#include "culture/results/plot.h"
+#include "culture/results/stats.h"
+#include "culture/study/study.h"
+#include "report_common.h"
+
+#include <fmt/format.h>
+
+namespace culture::study {
+
+void report_tournament(const results::Store& store, const std::filesystem::path& out) {
+    std::vector<std::string> strategies;
+    {
+        const std::string list = store.info().param("strategies")->value;
+        std::size_t start = 0;
+        for (;;) {
+            const std::size_t at = list.find(',', start);
+            strategies.push_back(list.substr(start, at - start));
+            if (at == std::string::npos) {
+                break;
+            }
+            start = at + 1;
+        }
+    }
+    const std::size_t n = strategies.size();
+    const char* metrics[] = {"pro_wins", "l_OL", "l_SL"};
+    // samples[metric][pro][opp] = per-trial rates.
+    std::vector<std::vector<std::vector<std::vector<double>>>> samples(
+        3, std::vector<std::vector<std::vector<double>>>(n, std::vector<std::vector<double>>(n)));
+    store.for_each_row("matches", [&](std::span<const std::int64_t> r) {
+        const auto d = static_cast<double>(r[3]);
+        const auto p = static_cast<std::size_t>(r[1]), o = static_cast<std::size_t>(r[2]);
+        if (d > 0 && p < n && o < n) {
+            samples[0][p][o].push_back(static_cast<double>(r[4]) / d);
+            samples[1][p][o].push_back(static_cast<double>(r[6]) / d);
+            samples[2][p][o].push_back(static_cast<double>(r[5]) / d);
+        }
+    });
+    std::vector<std::vector<std::string>> rows;
+    std::string md =
+        fmt::format("# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
+                    "{}. Rows: the proponent's strategy; columns: the opponent's. "
+                    "Mean over trials ± 99% half-width.\n\n",
+                    store.info().param("culture")->value, store.info().param("budget_pro")->value,
+                    store.info().param("budget_opp")->value);
+    md += "![tournament](tournament.png)\n\n";
+    const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
+                            "Subjective local loss l_SL"};
+    for (std::size_t m = 0; m < 3; ++m) {
+        md += fmt::format("## {}\n\n| pro \\ opp |", titles[m]);
+        for (const std::string& s : strategies) {
+            md += " " + s + " |";
+        }
+        md += "\n|---|";
+        for (std::size_t k = 0; k < n; ++k) {
+            md += "---|";
+        }
+        md += "\n";
+        for (std::size_t p = 0; p < n; ++p) {
+            md += "| " + strategies[p] + " |";
+            for (std::size_t o = 0; o < n; ++o) {
+                const results::Summary sum = results::summarize(samples[m][p][o], 0.99);
+                md += fmt::format(" {:.4f} ± {:.4f} |", sum.mean, sum.half_width());
+                rows.push_back({metrics[m], strategies[p], strategies[o], std::to_string(sum.n),
+                                fmt::format("{:.6g}", sum.mean), fmt::format("{:.6g}", sum.low),
+                                fmt::format("{:.6g}", sum.high)});
+            }
+            md += "\n";
+        }
+        md += "\n";
+    }
+    results::write_csv(out / "data" / "matrix.csv",
+                       {"metric", "pro", "opp", "n", "mean", "low", "high"}, rows);
+    results::run_plots("tournament", out / "data", out, {"tournament"});
+    md += run_section(store);
+    results::write_text(out / "summary.md", md);
+}
+
+} // namespace culture::study

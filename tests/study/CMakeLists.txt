@@ -1,0 +1,10 @@
+# End-to-end tests of `culture study` / report / export-results / merge (seconds each).
+add_test(NAME study_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+add_test(NAME study_resume_kill
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_resume.sh $<TARGET_FILE:culture>)
+find_program(CULTURE_MPIRUN mpirun)
+if(CULTURE_HAVE_MPI AND CULTURE_MPIRUN)
+  add_test(NAME study_mpi
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_mpi.sh $<TARGET_FILE:culture>)
+endif()

@@ -1,0 +1,42 @@
+#!/bin/sh
+# kill -9 at random moments, then --resume: the final store has the content of an uninterrupted
+# run. A real run (small sizes, a few seconds); the test insists that at least one kill left a
+# partial store (some trials committed, not all), so it cannot pass by killing finished runs.
+# Usage: study_resume.sh CULTURE_BINARY
+set -eu
+culture=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+trials=300
+args="--trials $trials --agents 16 --budgets 0..30 --seed 11 --threads 2 --quiet"
+
+"$culture" study random $args --out "$work/whole" 2>/dev/null
+want=$("$culture" export-results "$work/whole" --digest)
+
+units() {
+    if "$culture" export-results "$work/killed" --csv "$work/trials.csv" --table trials 2>/dev/null; then
+        echo $(($(wc -l <"$work/trials.csv") - 1))
+    else
+        echo 0
+    fi
+}
+
+partial=0
+"$culture" study random $args --out "$work/killed" 2>/dev/null &
+pid=$!
+for ms in $(awk 'BEGIN { srand(); for (i = 0; i < 4; i++) printf "%d ", 400 + int(rand() * 1200) }'); do
+    sleep "$(awk "BEGIN { print $ms / 1000 }")"
+    kill -9 "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    n=$(units)
+    echo "killed after $ms ms: $n of $trials trials committed"
+    if [ "$n" -gt 0 ] && [ "$n" -lt "$trials" ]; then partial=1; fi
+    "$culture" study random $args --resume --out "$work/killed" 2>/dev/null &
+    pid=$!
+done
+wait "$pid"
+[ "$partial" -eq 1 ] || fail "no kill interrupted the run mid-way (machine too fast: raise trials)"
+got=$("$culture" export-results "$work/killed" --digest)
+[ "$got" = "$want" ] || fail "resumed store $got differs from the uninterrupted $want"
+echo "study resume after kill -9: ok"
