@@ -11,7 +11,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 trials=300
 args="--trials $trials --agents 16 --budgets 0..30 --seed 11 --threads 2 --quiet"
 
+start=$(date +%s%N)
 "$culture" study random $args --out "$work/whole" 2>/dev/null
+took_ms=$((($(date +%s%N) - start) / 1000000))
 want=$("$culture" export-results "$work/whole" --digest)
 
 units() {
@@ -25,7 +27,8 @@ units() {
 partial=0
 "$culture" study random $args --out "$work/killed" 2>/dev/null &
 pid=$!
-for ms in $(awk 'BEGIN { srand(); for (i = 0; i < 4; i++) printf "%d ", 400 + int(rand() * 1200) }'); do
+# Kills at random moments in 20..70% of the uninterrupted run's time after each (re)start.
+for ms in $(awk -v t="$took_ms" 'BEGIN { srand(); for (i = 0; i < 4; i++) printf "%d ", t * (0.2 + 0.5 * rand()) }'); do
     sleep "$(awk "BEGIN { print $ms / 1000 }")"
     kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true

@@ -35,8 +35,9 @@ double peak_rss_mb() {
     return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-// Commit at least this often: a kill loses at most this much work.
+// Commit at least this often, or every this many units: a kill loses at most this much work.
 constexpr auto kCommitInterval = std::chrono::milliseconds(500);
+constexpr std::size_t kCommitUnits = 32;
 
 } // namespace
 
@@ -113,7 +114,7 @@ int run_study(const StudyOptions& o, const model::Culture* culture) {
         auto accept = [&](results::UnitRows rows) {
             store->add(std::move(rows));
             progress.advance(++finished);
-            if (Clock::now() - last_commit >= kCommitInterval) {
+            if (store->pending() >= kCommitUnits || Clock::now() - last_commit >= kCommitInterval) {
                 commit();
             }
         };
