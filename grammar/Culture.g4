@@ -89,7 +89,7 @@ populationItem
     | REQUIRE expr                                    # requireItem
     ;
 distribution
-    : UNIFORM signedInt '..' signedInt                # uniformDistribution
+    : UNIFORM literal '..' literal                    # uniformDistribution
     | '{' weight (',' weight)* ','? '}'               # weightedDistribution
     | literal                                         # fixedDistribution
     ;

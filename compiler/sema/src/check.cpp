@@ -31,7 +31,10 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
         return std::nullopt;
     }
     if (options.warnings) {
-        run_warnings(checker.out, diags);
+        run_warnings(
+            checker.out,
+            [&](ir::ArgumentId a, ir::ArgumentId t) { return checker.attack_site(main, a, t); },
+            diags);
     }
     return std::move(checker.out);
 }

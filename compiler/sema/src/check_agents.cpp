@@ -51,7 +51,8 @@ void Checker::check_agents(const syntax::Module& main) {
             }
             if (out.features[f].default_value) {
                 agent.values[f] = *out.features[f].default_value;
-            } else if (out.features[f].type.kind != Type::Kind::Error) {
+            } else if (out.features[f].type.kind != Type::Kind::Error && !default_written[f]) {
+                // (a wrong type or default is reported at the feature, once)
                 report(Code::E042, a.name.range,
                        fmt::format("agent `{}` does not give `{}`, which has no default",
                                    a.name.text, out.features[f].name));
@@ -60,6 +61,62 @@ void Checker::check_agents(const syntax::Module& main) {
             }
         }
     }
+}
+
+namespace {
+
+std::string literal_text(const syntax::Literal& l) {
+    switch (l.kind) {
+    case syntax::Literal::Kind::Int:
+        return std::to_string(l.int_value);
+    case syntax::Literal::Kind::Bool:
+        return l.bool_value ? "true" : "false";
+    case syntax::Literal::Kind::Name:
+        return l.name.text;
+    }
+    return {};
+}
+
+} // namespace
+
+// The bounds of `uniform LO..HI` as values of feature f: integers for an int; for an enum its
+// value names or their ranks (0 for the first value), the reference's "enums by rank".
+std::optional<std::pair<std::int64_t, std::int64_t>>
+Checker::uniform_bounds(const syntax::Distribution& d, FeatureId f) {
+    const ir::Feature& feature = out.features[f];
+    const bool is_enum = feature.type.kind == Type::Kind::Enum;
+    std::optional<std::int64_t> bound[2];
+    bool bad = false;
+    const syntax::Literal* literals[2] = {&d.low, &d.high};
+    for (int i = 0; i < 2; ++i) {
+        const syntax::Literal& l = *literals[i];
+        if (l.kind == syntax::Literal::Kind::Int) {
+            bound[i] = l.int_value;
+        } else if (is_enum && l.kind == syntax::Literal::Kind::Name) {
+            if (auto rank = literal_value(l, f, "a bound of the uniform range")) {
+                bound[i] = *rank;
+            } else {
+                bad = true; // reported, with the enum's values
+            }
+        } else {
+            report(Code::E038, l.range,
+                   fmt::format("`{}` is an int: the bounds of `uniform` are integers in {}..{}",
+                               feature.name, feature.min, feature.max));
+            bad = true;
+        }
+    }
+    if (bad) {
+        return std::nullopt;
+    }
+    const std::int64_t low = *bound[0];
+    const std::int64_t high = *bound[1];
+    if (low <= high && (low < feature.min || high > feature.max)) {
+        report(Code::E038, d.range,
+               fmt::format("uniform {}..{} leaves the domain of `{}` ({}..{}{})", low, high,
+                           feature.name, feature.min, feature.max, is_enum ? ", by rank" : ""));
+        return std::nullopt;
+    }
+    return std::pair{low, high};
 }
 
 void Checker::check_population(const syntax::Module& main) {
@@ -104,33 +161,39 @@ void Checker::check_population(const syntax::Module& main) {
         }
         given[f] = &fd.feature;
         const ir::Feature& feature = out.features[f];
+        if (feature.type.kind == Type::Kind::Error) {
+            continue; // its type is wrong (reported): its domain is unknown, so is any range
+        }
         const syntax::Distribution& d = fd.distribution;
         ir::Distribution& dist = pop.features[f];
         switch (d.kind) {
-        case syntax::Distribution::Kind::Uniform:
+        case syntax::Distribution::Kind::Uniform: {
             if (feature.type.kind == Type::Kind::Bool) {
                 report(Code::E044, d.range,
                        fmt::format("`{}` is a bool: give weights, {{ true: 1, false: 3 }}",
                                    feature.name));
                 break;
             }
-            if (d.low > d.high) {
-                report(Code::E036, d.range,
-                       fmt::format("empty range {}..{}: the low bound is above the high bound",
-                                   d.low, d.high));
+            const std::optional<std::pair<std::int64_t, std::int64_t>> bounds =
+                uniform_bounds(d, f);
+            if (!bounds) {
                 break;
             }
-            if (d.low < feature.min || d.high > feature.max) {
-                report(Code::E038, d.range,
-                       fmt::format("uniform {}..{} leaves the domain of `{}` ({}..{}{})", d.low,
-                                   d.high, feature.name, feature.min, feature.max,
-                                   feature.type.kind == Type::Kind::Enum ? ", by rank" : ""));
+            const auto [low, high] = *bounds;
+            if (low > high) {
+                report(Code::E036, d.range,
+                       fmt::format("empty range {}..{}: the low bound is above the high bound{}",
+                                   literal_text(d.low), literal_text(d.high),
+                                   feature.type.kind == Type::Kind::Enum
+                                       ? " (enum values rank in the order they are declared)"
+                                       : ""));
                 break;
             }
             dist.kind = ir::Distribution::Kind::Uniform;
-            dist.low = static_cast<std::int32_t>(d.low);
-            dist.high = static_cast<std::int32_t>(d.high);
+            dist.low = static_cast<std::int32_t>(low);
+            dist.high = static_cast<std::int32_t>(high);
             break;
+        }
         case syntax::Distribution::Kind::Weighted: {
             if (feature.type.kind == Type::Kind::Int) {
                 report(Code::E044, d.range,

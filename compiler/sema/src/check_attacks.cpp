@@ -154,4 +154,39 @@ void Checker::check_attacks(const syntax::Module& main) {
     }
 }
 
+SourceRange Checker::attack_site(const syntax::Module& main, ir::ArgumentId attacker,
+                                 ir::ArgumentId target) const {
+    auto id_of = [&](const syntax::Ident& name) -> std::optional<ir::ArgumentId> {
+        auto it = arguments.find(name.text);
+        return it == arguments.end() ? std::nullopt : std::optional(it->second);
+    };
+    if (attacker < main.arguments.size()) {
+        for (const syntax::AttacksClause& clause : main.arguments[attacker].attacks) {
+            for (const syntax::AttackTarget& t : clause.targets) {
+                switch (t.kind) {
+                case syntax::AttackTarget::Kind::Name:
+                    if (id_of(t.first) == target) {
+                        return t.range;
+                    }
+                    break;
+                case syntax::AttackTarget::Kind::Range: {
+                    auto first = id_of(t.first);
+                    auto last = id_of(t.last);
+                    if (first && last && *first <= target && target <= *last) {
+                        return t.range;
+                    }
+                    break;
+                }
+                case syntax::AttackTarget::Kind::Below:
+                    if (target < attacker) {
+                        return t.range;
+                    }
+                    break;
+                }
+            }
+        }
+    }
+    return argument_names.at(attacker);
+}
+
 } // namespace culture::sema

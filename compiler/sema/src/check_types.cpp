@@ -269,6 +269,9 @@ void Checker::check_features(const syntax::Module& main) {
             out.features.back().default_value =
                 literal_value(*f.default_value, it->second, "the default");
         }
+        // A default that was wrong (reported here) still says the author meant one: agents
+        // that omit the feature are not reported again for it (E042).
+        default_written.push_back(f.default_value.has_value());
     }
     if (out.features.size() > 0xffff) {
         report(Code::E038, main.header_range, "a culture can have at most 65535 features");

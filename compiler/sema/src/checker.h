@@ -81,6 +81,10 @@ class Checker {
     void check_attacks(const syntax::Module& main);
     void check_agents(const syntax::Module& main);
     void check_population(const syntax::Module& main);
+    // Where `attacker` is said to attack `target` (check_attacks.cpp): the target's name, range
+    // or `below` in the attacker's clauses; the attacker's name if none says so.
+    SourceRange attack_site(const syntax::Module& main, ir::ArgumentId attacker,
+                            ir::ArgumentId target) const;
 
     bool has_errors() const { return diags_.has_errors(); }
 
@@ -100,6 +104,9 @@ class Checker {
     std::optional<std::int32_t> literal_value(const syntax::Literal& l, FeatureId feature,
                                               std::string_view what);
     std::string type_name(Type t) const { return ir::type_name(out, t); }
+    // The bounds of `FEATURE ~ uniform LO..HI` (check_agents.cpp); nullopt when reported.
+    std::optional<std::pair<std::int64_t, std::int64_t>>
+    uniform_bounds(const syntax::Distribution& d, FeatureId f);
 
     // Reports once per (code, place): a template or helper used by many arguments would
     // otherwise repeat the same error for every use.
@@ -116,6 +123,7 @@ class Checker {
     std::unordered_map<std::string, ir::ArgumentId> arguments;
     std::unordered_map<std::string, std::vector<EnumValue>> enum_values;
     std::vector<SourceRange> argument_names; // the name of each argument, for notes
+    std::vector<bool> default_written;       // per feature: the author wrote a `default`
 
     // The keys of a symbol table, for "did you mean" (diagnostics/suggest.h).
     template <typename Map> static std::vector<std::string> names_of(const Map& map) {

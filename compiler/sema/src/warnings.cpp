@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <unordered_map>
 
 namespace culture::sema {
 
@@ -45,9 +46,77 @@ Graph backward(const ir::Culture& c) {
     return forward(reversed_shape);
 }
 
+// One W001 per cycle (a strongly connected component of two or more arguments), placed at the
+// attack that closes it: arguments normally attack those declared before them (as `below`
+// does), so a cycle contains an attack against declaration order; the first one (by attacker,
+// then target) is named, with a shortest way back through the cycle, each attack of it noted at
+// the author's line. in_component[v] is true exactly for the component's members.
+void report_cycle(const ir::Culture& c, const Graph& g, std::vector<std::uint32_t>& component,
+                  const std::vector<bool>& in_component, const AttackSite& attack_site,
+                  diagnostics::Diagnostics& diags) {
+    std::sort(component.begin(), component.end());
+    std::string names;
+    for (std::size_t i = 0; i < component.size() && i < 20; ++i) {
+        names += fmt::format("{}`{}`", i ? ", " : "", c.arguments[component[i]].name);
+    }
+    if (component.size() > 20) {
+        names += fmt::format(" and {} more", component.size() - 20);
+    }
+    std::uint32_t from = component[0], to = component[0];
+    for (std::uint32_t v : component) {
+        for (std::uint32_t e = g.start[v]; e < g.start[v + 1] && from == to; ++e) {
+            if (in_component[g.targets[e]] && g.targets[e] > v) {
+                from = v;
+                to = g.targets[e];
+            }
+        }
+        if (from != to) {
+            break;
+        }
+    }
+    // Breadth first from `to` back to `from`, inside the component.
+    std::unordered_map<std::uint32_t, std::uint32_t> parent{{to, to}};
+    std::vector<std::uint32_t> queue{to};
+    for (std::size_t head = 0; head < queue.size() && parent.count(from) == 0; ++head) {
+        const std::uint32_t v = queue[head];
+        for (std::uint32_t e = g.start[v]; e < g.start[v + 1]; ++e) {
+            const std::uint32_t w = g.targets[e];
+            if (in_component[w] && parent.try_emplace(w, v).second) {
+                queue.push_back(w);
+            }
+        }
+    }
+    std::vector<std::uint32_t> path{from}; // from -> to -> ... -> from
+    for (std::uint32_t v = from; v != to; v = parent.at(v)) {
+        path.push_back(v);
+    }
+    path.push_back(to);
+    std::reverse(path.begin() + 1, path.end());
+    std::string chain;
+    for (std::size_t i = 0; i < path.size() && i < 21; ++i) {
+        chain += fmt::format("{}{}", i ? " -> " : "", c.arguments[path[i]].name);
+    }
+    if (path.size() > 21) {
+        chain += " -> ...";
+    }
+    const std::string& a = c.arguments[from].name;
+    const std::string& b = c.arguments[to].name;
+    diags.report(Code::W001, attack_site(from, to),
+                 fmt::format("attack cycle among {} arguments: {}; it is closed by `{}` "
+                             "attacking `{}`, declared after it: {}",
+                             component.size(), names, a, b, chain));
+    for (std::size_t i = 1; i + 1 < path.size() && i <= 20; ++i) {
+        diags.note(fmt::format("`{}` attacks `{}` here", c.arguments[path[i]].name,
+                               c.arguments[path[i + 1]].name),
+                   attack_site(path[i], path[i + 1]));
+    }
+}
+
 // Tarjan's strongly connected components, iteratively.
-void warn_cycles(const ir::Culture& c, const Graph& g, diagnostics::Diagnostics& diags) {
+void warn_cycles(const ir::Culture& c, const Graph& g, const AttackSite& attack_site,
+                 diagnostics::Diagnostics& diags) {
     const auto n = static_cast<std::uint32_t>(c.arguments.size());
+    std::vector<bool> in_component(n, false);
     constexpr std::uint32_t kUnvisited = 0xffffffffU;
     std::vector<std::uint32_t> index(n, kUnvisited), low(n, 0), edge(n, 0);
     std::vector<bool> on_stack(n, false);
@@ -95,20 +164,12 @@ void warn_cycles(const ir::Culture& c, const Graph& g, diagnostics::Diagnostics&
             if (component.size() < 2) {
                 continue;
             }
-            std::sort(component.begin(), component.end());
-            std::string names;
-            for (std::size_t i = 0; i < component.size() && i < 20; ++i) {
-                names += fmt::format("{}`{}`", i ? ", " : "", c.arguments[component[i]].name);
+            for (std::uint32_t m : component) {
+                in_component[m] = true;
             }
-            if (component.size() > 20) {
-                names += fmt::format(" and {} more", component.size() - 20);
-            }
-            diags.report(
-                Code::W001, c.arguments[component[0]].range,
-                fmt::format("attack cycle among {} arguments: {}", component.size(), names));
-            for (std::size_t i = 1; i < component.size() && i < 20; ++i) {
-                diags.note(fmt::format("`{}` is in the cycle", c.arguments[component[i]].name),
-                           c.arguments[component[i]].range);
+            report_cycle(c, g, component, in_component, attack_site, diags);
+            for (std::uint32_t m : component) {
+                in_component[m] = false;
             }
         }
     }
@@ -207,8 +268,9 @@ void warn_never_holds(const ir::Culture& c, diagnostics::Diagnostics& diags) {
 
 } // namespace
 
-void run_warnings(const ir::Culture& culture, diagnostics::Diagnostics& diags) {
-    warn_cycles(culture, forward(culture), diags);
+void run_warnings(const ir::Culture& culture, const AttackSite& attack_site,
+                  diagnostics::Diagnostics& diags) {
+    warn_cycles(culture, forward(culture), attack_site, diags);
     warn_unreachable(culture, diags);
     warn_unused_features(culture, diags);
     warn_never_holds(culture, diags);

@@ -6,8 +6,15 @@
 #include "culture/diagnostics/diagnostic.h"
 #include "culture/ir/culture_ir.h"
 
+#include <functional>
+
 namespace culture::sema {
 
-void run_warnings(const ir::Culture& culture, diagnostics::Diagnostics& diags);
+// Where the author wrote that `attacker` attacks `target` (the target in its clause).
+using AttackSite =
+    std::function<diagnostics::SourceRange(ir::ArgumentId attacker, ir::ArgumentId target)>;
+
+void run_warnings(const ir::Culture& culture, const AttackSite& attack_site,
+                  diagnostics::Diagnostics& diags);
 
 } // namespace culture::sema

@@ -266,7 +266,7 @@ class AstPrinter {
                 out += fmt::format("  {} ~ ", fd.feature.text);
                 switch (d.kind) {
                 case Distribution::Kind::Uniform:
-                    out += fmt::format("uniform {}..{}", d.low, d.high);
+                    out += fmt::format("uniform {}..{}", literal(d.low), literal(d.high));
                     break;
                 case Distribution::Kind::Weighted:
                     out += "{";

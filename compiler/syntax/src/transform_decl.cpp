@@ -42,6 +42,11 @@ std::string_view Transformer::text(antlr4::tree::TerminalNode* node) const {
     return std::string_view(file_.text()).substr(r.begin, r.end - r.begin);
 }
 
+bool Transformer::conjured(antlr4::tree::TerminalNode* node) {
+    return node == nullptr || dynamic_cast<antlr4::tree::ErrorNode*>(node) != nullptr ||
+           node->getSymbol() == nullptr || node->getSymbol()->getTokenIndex() == INVALID_INDEX;
+}
+
 Ident Transformer::ident(antlr4::tree::TerminalNode* node) const {
     return {std::string(text(node)), range(node)};
 }

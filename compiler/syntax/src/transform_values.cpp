@@ -63,6 +63,9 @@ std::int64_t Transformer::transformSignedInt(P::SignedIntContext* ctx) {
 // Integers are int32 in the model; the AST keeps int64 so that `-2147483648` is representable
 // and later range checks need no special cases.
 std::int64_t Transformer::transformInt(antlr4::tree::TerminalNode* node, bool negative) {
+    if (conjured(node)) {
+        return 0; // the parser put it in after an E001 (`budget ten`): nothing more to say
+    }
     const std::string_view digits = text(node);
     std::int64_t value = 0;
     auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
@@ -155,8 +158,8 @@ Distribution Transformer::transformDistribution(P::DistributionContext& ctx) {
     out.range = range(&ctx);
     if (auto* u = dynamic_cast<P::UniformDistributionContext*>(&ctx)) {
         out.kind = Distribution::Kind::Uniform;
-        out.low = transformSignedInt(u->signedInt(0));
-        out.high = transformSignedInt(u->signedInt(1));
+        out.low = transformLiteral(u->literal(0));
+        out.high = transformLiteral(u->literal(1));
     } else if (auto* w = dynamic_cast<P::WeightedDistributionContext*>(&ctx)) {
         out.kind = Distribution::Kind::Weighted;
         for (P::WeightContext* weight : w->weight()) {

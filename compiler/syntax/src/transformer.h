@@ -70,6 +70,9 @@ class Transformer {
     SourceRange range(antlr4::Token* token) const;
     Ident ident(antlr4::tree::TerminalNode* node) const;
     std::string_view text(antlr4::tree::TerminalNode* node) const;
+    // A token the parser's error recovery made up (`budget ten` gets a missing INT): the syntax
+    // error is reported already, so nothing may be said about its value.
+    static bool conjured(antlr4::tree::TerminalNode* node);
     // A placeholder for an expression that could not be built (already reported).
     ExprPtr error_expr(SourceRange where) const;
     ExprPtr make(ExprKind kind, SourceRange where, std::vector<ExprPtr> operands);

@@ -7,7 +7,7 @@
 using namespace culture;
 using test::codes;
 
-TEST_CASE("an attack cycle lists every argument in it (W001)") {
+TEST_CASE("an attack cycle lists every argument in it, at the attack that closes it (W001)") {
     const auto out = test::compile(R"(culture t
 feature x: int 0..9
 motion M "m"
@@ -19,7 +19,30 @@ argument C "c" { fact: self.x > other.x attacks B }
     CHECK(codes(out) == std::vector<std::string>{"W001"});
     const std::string text = out.render();
     CHECK(text.find("attack cycle among 3 arguments: `A`, `B`, `C`") != std::string::npos);
-    CHECK(text.find("note: `B` is in the cycle") != std::string::npos);
+    // A attacks C, declared after it: that attack closes the cycle, and is where W001 points.
+    CHECK(text.find("closed by `A` attacking `C`, declared after it: A -> C -> B -> A") !=
+          std::string::npos);
+    CHECK(text.find("test.culture:4:52: warning[W001]") != std::string::npos);
+    CHECK(text.find("note: `C` attacks `B` here") != std::string::npos);
+    CHECK(text.find("note: `B` attacks `A` here") != std::string::npos);
+}
+
+TEST_CASE("two cycles get one W001 each, each at its own closing attack") {
+    const auto out = test::compile(R"(culture t
+feature x: int 0..9
+motion M "m"
+argument A "a" { fact: self.x > other.x attacks M, B }
+argument B "b" { fact: self.x > other.x attacks A }
+argument C "c" { fact: self.x > other.x attacks A..B, D }
+argument D "d" { fact: self.x > other.x attacks below except A, B }
+)");
+    REQUIRE(out.ok());
+    CHECK(codes(out) == std::vector<std::string>{"W001", "W001"});
+    const std::string text = out.render();
+    CHECK(text.find("closed by `A` attacking `B`") != std::string::npos);
+    CHECK(text.find("closed by `C` attacking `D`, declared after it: C -> D -> C") !=
+          std::string::npos);
+    CHECK(text.find("note: `D` attacks `C` here") != std::string::npos);
 }
 
 TEST_CASE("an argument with no chain of attacks to a motion is unreachable (W002)") {

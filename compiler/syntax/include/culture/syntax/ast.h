@@ -181,9 +181,9 @@ struct Distribution {
         SourceRange weight_range;
     };
     Kind kind = Kind::Uniform;
-    std::int64_t low = 0, high = 0; // Uniform
-    std::vector<Weight> weights;    // Weighted
-    Literal fixed;                  // Fixed
+    Literal low, high;           // Uniform: ints, or enum values (by rank)
+    std::vector<Weight> weights; // Weighted
+    Literal fixed;               // Fixed
     SourceRange range;
 };
 
