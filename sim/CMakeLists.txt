@@ -1,6 +1,7 @@
 # culture_sim: the speedboat simulator of the paper's section 6 (vessel model, controller,
 # potential fields, scenario, runs, metrics, Frechet distances) and its adapter from a culture to
-# the pairs' verdicts (negotiate.cpp, the only file that knows of cultures). Links the runtime,
+# the pairs' verdicts (negotiate.cpp, the only file that knows of cultures; its dialogues go
+# through the runtime's experiment API). Links the runtime,
 # never the compiler.
 find_package(Eigen3 REQUIRED NO_MODULE)
 
@@ -17,8 +18,9 @@ add_library(culture_sim
   src/report.cpp
 )
 target_include_directories(culture_sim PUBLIC include)
-target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_model culture_dialogue culture_vm
-  culture_explain culture_base culture_results PRIVATE culture_agents culture_repl culture_warnings)
+target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_experiment culture_model
+  culture_dialogue culture_vm culture_explain culture_base culture_results
+  PRIVATE culture_agents culture_repl culture_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(culture_sim PRIVATE Threads::Threads)
 

@@ -35,6 +35,7 @@ struct SimOptions {
     std::string strategy = "defensive";
     std::int32_t budget = 0; // 0: the culture's `budget`
     std::string html, svg;
+    std::uint32_t step_limit = sim::RunParams{}.max_steps;
     // The study (--trials).
     std::uint32_t trials = 0;
     std::string strategies = "random,min_cost,offensive,defensive";
@@ -69,13 +70,14 @@ double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics:
 }
 
 int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_t budget) {
-    const sim::SimParams params;
+    sim::SimParams params;
+    params.run.max_steps = opt.step_limit;
     sim::Negotiator negotiator(culture, opt.strategy, budget);
     const sim::Scenario scenario =
         sim::head_on_parade(params.scenario, sim::trial_seed(opt.seed, opt.trial, 0));
     const auto count = static_cast<std::uint32_t>(scenario.boats.size());
     const std::vector<model::Agent> boats = negotiator.draw_boats(opt.seed, opt.trial, count);
-    sim::Negotiator::Worker worker(negotiator);
+    sim::Negotiator::Worker worker(negotiator.context());
     const sim::Verdicts verdicts = negotiator.negotiate(boats, opt.seed, opt.trial, worker);
     auto workspace = std::make_unique<sim::TrialWorkspace>();
     const sim::TrialResult result = sim::evaluate_trial(scenario, verdicts, params, *workspace);
@@ -154,6 +156,7 @@ int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_
         study.strategies.push_back(name);
     }
     study.privacy_agents = opt.privacy_agents;
+    study.step_limit = opt.step_limit;
     study.privacy_dialogues = opt.privacy_dialogues;
     study.threads =
         opt.threads != 0 ? opt.threads : std::max(1U, std::thread::hardware_concurrency());
@@ -197,6 +200,10 @@ int run_sim(const SimOptions& opt, const Context& ctx) {
         if (budget < 0) {
             throw UsageError{fmt::format("--budget {} is negative", budget)};
         }
+        if (opt.step_limit == 0 || opt.step_limit > sim::kMaxStepLimit) {
+            throw UsageError{fmt::format("--step-limit {} is not between 1 and {}", opt.step_limit,
+                                         sim::kMaxStepLimit)};
+        }
         return opt.trials > 0 ? run_trials(opt, *loaded, budget) : run_single(opt, *loaded, budget);
     } catch (const results::StoreError& e) {
         fmt::print(stderr, "culture sim: error: {}\n", e.what());
@@ -230,6 +237,9 @@ void register_sim(CLI::App& app, Context& ctx) {
                     "Both boats' dialogue strategy (default defensive)");
     cmd->add_option("--budget", opt->budget,
                     "Privacy budget g per boat (default: the culture's `budget`)");
+    cmd->add_option("--step-limit", opt->step_limit,
+                    "Steps (20 Hz) after which a run ends even with boats under way; such runs "
+                    "are reported (default 24000, 20 simulated minutes)");
     cmd->add_option("--html", opt->html, "Write a self-contained HTML replay of the trial");
     cmd->add_option("--svg", opt->svg, "Write the trial's trajectories as SVG");
     cmd->add_option("--trials", opt->trials,

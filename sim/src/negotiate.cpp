@@ -40,34 +40,37 @@ const model::Culture& usable(const model::Culture& culture) {
 
 } // namespace
 
-Negotiator::Negotiator(const model::Culture& culture, const std::string& strategy,
-                       std::int32_t budget)
-    : culture_(&usable(culture)), strategy_name_(strategy), budget_(budget), tables_(culture) {
+std::shared_ptr<const experiment::Context>
+make_context(const model::Culture& culture, const std::vector<std::string>& strategies) {
+    const std::vector<std::string> known = dialogue::strategy_names();
+    for (const std::string& name : strategies) {
+        if (std::find(known.begin(), known.end(), name) == known.end()) {
+            std::string list;
+            for (const std::string& k : known) {
+                list += (list.empty() ? "" : ", ") + k;
+            }
+            throw std::invalid_argument("unknown strategy '" + name + "' (strategies: " + list +
+                                        ")");
+        }
+    }
+    return std::make_shared<const experiment::Context>(usable(culture), std::nullopt, strategies);
+}
+
+Negotiator::Negotiator(std::shared_ptr<const experiment::Context> context,
+                       const std::string& strategy, std::int32_t budget)
+    : context_(std::move(context)), strategy_name_(strategy),
+      strategy_(&context_->strategy(strategy)), budget_(budget) {
     if (budget <= 0 || budget == dialogue::kUnlimitedBudget) {
         throw std::invalid_argument("the per-boat budget g must be a positive integer (the "
                                     "activation radius divides by 2g)");
     }
-    strategy_ = dialogue::make_strategy(strategy, tables_);
-    if (!strategy_) {
-        std::string known;
-        for (const std::string& name : dialogue::strategy_names()) {
-            known += (known.empty() ? "" : ", ") + name;
-        }
-        throw std::invalid_argument("unknown strategy '" + strategy + "' (strategies: " + known +
-                                    ")");
-    }
-    opening_ = *tables_.opening();
     // A population that cannot be drawn is refused now, not in the middle of a study.
     (void)draw_boats(0, 0, 1);
 }
 
-Negotiator::~Negotiator() = default;
-
-Negotiator::Worker::Worker(const Negotiator& n)
-    : evaluator_(n.culture()), dialogue_(n.tables_), oracle_(n.tables_), bits_(evaluator_.words()) {
-}
-
-Negotiator::Worker::~Worker() = default;
+Negotiator::Negotiator(const model::Culture& culture, const std::string& strategy,
+                       std::int32_t budget)
+    : Negotiator(make_context(culture, {strategy}), strategy, budget) {}
 
 std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64_t trial,
                                                  std::uint32_t count) const {
@@ -75,9 +78,9 @@ std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64
     boats.reserve(count);
     for (std::uint32_t i = 0; i < count; ++i) {
         // The project's seeding rule: boat i is agent i of the trial (agents::agent_seed).
-        auto drawn = agents::draw_agent(*culture_, "boat" + std::to_string(i), seed, trial, i);
+        auto drawn = agents::draw_agent(culture(), "boat" + std::to_string(i), seed, trial, i);
         if (auto* error = std::get_if<agents::SpecError>(&drawn)) {
-            throw CultureError("culture '" + culture_->name +
+            throw CultureError("culture '" + culture().name +
                                "': its population cannot be drawn: " + error->message);
         }
         boats.push_back(std::get<model::Agent>(std::move(drawn)));
@@ -93,13 +96,13 @@ std::uint64_t Negotiator::dialogue_seed(std::uint64_t seed, std::uint64_t trial,
 PairVerdict Negotiator::play(const model::Agent& pro, const model::Agent& opp, std::int32_t budget,
                              std::uint64_t dialogue_seed, Worker& w, std::int32_t* cost,
                              bool with_objective) const {
-    w.evaluator_.evaluate(pro.values, opp.values, w.bits_);
-    const dialogue::FastResult r = w.dialogue_.play(
-        w.bits_, {budget, budget}, *strategy_, *strategy_, dialogue_seed, {pro.values, opp.values});
+    const std::span<const base::Word> bits = w.verdicts(pro.values, opp.values);
+    const dialogue::FastResult r = w.play(bits, {budget, budget}, *strategy_, *strategy_,
+                                          dialogue_seed, {pro.values, opp.values});
     PairVerdict v;
     v.winner = r.winner == model::Role::Pro ? 0 : 1;
     if (with_objective) {
-        v.objective = w.oracle_.outcome(w.bits_, opening_) == model::Role::Pro ? 0 : 1;
+        v.objective = w.omega(bits) == model::Role::Pro ? 0 : 1;
     }
     v.conceded = r.end == dialogue::EndKind::Conceded;
     const std::int32_t z = r.spent[0] + r.spent[1];
@@ -130,8 +133,8 @@ explain::Transcript Negotiator::transcript(const std::vector<model::Agent>& boat
                                            std::uint64_t trial) const {
     dialogue::DialogueConfig config;
     config.seed = dialogue_seed(seed, trial, a, b, static_cast<std::uint32_t>(boats.size()));
-    dialogue::Dialogue d(tables_, dialogue::make_player(boats[a], budget_, strategy_.get()),
-                         dialogue::make_player(boats[b], budget_, strategy_.get()), config);
+    dialogue::Dialogue d(context_->tables(), dialogue::make_player(boats[a], budget_, strategy_),
+                         dialogue::make_player(boats[b], budget_, strategy_), config);
     d.run();
     return repl::transcript_of(d, repl::explain_player(boats[a], budget_, strategy_name_),
                                repl::explain_player(boats[b], budget_, strategy_name_));

@@ -23,14 +23,13 @@ struct Metric {
 
 // Columns of the boat table: unit, boat, strategy, trial, then the values in this order.
 constexpr std::array<Metric, 6> kMetrics{{
-    {"lat_accel", "area under |lateral acceleration| (m/s)", 4, 1e-6},
-    {"yaw_rate", "area under |yaw rate| (rad)", 5, 1e-6},
-    {"lat_jerk", "area under |lateral jerk| (m/s^2)", 6, 1e-6},
+    {"lat_accel", "area under abs. lateral acceleration (m/s)", 4, 1e-6},
+    {"yaw_rate", "area under abs. yaw rate (rad)", 5, 1e-6},
+    {"lat_jerk", "area under abs. lateral jerk (m/s^2)", 6, 1e-6},
     {"objective_unfairness", "objective unfairness, Frechet(N, O) (m)", 7, 1e-3},
     {"subjective_unfairness", "subjective unfairness, Frechet(N, S) (m)", 8, 1e-3},
     {"subjectivity_gap", "subjectivity gap, Frechet(S, O) (m)", 9, 1e-3},
 }};
-constexpr std::size_t kBoatWidth = 11;
 
 std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> out;
@@ -76,7 +75,6 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             trial0_unit[{row[2], row[1]}] = row[0];
         }
     });
-    (void)kBoatWidth;
     results::write_csv(data / "boat_metrics.csv", {"strategy", "metric", "value"}, long_rows);
 
     std::vector<std::vector<std::string>> summary_rows, welch_rows;
@@ -124,29 +122,47 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     results::write_csv(data / "welch.csv", {"metric", "a", "b", "mean_a", "mean_b", "t", "p"},
                        welch_rows);
 
-    // Trial outcomes: step limits, collisions, dialogues.
+    // Trial outcomes: step limits, collisions, dialogues. Columns of the trial table: unit,
+    // strategy, trial, then per run (Nominal, Subjective, Objective) steps, step limit reached,
+    // arrived, collisions, minimum separation, then dialogues, conceded, unfair winners.
+    static constexpr const char* kRunNames[] = {"Nominal", "Subjective", "Objective"};
+    constexpr std::size_t kDialogues = 18, kConceded = 19, kUnfair = 20;
     struct Totals {
         std::int64_t trials = 0, dialogues = 0, conceded = 0, unfair = 0;
         std::array<std::int64_t, 3> limit{}, collisions{}, steps{};
         double min_separation = 1e18;
     };
     std::vector<Totals> totals(strategies.size());
+    // Every run that ended at the step limit, by name: such a trial is reported, not hidden.
+    std::vector<std::string> limited;
+    std::vector<std::vector<std::string>> limited_rows;
     store.for_each_row("trial", [&](std::span<const std::int64_t> row) {
-        Totals& t = totals[static_cast<std::size_t>(row[1])];
+        const auto s = static_cast<std::size_t>(row[1]);
+        Totals& t = totals[s];
         ++t.trials;
         for (std::size_t k = 0; k < 3; ++k) {
             const std::size_t base = 3 + 5 * k;
             t.steps[k] += row[base];
             t.limit[k] += row[base + 1];
             t.collisions[k] += row[base + 3];
+            if (row[base + 1] != 0) {
+                limited_rows.push_back({strategies[s], std::to_string(row[2]), kRunNames[k],
+                                        std::to_string(row[base + 2])});
+                limited.push_back(fmt::format("{} trial {} ({} run: {} boats arrived)",
+                                              strategies[s], row[2], kRunNames[k], row[base + 2]));
+            }
         }
         if (row[7] >= 0) {
             t.min_separation = std::min(t.min_separation, static_cast<double>(row[7]) * 1e-3);
         }
-        t.dialogues += row[18];
-        t.conceded += row[19];
-        t.unfair += row[20];
+        t.dialogues += row[kDialogues];
+        t.conceded += row[kConceded];
+        t.unfair += row[kUnfair];
     });
+    auto percent = [](std::int64_t part, std::int64_t whole) {
+        return 100.0 * static_cast<double>(part) /
+               static_cast<double>(std::max<std::int64_t>(whole, 1));
+    };
     std::vector<std::vector<std::string>> trial_rows;
     md += "\nTrials (N / S / O = Nominal / Subjective / Objective runs):\n\n| strategy | trials | "
           "dialogues | ended by concession | winner not omega's | step limit reached N/S/O | "
@@ -156,25 +172,34 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         const Totals& t = totals[s];
         trial_rows.push_back({strategies[s], std::to_string(t.trials), std::to_string(t.dialogues),
                               std::to_string(t.conceded), std::to_string(t.unfair),
-                              std::to_string(t.limit[0]), std::to_string(t.collisions[0]),
+                              std::to_string(t.limit[0]), std::to_string(t.limit[1]),
+                              std::to_string(t.limit[2]), std::to_string(t.collisions[0]),
                               std::to_string(t.collisions[1]), std::to_string(t.collisions[2])});
         md += fmt::format("| {} | {} | {} | {} ({:.1f}%) | {} ({:.1f}%) | {}/{}/{} | {}/{}/{} | "
                           "{:.1f} | {:.0f} |\n",
                           strategies[s], t.trials, t.dialogues, t.conceded,
-                          100.0 * static_cast<double>(t.conceded) /
-                              static_cast<double>(std::max<std::int64_t>(t.dialogues, 1)),
-                          t.unfair,
-                          100.0 * static_cast<double>(t.unfair) /
-                              static_cast<double>(std::max<std::int64_t>(t.dialogues, 1)),
-                          t.limit[0], t.limit[1], t.limit[2], t.collisions[0], t.collisions[1],
-                          t.collisions[2], t.min_separation,
+                          percent(t.conceded, t.dialogues), t.unfair,
+                          percent(t.unfair, t.dialogues), t.limit[0], t.limit[1], t.limit[2],
+                          t.collisions[0], t.collisions[1], t.collisions[2], t.min_separation,
                           static_cast<double>(t.steps[0]) /
                               static_cast<double>(std::max<std::int64_t>(t.trials, 1)));
     }
+    // Named one by one, up to a screenful (data/step_limit.csv has them all).
+    constexpr std::size_t kNamed = 20;
+    const std::size_t limited_count = limited.size();
+    if (limited_count > kNamed) {
+        limited.resize(kNamed);
+        limited.push_back(fmt::format("and {} more (data/step_limit.csv)", limited_count - kNamed));
+    }
+    md += limited.empty() ? "\nNo run reached the step limit.\n"
+                          : fmt::format("\nRuns that reached the step limit ({}): {}.\n",
+                                        limited_count, results::join(limited, "; "));
+    results::write_csv(data / "step_limit.csv", {"strategy", "trial", "run", "arrived"},
+                       limited_rows);
     results::write_csv(data / "trials.csv",
                        {"strategy", "trials", "dialogues", "conceded", "unfair_winner",
-                        "step_limit_nominal", "collisions_nominal", "collisions_subjective",
-                        "collisions_objective"},
+                        "step_limit_nominal", "step_limit_subjective", "step_limit_objective",
+                        "collisions_nominal", "collisions_subjective", "collisions_objective"},
                        trial_rows);
 
     // The trajectory figure: trial 0 of min_cost (else the first strategy), the boat whose
@@ -210,13 +235,50 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         data / "compare_meta.csv", {"strategy", "boat", "trial"},
         {{strategies[static_cast<std::size_t>(pick_s)], std::to_string(pick_boat), "0"}});
 
-    // The privacy-efficiency ECDF.
+    // The privacy-efficiency ECDF: a histogram of z per strategy (columns: unit, cost,
+    // strategy, dialogues), summarised in the markdown and drawn as the ECDF.
     std::vector<std::vector<std::string>> privacy_rows;
+    std::vector<std::map<std::int64_t, std::int64_t>> histograms(strategies.size());
     store.for_each_row("privacy", [&](std::span<const std::int64_t> row) {
         privacy_rows.push_back({strategies[static_cast<std::size_t>(row[2])],
                                 std::to_string(row[1]), std::to_string(row[3])});
+        histograms[static_cast<std::size_t>(row[2])][row[1]] += row[3];
     });
     results::write_csv(data / "privacy.csv", {"strategy", "cost", "dialogues"}, privacy_rows);
+    if (!privacy_rows.empty()) {
+        const std::int64_t two_g = 2 * std::stoll(info.param("budget")->value);
+        md += fmt::format(
+            "\nPrivacy efficiency: {} unrestricted dialogues per strategy between random pairs of "
+            "{} agents drawn from the population; z is the privacy cost both agents spent.\n\n"
+            "| strategy | dialogues | mean z | median z | 90th percentile | z = 0 | z > 2g = {} "
+            "|\n|---|---|---|---|---|---|---|\n",
+            info.param("privacy_dialogues")->value, info.param("privacy_agents")->value, two_g);
+        for (std::size_t s = 0; s < strategies.size(); ++s) {
+            const auto& h = histograms[s];
+            std::int64_t n = 0, sum = 0, above = 0;
+            for (const auto& [z, count] : h) {
+                n += count;
+                sum += z * count;
+                above += z > two_g ? count : 0;
+            }
+            // The smallest z with at least share q of the dialogues at or below it.
+            auto quantile = [&](double q) {
+                std::int64_t seen = 0;
+                for (const auto& [z, count] : h) {
+                    seen += count;
+                    if (static_cast<double>(seen) >= q * static_cast<double>(n)) {
+                        return z;
+                    }
+                }
+                return std::int64_t{0};
+            };
+            const auto zero = h.count(0) != 0 ? h.at(0) : 0;
+            md += fmt::format(
+                "| {} | {} | {:.1f} | {} | {} | {:.1f}% | {:.2f}% |\n", strategies[s], n,
+                static_cast<double>(sum) / static_cast<double>(std::max<std::int64_t>(n, 1)),
+                quantile(0.5), quantile(0.9), percent(zero, n), percent(above, n));
+        }
+    }
 
     std::vector<std::string> figures{"global-results", "compare-trajec"};
     if (!privacy_rows.empty()) {

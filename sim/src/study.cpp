@@ -49,12 +49,13 @@ struct Shared {
     const model::Culture& culture;
     const StudyOptions& options;
     SimParams params;
-    std::vector<std::unique_ptr<Negotiator>> negotiators; // by strategy
+    std::shared_ptr<const experiment::Context> context;   // every strategy of the study
+    std::vector<std::unique_ptr<Negotiator>> negotiators; // by strategy, on `context`
 };
 
 // Everything one thread needs.
 struct Worker {
-    std::vector<std::unique_ptr<Negotiator::Worker>> dialogue; // by strategy
+    std::unique_ptr<experiment::Worker> dialogue; // on Shared::context, for every strategy
     std::unique_ptr<TrialWorkspace> trial = std::make_unique<TrialWorkspace>();
     double dialogue_seconds = 0, privacy_seconds = 0;
 };
@@ -78,7 +79,7 @@ results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int6
     const auto n = static_cast<std::uint32_t>(scenario.boats.size());
     const double start = thread_seconds();
     const std::vector<model::Agent> boats = negotiator.draw_boats(o.seed, trial, n);
-    const Verdicts verdicts = negotiator.negotiate(boats, o.seed, trial, *worker.dialogue[s]);
+    const Verdicts verdicts = negotiator.negotiate(boats, o.seed, trial, *worker.dialogue);
     worker.dialogue_seconds += thread_seconds() - start;
     const TrialResult r = evaluate_trial(scenario, verdicts, shared.params, *worker.trial);
 
@@ -135,7 +136,7 @@ results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::in
         std::int32_t z = 0;
         shared.negotiators[s]->play(agents[a], agents[b], dialogue::kUnlimitedBudget,
                                     trial_seed(o.seed, kPrivacyTrial, 1'000'000 + k),
-                                    *worker.dialogue[s], &z, false);
+                                    *worker.dialogue, &z, false);
         if (histogram.size() <= static_cast<std::size_t>(z)) {
             histogram.resize(static_cast<std::size_t>(z) + 1, 0);
         }
@@ -174,6 +175,7 @@ results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o
         {"privacy_agents", std::to_string(o.privacy_agents)},
         {"privacy_dialogues", std::to_string(o.privacy_dialogues)},
         {"path_trials", std::to_string(o.path_trials)},
+        {"step_limit", std::to_string(o.step_limit)},
         {"model", "boat-1"}, // bump when the model's constants or rules change
     };
     const std::vector<std::string> run_columns{"steps", "step_limit", "arrived", "collisions",
@@ -214,9 +216,14 @@ StudyTimings run_study(const model::Culture& culture, const StudyOptions& o,
     if (o.privacy_dialogues > 0 && o.privacy_agents < 2) {
         throw std::invalid_argument("the privacy experiment needs at least 2 agents");
     }
-    Shared shared{culture, o, SimParams{}, {}};
+    if (o.step_limit == 0 || o.step_limit > kMaxStepLimit) {
+        throw std::invalid_argument(
+            fmt::format("--step-limit must be between 1 and {}", kMaxStepLimit));
+    }
+    Shared shared{culture, o, SimParams{}, make_context(culture, o.strategies), {}};
+    shared.params.run.max_steps = o.step_limit;
     for (const std::string& s : o.strategies) {
-        shared.negotiators.push_back(std::make_unique<Negotiator>(culture, s, o.budget));
+        shared.negotiators.push_back(std::make_unique<Negotiator>(shared.context, s, o.budget));
     }
     const results::RunInfo info = study_info(culture, o);
     results::Store store =
@@ -258,9 +265,7 @@ StudyTimings run_study(const model::Culture& culture, const StudyOptions& o,
         std::max(1U, std::min<unsigned>(o.threads, static_cast<unsigned>(todo.size())));
     std::vector<Worker> workers(threads);
     for (Worker& w : workers) {
-        for (const auto& n : shared.negotiators) {
-            w.dialogue.push_back(std::make_unique<Negotiator::Worker>(*n));
-        }
+        w.dialogue = std::make_unique<experiment::Worker>(*shared.context);
     }
     auto work = [&](Worker& w) {
         try {

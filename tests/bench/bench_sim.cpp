@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     }
     const sim::SimParams params;
     const sim::Negotiator negotiator(*out.culture, "defensive", 30);
-    sim::Negotiator::Worker worker(negotiator);
+    sim::Negotiator::Worker worker(negotiator.context());
     auto ws = std::make_unique<sim::TrialWorkspace>();
     std::vector<double> dialogue_ms, physics_ms, frechet_ms, total_ms, steps;
     for (int t = 0; t < trials; ++t) {

@@ -26,7 +26,23 @@ for figure in global-results compare-trajec privacy-efficiency; do
   [ -s "$work/study/report/$figure.png" ] || fail "figure $figure.png"
   [ -s "$work/study/report/$figure.svg" ] || fail "figure $figure.svg"
 done
-grep -q "defensive" "$work/study/report/summary.md" || fail "summary.md"
+summary=$work/study/report/summary.md
+grep -q "| defensive | 1 | .* | .* (.*%) |" "$summary" || fail "summary.md: dialogues ended by concession"
+grep -q "No run reached the step limit" "$summary" || fail "summary.md: step limits"
+grep -q "^| min_cost | 200 | " "$summary" || fail "summary.md: the privacy-efficiency summary"
+# Runs that end at the step limit are reported by strategy and trial, not hidden.
+"$culture" sim "$src/examples/boat.culture" --trials 1 --strategies offensive --budget 30 \
+  --step-limit 3000 --privacy-dialogues 0 --quiet --out "$work/limited" > /dev/null
+"$culture" report "$work/limited" > /dev/null 2>&1 || fail "culture report (step limit)"
+grep -q "Runs that reached the step limit (3): offensive trial 0 (Nominal run: 0 boats arrived)" \
+  "$work/limited/report/summary.md" || fail "summary.md does not name the runs at the step limit"
+
+# The README's fidelity control is boat.culture with the population's distributions removed.
+awk '/ ~ \{/ {skip=1} skip { if (/\}$/) skip=0; next } {print}' "$src/examples/boat.culture" |
+  sed 's/^culture boat "/culture boat_uniform "/' > "$work/uniform.want"
+grep -v '^// control:' "$src/sim/cultures/boat_uniform.culture" | cmp -s - "$work/uniform.want" ||
+  fail "sim/cultures/boat_uniform.culture is no longer boat.culture without its distributions"
+"$culture" check "$src/sim/cultures/boat_uniform.culture" > /dev/null || fail "the uniform control"
 
 # Refusals: an unknown strategy (exit 2), a study without --out (exit 2), an existing store.
 status=0; "$culture" sim "$src/examples/boat.culture" --strategy sneaky --budget 30 \

@@ -34,7 +34,7 @@ Trial run_trial(const sim::Negotiator& negotiator, std::uint64_t seed, std::uint
     Trial t;
     t.scenario = sim::head_on_parade(params.scenario, sim::trial_seed(seed, trial, 0));
     t.boats = negotiator.draw_boats(seed, trial, 16);
-    sim::Negotiator::Worker worker(negotiator);
+    sim::Negotiator::Worker worker(negotiator.context());
     t.verdicts = negotiator.negotiate(t.boats, seed, trial, worker);
     t.result = sim::evaluate_trial(t.scenario, t.verdicts, params, ws);
     return t;

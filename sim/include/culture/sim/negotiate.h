@@ -7,15 +7,15 @@
 //
 // A culture the simulator cannot use is refused with a CultureError saying what is missing: no
 // motion, no population, a population whose constraints reject every draw.
+//
+// The dialogues are played through the runtime's experiment API (culture/experiment): a
+// Negotiator is a strategy and a budget on a shared, read-only experiment::Context, and each
+// thread plays with its own experiment::Worker made from that context.
 
-#include "culture/dialogue/fast.h"
-#include "culture/dialogue/objective.h"
-#include "culture/dialogue/strategy.h"
-#include "culture/dialogue/tables.h"
+#include "culture/experiment/experiment.h"
 #include "culture/explain/transcript.h"
 #include "culture/model/culture.h"
 #include "culture/sim/verdict.h"
-#include "culture/vm/verdicts.h"
 
 #include <memory>
 #include <stdexcept>
@@ -33,30 +33,28 @@ struct CultureError : std::runtime_error {
 // agents::draw_agent, which has the project's seeding rule for agents.
 std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream);
 
+// The simulator's experiment context: checks that the culture has what the simulator needs
+// (CultureError otherwise) and that every strategy is known (std::invalid_argument listing the
+// known ones), then builds the context with those strategies.
+std::shared_ptr<const experiment::Context> make_context(const model::Culture& culture,
+                                                        const std::vector<std::string>& strategies);
+
 class Negotiator {
   public:
-    // `budget` is g, per boat (> 0). Throws CultureError (unusable culture) or
-    // std::invalid_argument (unknown strategy, budget <= 0).
+    // `budget` is g, per boat (> 0); `strategy` must be one of the context's strategies. Throws
+    // std::invalid_argument (strategy not in the context, budget <= 0).
+    Negotiator(std::shared_ptr<const experiment::Context> context, const std::string& strategy,
+               std::int32_t budget);
+    // The same on a context of its own: make_context(culture, {strategy}).
     Negotiator(const model::Culture& culture, const std::string& strategy, std::int32_t budget);
-    ~Negotiator();
 
-    const model::Culture& culture() const { return *culture_; }
+    const experiment::Context& context() const { return *context_; }
+    const model::Culture& culture() const { return context_->culture(); }
     std::int32_t budget() const { return budget_; }
     const std::string& strategy_name() const { return strategy_name_; }
 
-    // Per-thread state of the dialogues.
-    class Worker {
-      public:
-        explicit Worker(const Negotiator& negotiator);
-        ~Worker();
-
-      private:
-        friend class Negotiator;
-        vm::VerdictEvaluator evaluator_;
-        dialogue::FastDialogue dialogue_;
-        dialogue::ObjectiveOracle oracle_;
-        std::vector<base::Word> bits_;
-    };
+    // Per-thread state of the dialogues: one experiment::Worker per thread on context().
+    using Worker = experiment::Worker;
 
     // One dialogue: `pro` proposes, both with this negotiator's strategy and budget `budget`
     // (kUnlimitedBudget: an unrestricted dialogue). Returns the verdict (omega only if
@@ -80,12 +78,10 @@ class Negotiator {
   private:
     std::uint64_t dialogue_seed(std::uint64_t seed, std::uint64_t trial, std::uint32_t a,
                                 std::uint32_t b, std::uint32_t boats) const;
-    const model::Culture* culture_;
+    std::shared_ptr<const experiment::Context> context_;
     std::string strategy_name_;
+    const dialogue::Strategy* strategy_;
     std::int32_t budget_;
-    dialogue::DialogueTables tables_;
-    std::unique_ptr<dialogue::Strategy> strategy_;
-    dialogue::NodeId opening_ = 0;
 };
 
 } // namespace culture::sim

@@ -9,6 +9,7 @@
 
 #include "culture/model/culture.h"
 #include "culture/results/store.h"
+#include "culture/sim/params.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -19,6 +20,8 @@
 namespace culture::sim {
 
 inline constexpr const char* kStudyKind = "sim";
+// The largest step limit a run may have: a workspace keeps about 400 bytes per step.
+inline constexpr std::uint32_t kMaxStepLimit = 120'000;
 
 struct StudyOptions {
     std::string culture_label; // the culture's file, recorded in the store
@@ -29,6 +32,8 @@ struct StudyOptions {
     std::uint32_t privacy_agents = 1600;     // the privacy-efficiency experiment's population
     std::uint32_t privacy_dialogues = 48000; // per strategy
     std::uint32_t path_trials = 1;           // trials per strategy whose 1 Hz paths are kept
+    // Steps after which a run ends with boats still under way (reported, never hidden).
+    std::uint32_t step_limit = RunParams{}.max_steps;
     unsigned threads = 1;
     bool resume = false;
 };
