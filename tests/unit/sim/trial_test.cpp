@@ -161,6 +161,31 @@ TEST_CASE("cultures the simulator cannot use are refused, saying what is missing
     CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", 0), std::invalid_argument);
 }
 
+TEST_CASE("negotiators sharing one experiment context play as those with their own") {
+    const model::Culture boat = load("boat.culture");
+    const auto context = sim::make_context(boat, {"min_cost", "defensive"});
+    const sim::Negotiator shared_min(context, "min_cost", 30), shared_def(context, "defensive", 30);
+    const sim::Negotiator own_def(boat, "defensive", 30);
+    // One worker on the shared context serves both strategies; pairs played in any order.
+    sim::Negotiator::Worker worker(*context), own_worker(own_def.context());
+    const auto boats = own_def.draw_boats(4, 2, 16);
+    (void)shared_min.negotiate(boats, 4, 2, worker);
+    const sim::Verdicts a = shared_def.negotiate(boats, 4, 2, worker);
+    const sim::Verdicts b = own_def.negotiate(boats, 4, 2, own_worker);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        CHECK(a[p].winner == b[p].winner);
+        CHECK(a[p].objective == b[p].objective);
+        CHECK(a[p].conceded == b[p].conceded);
+        CHECK(a[p].spent_share == b[p].spent_share);
+    }
+    CHECK_THROWS_WITH_AS(sim::Negotiator(context, "offensive", 30),
+                         doctest::Contains("was not built"), std::invalid_argument);
+    CHECK_THROWS_WITH_AS(sim::make_context(boat, {"defensive", "sneaky"}),
+                         doctest::Contains("unknown strategy 'sneaky' (strategies:"),
+                         std::invalid_argument);
+}
+
 TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishes the work") {
     const model::Culture boat = load("boat.culture");
     sim::StudyOptions o;
