@@ -78,6 +78,9 @@ for f in local_global local_objective privacy_efficiency; do
     done
 done
 grep -q "Subjective local loss" "$work/t1/report/summary.md" || fail "summary.md"
+# Six trials: means with intervals and Welch tests.
+grep -q "Mean over 6 trials ± 99%" "$work/t1/report/summary.md" || fail "summary.md: intervals"
+grep -q "Welch's t-test, defensive vs each strategy" "$work/t1/report/summary.md" || fail "Welch"
 
 # The paper's reading of random cultures, and an unrestricted study.
 "$culture" study random --convention paper --trials 2 --agents 6 --budgets 0..5 --quiet --out "$work/paper"
@@ -92,6 +95,11 @@ for f in audit flips local_global; do
     [ -s "$work/seat/report/$f.png" ] || fail "culture report: $f.png missing"
 done
 grep -q "Which costs make the culture unfair" "$work/seat/report/summary.md" || fail "audit summary"
+# One trial has no spread: no interval of width 0, no t-test of one value.
+grep -q "One trial: its rates, without confidence intervals" "$work/seat/report/summary.md" \
+    || fail "one-trial summary says so"
+! grep -q "±" "$work/seat/report/summary.md" || fail "one-trial summary shows intervals"
+grep -q "needs at least two trials" "$work/seat/report/summary.md" || fail "one-trial Welch"
 "$culture" study tournament "$src/examples/seat.culture" --agents 10 --budget-pro 4 \
     --budget-opp unlimited --quiet --out "$work/tour"
 "$culture" report "$work/tour" 2>/dev/null

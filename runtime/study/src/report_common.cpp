@@ -50,6 +50,17 @@ const std::vector<double>& BudgetSamples::at(const std::string& name, std::size_
     return samples.at(metric(name)).at(strategy).at(budget);
 }
 
+std::size_t BudgetSamples::trial_count() const {
+    for (const auto& by_strategy : samples) {
+        for (const auto& by_budget : by_strategy) {
+            for (const auto& values : by_budget) {
+                return values.size();
+            }
+        }
+    }
+    return 0;
+}
+
 BudgetSamples load_budget_samples(const results::Store& store) {
     BudgetSamples s;
     s.strategies = split(store.info().param("strategies")->value, ',');
@@ -136,6 +147,17 @@ bool write_privacy(const results::Store& store, const std::filesystem::path& pat
     return any;
 }
 
+std::string mean_cell(const results::Summary& sum) {
+    return sum.n < 2 ? fmt::format("{:.4f}", sum.mean)
+                     : fmt::format("{:.4f} ± {:.4f}", sum.mean, sum.half_width());
+}
+
+std::string interval_caption(std::size_t trials) {
+    return trials < 2 ? "One trial: its rates, without confidence intervals (repeat the study "
+                        "with `--trials N` for them)."
+                      : fmt::format("Mean over {} trials ± 99% confidence half-width.", trials);
+}
+
 std::string budget_table(const BudgetSamples& s, const std::string& metric,
                          const std::vector<std::int64_t>& budgets) {
     std::vector<std::size_t> cols;
@@ -153,7 +175,7 @@ std::string budget_table(const BudgetSamples& s, const std::string& metric,
         out += "| " + s.strategies[st] + " |";
         for (std::size_t i : cols) {
             const results::Summary sum = results::summarize(s.at(metric, st, i), 0.99);
-            out += fmt::format(" {:.4f} ± {:.4f} |", sum.mean, sum.half_width());
+            out += fmt::format(" {} |", mean_cell(sum));
         }
         out += "\n";
     }
@@ -166,6 +188,11 @@ std::string welch_table(const BudgetSamples& s, const std::string& metric,
         std::find(s.strategies.begin(), s.strategies.end(), reference) - s.strategies.begin());
     if (ref >= s.strategies.size() || s.strategies.size() < 2) {
         return "";
+    }
+    if (s.trial_count() < 2) {
+        return fmt::format("Welch's t-test of {} against the others ({}) needs at least two trials "
+                           "(this study has {}; run it with `--trials N`).\n",
+                           reference, metric, s.trial_count());
     }
     std::string out =
         fmt::format("Welch's t-test, {} vs each strategy ({}): t, p\n\n| vs |", reference, metric);

@@ -3,6 +3,7 @@
 // table (one sample per trial for every strategy, budget and metric), their summaries with 99%
 // intervals, Welch tests between strategies, the privacy-cost ECDF, markdown tables.
 
+#include "culture/results/stats.h"
 #include "culture/results/store.h"
 
 #include <filesystem>
@@ -24,6 +25,8 @@ struct BudgetSamples {
     std::size_t budget_index(std::int64_t budget) const; // budgets.size() if absent
     const std::vector<double>& at(const std::string& metric, std::size_t strategy,
                                   std::size_t budget) const;
+    // The number of trials behind each rate (the same for every cell of a study).
+    std::size_t trial_count() const;
 };
 
 BudgetSamples load_budget_samples(const results::Store& store);
@@ -34,8 +37,14 @@ void write_curves(const BudgetSamples& s, const std::filesystem::path& path);
 // Returns false if the store has no privacy rows.
 bool write_privacy(const results::Store& store, const std::filesystem::path& path);
 
+// A markdown cell: "mean ± 99% half-width", or the mean alone for one trial (no spread to
+// estimate: an interval of width 0 would claim certainty).
+std::string mean_cell(const results::Summary& sum);
+// The sentence under a table of mean_cell()s.
+std::string interval_caption(std::size_t trials);
+
 // A markdown table: rows = strategies, columns = the given budgets (those present), cells
-// "mean ± half-width" of `metric`.
+// "mean ± half-width" of `metric` (the mean alone when there is one trial).
 std::string budget_table(const BudgetSamples& s, const std::string& metric,
                          const std::vector<std::int64_t>& budgets);
 // Welch's t-test of `reference` against each other strategy at the given budgets.

@@ -131,8 +131,9 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
         }
         md += any ? ".\n" : " no argument reaches that share.\n";
     }
-    md += "\n## Outcome flips\n\nShare of dialogues whose winner changes from budget g - 1 to g "
-          "(mean over trials ± 99% half-width):\n\n";
+    md += "\n## Outcome flips\n\nShare of dialogues whose winner changes from budget g - 1 to "
+          "g. " +
+          interval_caption(s.trial_count()) + "\n\n";
     md += budget_table(s, "flips", {1, 2, 3, 5, 10, 20, 40});
     md += "\n";
     md += run_section(store);

@@ -61,7 +61,7 @@ std::string report_budgets(const results::Store& store, const std::filesystem::p
                                "GT, per pair of agents (the paper's right-hand curves)",
                                s.y1, s.y2)}};
     for (const auto& [metric, title] : sections) {
-        md += fmt::format("## {}\n\nMean over trials ± 99% confidence half-width.\n\n{}\n", title,
+        md += fmt::format("## {}\n\n{}\n\n{}\n", title, interval_caption(s.trial_count()),
                           budget_table(s, metric, kShown));
         if (budgets) {
             md += welch_table(s, metric, "defensive", {5, 10, 20, 40}) + "\n";

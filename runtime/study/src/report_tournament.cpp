@@ -43,10 +43,10 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
     std::vector<std::vector<std::string>> rows;
     std::string md =
         fmt::format("# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
-                    "{}. Rows: the proponent's strategy; columns: the opponent's. "
-                    "Mean over trials ± 99% half-width.\n\n",
+                    "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
                     store.info().param("culture")->value, store.info().param("budget_pro")->value,
-                    store.info().param("budget_opp")->value);
+                    store.info().param("budget_opp")->value,
+                    interval_caption(n > 0 ? samples[0][0][0].size() : 0));
     md += "![tournament](tournament.png)\n\n";
     const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
                             "Subjective local loss l_SL"};
@@ -64,7 +64,7 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
             md += "| " + strategies[p] + " |";
             for (std::size_t o = 0; o < n; ++o) {
                 const results::Summary sum = results::summarize(samples[m][p][o], 0.99);
-                md += fmt::format(" {:.4f} ± {:.4f} |", sum.mean, sum.half_width());
+                md += fmt::format(" {} |", mean_cell(sum));
                 rows.push_back({metrics[m], strategies[p], strategies[o], std::to_string(sum.n),
                                 fmt::format("{:.6g}", sum.mean), fmt::format("{:.6g}", sum.low),
                                 fmt::format("{:.6g}", sum.high)});
