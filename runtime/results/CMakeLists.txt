@@ -1,5 +1,5 @@
 # culture_results: the SQLite results store of studies (resume, merge, digest), CSV export,
-# statistics (Boost.Math) and the bridge to the plotting scripts under report/.
+# statistics (Boost.Math) and the bridge to the plotting scripts under plots/.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
@@ -15,4 +15,4 @@ target_include_directories(culture_results PUBLIC include)
 target_link_libraries(culture_results PRIVATE PkgConfig::SQLITE3 PkgConfig::XXHASH Boost::headers
   fmt::fmt culture_warnings)
 target_compile_definitions(culture_results PRIVATE
-  CULTURE_REPORT_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/report")
+  CULTURE_REPORT_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

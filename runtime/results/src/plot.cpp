@@ -63,7 +63,7 @@ void run_plots(const std::string& kind, const fs::path& data_dir, const fs::path
     const fs::path script = script_dir() / "plot.py";
     if (!fs::exists(script)) {
         throw StoreError(fmt::format("the plotting script {} is missing (set "
-                                     "CULTURE_REPORT_SCRIPTS to the repo's report/ folder)",
+                                     "CULTURE_REPORT_SCRIPTS to the repo's runtime/results/plots/ folder)",
                                      script.string()));
     }
     const std::string python = python_interpreter();

@@ -1,7 +1,7 @@
 #pragma once
-// The bridge from `culture report` to its plotting scripts: report/plot.py in the source tree
+// The bridge from `culture report` to its plotting scripts: runtime/results/plots/plot.py in the source tree
 // (or $CULTURE_REPORT_SCRIPTS) draws the figures of one study kind with matplotlib, from the CSV
-// tables the report wrote, as PNG and SVG. One Python module per kind (report/kinds/<kind>.py),
+// tables the report wrote, as PNG and SVG. One Python module per kind (plots/kinds/<kind>.py),
 // so a new study kind adds its figures in one file.
 
 #include <filesystem>

@@ -27,7 +27,7 @@ def main():
     try:
         module = importlib.import_module("kinds." + kind)
     except ModuleNotFoundError:
-        print(f"plot.py: no figures for study kind '{kind}' (add report/kinds/{kind}.py)",
+        print(f"plot.py: no figures for study kind '{kind}' (add runtime/results/plots/kinds/{kind}.py)",
               file=sys.stderr)
         return 2
     os.makedirs(out_dir, exist_ok=True)
