@@ -56,7 +56,8 @@ if(CULTURE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(fmt REQUIRED)
+find_package(fmt REQUIRED) # linked statically as culture_fmt: see cmake/archives.cmake
+include(cmake/archives.cmake)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -19,7 +19,7 @@ add_library(culture_compiler
 )
 target_include_directories(culture_compiler PUBLIC include)
 target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model
-  PRIVATE culture_syntax culture_sema culture_codegen fmt::fmt culture_warnings)
+  PRIVATE culture_syntax culture_sema culture_codegen culture_fmt culture_warnings)
 target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
 
 add_subdirectory(driver)

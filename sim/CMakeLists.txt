@@ -31,4 +31,4 @@ file(READ ${CULTURE_REPLAY_PAGE} CULTURE_REPLAY_HTML)
 configure_file(src/replay_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp @ONLY)
 target_sources(culture_sim PRIVATE src/svg.cpp src/replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp)
-target_link_libraries(culture_sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(culture_sim PRIVATE culture_fmt nlohmann_json::nlohmann_json)

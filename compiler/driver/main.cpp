@@ -11,6 +11,13 @@
 #include <string_view>
 
 int main(int argc, char** argv) {
+    // CLI11 answers --version by throwing, and the first exception of a fully static binary
+    // sorts every unwind table entry (about 10 ms, see compiler/driver/CMakeLists.txt); version
+    // probes of harnesses should cost what a query's start-up costs.
+    if (argc == 2 && std::string_view(argv[1]) == "--version") {
+        fmt::print("culture {}\n", culture::kVersion);
+        return 0;
+    }
     CLI::App app{"culture: a language, compiler and runtime for privacy-aware, rule-aware "
                  "conflict resolution between agents"};
     app.set_version_flag("--version", std::string("culture ") + culture::kVersion);

@@ -7,4 +7,4 @@ add_library(culture_export
 )
 target_include_directories(culture_export PUBLIC include)
 target_link_libraries(culture_export PUBLIC culture_model PRIVATE nlohmann_json::nlohmann_json
-  fmt::fmt culture_warnings)
+  culture_fmt culture_warnings)

@@ -23,4 +23,4 @@ add_library(culture_argu
 )
 target_include_directories(culture_argu PUBLIC include PRIVATE src)
 target_include_directories(culture_argu SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})
-target_link_libraries(culture_argu PUBLIC culture_base PRIVATE ${CADICAL_LIBRARY} fmt::fmt culture_warnings)
+target_link_libraries(culture_argu PUBLIC culture_base PRIVATE ${CADICAL_LIBRARY} culture_fmt culture_warnings)

@@ -9,4 +9,4 @@ add_library(culture_explain
 )
 target_include_directories(culture_explain PUBLIC include)
 target_link_libraries(culture_explain PUBLIC culture_model nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt culture_warnings)
+  PRIVATE culture_fmt culture_warnings)

@@ -2,6 +2,8 @@
 # (libedit). Agents come from culture_agents. Never links the compiler.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+# libedit with its own dependencies (termcap from libtinfo, libbsd, libmd), static when present.
+culture_prefer_archives(CULTURE_LIBEDIT PkgConfig::LIBEDIT edit tinfo bsd md)
 
 add_library(culture_repl
   src/command_table.cpp
@@ -20,4 +22,5 @@ add_library(culture_repl
 target_include_directories(culture_repl PUBLIC include PRIVATE src)
 target_link_libraries(culture_repl
   PUBLIC culture_model culture_agents culture_explain culture_dialogue culture_vm
-  PRIVATE culture_argu nlohmann_json::nlohmann_json fmt::fmt PkgConfig::LIBEDIT culture_warnings)
+  PRIVATE culture_argu nlohmann_json::nlohmann_json culture_fmt ${CULTURE_LIBEDIT} culture_warnings)
+target_include_directories(culture_repl SYSTEM PRIVATE ${LIBEDIT_INCLUDE_DIRS})

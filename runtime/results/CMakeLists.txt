@@ -4,6 +4,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(Boost 1.74 REQUIRED)
+culture_prefer_archives(CULTURE_SQLITE3 PkgConfig::SQLITE3 sqlite3)
+culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash)
 
 add_library(culture_results
   src/store.cpp
@@ -12,7 +14,7 @@ add_library(culture_results
   src/plot.cpp
 )
 target_include_directories(culture_results PUBLIC include)
-target_link_libraries(culture_results PRIVATE PkgConfig::SQLITE3 PkgConfig::XXHASH Boost::headers
-  fmt::fmt culture_warnings)
+target_link_libraries(culture_results PRIVATE ${CULTURE_SQLITE3} ${CULTURE_XXHASH} Boost::headers
+  culture_fmt culture_warnings)
 target_compile_definitions(culture_results PRIVATE
   CULTURE_REPORT_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

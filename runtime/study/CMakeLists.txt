@@ -16,10 +16,11 @@ add_library(culture_study
 target_include_directories(culture_study PUBLIC include PRIVATE src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash) # static: cmake/archives.cmake
 find_package(Threads REQUIRED)
 target_link_libraries(culture_study PUBLIC culture_results culture_random culture_model
-  PRIVATE culture_experiment culture_agents culture_dialogue PkgConfig::XXHASH Threads::Threads
-  fmt::fmt culture_warnings)
+  PRIVATE culture_experiment culture_agents culture_dialogue ${CULTURE_XXHASH} Threads::Threads
+  culture_fmt culture_warnings)
 target_compile_options(culture_study PRIVATE -mpopcnt)
 
 option(CULTURE_MPI "Build `culture study --mpi` when OpenMPI is found" ON)
@@ -28,6 +29,8 @@ if(CULTURE_MPI)
 endif()
 if(MPI_CXX_FOUND)
   target_link_libraries(culture_study PRIVATE MPI::MPI_CXX)
+  # Open MPI comes as shared libraries only: the driver cannot be linked fully static.
+  set_property(GLOBAL APPEND PROPERTY CULTURE_SHARED_ONLY MPI::MPI_CXX)
   target_compile_definitions(culture_study PRIVATE CULTURE_HAVE_MPI=1 OMPI_SKIP_MPICXX=1)
   set(CULTURE_HAVE_MPI ON CACHE INTERNAL "")
   message(STATUS "culture study: MPI found (${MPI_CXX_LIBRARIES})")

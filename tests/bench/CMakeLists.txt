@@ -15,9 +15,9 @@ target_link_libraries(bench_dialogue PRIVATE culture_experiment culture_agents c
 # and an ICCMA-size framework (medians; run from the repository root).
 add_executable(bench_argu bench_argu.cpp)
 target_link_libraries(bench_argu PRIVATE culture_argu culture_experiment culture_agents
-  culture_random fmt::fmt
+  culture_random culture_fmt
   culture_warnings)
 
 # bench_sim: one boat-simulator trial by phase (dialogues, physics, Frechet), one core.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE culture_sim culture_compiler fmt::fmt culture_warnings)
+target_link_libraries(bench_sim PRIVATE culture_sim culture_compiler culture_fmt culture_warnings)

@@ -5,6 +5,7 @@
 //   2. DS-PR of every argument of the 100-argument conformance frameworks (hot path);
 //   3. DS-PR on one generated ICCMA-size framework (20,000 arguments), with its witness.
 // Usage: bench_argu [conformance folder] [--quick]
+//        bench_argu --export DIR N    the instances of tests/bench/compare_iccma.py
 
 #include "culture/agents/population.h"
 #include "culture/argu/acceptance.h"
@@ -23,6 +24,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fmt/format.h>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,20 +55,19 @@ void mask_for_pair(experiment::Worker& worker, const model::Agent& pro, const mo
     dialogue::remove_failing(worker.verdicts(pro.values, opp.values), active);
 }
 
-void bench_workload(int cultures, int agent_count, int repeats) {
-    struct Instance {
-        model::Culture culture;
-        argu::Framework af;
-        std::vector<base::Bitset> masks;
-    };
+// One random culture of the workload and the ground-truth masks of its ordered pairs.
+struct Instance {
+    model::Culture culture;
+    argu::Framework af;
+    std::vector<base::Bitset> masks;
+};
+
+std::vector<Instance> workload_instances(int cultures, int agent_count) {
     std::vector<Instance> instances;
-    std::size_t nodes = 0, attacks = 0;
     for (int k = 0; k < cultures; ++k) {
         Instance inst;
         inst.culture = random::random_culture(static_cast<std::uint64_t>(1000 + k));
         inst.af = dialogue::framework_of(inst.culture);
-        nodes += inst.af.size();
-        attacks += inst.af.attack_count();
         const auto population = std::get<std::vector<model::Agent>>(
             agents::draw_population(inst.culture, static_cast<std::size_t>(agent_count), 5000,
                                     static_cast<std::uint64_t>(k)));
@@ -82,6 +83,16 @@ void bench_workload(int cultures, int agent_count, int repeats) {
             }
         }
         instances.push_back(std::move(inst));
+    }
+    return instances;
+}
+
+void bench_workload(int cultures, int agent_count, int repeats) {
+    const std::vector<Instance> instances = workload_instances(cultures, agent_count);
+    std::size_t nodes = 0, attacks = 0;
+    for (const Instance& inst : instances) {
+        nodes += inst.af.size();
+        attacks += inst.af.attack_count();
     }
     std::vector<double> rates, cpu_rates;
     std::size_t queries = 0, yes = 0, searched = 0;
@@ -188,19 +199,27 @@ argu::Framework iccma_size(std::uint32_t n, std::size_t attack_count, std::uint6
     return argu::Framework(n, attacks);
 }
 
-void bench_iccma(int repeats) {
-    const argu::Framework af = iccma_size(20000, 50000, 11);
-    // The query: the undecided argument (grounded neither accepts nor rejects it) with the most
-    // undecided ancestors, so that the exact search does the work.
+// The query on it: the last argument grounded leaves undecided, so that the exact search works.
+argu::NodeId iccma_query(const argu::Framework& af) {
     argu::Workspace probe;
     argu::grounded_labelling(af, probe);
     argu::NodeId query = 0;
-    std::size_t undecided = 0;
     for (argu::NodeId x = 0; x < af.size(); ++x) {
         if (!probe.in.test(x) && !probe.out.test(x)) {
-            ++undecided;
             query = x;
         }
+    }
+    return query;
+}
+
+void bench_iccma(int repeats) {
+    const argu::Framework af = iccma_size(20000, 50000, 11);
+    const argu::NodeId query = iccma_query(af);
+    argu::Workspace probe;
+    argu::grounded_labelling(af, probe);
+    std::size_t undecided = 0;
+    for (argu::NodeId x = 0; x < af.size(); ++x) {
+        undecided += !probe.in.test(x) && !probe.out.test(x) ? 1U : 0U;
     }
     std::vector<double> times, witness_times;
     bool accepted = false;
@@ -223,16 +242,93 @@ void bench_iccma(int repeats) {
         searched ? "exact search" : "grounded", 1e3 * median(times), 1e3 * median(witness_times));
 }
 
+// Writes `af` restricted to `active` as ICCMA i23 (active nodes renumbered 1..m in id order);
+// returns the i23 id of `query` (which must be active).
+std::uint32_t write_i23(const std::filesystem::path& file, const argu::Framework& af,
+                        const base::Bitset& active, argu::NodeId query) {
+    std::vector<std::uint32_t> id(af.size(), 0);
+    std::uint32_t m = 0;
+    for (argu::NodeId x = 0; x < af.size(); ++x) {
+        if (active.test(x)) {
+            id[x] = ++m;
+        }
+    }
+    std::string text = fmt::format("p af {}\n", m);
+    for (argu::NodeId x = 0; x < af.size(); ++x) {
+        for (argu::NodeId t : af.targets(x)) {
+            if (active.test(x) && active.test(t)) {
+                text += fmt::format("{} {}\n", id[x], id[t]);
+            }
+        }
+    }
+    std::FILE* out = std::fopen(file.c_str(), "wb");
+    const bool ok = out != nullptr && std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    if (out == nullptr || std::fclose(out) != 0 || !ok) {
+        throw std::runtime_error("cannot write " + file.string());
+    }
+    return id[query];
+}
+
+// The per-process comparison's instances (tests/bench/compare_iccma.py): `count` ground-truth
+// frameworks of the workload (pairs spread evenly over its cultures) with DS-PR of motion.H.pro,
+// and the ICCMA-size framework with its query, each answered in process. Writes DIR/*.i23 and
+// DIR/queries.tsv (file, argument, YES|NO).
+void export_instances(const std::filesystem::path& dir, std::size_t count) {
+    std::filesystem::create_directories(dir);
+    std::string tsv;
+    argu::Workspace ws;
+    const std::vector<Instance> instances = workload_instances(20, 50);
+    std::size_t total = 0;
+    for (const Instance& inst : instances) {
+        total += inst.masks.size();
+    }
+    const std::size_t step = std::max<std::size_t>(1, total / std::max<std::size_t>(1, count));
+    std::size_t k = 0, written = 0;
+    for (std::size_t c = 0; c < instances.size(); ++c) {
+        for (std::size_t p = 0; p < instances[c].masks.size(); ++p, ++k) {
+            if (k % step != 0 || written == count) {
+                continue;
+            }
+            const base::Bitset& mask = instances[c].masks[p];
+            const std::string name = fmt::format("gt-{:02}-{:04}.i23", c, p);
+            const std::uint32_t q = write_i23(dir / name, instances[c].af, mask, 0);
+            const bool yes = argu::sceptically_preferred(instances[c].af, mask, 0, ws);
+            tsv += fmt::format("{}\t{}\t{}\n", name, q, yes ? "YES" : "NO");
+            ++written;
+        }
+    }
+    const argu::Framework big = iccma_size(20000, 50000, 11);
+    const argu::NodeId query = iccma_query(big);
+    const base::Bitset all(big.size(), true);
+    const std::uint32_t q = write_i23(dir / "iccma-size.i23", big, all, query);
+    tsv += fmt::format("iccma-size.i23\t{}\t{}\n", q,
+                       argu::sceptically_preferred(big, query, ws) ? "YES" : "NO");
+    std::FILE* out = std::fopen((dir / "queries.tsv").c_str(), "wb");
+    if (out == nullptr || std::fwrite(tsv.data(), 1, tsv.size(), out) != tsv.size() ||
+        std::fclose(out) != 0) {
+        throw std::runtime_error("cannot write " + (dir / "queries.tsv").string());
+    }
+    fmt::print("wrote {} ground-truth frameworks and iccma-size.i23 to {}\n", written,
+               dir.string());
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     std::filesystem::path conformance = "tests/conformance/data";
     bool quick = false;
     for (int i = 1; i < argc; ++i) {
-        if (std::string(argv[i]) == "--quick") {
+        const std::string arg = argv[i];
+        if (arg == "--quick") {
             quick = true;
+        } else if (arg == "--export" && i + 2 < argc) {
+            export_instances(argv[i + 1], std::stoul(argv[i + 2]));
+            return 0;
+        } else if (arg.starts_with("-")) {
+            fmt::print(stderr, "usage: bench_argu [CONFORMANCE_DIR] [--quick] | --export DIR N\n");
+            return 2;
         } else {
-            conformance = argv[i];
+            conformance = arg;
         }
     }
     bench_workload(quick ? 2 : 20, quick ? 20 : 50, quick ? 1 : 5);

@@ -2,6 +2,28 @@
 
 namespace culture::argu {
 
+namespace {
+
+// The framework over ws.residual (local ids set in ws.local_id), attacks between its nodes;
+// resets ws.local_id.
+Residual compact(const Framework& af, Workspace& ws) {
+    std::vector<Attack> attacks;
+    for (std::uint32_t local = 0; local < ws.residual.size(); ++local) {
+        for (NodeId a : af.attackers(ws.residual[local])) {
+            if (ws.local_id[a] != kNoLocal) {
+                attacks.push_back({ws.local_id[a], local});
+            }
+        }
+    }
+    Residual r{Framework(static_cast<std::uint32_t>(ws.residual.size()), attacks), ws.residual, 0};
+    for (NodeId x : ws.residual) {
+        ws.local_id[x] = kNoLocal;
+    }
+    return r;
+}
+
+} // namespace
+
 Residual undecided_ancestors(const Framework& af, const Bitset& active, NodeId query,
                              Workspace& ws) {
     // Breadth-first search backwards over undecided attackers. An undecided node's attackers
@@ -17,19 +39,18 @@ Residual undecided_ancestors(const Framework& af, const Bitset& active, NodeId q
             }
         }
     }
-    std::vector<Attack> attacks;
-    for (std::uint32_t local = 0; local < ws.residual.size(); ++local) {
-        for (NodeId a : af.attackers(ws.residual[local])) {
-            if (ws.local_id[a] != kNoLocal) {
-                attacks.push_back({ws.local_id[a], local});
-            }
+    return compact(af, ws);
+}
+
+Residual undecided_part(const Framework& af, Workspace& ws) {
+    ws.residual.clear();
+    for (NodeId x = 0; x < af.size(); ++x) {
+        if (!ws.in.test(x) && !ws.out.test(x)) {
+            ws.local_id[x] = static_cast<std::uint32_t>(ws.residual.size());
+            ws.residual.push_back(x);
         }
     }
-    Residual r{Framework(static_cast<std::uint32_t>(ws.residual.size()), attacks), ws.residual, 0};
-    for (NodeId x : ws.residual) {
-        ws.local_id[x] = kNoLocal;
-    }
-    return r;
+    return compact(af, ws);
 }
 
 } // namespace culture::argu

@@ -22,4 +22,10 @@ struct Residual {
 Residual undecided_ancestors(const Framework& af, const Bitset& active, NodeId query,
                              Workspace& ws);
 
+// Every undecided node of the grounded labelling in ws (whole framework), renumbered in id
+// order; `query` is unused. An undecided node's attackers are out or undecided, so the complete
+// extensions of the framework are exactly the grounded extension plus a complete extension of
+// this part, and likewise for the preferred ones.
+Residual undecided_part(const Framework& af, Workspace& ws);
+
 } // namespace culture::argu

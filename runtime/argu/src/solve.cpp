@@ -106,9 +106,26 @@ Decision decide_sceptical_preferred(const Framework& af, NodeId query) {
         return no(std::move(start)); // the grounded extension is the only complete one
     }
     // Any preferred superset of grounded + the local extension keeps the query out
-    // (directionality), so growing on the whole framework gives the witness.
-    WholeSearch whole(af, Base::Complete);
-    return no(whole.search->grow(std::move(start)));
+    // (directionality), so growing it gives the witness. Preferred extensions are grounded plus
+    // a preferred extension of the undecided part, so the growing needs only that part (725 of
+    // 20,000 nodes on bench_argu's ICCMA-size framework, instead of the whole encoding).
+    const Bitset grounded_in = ws.in;
+    Residual part = undecided_part(af, ws);
+    InSet local_start;
+    for (NodeId x : start) {
+        if (!grounded_in.test(x)) {
+            const auto it = std::lower_bound(part.node.begin(), part.node.end(), x);
+            local_start.push_back(static_cast<NodeId>(it - part.node.begin()));
+        }
+    }
+    std::sort(local_start.begin(), local_start.end());
+    CompleteSearch search(part.af);
+    Extension witness = grounded_in.to_vector();
+    for (NodeId x : search.grow(std::move(local_start))) {
+        witness.push_back(part.node[x]);
+    }
+    std::sort(witness.begin(), witness.end());
+    return no(std::move(witness));
 }
 
 Decision decide_stable(const Framework& af, Mode mode, NodeId query) {

@@ -14,7 +14,7 @@ add_executable(compiler_tests
   test_mutations.cpp
 )
 target_link_libraries(compiler_tests PRIVATE culture_compiler culture_export culture_model
-  doctest::doctest fmt::fmt culture_warnings)
+  doctest::doctest culture_fmt culture_warnings)
 target_compile_definitions(compiler_tests PRIVATE
   CULTURE_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 add_test(NAME compiler_tests COMMAND compiler_tests)
