@@ -15,10 +15,12 @@ std::string write_af(const model::Culture& c) {
         out +=
             fmt::format("  {} -> {}\n", c.arguments[a.attacker].name, c.arguments[a.target].name);
     }
-    out += "nodes (id, name, cost, verifier):\n";
+    out += c.accounting == model::Accounting::PerArgument
+               ? "nodes (id, name, cost, verifier):\n"
+               : "nodes (id, name, cost: its features' costs, free once disclosed, verifier):\n";
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
         out += fmt::format("  {:>4} {:<28} cost {:>3}  {}\n", id + 1, c.node_name(id),
-                           c.node_cost(id), c.chunks.at(c.node_chunk(id)).label);
+                           c.charged_cost(id), c.chunks.at(c.node_chunk(id)).label);
     }
     out += "node attacks:\n";
     for (const model::Attack& a : c.node_attacks) {

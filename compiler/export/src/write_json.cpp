@@ -75,7 +75,7 @@ std::string write_json(const model::Culture& c) {
                          {"argument", c.arguments[n.argument].name},
                          {"form", n.form == model::Form::Hypothesis ? "hypothesis" : "fact"},
                          {"role", std::string(model::role_name(n.role))},
-                         {"cost", c.node_cost(id)},
+                         {"cost", c.charged_cost(id)},
                          {"sentence", c.arguments[n.argument].sentence},
                          {"verifier", c.chunks.at(c.node_chunk(id)).label},
                          {"discloses", feature_names(c, c.node_discloses(id))}});

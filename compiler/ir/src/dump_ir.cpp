@@ -134,13 +134,17 @@ std::string dump(const Culture& c) {
     }
     for (std::size_t i = 0; i < c.arguments.size(); ++i) {
         const Argument& a = c.arguments[i];
+        // Per feature, the arguments' own costs are never charged (W006): say so instead.
+        const bool per_feature = c.accounting == Accounting::PerFeature;
         if (a.motion) {
-            out += fmt::format("motion {} {} cost {} {}\n", i, a.name, a.hypothesis_cost,
-                               quoted(a.sentence));
+            out += fmt::format("motion {} {} cost {} {}\n", i, a.name,
+                               per_feature ? 0 : a.hypothesis_cost, quoted(a.sentence));
             continue;
         }
-        out += fmt::format("argument {} {} cost {}/{} {}\n", i, a.name, a.hypothesis_cost,
-                           a.fact_cost, quoted(a.sentence));
+        out += fmt::format("argument {} {} cost {} {}\n", i, a.name,
+                           per_feature ? std::string("per_feature")
+                                       : fmt::format("{}/{}", a.hypothesis_cost, a.fact_cost),
+                           quoted(a.sentence));
         out += "  hypothesis: " + dump_expr(c, a.hypothesis) + "\n";
         out += "  fact: " + dump_expr(c, a.fact) + "\n";
     }

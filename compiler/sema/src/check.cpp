@@ -31,6 +31,7 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
         return std::nullopt;
     }
     if (options.warnings) {
+        warn_accounting(main, checker.out, diags);
         run_warnings(
             checker.out,
             [&](ir::ArgumentId a, ir::ArgumentId t) { return checker.attack_site(main, a, t); },

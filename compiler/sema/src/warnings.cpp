@@ -268,6 +268,44 @@ void warn_never_holds(const ir::Culture& c, diagnostics::Diagnostics& diags) {
 
 } // namespace
 
+void warn_accounting(const syntax::Module& main, const ir::Culture& culture,
+                     diagnostics::Diagnostics& diags) {
+    if (culture.accounting != ir::Accounting::PerFeature || !main.accounting) {
+        return;
+    }
+    std::vector<const syntax::ArgumentDecl*> priced;
+    for (const syntax::ArgumentDecl& a : main.arguments) {
+        if (a.cost.present) {
+            priced.push_back(&a);
+        }
+    }
+    const diagnostics::SourceRange accounting = main.accounting->range;
+    if (!priced.empty()) {
+        diags.report(Code::W006, priced[0]->cost.range,
+                     fmt::format("the `cost` of `{}`{} is ignored: under `accounting "
+                                 "per_feature` an utterance costs the features it newly "
+                                 "discloses (each feature's `cost`), not its argument's",
+                                 priced[0]->name.text,
+                                 priced.size() > 1
+                                     ? fmt::format(" (and of {} more argument{})",
+                                                   priced.size() - 1, priced.size() > 2 ? "s" : "")
+                                     : ""));
+        for (std::size_t i = 1; i < priced.size() && i <= 10; ++i) {
+            diags.note(fmt::format("`{}`'s cost is ignored too", priced[i]->name.text),
+                       priced[i]->cost.range);
+        }
+        diags.note("per-feature accounting is chosen here", accounting);
+    }
+    const bool any_cost = std::any_of(culture.features.begin(), culture.features.end(),
+                                      [](const ir::Feature& f) { return f.cost > 0; });
+    if (!any_cost) {
+        diags.report(Code::W006, accounting,
+                     "under `accounting per_feature` every utterance costs the features it newly "
+                     "discloses, but no feature has a `cost`: every utterance is free and no "
+                     "budget ever binds");
+    }
+}
+
 void run_warnings(const ir::Culture& culture, const AttackSite& attack_site,
                   diagnostics::Diagnostics& diags) {
     warn_cycles(culture, forward(culture), attack_site, diags);

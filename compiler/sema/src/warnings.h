@@ -5,6 +5,7 @@
 
 #include "culture/diagnostics/diagnostic.h"
 #include "culture/ir/culture_ir.h"
+#include "culture/syntax/ast.h"
 
 #include <functional>
 
@@ -13,6 +14,12 @@ namespace culture::sema {
 // Where the author wrote that `attacker` attacks `target` (the target in its clause).
 using AttackSite =
     std::function<diagnostics::SourceRange(ir::ArgumentId attacker, ir::ArgumentId target)>;
+
+// W006: under `accounting per_feature` the arguments' `cost` clauses are ignored (an utterance
+// costs the features it newly discloses), and a culture whose features all cost 0 makes every
+// utterance free. Reads the AST for the clauses' places.
+void warn_accounting(const syntax::Module& main, const ir::Culture& culture,
+                     diagnostics::Diagnostics& diags);
 
 void run_warnings(const ir::Culture& culture, const AttackSite& attack_site,
                   diagnostics::Diagnostics& diags);

@@ -1,6 +1,8 @@
 #include "culture/model/culture.h"
 
+#include <algorithm>
 #include <fmt/format.h>
+#include <limits>
 
 namespace culture::model {
 
@@ -21,6 +23,20 @@ std::int32_t Culture::node_cost(NodeId id) const {
     const Node& n = nodes.at(id);
     const Argument& a = arguments.at(n.argument);
     return n.form == Form::Hypothesis ? a.hypothesis_cost : a.fact_cost;
+}
+
+std::int32_t Culture::features_cost(const std::vector<FeatureId>& disclosed) const {
+    std::int64_t total = 0;
+    for (FeatureId f : disclosed) {
+        total += features.at(f).cost;
+    }
+    return static_cast<std::int32_t>(
+        std::min<std::int64_t>(total, std::numeric_limits<std::int32_t>::max()));
+}
+
+std::int32_t Culture::charged_cost(NodeId id) const {
+    return accounting == Accounting::PerArgument ? node_cost(id)
+                                                 : features_cost(node_discloses(id));
 }
 
 ChunkId Culture::node_chunk(NodeId id) const {

@@ -71,8 +71,15 @@ void run_arguments(SessionState& s, const Words& words, std::ostream& out) {
                 targets += c.arguments.at(attack.target).name;
             }
         }
+        // Per feature, what the hypothesis and the fact cost a speaker that has disclosed none
+        // of their features yet (the argument's own `cost` is not charged).
+        const bool per_feature = c.accounting == model::Accounting::PerFeature;
         const std::string cost =
-            a.motion ? "motion" : fmt::format("cost {}/{}", a.hypothesis_cost, a.fact_cost);
+            a.motion ? "motion"
+                     : fmt::format("cost {}/{}",
+                                   per_feature ? c.features_cost(a.hypothesis_discloses)
+                                               : a.hypothesis_cost,
+                                   per_feature ? c.features_cost(a.fact_discloses) : a.fact_cost);
         out << fmt::format("  {:<14} {:<10} \"{}\"", a.name, cost, a.sentence);
         if (!targets.empty()) {
             out << "  attacks " << targets;
@@ -84,12 +91,15 @@ void run_arguments(SessionState& s, const Words& words, std::ostream& out) {
 void run_expansion(SessionState& s, const Words& words, std::ostream& out) {
     expect_words(words, 0, 0, "expansion");
     const model::Culture& c = s.culture;
-    out << fmt::format(
-        "{} nodes, {} attacks (cost: per-argument tau; discloses: speaker features)\n",
-        c.nodes.size(), c.node_attacks.size());
+    out << fmt::format("{} nodes, {} attacks (cost: {}; discloses: speaker features)\n",
+                       c.nodes.size(), c.node_attacks.size(),
+                       c.accounting == model::Accounting::PerArgument
+                           ? "per-argument tau"
+                           : "its features' costs, free once disclosed");
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
         out << fmt::format("  #{:<3} {:<22} cost {:<3} discloses {:<16} attacks {}\n", id,
-                           c.node_name(id), c.node_cost(id), feature_list(c, c.node_discloses(id)),
+                           c.node_name(id), c.charged_cost(id),
+                           feature_list(c, c.node_discloses(id)),
                            node_list(c, s.framework.targets(id)));
     }
 }
@@ -105,7 +115,7 @@ void run_attackers(SessionState& s, const Words& words, std::ostream& out) {
     out << fmt::format("{} is attacked by {} node{}:\n", s.culture.node_name(target),
                        attackers.size(), attackers.size() == 1 ? "" : "s");
     for (argu::NodeId a : attackers) {
-        out << fmt::format("  {:<22} cost {}", s.culture.node_name(a), s.culture.node_cost(a));
+        out << fmt::format("  {:<22} cost {}", s.culture.node_name(a), s.culture.charged_cost(a));
         if (s.game && !s.game->dialogue->ended()) {
             const dialogue::Dialogue& d = *s.game->dialogue;
             if (auto why = d.why_not(a)) {

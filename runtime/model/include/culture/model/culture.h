@@ -163,6 +163,13 @@ struct Culture {
     std::string node_name(NodeId id) const;
     // The privacy cost of a node under per-argument accounting.
     std::int32_t node_cost(NodeId id) const;
+    // What uttering a node costs under the culture's accounting, charged to a speaker that has
+    // disclosed none of its features yet: tau per argument; per feature, the sum of the costs
+    // of the features it discloses (features disclosed before are free, so later it may cost
+    // less). What dumps and the REPL show.
+    std::int32_t charged_cost(NodeId id) const;
+    // The sum of the costs of some features (per-feature accounting).
+    std::int32_t features_cost(const std::vector<FeatureId>& disclosed) const;
     // The verifier chunk of a node.
     ChunkId node_chunk(NodeId id) const;
     // The speaker features disclosed by uttering a node.
