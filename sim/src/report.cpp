@@ -1,5 +1,6 @@
-// `culture report` for the boat study: tables under data/, figures by runtime/results/plots/kinds/sim.py,
-// summary.md with means, 99% confidence intervals and Welch's t-tests.
+// `culture report` for the boat study: tables under data/, figures by
+// runtime/results/plots/kinds/sim.py, summary.md with means, 99% confidence intervals and Welch's
+// t-tests.
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"

@@ -58,9 +58,10 @@ wait "$pid" || fail "the last --resume failed"
 got=$("$culture" export-results "$work/killed" --digest)
 [ "$got" = "$want" ] || fail "resumed store $got differs from the uninterrupted $want"
 
-# Resuming a finished study runs nothing and changes nothing.
+# Resuming a finished study runs nothing and changes nothing, whatever the path of the culture.
 # shellcheck disable=SC2086
-"$culture" sim "$boat" $args --resume --out "$work/killed" > "$work/again.txt"
+"$culture" sim "$2/examples/../examples/boat.culture" $args --resume --out "$work/killed" \
+  > "$work/again.txt"
 grep -q "^0 units run (22 already done)" "$work/again.txt" || fail "resume of a finished study"
 [ "$("$culture" export-results "$work/killed" --digest)" = "$want" ] || fail "digest after resume"
 
