@@ -12,5 +12,6 @@ add_library(culture_sema
   src/stdlib_hint.cpp
 )
 target_include_directories(culture_sema PUBLIC include PRIVATE src)
-target_link_libraries(culture_sema PUBLIC culture_ir culture_syntax PRIVATE culture_fmt
-  culture_warnings)
+# culture_model for culture/model/arith.h: the integer meaning of the verifier operations.
+target_link_libraries(culture_sema PUBLIC culture_ir culture_syntax PRIVATE culture_model
+  culture_fmt culture_warnings)

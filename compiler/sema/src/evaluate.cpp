@@ -1,5 +1,8 @@
 #include "evaluate.h"
 
+#include "culture/model/arith.h"
+#include "culture/sema/evaluate.h"
+
 #include <algorithm>
 #include <limits>
 #include <optional>
@@ -181,15 +184,18 @@ class IntervalEvaluator {
     std::unordered_map<ExprId, Interval> memo_;
 };
 
-// Concrete evaluation with every value known; nullopt when the result is unknown (a division
-// by zero), which the caller treats as "may hold".
-class ConcreteEvaluator {
+// The verifier semantics over the IR tree (culture/sema/evaluate.h). Every operand is
+// evaluated, as the straight-line bytecode does; an unknown operand of AND, OR or SELECT may
+// still give a known result.
+class Evaluator {
   public:
-    ConcreteEvaluator(const ir::Culture& c, const std::vector<std::int32_t>& self,
-                      const std::vector<std::int32_t>& other)
-        : c_(c), self_(self), other_(other) {}
+    Evaluator(const ir::Culture& c, std::span<const std::int32_t> self,
+              std::span<const std::int32_t> other, std::span<const std::uint8_t> other_known)
+        : c_(c), self_(self), other_(other), known_(other_known) {}
 
-    std::optional<std::int64_t> eval(ExprId id) {
+    std::optional<std::int64_t> eval(ExprId id) const {
+        namespace arith = model::arith;
+        using V = std::optional<std::int64_t>;
         const ir::Expr& e = c_.exprs[id];
         auto operand = [&](int i) { return eval(e.operands[static_cast<std::size_t>(i)]); };
         switch (e.op) {
@@ -198,77 +204,80 @@ class ConcreteEvaluator {
         case Op::LoadSelf:
             return self_[e.feature];
         case Op::LoadOther:
-            return other_[e.feature];
+            return known_.empty() || known_[e.feature] != 0 ? V(other_[e.feature]) : V();
         default:
             break;
         }
-        const auto a = operand(0);
-        if (!a) {
-            return std::nullopt;
-        }
+        const V a = operand(0);
+        auto is_true = [](const V& v) { return v && *v != 0; };
+        auto is_false = [](const V& v) { return v && *v == 0; };
         switch (e.op) {
         case Op::Neg:
-            return -*a;
-        case Op::Not:
-            return *a == 0 ? 1 : 0;
+            return a ? V(arith::neg(*a)) : V();
         case Op::Abs:
-            return *a < 0 ? -*a : *a;
+            return a ? V(arith::abs(*a)) : V();
+        case Op::Not:
+            return a ? V(*a == 0 ? 1 : 0) : V();
         case Op::Select: {
-            return *a != 0 ? operand(1) : operand(2);
+            const V then = operand(1), otherwise = operand(2);
+            if (is_true(a)) {
+                return then;
+            }
+            if (is_false(a)) {
+                return otherwise;
+            }
+            return then && otherwise && *then == *otherwise ? then : V();
         }
         default:
             break;
         }
-        const auto b = operand(1);
-        if (!b) {
-            return std::nullopt;
+        const V b = operand(1);
+        if (e.op == Op::And) {
+            return is_false(a) || is_false(b) ? V(0) : a && b ? V(1) : V();
         }
-        if (*a > kBig || *a < -kBig || *b > kBig || *b < -kBig) {
-            return std::nullopt; // leave overflow questions alone
+        if (e.op == Op::Or) {
+            return is_true(a) || is_true(b) ? V(1) : a && b ? V(0) : V();
         }
+        if (!a || !b) {
+            return V();
+        }
+        const std::int64_t x = *a, y = *b;
         switch (e.op) {
         case Op::Add:
-            return *a + *b;
+            return arith::add(x, y);
         case Op::Sub:
-            return *a - *b;
+            return arith::sub(x, y);
         case Op::Mul:
-            if (*a > kInt32Span || *a < -kInt32Span || *b > kInt32Span || *b < -kInt32Span) {
-                return std::nullopt;
-            }
-            return *a * *b;
+            return arith::mul(x, y);
         case Op::Div:
-            return *b == 0 ? std::nullopt : std::optional<std::int64_t>(*a / *b);
+            return y == 0 ? V() : V(arith::div(x, y));
         case Op::Mod:
-            return *b == 0 ? std::nullopt : std::optional<std::int64_t>(*a % *b);
+            return y == 0 ? V() : V(arith::mod(x, y));
         case Op::Min:
-            return std::min(*a, *b);
+            return std::min(x, y);
         case Op::Max:
-            return std::max(*a, *b);
+            return std::max(x, y);
         case Op::Eq:
-            return *a == *b ? 1 : 0;
+            return x == y ? 1 : 0;
         case Op::Ne:
-            return *a != *b ? 1 : 0;
+            return x != y ? 1 : 0;
         case Op::Lt:
-            return *a < *b ? 1 : 0;
+            return x < y ? 1 : 0;
         case Op::Le:
-            return *a <= *b ? 1 : 0;
+            return x <= y ? 1 : 0;
         case Op::Gt:
-            return *a > *b ? 1 : 0;
+            return x > y ? 1 : 0;
         case Op::Ge:
-            return *a >= *b ? 1 : 0;
-        case Op::And:
-            return (*a != 0 && *b != 0) ? 1 : 0;
-        case Op::Or:
-            return (*a != 0 || *b != 0) ? 1 : 0;
+            return x >= y ? 1 : 0;
         default:
-            return std::nullopt;
+            return V();
         }
     }
 
   private:
     const ir::Culture& c_;
-    const std::vector<std::int32_t>& self_;
-    const std::vector<std::int32_t>& other_;
+    std::span<const std::int32_t> self_, other_;
+    std::span<const std::uint8_t> known_;
 };
 
 constexpr std::uint64_t kMaxCombinations = 4096;
@@ -293,6 +302,13 @@ void collect(const ir::Culture& c, ExprId id, std::vector<std::pair<bool, ir::Fe
 }
 
 } // namespace
+
+std::optional<std::int64_t> evaluate(const ir::Culture& culture, ExprId expr,
+                                     std::span<const std::int32_t> self,
+                                     std::span<const std::int32_t> other,
+                                     std::span<const std::uint8_t> other_known) {
+    return Evaluator(culture, self, other, other_known).eval(expr);
+}
 
 bool never_holds(const ir::Culture& culture, ExprId expr) {
     if (expr == ir::kNoExpr) {
@@ -322,7 +338,7 @@ bool never_holds(const ir::Culture& culture, ExprId expr) {
         (is_other ? other : self)[f] = culture.features[f].min;
     }
     for (std::uint64_t n = 0; n < combinations; ++n) {
-        const auto result = ConcreteEvaluator(culture, self, other).eval(expr);
+        const auto result = Evaluator(culture, self, other, {}).eval(expr);
         if (!result || *result != 0) {
             return false;
         }

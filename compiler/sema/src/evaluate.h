@@ -1,8 +1,9 @@
 #pragma once
 // Deciding, soundly, that a verifier can never hold: first by interval reasoning over the
 // feature domains, then, when the domains read are small, by evaluating every combination.
-// "Never" is only claimed when it is certain; anything unclear (division by zero, overflow,
-// large domains) counts as "may hold".
+// "Never" is only claimed when it is certain; anything unclear (division by zero, large
+// domains) counts as "may hold". The combinations are evaluated by sema::evaluate (the VM's
+// semantics, culture/sema/evaluate.h); the intervals are a sound over-approximation of it.
 
 #include "culture/ir/culture_ir.h"
 

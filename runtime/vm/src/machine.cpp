@@ -1,42 +1,30 @@
-// The interpreter loops. Straight-line code, one switch per instruction, stack in caller memory.
-// Arithmetic wraps on int64 overflow so that a verifier never traps; DIV and MOD by zero are
-// unknown, as opcodes.def says.
+// The interpreter: one loop, run over two value domains. opcodes.def drives the dispatch (one
+// case per OPCODE, generated below), and each opcode's meaning is written once, in step<>(),
+// over whatever domain the loop runs:
+//   FullInformation  a slot is a known int64 (vm::holds, the fast path of the experiments);
+//   PartialKnowledge a slot is a known int64 or unknown (vm::evaluate, the dialogue engine).
+// Unknowns: arithmetic and comparisons are strict (unknown in, unknown out); AND, OR, NOT and
+// SELECT follow Kleene's three-valued logic; DIV and MOD by zero are unknown. Under full
+// information the only unknown is a division by zero: the domain then marks the run undefined
+// and holds() reruns the chunk on PartialKnowledge, so both entry points always agree.
+// The integer meaning of each operation (wrapping, division) is culture/model/arith.h, which
+// the compiler's evaluator shares.
 
 #include "culture/vm/machine.h"
 
+#include "culture/model/arith.h"
 #include "culture/model/opcodes.h"
 
 #include <algorithm>
-#include <limits>
+#include <cassert>
+#include <vector>
 
 namespace culture::vm {
 
 namespace {
 
 using model::Opcode;
-
-inline std::int64_t wrap_add(std::int64_t a, std::int64_t b) {
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) + static_cast<std::uint64_t>(b));
-}
-inline std::int64_t wrap_sub(std::int64_t a, std::int64_t b) {
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) - static_cast<std::uint64_t>(b));
-}
-inline std::int64_t wrap_mul(std::int64_t a, std::int64_t b) {
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) * static_cast<std::uint64_t>(b));
-}
-inline std::int64_t wrap_neg(std::int64_t a) {
-    return static_cast<std::int64_t>(std::uint64_t{0} - static_cast<std::uint64_t>(a));
-}
-inline std::int64_t wrap_abs(std::int64_t a) {
-    return a < 0 ? wrap_neg(a) : a;
-}
-// INT64_MIN / -1 overflows; wrapping gives INT64_MIN (and remainder 0).
-inline std::int64_t safe_div(std::int64_t a, std::int64_t b) {
-    return (b == -1) ? wrap_neg(a) : a / b;
-}
-inline std::int64_t safe_mod(std::int64_t a, std::int64_t b) {
-    return (b == -1) ? 0 : a % b;
-}
+namespace arith = model::arith;
 
 inline std::uint16_t operand16(const std::uint8_t* pc) {
     return static_cast<std::uint16_t>(pc[0] | (pc[1] << 8));
@@ -48,259 +36,178 @@ inline std::int32_t operand32(const std::uint8_t* pc) {
     return static_cast<std::int32_t>(v);
 }
 
-inline Slot known(std::int64_t v) {
-    return Slot{v, true};
+// Everything known: a slot is the value itself. unknown() can only come from a division by zero.
+struct FullInformation {
+    using Value = std::int64_t;
+    std::span<const model::Value> other;
+    bool undefined = false;
+
+    static Value of(std::int64_t v) { return v; }
+    static constexpr bool known(Value) { return true; }
+    static std::int64_t value(Value v) { return v; }
+    Value unknown() {
+        undefined = true;
+        return 0;
+    }
+    Value load_other(std::uint16_t f) const { return other[f]; }
+};
+
+// What the speaker knows of the adversary: undisclosed features are unknown.
+struct PartialKnowledge {
+    using Value = Slot;
+    OtherView other;
+
+    static Value of(std::int64_t v) { return Slot{v, true}; }
+    static bool known(Value v) { return v.known; }
+    static std::int64_t value(Value v) { return v.value; }
+    static Value unknown() { return Slot{0, false}; }
+    Value load_other(std::uint16_t f) const {
+        return (other.known.empty() || other.known[f] != 0) ? of(other.values[f]) : unknown();
+    }
+};
+
+template <class D> bool known_true(typename D::Value v) {
+    return D::known(v) && D::value(v) != 0;
 }
-inline Slot unknown() {
-    return Slot{0, false};
+template <class D> bool known_false(typename D::Value v) {
+    return D::known(v) && D::value(v) == 0;
 }
-inline bool known_true(Slot s) {
-    return s.known && s.value != 0;
+
+// The meaning of one opcode. `sp` points one past the top of the stack; operands follow `pc`.
+template <Opcode op, class D>
+inline void step(D& d, typename D::Value*& sp, const std::uint8_t* pc,
+                 std::span<const model::Value> self) {
+    using V = typename D::Value;
+    auto strict1 = [&](auto f) {
+        V& a = sp[-1];
+        a = D::known(a) ? D::of(f(D::value(a))) : d.unknown();
+    };
+    auto strict2 = [&](auto f) {
+        const V b = *--sp;
+        V& a = sp[-1];
+        a = D::known(a) && D::known(b) ? D::of(f(D::value(a), D::value(b))) : d.unknown();
+    };
+    auto division = [&](auto f) {
+        const V b = *--sp;
+        V& a = sp[-1];
+        a = D::known(a) && D::known(b) && D::value(b) != 0 ? D::of(f(D::value(a), D::value(b)))
+                                                           : d.unknown();
+    };
+    if constexpr (op == Opcode::PUSH_CONST) {
+        *sp++ = D::of(operand32(pc));
+    } else if constexpr (op == Opcode::LOAD_SELF) {
+        *sp++ = D::of(self[operand16(pc)]);
+    } else if constexpr (op == Opcode::LOAD_OTHER) {
+        *sp++ = d.load_other(operand16(pc));
+    } else if constexpr (op == Opcode::ADD) {
+        strict2(arith::add);
+    } else if constexpr (op == Opcode::SUB) {
+        strict2(arith::sub);
+    } else if constexpr (op == Opcode::MUL) {
+        strict2(arith::mul);
+    } else if constexpr (op == Opcode::DIV) {
+        division(arith::div);
+    } else if constexpr (op == Opcode::MOD) {
+        division(arith::mod);
+    } else if constexpr (op == Opcode::NEG) {
+        strict1(arith::neg);
+    } else if constexpr (op == Opcode::ABS) {
+        strict1(arith::abs);
+    } else if constexpr (op == Opcode::MIN) {
+        strict2([](std::int64_t x, std::int64_t y) { return std::min(x, y); });
+    } else if constexpr (op == Opcode::MAX) {
+        strict2([](std::int64_t x, std::int64_t y) { return std::max(x, y); });
+    } else if constexpr (op == Opcode::EQ) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x == y; });
+    } else if constexpr (op == Opcode::NE) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x != y; });
+    } else if constexpr (op == Opcode::LT) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x < y; });
+    } else if constexpr (op == Opcode::LE) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x <= y; });
+    } else if constexpr (op == Opcode::GT) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x > y; });
+    } else if constexpr (op == Opcode::GE) {
+        strict2([](std::int64_t x, std::int64_t y) -> std::int64_t { return x >= y; });
+    } else if constexpr (op == Opcode::NOT) {
+        strict1([](std::int64_t x) -> std::int64_t { return x == 0; });
+    } else if constexpr (op == Opcode::AND) {
+        const V b = *--sp;
+        V& a = sp[-1];
+        a = known_false<D>(a) || known_false<D>(b) ? D::of(0)
+            : D::known(a) && D::known(b)           ? D::of(1)
+                                                   : d.unknown();
+    } else if constexpr (op == Opcode::OR) {
+        const V b = *--sp;
+        V& a = sp[-1];
+        a = known_true<D>(a) || known_true<D>(b) ? D::of(1)
+            : D::known(a) && D::known(b)         ? D::of(0)
+                                                 : d.unknown();
+    } else if constexpr (op == Opcode::SELECT) {
+        // An unknown condition still gives the branches' value when both are the same.
+        const V otherwise = *--sp;
+        const V then = *--sp;
+        V& cond = sp[-1];
+        cond = known_true<D>(cond)    ? then
+               : known_false<D>(cond) ? otherwise
+               : D::known(then) && D::known(otherwise) && D::value(then) == D::value(otherwise)
+                   ? then
+                   : d.unknown();
+    } else {
+        static_assert(op != op, "an opcode of opcodes.def has no meaning in step<>()");
+    }
 }
-inline bool known_false(Slot s) {
-    return s.known && s.value == 0;
+
+// The loop. Chunks are straight-line and validated (model::validate_chunk), so it ends at
+// RETURN; RETURN's own meaning is the caller's (the result of the top slot).
+template <class D>
+typename D::Value run(const model::Culture& culture, model::ChunkId chunk,
+                      std::span<const model::Value> self, D& d, typename D::Value* stack) {
+    const std::uint8_t* pc = culture.code.data() + culture.chunks[chunk].offset;
+    typename D::Value* sp = stack;
+    for (;;) {
+        switch (static_cast<Opcode>(*pc++)) {
+#define OPCODE(name, operand_bytes, stack_effect)                                                  \
+    case Opcode::name:                                                                             \
+        if constexpr (Opcode::name == Opcode::RETURN) {                                            \
+            return sp[-1];                                                                         \
+        } else {                                                                                   \
+            [[maybe_unused]] const auto* before = sp;                                              \
+            step<Opcode::name>(d, sp, pc, self);                                                   \
+            assert(sp - before == (stack_effect));                                                 \
+            pc += (operand_bytes);                                                                 \
+        }                                                                                          \
+        break;
+#include "culture/model/opcodes.def"
+#undef OPCODE
+        default:
+            return d.unknown(); // unreachable for validated chunks
+        }
+    }
 }
 
 } // namespace
 
 Truth evaluate(const model::Culture& culture, model::ChunkId chunk,
                std::span<const model::Value> self, OtherView other, std::span<Slot> stack) {
-    const model::Chunk& k = culture.chunks[chunk];
-    const std::uint8_t* pc = culture.code.data() + k.offset;
-    Slot* sp = stack.data(); // points one past the top
-    const bool everything_known = other.known.empty();
-    for (;;) {
-        auto op = static_cast<Opcode>(*pc++);
-        switch (op) {
-        case Opcode::PUSH_CONST:
-            *sp++ = known(operand32(pc));
-            pc += 4;
-            break;
-        case Opcode::LOAD_SELF:
-            *sp++ = known(self[operand16(pc)]);
-            pc += 2;
-            break;
-        case Opcode::LOAD_OTHER: {
-            std::uint16_t f = operand16(pc);
-            pc += 2;
-            *sp++ = (everything_known || other.known[f] != 0) ? known(other.values[f]) : unknown();
-            break;
-        }
-        case Opcode::NEG:
-        case Opcode::ABS:
-        case Opcode::NOT: {
-            Slot& a = sp[-1];
-            if (a.known) {
-                a.value = op == Opcode::NEG   ? wrap_neg(a.value)
-                          : op == Opcode::ABS ? wrap_abs(a.value)
-                                              : (a.value == 0 ? 1 : 0);
-            }
-            break;
-        }
-        case Opcode::AND:
-        case Opcode::OR: {
-            Slot b = *--sp;
-            Slot& a = sp[-1];
-            if (op == Opcode::AND) {
-                a = (known_false(a) || known_false(b)) ? known(0)
-                    : (a.known && b.known)             ? known(1)
-                                                       : unknown();
-            } else {
-                a = (known_true(a) || known_true(b)) ? known(1)
-                    : (a.known && b.known)           ? known(0)
-                                                     : unknown();
-            }
-            break;
-        }
-        case Opcode::SELECT: {
-            Slot otherwise = *--sp;
-            Slot then = *--sp;
-            Slot& cond = sp[-1];
-            if (known_true(cond)) {
-                cond = then;
-            } else if (known_false(cond)) {
-                cond = otherwise;
-            } else {
-                cond = (then.known && otherwise.known && then.value == otherwise.value) ? then
-                                                                                        : unknown();
-            }
-            break;
-        }
-        case Opcode::RETURN: {
-            Slot result = sp[-1];
-            if (!result.known) {
-                return Truth::Unknown;
-            }
-            return result.value != 0 ? Truth::True : Truth::False;
-        }
-        default: {
-            // Binary arithmetic and comparisons: unknown in, unknown out.
-            Slot b = *--sp;
-            Slot& a = sp[-1];
-            if (!a.known || !b.known) {
-                a = unknown();
-                break;
-            }
-            std::int64_t x = a.value;
-            std::int64_t y = b.value;
-            switch (op) {
-            case Opcode::ADD:
-                a.value = wrap_add(x, y);
-                break;
-            case Opcode::SUB:
-                a.value = wrap_sub(x, y);
-                break;
-            case Opcode::MUL:
-                a.value = wrap_mul(x, y);
-                break;
-            case Opcode::DIV:
-                a = y == 0 ? unknown() : known(safe_div(x, y));
-                break;
-            case Opcode::MOD:
-                a = y == 0 ? unknown() : known(safe_mod(x, y));
-                break;
-            case Opcode::MIN:
-                a.value = std::min(x, y);
-                break;
-            case Opcode::MAX:
-                a.value = std::max(x, y);
-                break;
-            case Opcode::EQ:
-                a.value = x == y;
-                break;
-            case Opcode::NE:
-                a.value = x != y;
-                break;
-            case Opcode::LT:
-                a.value = x < y;
-                break;
-            case Opcode::LE:
-                a.value = x <= y;
-                break;
-            case Opcode::GT:
-                a.value = x > y;
-                break;
-            case Opcode::GE:
-                a.value = x >= y;
-                break;
-            default:
-                a = unknown();
-                break; // unreachable for validated chunks
-            }
-            break;
-        }
-        }
-    }
+    PartialKnowledge d{other};
+    const Slot result = run(culture, chunk, self, d, stack.data());
+    return !result.known ? Truth::Unknown : result.value != 0 ? Truth::True : Truth::False;
 }
 
-// The two-valued machine. With everything known, the only source of unknown is DIV/MOD by zero;
-// when that happens the chunk is rerun on the three-valued machine, so both always agree.
 bool holds(const model::Culture& culture, model::ChunkId chunk, std::span<const model::Value> self,
            std::span<const model::Value> other, std::span<std::int64_t> stack) {
-    const model::Chunk& k = culture.chunks[chunk];
-    const std::uint8_t* pc = culture.code.data() + k.offset;
-    std::int64_t* sp = stack.data();
-    for (;;) {
-        auto op = static_cast<Opcode>(*pc++);
-        switch (op) {
-        case Opcode::PUSH_CONST:
-            *sp++ = operand32(pc);
-            pc += 4;
-            break;
-        case Opcode::LOAD_SELF:
-            *sp++ = self[operand16(pc)];
-            pc += 2;
-            break;
-        case Opcode::LOAD_OTHER:
-            *sp++ = other[operand16(pc)];
-            pc += 2;
-            break;
-        case Opcode::NEG:
-            sp[-1] = wrap_neg(sp[-1]);
-            break;
-        case Opcode::ABS:
-            sp[-1] = wrap_abs(sp[-1]);
-            break;
-        case Opcode::NOT:
-            sp[-1] = sp[-1] == 0;
-            break;
-        case Opcode::SELECT: {
-            std::int64_t otherwise = *--sp;
-            std::int64_t then = *--sp;
-            sp[-1] = sp[-1] != 0 ? then : otherwise;
-            break;
-        }
-        case Opcode::RETURN:
-            return sp[-1] != 0;
-        case Opcode::DIV:
-        case Opcode::MOD: {
-            // Division by zero is unknown (three-valued); rerun this chunk on the general machine.
-            if (sp[-1] == 0) {
-                Slot slots[64];
-                std::vector<Slot> heap;
-                std::span<Slot> view(slots);
-                if (k.max_stack > 64) {
-                    heap.resize(k.max_stack);
-                    view = heap;
-                }
-                return evaluate(culture, chunk, self, OtherView{other, {}}, view) == Truth::True;
-            }
-            std::int64_t y = *--sp;
-            std::int64_t x = sp[-1];
-            sp[-1] = op == Opcode::DIV ? safe_div(x, y) : safe_mod(x, y);
-            break;
-        }
-        default: {
-            std::int64_t y = *--sp;
-            std::int64_t x = sp[-1];
-            switch (op) {
-            case Opcode::ADD:
-                sp[-1] = wrap_add(x, y);
-                break;
-            case Opcode::SUB:
-                sp[-1] = wrap_sub(x, y);
-                break;
-            case Opcode::MUL:
-                sp[-1] = wrap_mul(x, y);
-                break;
-            case Opcode::MIN:
-                sp[-1] = std::min(x, y);
-                break;
-            case Opcode::MAX:
-                sp[-1] = std::max(x, y);
-                break;
-            case Opcode::EQ:
-                sp[-1] = x == y;
-                break;
-            case Opcode::NE:
-                sp[-1] = x != y;
-                break;
-            case Opcode::LT:
-                sp[-1] = x < y;
-                break;
-            case Opcode::LE:
-                sp[-1] = x <= y;
-                break;
-            case Opcode::GT:
-                sp[-1] = x > y;
-                break;
-            case Opcode::GE:
-                sp[-1] = x >= y;
-                break;
-            case Opcode::AND:
-                sp[-1] = (x != 0) && (y != 0);
-                break;
-            case Opcode::OR:
-                sp[-1] = (x != 0) || (y != 0);
-                break;
-            default:
-                sp[-1] = 0;
-                break; // unreachable for validated chunks
-            }
-            break;
-        }
-        }
+    FullInformation d{other};
+    const std::int64_t result = run(culture, chunk, self, d, stack.data());
+    if (!d.undefined) {
+        return result != 0;
     }
+    // A division by zero: unknown, which Kleene logic may still decide; ask the general domain.
+    const std::uint32_t depth = culture.chunks[chunk].max_stack;
+    Slot slots[64];
+    std::vector<Slot> heap(depth > 64 ? depth : 0);
+    const std::span<Slot> view = depth > 64 ? std::span<Slot>(heap) : std::span<Slot>(slots);
+    return evaluate(culture, chunk, self, OtherView{other, {}}, view) == Truth::True;
 }
 
 std::uint32_t max_stack(const model::Culture& culture) {

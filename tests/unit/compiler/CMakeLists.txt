@@ -12,9 +12,12 @@ add_executable(compiler_tests
   test_robustness.cpp
   test_export.cpp
   test_mutations.cpp
+  test_vm_differential.cpp
 )
+# The stages and the VM too: the differential test runs the bytecode against the IR it came from.
 target_link_libraries(compiler_tests PRIVATE culture_compiler culture_export culture_model
-  doctest::doctest culture_fmt culture_warnings)
+  culture_syntax culture_sema culture_codegen culture_vm doctest::doctest culture_fmt
+  culture_warnings)
 target_compile_definitions(compiler_tests PRIVATE
   CULTURE_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 add_test(NAME compiler_tests COMMAND compiler_tests)

@@ -3,6 +3,8 @@
 // an adversary `other`. Two entry points: a three-valued one that reads the adversary through
 // what the speaker knows (undisclosed features are unknown), used by the interactive dialogue;
 // and a two-valued one under full information, used to precompute verifier bitsets per pair.
+// Both run the one interpreter loop of machine.cpp (dispatch generated from opcodes.def, each
+// opcode's meaning written once over the value domain), so they cannot disagree.
 // Neither allocates: the caller passes a stack of at least Chunk::max_stack slots (max_stack()
 // gives the largest of a culture). Chunks must have passed model::validate_chunk (the .cbin
 // loader guarantees it); the VM does not re-check bounds.
