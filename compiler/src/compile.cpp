@@ -6,6 +6,7 @@
 #include "culture/codegen/generate.h"
 #include "culture/sema/check.h"
 #include "culture/syntax/parse.h"
+#include "population_check.h"
 
 #include <algorithm>
 #include <chrono>
@@ -118,6 +119,11 @@ void run(CompileOutput& out, const CompileOptions& options) {
             }
             out.culture = codegen::generate(*checked, out.sources);
             timer.lap("codegen");
+            check_population(*checked, *out.culture, diags, options.warnings);
+            if (diags.has_errors()) {
+                out.culture.reset();
+            }
+            timer.lap("population");
         }
     }
     out.diagnostics = diags.take();

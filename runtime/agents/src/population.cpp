@@ -11,37 +11,6 @@ namespace {
 
 constexpr int kMaxDraws = 10000;
 
-model::Value draw_value(const model::Feature& feature, const model::Distribution& dist,
-                        base::Rng& rng) {
-    switch (dist.kind) {
-    case model::Distribution::Kind::Fixed:
-        return dist.low;
-    case model::Distribution::Kind::Uniform:
-        return static_cast<model::Value>(rng.between(dist.low, dist.high));
-    case model::Distribution::Kind::Weighted: {
-        const double total = std::accumulate(dist.weights.begin(), dist.weights.end(), 0.0);
-        if (total <= 0.0) {
-            return feature.min;
-        }
-        double pick = rng.unit() * total;
-        for (std::size_t i = 0; i < dist.weights.size(); ++i) {
-            pick -= dist.weights[i];
-            if (pick < 0.0 && dist.weights[i] > 0.0) {
-                return feature.min + static_cast<model::Value>(i);
-            }
-        }
-        // Rounding left `pick` just above zero: the last value with weight.
-        for (std::size_t i = dist.weights.size(); i-- > 0;) {
-            if (dist.weights[i] > 0.0) {
-                return feature.min + static_cast<model::Value>(i);
-            }
-        }
-        return feature.min;
-    }
-    }
-    return feature.min;
-}
-
 // The per-culture part of drawing, built once for a whole population.
 class Drawer {
   public:
@@ -74,8 +43,13 @@ class Drawer {
                 return agent;
             }
         }
-        return SpecError{fmt::format("population: {} draws in a row broke the constraint {}",
-                                     kMaxDraws, culture_.chunks.at(last_rejection).label)};
+        const model::Chunk& rejected = culture_.chunks.at(last_rejection);
+        return SpecError{fmt::format(
+            "population: {} draws in a row broke the constraint {}{} (`culture check` says how "
+            "often draws meet the constraints)",
+            kMaxDraws, rejected.label,
+            rejected.location.line > 0 ? fmt::format(" at line {}", rejected.location.line)
+                                       : std::string())};
     }
 
   private:
@@ -85,6 +59,37 @@ class Drawer {
 };
 
 } // namespace
+
+model::Value draw_value(const model::Feature& feature, const model::Distribution& dist,
+                        base::Rng& rng) {
+    switch (dist.kind) {
+    case model::Distribution::Kind::Fixed:
+        return dist.low;
+    case model::Distribution::Kind::Uniform:
+        return static_cast<model::Value>(rng.between(dist.low, dist.high));
+    case model::Distribution::Kind::Weighted: {
+        const double total = std::accumulate(dist.weights.begin(), dist.weights.end(), 0.0);
+        if (total <= 0.0) {
+            return feature.min;
+        }
+        double pick = rng.unit() * total;
+        for (std::size_t i = 0; i < dist.weights.size(); ++i) {
+            pick -= dist.weights[i];
+            if (pick < 0.0 && dist.weights[i] > 0.0) {
+                return feature.min + static_cast<model::Value>(i);
+            }
+        }
+        // Rounding left `pick` just above zero: the last value with weight.
+        for (std::size_t i = dist.weights.size(); i-- > 0;) {
+            if (dist.weights[i] > 0.0) {
+                return feature.min + static_cast<model::Value>(i);
+            }
+        }
+        return feature.min;
+    }
+    }
+    return feature.min;
+}
 
 std::uint64_t agent_seed(std::uint64_t run_seed, std::uint64_t trial, std::uint64_t agent) {
     return base::derive_seed(base::derive_seed(run_seed, trial), agent);

@@ -45,11 +45,11 @@ TEST_CASE("constraints reject draws; an impossible one is an error, not a hang")
                                            .self(0)
                                            .push(200)
                                            .op(model::Opcode::GT)
-                                           .finish("population.require#0"));
+                                           .finish("population.require#1"));
     base::Rng rng(1);
     auto drawn = agents::draw_agent(c, "x", rng);
     REQUIRE(std::holds_alternative<agents::SpecError>(drawn));
-    CHECK(std::get<agents::SpecError>(drawn).message.find("population.require#0") !=
+    CHECK(std::get<agents::SpecError>(drawn).message.find("population.require#1") !=
           std::string::npos);
 }
 
@@ -121,9 +121,9 @@ TEST_CASE("an impossible constraint fails the whole population with the constrai
                                            .self(0)
                                            .push(200)
                                            .op(model::Opcode::GT)
-                                           .finish("population.require#0"));
+                                           .finish("population.require#1"));
     auto population = agents::draw_population(c, 3, 1, 0);
     REQUIRE(std::holds_alternative<agents::SpecError>(population));
-    CHECK(std::get<agents::SpecError>(population).message.find("population.require#0") !=
+    CHECK(std::get<agents::SpecError>(population).message.find("population.require#1") !=
           std::string::npos);
 }

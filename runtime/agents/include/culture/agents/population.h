@@ -29,6 +29,10 @@ std::uint64_t agent_seed(std::uint64_t run_seed, std::uint64_t trial, std::uint6
 // The distribution feature `f` is drawn from (see the rules above).
 model::Distribution feature_distribution(const model::Culture& culture, model::FeatureId f);
 
+// One value of a feature drawn from a distribution (before the constraints).
+model::Value draw_value(const model::Feature& feature, const model::Distribution& dist,
+                        base::Rng& rng);
+
 // Draws one agent named `name` from `rng` (the low-level form: the caller owns the stream).
 Parsed<model::Agent> draw_agent(const model::Culture& culture, std::string name, base::Rng& rng);
 

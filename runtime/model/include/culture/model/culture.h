@@ -49,7 +49,7 @@ struct Feature {
 
 // A verifier: a straight-line bytecode program in Culture::code[offset, offset + size).
 struct Chunk {
-    std::string label; // e.g. "Older.fact", "Older.hypothesis", "population.require#0"
+    std::string label; // e.g. "Older.fact", "Older.hypothesis", "population.require#1"
     std::uint32_t offset = 0;
     std::uint32_t size = 0;
     std::uint32_t max_stack = 0; // deepest stack the chunk reaches (the VM preallocates)
