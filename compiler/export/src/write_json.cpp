@@ -38,7 +38,7 @@ std::string write_json(const model::Culture& c) {
     nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
     for (model::ChunkId id = 0; id < c.chunks.size(); ++id) {
         const model::Chunk& ch = c.chunks[id];
-        chunks.push_back({{"id", id},
+        chunks.push_back({{"id", id + 1},
                           {"label", ch.label},
                           {"max_stack", ch.max_stack},
                           {"location", location(ch.location)},
@@ -48,7 +48,7 @@ std::string write_json(const model::Culture& c) {
     for (model::ArgumentId id = 0; id < c.arguments.size(); ++id) {
         const model::Argument& a = c.arguments[id];
         nlohmann::ordered_json arg = {
-            {"id", id},
+            {"id", id + 1},
             {"name", a.name},
             {"sentence", a.sentence},
             {"motion", a.motion},
@@ -96,7 +96,7 @@ std::string write_json(const model::Culture& c) {
         {"nodes", nodes},
         {"node_attacks", node_attacks},
         {"chunks", chunks},
-        {"ids", "nodes[].id and node_attacks are 1-based, in canonical order (as i23)"},
+        {"ids", "every id counts from 1, as i23 does; nodes in canonical order"},
     };
     if (c.default_budget) {
         out["budget"] = *c.default_budget;

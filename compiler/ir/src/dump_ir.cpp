@@ -120,12 +120,12 @@ std::string dump(const Culture& c) {
         out += fmt::format("budget {}\n", *c.budget);
     }
     for (std::size_t i = 0; i < c.enums.size(); ++i) {
-        out += fmt::format("enum {} {} {{ {} }}\n", i, c.enums[i].name,
+        out += fmt::format("enum {} {} {{ {} }}\n", i + 1, c.enums[i].name,
                            fmt::join(c.enums[i].values, ", "));
     }
     for (std::size_t i = 0; i < c.features.size(); ++i) {
         const Feature& f = c.features[i];
-        out += fmt::format("feature {} {}: {} {}..{} cost {}", i, f.name, type_name(c, f.type),
+        out += fmt::format("feature {} {}: {} {}..{} cost {}", i + 1, f.name, type_name(c, f.type),
                            value_name(c, f.type, f.min), value_name(c, f.type, f.max), f.cost);
         if (f.default_value) {
             out += " default " + value_name(c, f.type, *f.default_value);
@@ -137,11 +137,11 @@ std::string dump(const Culture& c) {
         // Per feature, the arguments' own costs are never charged (W006): say so instead.
         const bool per_feature = c.accounting == Accounting::PerFeature;
         if (a.motion) {
-            out += fmt::format("motion {} {} cost {} {}\n", i, a.name,
+            out += fmt::format("motion {} {} cost {} {}\n", i + 1, a.name,
                                per_feature ? 0 : a.hypothesis_cost, quoted(a.sentence));
             continue;
         }
-        out += fmt::format("argument {} {} cost {} {}\n", i, a.name,
+        out += fmt::format("argument {} {} cost {} {}\n", i + 1, a.name,
                            per_feature ? std::string("per_feature")
                                        : fmt::format("{}/{}", a.hypothesis_cost, a.fact_cost),
                            quoted(a.sentence));

@@ -120,7 +120,7 @@ std::string disassemble(const Culture& c, ChunkId id) {
     }
     const Chunk& k = c.chunks[id];
     std::string out =
-        fmt::format("chunk {} '{}' (size {}, max_stack {})", id, k.label, k.size, k.max_stack);
+        fmt::format("chunk {} '{}' (size {}, max_stack {})", id + 1, k.label, k.size, k.max_stack);
     if (k.location.line != 0) {
         out += fmt::format(" at {}:{}", k.location.line, k.location.column);
     }

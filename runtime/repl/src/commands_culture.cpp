@@ -97,7 +97,7 @@ void run_expansion(SessionState& s, const Words& words, std::ostream& out) {
                            ? "per-argument tau"
                            : "its features' costs, free once disclosed");
     for (model::NodeId id = 0; id < c.nodes.size(); ++id) {
-        out << fmt::format("  #{:<3} {:<22} cost {:<3} discloses {:<16} attacks {}\n", id,
+        out << fmt::format("  #{:<3} {:<22} cost {:<3} discloses {:<16} attacks {}\n", id + 1,
                            c.node_name(id), c.charged_cost(id),
                            feature_list(c, c.node_discloses(id)),
                            node_list(c, s.framework.targets(id)));

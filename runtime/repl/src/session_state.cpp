@@ -49,19 +49,20 @@ model::NodeId SessionState::node(std::string_view name) const {
     if (auto id = culture.find_node(name)) {
         return *id;
     }
-    // A bare number is a node id, as `expansion` prints them (#3 or 3).
+    // A bare number is a node id, as `expansion`, `dump --af` and i23 number them: from 1
+    // (#3 or 3).
     std::string_view digits = name.substr(!name.empty() && name.front() == '#' ? 1 : 0);
     model::NodeId id = 0;
     const char* end = digits.data() + digits.size();
     auto [ptr, ec] = std::from_chars(digits.data(), end, id);
-    if (!digits.empty() && ec == std::errc{} && ptr == end && id < culture.nodes.size()) {
-        return id;
+    if (!digits.empty() && ec == std::errc{} && ptr == end && id >= 1 &&
+        id <= culture.nodes.size()) {
+        return id - 1;
     }
-    throw CommandError(fmt::format("unknown node '{}' (nodes are named like {} or by id 0..{}; "
-                                   "`expansion` lists them)",
-                                   name,
-                                   culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0),
-                                   culture.nodes.empty() ? 0 : culture.nodes.size() - 1));
+    throw CommandError(fmt::format(
+        "unknown node '{}' (nodes are named like {} or by id 1..{}; "
+        "`expansion` lists them)",
+        name, culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0), culture.nodes.size()));
 }
 
 const dialogue::Strategy& SessionState::strategy(std::string_view name) {

@@ -24,19 +24,19 @@ TEST_CASE("opcode numbers are pinned (changing them must bump kFormatVersion)") 
     CHECK(static_cast<int>(Opcode::RETURN) == 22);
 }
 
-TEST_CASE("disassembly names features and notes source lines") {
+TEST_CASE("disassembly names features, notes source lines and numbers chunks from 1") {
     model::Culture c = test::seat_culture();
     c.lines.push_back({c.chunks[c.arguments[1].fact].offset, {8, 11}});
     std::string text = model::disassemble(c, c.arguments[1].fact);
-    CHECK(text == "chunk 2 'Older.fact' (size 8, max_stack 2)\n"
+    CHECK(text == "chunk 3 'Older.fact' (size 8, max_stack 2)\n"
                   "  0000  LOAD_SELF   age                 ; line 8\n"
                   "  0003  LOAD_OTHER  age\n"
                   "  0006  GT\n"
                   "  0007  RETURN\n");
-    CHECK(model::disassemble(c, 0) == "chunk 0 'Seat.hypothesis' (size 6, max_stack 1)\n"
+    CHECK(model::disassemble(c, 0) == "chunk 1 'Seat.hypothesis' (size 6, max_stack 1)\n"
                                       "  0000  PUSH_CONST  1\n"
                                       "  0005  RETURN\n");
-    CHECK(model::disassemble_all(c).find("chunk 3 'WorseHealth.hypothesis'") != std::string::npos);
+    CHECK(model::disassemble_all(c).find("chunk 4 'WorseHealth.hypothesis'") != std::string::npos);
 }
 
 TEST_CASE("validate_chunk accepts well-formed chunks and names what is wrong") {
