@@ -39,6 +39,12 @@ std::string write_i23(const model::Culture& culture) {
     std::string out;
     out.reserve(16 + culture.node_attacks.size() * 12);
     out += fmt::format("p af {}\n", culture.nodes.size());
+    // Which node each id is, as comments (ICCMA 2023 allows lines starting with `#`), so that a
+    // person reading the file or a solver's answer can tell `3` is Older.H.pro.
+    out += fmt::format("# culture {}: node ids (canonical order)\n", culture.name);
+    for (model::NodeId id = 0; id < culture.nodes.size(); ++id) {
+        fmt::format_to(std::back_inserter(out), "# {} {}\n", id + 1, culture.node_name(id));
+    }
     for (const model::Attack& a : culture.node_attacks) {
         fmt::format_to(std::back_inserter(out), "{} {}\n", a.attacker + 1, a.target + 1);
     }

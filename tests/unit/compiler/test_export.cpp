@@ -12,8 +12,11 @@ TEST_CASE("i23, apx and dot write the seat expansion") {
         compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
     REQUIRE(out.ok());
     const std::string i23 = exporter::write_i23(*out.culture);
-    CHECK(i23.rfind("p af 10\n3 2\n3 4\n4 1\n", 0) == 0);
-    CHECK(std::count(i23.begin(), i23.end(), '\n') == 21);
+    // The header, then one comment per node naming it, then the attacks.
+    CHECK(i23.rfind("p af 10\n# culture seat: node ids (canonical order)\n# 1 Seat.H.pro\n", 0) ==
+          0);
+    CHECK(i23.find("# 10 WorseHealth.F.opp\n3 2\n3 4\n4 1\n") != std::string::npos);
+    CHECK(std::count(i23.begin(), i23.end(), '\n') == 1 + 1 + 10 + 20);
     const std::string apx = exporter::write_apx(*out.culture);
     CHECK(apx.rfind("arg(Seat.H.pro).\narg(Seat.H.opp).\n", 0) == 0);
     CHECK(apx.find("att(WorseHealth.H.opp,Older.F.pro).") != std::string::npos);
