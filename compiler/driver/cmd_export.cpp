@@ -1,7 +1,14 @@
 // culture export --format i23|apx|dot|json FILE -o out: the expanded framework for other tools.
+// With --pro A --opp B: the pair's ground-truth framework instead (the one omega is decided on:
+// every node whose verifier fails for the pair removed), in i23 or apx, with the motion's id.
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/agents/agent_spec.h"
+#include "culture/agents/population.h"
+#include "culture/base/bitset.h"
+#include "culture/dialogue/objective.h"
 #include "culture/export/export.h"
+#include "culture/vm/verdicts.h"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -9,40 +16,152 @@
 
 namespace culture::driver {
 
+namespace {
+
+struct ExportOptions {
+    std::string file;
+    std::string format = "i23";
+    std::string output;
+    std::string pro, opp; // agent specs, as for `culture play`; "draw": from the population
+    std::uint64_t seed = 1;
+};
+
+// An agent named in the culture, written inline (`name:f=v,...`) or `draw`n as `culture play`
+// draws it (proponent agent 0, opponent agent 1 of trial 0). nullopt: the error is printed.
+std::optional<model::Agent> pair_agent(const model::Culture& culture, const std::string& spec,
+                                       std::string_view role, std::uint64_t seed) {
+    agents::Parsed<model::Agent> agent =
+        spec == "draw"
+            ? agents::draw_agent(culture, std::string(role), seed, 0, role == "pro" ? 0 : 1)
+            : agents::parse_agent_spec(culture, spec, culture.agents);
+    if (auto* error = std::get_if<agents::SpecError>(&agent)) {
+        fmt::print(stderr, "culture export: error: --{}: {}\n", role, error->message);
+        return std::nullopt;
+    }
+    return std::get<model::Agent>(std::move(agent));
+}
+
+// The pair's framework: the nodes whose verifiers hold for (pro, opp), renumbered from 1 in
+// canonical order, and the attacks between them.
+std::string write_pair(const model::Culture& c, const model::Agent& pro, const model::Agent& opp,
+                       const std::string& format) {
+    vm::VerdictEvaluator evaluator(c);
+    const std::vector<base::Word> bits = evaluator.evaluate(pro.values, opp.values);
+    base::Bitset active(c.nodes.size(), true);
+    dialogue::remove_failing(bits, active);
+    std::vector<std::uint32_t> id(c.nodes.size(), 0); // new id, 0: removed
+    std::uint32_t kept = 0;
+    for (model::NodeId n = 0; n < c.nodes.size(); ++n) {
+        if (active.test(n)) {
+            id[n] = ++kept;
+        }
+    }
+    std::optional<model::NodeId> motion;
+    for (model::NodeId n = 0; n < c.nodes.size() && !motion; ++n) {
+        if (c.arguments[c.nodes[n].argument].motion && c.nodes[n].role == model::Role::Pro) {
+            motion = n;
+        }
+    }
+    std::string out;
+    const std::string pair = fmt::format("{} (pro) vs {} (opp)", pro.name, opp.name);
+    if (format == "i23") {
+        out += fmt::format("p af {}\n", kept);
+        out += fmt::format("# culture {}: the ground truth of {}; {} of {} nodes hold, "
+                           "renumbered in canonical order\n",
+                           c.name, pair, kept, c.nodes.size());
+        if (motion) {
+            out += fmt::format("# motion: {} {}\n", id[*motion], c.node_name(*motion));
+        }
+        for (model::NodeId n = 0; n < c.nodes.size(); ++n) {
+            if (id[n] != 0) {
+                out += fmt::format("# {} {}\n", id[n], c.node_name(n));
+            }
+        }
+    } else {
+        out += fmt::format("% culture {}: the ground truth of {}; {} of {} nodes hold\n", c.name,
+                           pair, kept, c.nodes.size());
+        if (motion) {
+            out += fmt::format("% motion: {}\n", exporter::apx_name(c.node_name(*motion)));
+        }
+        for (model::NodeId n = 0; n < c.nodes.size(); ++n) {
+            if (id[n] != 0) {
+                out += fmt::format("arg({}).\n", exporter::apx_name(c.node_name(n)));
+            }
+        }
+    }
+    for (const model::Attack& a : c.node_attacks) {
+        if (id[a.attacker] != 0 && id[a.target] != 0) {
+            out += format == "i23"
+                       ? fmt::format("{} {}\n", id[a.attacker], id[a.target])
+                       : fmt::format("att({},{}).\n", exporter::apx_name(c.node_name(a.attacker)),
+                                     exporter::apx_name(c.node_name(a.target)));
+        }
+    }
+    return out;
+}
+
+int run_export(const ExportOptions& opt, const Context& ctx) {
+    const bool pair = !opt.pro.empty() || !opt.opp.empty();
+    if (pair && (opt.pro.empty() || opt.opp.empty())) {
+        fmt::print(stderr, "culture export: error: give both --pro and --opp (a pair)\n");
+        return 2;
+    }
+    if (pair && opt.format != "i23" && opt.format != "apx") {
+        fmt::print(stderr,
+                   "culture export: error: a pair's framework is written as i23 or apx, not {}\n",
+                   opt.format);
+        return 2;
+    }
+    std::optional<model::Culture> culture = load_culture(opt.file, ctx);
+    if (!culture) {
+        return 1;
+    }
+    std::string text;
+    if (pair) {
+        const std::optional<model::Agent> pro = pair_agent(*culture, opt.pro, "pro", opt.seed);
+        const std::optional<model::Agent> opp = pair_agent(*culture, opt.opp, "opp", opt.seed);
+        if (!pro || !opp) {
+            return 2;
+        }
+        text = write_pair(*culture, *pro, *opp, opt.format);
+    } else {
+        text = exporter::write(*culture, *exporter::parse_format(opt.format));
+    }
+    if (opt.output.empty() || opt.output == "-") {
+        fmt::print("{}", text);
+        return 0;
+    }
+    std::ofstream out(opt.output, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+        fmt::print(stderr, "culture export: error: cannot write `{}`\n", opt.output);
+        return 2;
+    }
+    return 0;
+}
+
+} // namespace
+
 void register_export(CLI::App& app, Context& ctx) {
     auto* cmd = app.add_subcommand("export", "Write the expanded framework (canonical order) as "
                                              "ICCMA i23, apx, Graphviz dot or JSON");
-    auto file = std::make_shared<std::string>();
-    auto format = std::make_shared<std::string>("i23");
-    auto output = std::make_shared<std::string>();
-    cmd->add_option("file", *file, "The .culture (or .cbin) file")->required();
-    cmd->add_option("-f,--format", *format,
+    auto opt = std::make_shared<ExportOptions>();
+    cmd->add_option("file", opt->file, "The .culture (or .cbin) file")->required();
+    cmd->add_option("-f,--format", opt->format,
                     "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
                     "json (names, ids, costs, sentences, verifiers)")
         ->check(CLI::IsMember({"i23", "apx", "dot", "json"}))
         ->capture_default_str();
-    cmd->add_option("-o,--output", *output, "Output file (default: standard output)");
+    cmd->add_option("-o,--output", opt->output, "Output file (default: standard output)");
+    cmd->add_option("--pro", opt->pro,
+                    "With --opp: the ground-truth framework of this pair (nodes whose verifiers "
+                    "fail removed), i23 or apx. An agent's name, NAME:feature=value,..., or "
+                    "`draw`");
+    cmd->add_option("--opp", opt->opp, "The pair's opponent, as --pro");
+    cmd->add_option("--seed", opt->seed, "Seed for `draw`n agents (default 1, as culture play)");
     add_import_option(cmd, ctx);
-    cmd->callback([&ctx, file, format, output] {
-        std::optional<model::Culture> culture = load_culture(*file, ctx);
-        if (!culture) {
-            ctx.exit_code = 1;
-            return;
-        }
-        const std::string text = exporter::write(*culture, *exporter::parse_format(*format));
-        if (output->empty() || *output == "-") {
-            fmt::print("{}", text);
-        } else {
-            std::ofstream out(*output, std::ios::binary);
-            out << text;
-            if (!out) {
-                fmt::print(stderr, "culture export: error: cannot write `{}`\n", *output);
-                ctx.exit_code = 2;
-                return;
-            }
-        }
-        ctx.exit_code = 0;
-    });
+    cmd->callback([&ctx, opt] { ctx.exit_code = run_export(*opt, ctx); });
 }
 
 } // namespace culture::driver
