@@ -22,3 +22,7 @@ add_subdirectory(sim)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.py
   ${CMAKE_SOURCE_DIR})
+
+# `culture export --format svg|png` through Graphviz (installed by .ci/install-deps).
+add_test(NAME export/graphviz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/graphviz.sh
+  $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export-work)

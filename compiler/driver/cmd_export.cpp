@@ -10,9 +10,13 @@
 #include "culture/export/export.h"
 #include "culture/vm/verdicts.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace culture::driver {
 
@@ -100,6 +104,53 @@ std::string write_pair(const model::Culture& c, const model::Agent& pro, const m
     return out;
 }
 
+// Renders DOT text with Graphviz's `dot` (a program, so that the driver needs no Graphviz
+// library) into `output` (empty: standard output). 0 on success, else the error is printed.
+int render_graphviz(const std::string& dot_text, const std::string& format,
+                    const std::string& output) {
+    char dot_path[] = "/tmp/culture-export-XXXXXX";
+    const int fd = mkstemp(dot_path);
+    if (fd < 0) {
+        fmt::print(stderr, "culture export: error: cannot create a temporary file\n");
+        return 2;
+    }
+    const bool written =
+        write(fd, dot_text.data(), dot_text.size()) == static_cast<ssize_t>(dot_text.size());
+    close(fd);
+    int status = -1;
+    if (written) {
+        std::vector<std::string> args = {"dot", "-T" + format, dot_path};
+        if (!output.empty() && output != "-") {
+            args.push_back("-o");
+            args.push_back(output);
+        }
+        std::vector<char*> argv;
+        for (std::string& a : args) {
+            argv.push_back(a.data());
+        }
+        argv.push_back(nullptr);
+        std::fflush(stdout);
+        pid_t pid = 0;
+        if (posix_spawnp(&pid, "dot", nullptr, nullptr, argv.data(), environ) != 0) {
+            unlink(dot_path);
+            fmt::print(stderr,
+                       "culture export: error: --format {} needs Graphviz's `dot` "
+                       "(Debian: apt-get install graphviz)\n",
+                       format);
+            return 2;
+        }
+        while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+    }
+    unlink(dot_path);
+    if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        fmt::print(stderr, "culture export: error: Graphviz's `dot` failed to write the {}{}\n",
+                   format, output.empty() ? "" : fmt::format(" `{}`", output));
+        return 2;
+    }
+    return 0;
+}
+
 int run_export(const ExportOptions& opt, const Context& ctx) {
     const bool pair = !opt.pro.empty() || !opt.opp.empty();
     if (pair && (opt.pro.empty() || opt.opp.empty())) {
@@ -115,6 +166,9 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
     std::optional<model::Culture> culture = load_culture(opt.file, ctx);
     if (!culture) {
         return 1;
+    }
+    if (opt.format == "svg" || opt.format == "png") {
+        return render_graphviz(exporter::write_dot(*culture), opt.format, opt.output);
     }
     std::string text;
     if (pair) {
@@ -150,8 +204,9 @@ void register_export(CLI::App& app, Context& ctx) {
     cmd->add_option("file", opt->file, "The .culture (or .cbin) file")->required();
     cmd->add_option("-f,--format", opt->format,
                     "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
-                    "json (names, ids, costs, sentences, verifiers)")
-        ->check(CLI::IsMember({"i23", "apx", "dot", "json"}))
+                    "json (names, ids, costs, sentences, verifiers), svg or png (the dot "
+                    "drawing rendered by Graphviz)")
+        ->check(CLI::IsMember({"i23", "apx", "dot", "json", "svg", "png"}))
         ->capture_default_str();
     cmd->add_option("-o,--output", opt->output, "Output file (default: standard output)");
     cmd->add_option("--pro", opt->pro,

@@ -1,5 +1,6 @@
-// Graphviz: hypotheses dashed, verified facts solid; the proponent's side blue, the opponent's
-// orange (the colours of the paper's figure).
+// Graphviz: hypotheses dashed and unfilled, verified facts filled, the motion bold with a double
+// border; the proponent's side blue, the opponent's orange (the colours of the paper's figure).
+// Each node is labelled with its id (as i23), its name and its sentence.
 #include "culture/export/export.h"
 
 #include <fmt/format.h>
@@ -26,16 +27,28 @@ std::string dot_string(std::string_view s) {
 } // namespace
 
 std::string write_dot(const model::Culture& culture) {
-    std::string out = fmt::format("digraph {} {{\n  rankdir=BT;\n  node [shape=box];\n",
+    std::string out = fmt::format("digraph {} {{\n  rankdir=BT;\n  node [shape=box, "
+                                  "fontname=\"Helvetica\", fontsize=10];\n",
                                   dot_string(culture.name));
     for (model::NodeId id = 0; id < culture.nodes.size(); ++id) {
         const model::Node& n = culture.nodes[id];
+        const model::Argument& a = culture.arguments[n.argument];
         const bool pro = n.role == model::Role::Pro;
-        out += fmt::format("  {} [style={}, color={}, tooltip={}];\n",
-                           dot_string(culture.node_name(id)),
-                           n.form == model::Form::Hypothesis ? "dashed" : "solid",
-                           pro ? "\"#1f77b4\"" : "\"#ff7f0e\"",
-                           dot_string(culture.arguments[n.argument].sentence));
+        const bool fact = n.form == model::Form::Fact;
+        // The motion bold and doubled; hypotheses dashed and unfilled; facts filled, lighter.
+        const std::string style =
+            a.motion ? "\"bold,filled\", peripheries=2" : (fact ? "filled" : "dashed");
+        const std::string fill =
+            !a.motion && !fact ? "white" : (pro ? "\"#c6dbef\"" : "\"#fdd0a2\"");
+        std::string sentence = a.sentence;
+        if (sentence.size() > 48) {
+            sentence = sentence.substr(0, 45) + "...";
+        }
+        out += fmt::format(
+            "  {} [label={}, style={}, fillcolor={}, color={}, tooltip={}];\n",
+            dot_string(culture.node_name(id)),
+            dot_string(fmt::format("{}: {}\n{}", id + 1, culture.node_name(id), sentence)), style,
+            fill, pro ? "\"#1f77b4\"" : "\"#ff7f0e\"", dot_string(a.sentence));
     }
     for (const model::Attack& a : culture.node_attacks) {
         out += fmt::format("  {} -> {};\n", dot_string(culture.node_name(a.attacker)),
