@@ -106,4 +106,17 @@ grep -q "needs at least two trials" "$work/seat/report/summary.md" || fail "one-
 [ -s "$work/tour/report/tournament.png" ] || fail "tournament report"
 grep -q "Budgets: proponent 4, opponent unlimited" "$work/tour/report/summary.md" \
     || fail "tournament summary"
+# A culture study's identity is the culture's content, not its path: --resume through another
+# path (here a copy in another folder) continues; a changed culture is refused.
+mkdir -p "$work/elsewhere"
+cp "$src/examples/seat.culture" "$work/elsewhere/seat.culture"
+"$culture" study culture "$src/examples/seat.culture" --trials 2 --agents 6 --budgets 0..4 --quiet \
+    --out "$work/moved"
+"$culture" study culture "$work/elsewhere/seat.culture" --trials 2 --agents 6 --budgets 0..4 \
+    --quiet --resume --out "$work/moved" 2>"$work/log" || fail "resume through another path refused"
+grep -q "0 trials computed" "$work/log" || fail "resume through another path recomputed trials"
+sed 's/cost 3/cost 4/' "$work/elsewhere/seat.culture" >"$work/elsewhere/seat2.culture"
+cmp -s "$work/elsewhere/seat.culture" "$work/elsewhere/seat2.culture" && fail "the edit changed nothing"
+expect_error "culture_hash (stored" "$culture" study culture "$work/elsewhere/seat2.culture" \
+    --trials 2 --agents 6 --budgets 0..4 --quiet --resume --out "$work/moved"
 echo "study CLI: ok"

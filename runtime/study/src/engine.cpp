@@ -108,7 +108,10 @@ struct Tally {
 
 } // namespace
 
-std::uint64_t culture_hash(const model::Culture& culture) {
+// Without the path the culture was loaded from: the same culture given through another path
+// (relative, or from another folder or machine) is the same study for --resume and merge.
+std::uint64_t culture_hash(model::Culture culture) {
+    culture.source_path.clear();
     const std::vector<std::uint8_t> bytes = model::serialize(culture);
     return XXH3_64bits(bytes.data(), bytes.size());
 }

@@ -186,7 +186,8 @@ results::RunInfo run_info(const StudyOptions& o, std::uint64_t culture_hash) {
         add("arguments", std::to_string(o.arguments));
         add("attacks", std::to_string(o.attacks));
     } else {
-        add("culture", o.culture_file);
+        // The culture's identity is its content; its path is a fact (runner.cpp), so the same
+        // culture reached through another path resumes and merges.
         add("culture_hash", fmt::format("{:016x}", culture_hash));
     }
     add("shard", o.shard, true);

@@ -227,7 +227,7 @@ std::string run_section(const results::Store& store) {
         out += fmt::format("- `{}` = {}\n", p.name, p.value);
     }
     out += fmt::format("- units in the store: {}\n", store.done_units().size());
-    for (const char* fact : {"last_run", "last_run_phases"}) {
+    for (const char* fact : {"culture", "last_run", "last_run_phases"}) {
         if (auto v = store.fact(fact)) {
             out += fmt::format("- {}: {}\n", fact, *v);
         }

@@ -83,8 +83,8 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
                         "decided_share"},
                        rows);
 
-    std::string md =
-        fmt::format("# Fairness audit of {}\n\n", store.info().param("culture")->value);
+    std::string md = fmt::format("# Fairness audit of {}\n\n",
+                                 store.fact("culture").value_or("(unrecorded culture)"));
     md += report_budgets(store, out, "culture",
                          {"local_global", "local_objective", "audit", "flips"});
     // In words: per strategy, the arguments that are the unaffordable reason of at least a

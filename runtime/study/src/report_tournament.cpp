@@ -41,12 +41,12 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         }
     });
     std::vector<std::vector<std::string>> rows;
-    std::string md =
-        fmt::format("# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
-                    "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
-                    store.info().param("culture")->value, store.info().param("budget_pro")->value,
-                    store.info().param("budget_opp")->value,
-                    interval_caption(n > 0 ? samples[0][0][0].size() : 0));
+    std::string md = fmt::format(
+        "# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
+        "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
+        store.fact("culture").value_or("(unrecorded culture)"),
+        store.info().param("budget_pro")->value, store.info().param("budget_opp")->value,
+        interval_caption(n > 0 ? samples[0][0][0].size() : 0));
     md += "![tournament](tournament.png)\n\n";
     const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
                             "Subjective local loss l_SL"};

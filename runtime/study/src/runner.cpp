@@ -84,6 +84,7 @@ int run_study(const StudyOptions& o, const model::Culture* culture) {
             done = store->done_units();
             if (culture != nullptr) {
                 store->set_fact("arguments", argument_table(*culture));
+                store->set_fact("culture", o.culture_file);
             }
         }
         done = gather.share_done(done);
