@@ -7,4 +7,11 @@ find_program(CULTURE_MPIRUN mpirun)
 if(CULTURE_HAVE_MPI AND CULTURE_MPIRUN)
   add_test(NAME study_mpi
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_mpi.sh $<TARGET_FILE:culture>)
+  if(CULTURE_SANITIZE)
+    # OpenMPI's runtime leaks its own start-up allocations, from components it dlcloses before
+    # exit (so no suppression can name them). Our study code's leaks are checked by study_cli
+    # and study_resume_kill, which run the same engine without MPI; here ASan still checks memory
+    # errors and UBSan undefined behaviour.
+    set_tests_properties(study_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
