@@ -130,9 +130,9 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
         m.weights = d.weights;
     }
     for (std::size_t i = 0; i < c.population.constraints.size(); ++i) {
-        out.population.constraints.push_back(emitter.emit(c.population.constraints[i],
-                                                          "population.require#" + std::to_string(i + 1),
-                                                          c.population.constraint_ranges[i]));
+        out.population.constraints.push_back(
+            emitter.emit(c.population.constraints[i], "population.require#" + std::to_string(i + 1),
+                         c.population.constraint_ranges[i]));
     }
 
     model::expand(out);

@@ -62,9 +62,10 @@ void run_plots(const std::string& kind, const fs::path& data_dir, const fs::path
                const std::vector<std::string>& figures) {
     const fs::path script = script_dir() / "plot.py";
     if (!fs::exists(script)) {
-        throw StoreError(fmt::format("the plotting script {} is missing (set "
-                                     "CULTURE_REPORT_SCRIPTS to the repo's runtime/results/plots/ folder)",
-                                     script.string()));
+        throw StoreError(
+            fmt::format("the plotting script {} is missing (set CULTURE_REPORT_SCRIPTS "
+                        "to the repo's runtime/results/plots/ folder)",
+                        script.string()));
     }
     const std::string python = python_interpreter();
     for (const std::string& f : figures) {

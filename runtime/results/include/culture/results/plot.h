@@ -1,8 +1,8 @@
 #pragma once
-// The bridge from `culture report` to its plotting scripts: runtime/results/plots/plot.py in the source tree
-// (or $CULTURE_REPORT_SCRIPTS) draws the figures of one study kind with matplotlib, from the CSV
-// tables the report wrote, as PNG and SVG. One Python module per kind (plots/kinds/<kind>.py),
-// so a new study kind adds its figures in one file.
+// The bridge from `culture report` to its plotting scripts: plots/plot.py of this library in
+// the source tree (or $CULTURE_REPORT_SCRIPTS) draws the figures of one study kind with
+// matplotlib, from the CSV tables the report wrote, as PNG and SVG. One Python module per kind
+// (plots/kinds/<kind>.py), so a new study kind adds its figures in one file.
 
 #include <filesystem>
 #include <string>
