@@ -37,15 +37,9 @@ std::int64_t fixed(double value, double unit) {
     return std::isfinite(value) ? std::llround(value / unit) : -1;
 }
 
-// The compiled culture's digest, without the path it was loaded from: the same culture given
-// as a relative path or from another folder is the same study for --resume.
-std::string culture_digest(model::Culture culture) {
-    culture.source_path.clear();
-    std::uint64_t h = 0xcbf29ce484222325ULL; // FNV-1a over the compiled culture
-    for (std::uint8_t byte : model::serialize(culture)) {
-        h = (h ^ byte) * 0x100000001b3ULL;
-    }
-    return fmt::format("{:016x}", h);
+// The compiled culture's identity (model::content_hash: without the path it was loaded from).
+std::string culture_digest(const model::Culture& culture) {
+    return fmt::format("{:016x}", model::content_hash(culture));
 }
 
 struct Shared {

@@ -555,6 +555,19 @@ Culture read_culture(Reader& r) {
 
 } // namespace
 
+std::uint64_t content_hash(const Culture& culture) {
+    std::optional<Culture> without_path; // copied only when there is a path to leave out
+    if (!culture.source_path.empty()) {
+        without_path = culture;
+        without_path->source_path.clear();
+    }
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (std::uint8_t byte : serialize(without_path ? *without_path : culture)) {
+        h = (h ^ byte) * 0x100000001b3ULL;
+    }
+    return h;
+}
+
 std::vector<std::uint8_t> serialize(const Culture& c) {
     Writer w;
     w.raw(kMagic, sizeof kMagic);

@@ -108,14 +108,6 @@ struct Tally {
 
 } // namespace
 
-// Without the path the culture was loaded from: the same culture given through another path
-// (relative, or from another folder or machine) is the same study for --resume and merge.
-std::uint64_t culture_hash(model::Culture culture) {
-    culture.source_path.clear();
-    const std::vector<std::uint8_t> bytes = model::serialize(culture);
-    return XXH3_64bits(bytes.data(), bytes.size());
-}
-
 struct Engine::Impl {
     const StudyOptions& o;
     const model::Culture* fixed;
@@ -425,7 +417,7 @@ struct Engine::Impl {
             }
         }
         const auto n = static_cast<std::int64_t>(agents.size());
-        const auto hash = static_cast<std::int64_t>(fixed != nullptr ? 0 : culture_hash(c));
+        const auto hash = static_cast<std::int64_t>(fixed != nullptr ? 0 : model::content_hash(c));
         out.rows[0] = {trial,
                        static_cast<std::int64_t>(c.arguments.size()),
                        static_cast<std::int64_t>(c.nodes.size()),

@@ -40,6 +40,5 @@ class Engine {
 };
 
 // The content hash of a compiled culture (xxHash of its .cbin image).
-std::uint64_t culture_hash(model::Culture culture); // without its source path
 
 } // namespace culture::study

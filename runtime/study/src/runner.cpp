@@ -1,6 +1,7 @@
 // run_study: the store (created or resumed), the shard's trials not yet done, the engine on a
 // thread pool, batched commits, progress, timings. See study.h.
 
+#include "culture/model/serialize.h"
 #include "culture/study/study.h"
 #include "engine.h"
 #include "gather.h"
@@ -73,7 +74,7 @@ int run_study(const StudyOptions& o, const model::Culture* culture) {
     const double cpu_start = cpu_seconds();
     std::optional<Gather> gather_slot;
     try {
-        const std::uint64_t hash = culture != nullptr ? culture_hash(*culture) : 0;
+        const std::uint64_t hash = culture != nullptr ? model::content_hash(*culture) : 0;
         const results::RunInfo info = run_info(o, hash);
         Gather& gather = gather_slot.emplace(o);
         std::optional<results::Store> store;

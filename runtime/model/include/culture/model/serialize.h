@@ -18,6 +18,11 @@ struct LoadError {
 std::vector<std::uint8_t> serialize(const Culture& culture);
 std::variant<Culture, LoadError> deserialize(const std::vector<std::uint8_t>& bytes);
 
+// A culture's identity for the results stores: a 64-bit hash (FNV-1a) of its serialized form
+// without the path it was loaded from, so the same culture reached through another path (or on
+// another machine) is the same study for --resume and merge.
+std::uint64_t content_hash(const Culture& culture);
+
 // File helpers; errors name the path.
 std::optional<std::string> save(const Culture& culture, const std::filesystem::path& path);
 std::variant<Culture, LoadError> load(const std::filesystem::path& path);
