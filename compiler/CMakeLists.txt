@@ -7,6 +7,7 @@
 #     │     └─> culture_ir    the culture IR and its dump
 #     └─> culture_syntax      text -> AST (sees culture_grammar, i.e. ANTLR, privately)
 #           └─> culture_diagnostics
+#   culture_lsp (the language server) ─> culture_compiler, culture_sema, culture_syntax
 add_subdirectory(diagnostics)
 add_subdirectory(syntax)
 add_subdirectory(ir)
@@ -24,4 +25,5 @@ target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model
   culture_fmt culture_warnings)
 target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
 
+add_subdirectory(lsp)
 add_subdirectory(driver)

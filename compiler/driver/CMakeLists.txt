@@ -45,3 +45,6 @@ target_link_libraries(culture PRIVATE culture_sim)
 # Fairness studies: culture study (random, culture, tournament) and their report kinds.
 target_sources(culture PRIVATE cmd_study.cpp)
 target_link_libraries(culture PRIVATE culture_study)
+# `culture lsp`: the language server for editors.
+target_sources(culture PRIVATE cmd_lsp.cpp)
+target_link_libraries(culture PRIVATE culture_lsp)

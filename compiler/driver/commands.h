@@ -35,5 +35,6 @@ void register_merge(CLI::App& app, Context& ctx);          // culture merge
 void register_report(CLI::App& app, Context& ctx);         // culture report
 void register_sim(CLI::App& app, Context& ctx);            // culture sim (the boat simulator)
 void register_study(CLI::App& app, Context& ctx);          // culture study
+void register_lsp(CLI::App& app, Context& ctx);            // culture lsp (editors)
 
 } // namespace culture::driver

@@ -111,6 +111,7 @@ void run(CompileOutput& out, const CompileOptions& options) {
         sema::CheckOptions check_options;
         check_options.import_path = import_search_path(options);
         check_options.warnings = options.warnings;
+        check_options.read_source = options.read_module;
         std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
         timer.lap("check");
         if (checked && !diags.has_errors()) {

@@ -10,7 +10,7 @@ namespace culture::sema {
 
 std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::SourceManager& sources,
                                  diagnostics::Diagnostics& diags, const CheckOptions& options) {
-    ModuleLoader loader(options.import_path, sources, diags);
+    ModuleLoader loader(options.import_path, options.read_source, sources, diags);
     loader.load_imports(main);
     Checker checker(sources, diags);
     for (const std::filesystem::path& folder : options.import_path) {

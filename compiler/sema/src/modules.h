@@ -4,6 +4,7 @@
 // not) itself is an error (E015).
 
 #include "culture/diagnostics/diagnostic.h"
+#include "culture/sema/check.h"
 #include "culture/syntax/ast.h"
 
 #include <deque>
@@ -16,9 +17,10 @@ namespace culture::sema {
 
 class ModuleLoader {
   public:
-    ModuleLoader(std::vector<std::filesystem::path> search_path,
+    ModuleLoader(std::vector<std::filesystem::path> search_path, SourceReader read_source,
                  diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags)
-        : search_path_(std::move(search_path)), sources_(sources), diags_(diags) {}
+        : search_path_(std::move(search_path)), read_source_(std::move(read_source)),
+          sources_(sources), diags_(diags) {}
 
     // Loads every module `root` imports, transitively. Afterwards modules() lists them in
     // dependency order (a module after the modules it imports).
@@ -30,6 +32,7 @@ class ModuleLoader {
     void load(const syntax::ImportDecl& import);
 
     std::vector<std::filesystem::path> search_path_;
+    SourceReader read_source_;
     diagnostics::SourceManager& sources_;
     diagnostics::Diagnostics& diags_;
     std::deque<syntax::Module> storage_; // stable addresses

@@ -12,6 +12,7 @@
 #include "culture/model/culture.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,8 +31,11 @@ struct CompileOptions {
     std::vector<std::filesystem::path> import_paths;
     bool use_environment_path = true; // read $CULTURE_PATH
     bool use_stdlib = true;           // append CULTURE_STDLIB_DIR
-    bool warnings = true;             // run the W0xx analyses
-    std::size_t max_errors = 100;     // stop collecting errors beyond this many
+    // The text of an imported module's file when the caller holds a newer one (the editor's
+    // unsaved buffers); unset or nullopt: the file on disk.
+    std::function<std::optional<std::string>(const std::filesystem::path&)> read_module;
+    bool warnings = true;         // run the W0xx analyses
+    std::size_t max_errors = 100; // stop collecting errors beyond this many
     // Text dumps for `culture dump`: filled into CompileOutput when asked for.
     bool dump_ast = false;
     bool dump_ir = false;

@@ -8,13 +8,20 @@
 #include "culture/syntax/ast.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace culture::sema {
 
+// The text of an imported module's file, when the caller holds a newer one than the disk (an
+// editor's unsaved buffer); nullopt reads the file.
+using SourceReader = std::function<std::optional<std::string>(const std::filesystem::path&)>;
+
 struct CheckOptions {
     std::vector<std::filesystem::path> import_path; // folders searched for `import a.b`
+    SourceReader read_source;                       // unset: every module is read from disk
     bool warnings = true;
 };
 

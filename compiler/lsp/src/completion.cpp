@@ -1,0 +1,194 @@
+// textDocument/completion: names that fit where the cursor is, judged cheaply from the text
+// before it on its line and from the declaration it is inside; elsewhere every name and keyword.
+#include "language_features.h"
+
+#include <algorithm>
+#include <regex>
+#include <set>
+
+namespace culture::lsp {
+
+namespace {
+
+// LSP's CompletionItemKind numbers.
+enum ItemKind : int {
+    kFunction = 3,
+    kField = 5,
+    kClass = 7,
+    kModule = 9,
+    kValue = 12,
+    kKeyword = 14,
+    kSnippet = 15,
+    kEnumMember = 20,
+    kEvent = 23,
+};
+
+// grammar/Culture.g4's reserved words, and the contextual ones.
+constexpr const char* kKeywords[] = {
+    "culture",    "module",     "import",  "accounting", "budget",       "type",       "feature",
+    "cost",       "default",    "int",     "bool",       "enum",         "motion",     "argument",
+    "hypothesis", "fact",       "attacks", "except",     "below",        "template",   "def",
+    "agent",      "population", "uniform", "require",    "if",           "then",       "else",
+    "implies",    "or",         "and",     "not",        "in",           "true",       "false",
+    "self",       "other",      "label",   "unit",       "per_argument", "per_feature"};
+constexpr const char* kBuiltins[] = {"min", "max", "abs", "lowest", "highest"};
+
+class Items {
+  public:
+    void add(std::string label, int kind, std::string detail) {
+        if (seen_.insert(label).second) {
+            items_.push_back(
+                {{"label", std::move(label)}, {"kind", kind}, {"detail", std::move(detail)}});
+        }
+    }
+    nlohmann::json done() {
+        std::stable_sort(items_.begin(), items_.end(),
+                         [](const nlohmann::json& x, const nlohmann::json& y) {
+                             return x["label"].get<std::string>() < y["label"].get<std::string>();
+                         });
+        return {{"isIncomplete", false}, {"items", std::move(items_)}};
+    }
+
+  private:
+    std::vector<nlohmann::json> items_;
+    std::set<std::string> seen_;
+};
+
+void add_kind(const Analysis& a, Items& items, SymbolKind kind) {
+    for (const Symbol& s : a.index.symbols) {
+        if (s.kind != kind || s.name.empty()) {
+            continue;
+        }
+        switch (kind) {
+        case SymbolKind::Feature:
+            items.add(s.name, kField, "feature");
+            break;
+        case SymbolKind::Motion:
+            items.add(s.name, kEvent, "motion");
+            break;
+        case SymbolKind::Argument:
+            items.add(s.name, kClass, "argument");
+            break;
+        case SymbolKind::EnumValue:
+            items.add(s.name, kEnumMember, "value of " + s.container);
+            break;
+        case SymbolKind::Template:
+            items.add(s.name, kSnippet, "template");
+            break;
+        case SymbolKind::Def:
+            items.add(s.name, kFunction, "helper");
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+void add_values(const Analysis& a, Items& items, const std::string& feature) {
+    const Symbol* f = a.index.find(SymbolKind::Feature, feature);
+    if (f != nullptr && static_cast<const syntax::FeatureDecl*>(f->decl)->type.kind ==
+                            syntax::TypeExpr::Kind::Bool) {
+        items.add("false", kValue, "bool");
+        items.add("true", kValue, "bool");
+        return;
+    }
+    for (const Symbol* v : a.index.values_of(feature)) {
+        items.add(v->name, kEnumMember, "value of " + v->container);
+    }
+}
+
+// The modules on the search path, as dotted names (std.compare), a few folders deep.
+void add_modules(Items& items, const std::vector<std::filesystem::path>& search_path) {
+    for (const std::filesystem::path& folder : search_path) {
+        std::error_code ec;
+        auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+        for (; !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+            if (it.depth() > 3) {
+                it.disable_recursion_pending();
+            }
+            const std::filesystem::path& p = it->path();
+            if (p.extension() != ".culture" || !it->is_regular_file(ec)) {
+                continue;
+            }
+            std::string dotted = p.lexically_relative(folder).replace_extension().generic_string();
+            std::replace(dotted.begin(), dotted.end(), '/', '.');
+            items.add(dotted, kModule, "module");
+        }
+    }
+}
+
+template <typename Decl> bool inside(const std::vector<Decl>& decls, std::uint32_t offset) {
+    return std::any_of(decls.begin(), decls.end(), [&](const Decl& d) {
+        return d.range.begin < offset && offset <= d.range.end;
+    });
+}
+
+} // namespace
+
+nlohmann::json completion(const Analysis& a, Position at,
+                          const std::vector<std::filesystem::path>& search_path) {
+    const Unit& doc = a.units[0];
+    const std::uint32_t offset = doc.lines->offset(at);
+    const std::uint32_t line_start = doc.lines->offset({at.line, 0});
+    const std::string& text = doc.file->text();
+    std::string before = text.substr(line_start, offset - line_start);
+    // The word being typed is the client's to filter; what decides is what precedes it.
+    while (!before.empty() &&
+           (std::isalnum(static_cast<unsigned char>(before.back())) != 0 || before.back() == '_')) {
+        before.pop_back();
+    }
+    Items items;
+    std::smatch m;
+    static const std::regex member(R"((self|other)\s*\.\s*$)");
+    static const std::regex import_line(R"(^\s*import\s+[A-Za-z0-9_.]*$)");
+    static const std::regex attacks(R"(\b(attacks|except)\b[^{}:]*$)");
+    static const std::regex template_use(R"(^\s*argument\b.*=\s*$)");
+    static const std::regex assigned(
+        R"(\b([A-Za-z_][A-Za-z0-9_]*)\s*(=|~\s*(uniform\s+[^.]*\.\.\s*|uniform\s+)?)\s*$)");
+    static const std::regex weighted(R"(\b([A-Za-z_][A-Za-z0-9_]*)\s*~\s*\{[^}]*$)");
+    if (std::regex_search(before, member)) {
+        add_kind(a, items, SymbolKind::Feature);
+        return items.done();
+    }
+    if (std::regex_search(before, import_line)) {
+        add_modules(items, search_path);
+        return items.done();
+    }
+    if (std::regex_search(before, template_use)) {
+        add_kind(a, items, SymbolKind::Template);
+        return items.done();
+    }
+    if (std::regex_search(before, attacks)) {
+        add_kind(a, items, SymbolKind::Motion);
+        add_kind(a, items, SymbolKind::Argument);
+        items.add("below", kKeyword, "every argument declared before this one");
+        items.add("except", kKeyword, "keyword");
+        return items.done();
+    }
+    const syntax::Module& ast = doc.ast;
+    const bool in_agent = inside(ast.agents, offset);
+    const bool in_population = inside(ast.populations, offset);
+    if (in_agent || in_population) {
+        if (std::regex_search(before, m, assigned) || std::regex_search(before, m, weighted)) {
+            add_values(a, items, m[1].str());
+            return items.done();
+        }
+        if (in_agent) {
+            add_kind(a, items, SymbolKind::Feature);
+            return items.done();
+        }
+    }
+    for (const SymbolKind kind : {SymbolKind::Feature, SymbolKind::Motion, SymbolKind::Argument,
+                                  SymbolKind::EnumValue, SymbolKind::Template, SymbolKind::Def}) {
+        add_kind(a, items, kind);
+    }
+    for (const char* builtin : kBuiltins) {
+        items.add(builtin, kFunction, "builtin");
+    }
+    for (const char* keyword : kKeywords) {
+        items.add(keyword, kKeyword, "keyword");
+    }
+    return items.done();
+}
+
+} // namespace culture::lsp
