@@ -7,3 +7,8 @@ add_test(NAME lsp/golden
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden.py --culture $<TARGET_FILE:culture>
           ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set_tests_properties(lsp/golden PROPERTIES LABELS lsp)
+# Every example: no diagnostics, and as many motions and arguments in its outline as
+# `culture check` counts.
+add_test(NAME lsp/examples
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples.py --culture $<TARGET_FILE:culture>)
+set_tests_properties(lsp/examples PROPERTIES LABELS lsp)
