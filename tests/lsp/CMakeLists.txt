@@ -12,3 +12,8 @@ set_tests_properties(lsp/golden PROPERTIES LABELS lsp)
 add_test(NAME lsp/examples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples.py --culture $<TARGET_FILE:culture>)
 set_tests_properties(lsp/examples PROPERTIES LABELS lsp)
+# The VS Code extension's TextMate grammar, run by a Python TextMate tokenizer over every example
+# (no Node needed): comments, strings, numbers and every keyword of grammar/Culture.g4.
+add_test(NAME lsp/tmgrammar
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tmgrammar.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(lsp/tmgrammar PROPERTIES LABELS lsp)

@@ -1,0 +1,197 @@
+#!/usr/bin/env python3
+"""Checks the VS Code extension's TextMate grammar (compiler/lsp/vscode/syntaxes/) without
+Node: the grammar's regexes are kept in the subset Oniguruma and Python's `re` share, so this
+script compiles every one of them and runs the grammar with a small TextMate tokenizer (match,
+begin/end, captures, includes; the end pattern tried before the inner ones, as VS Code does).
+Then, over every example and stdlib module, it lexes the text independently (the lexer rules of
+grammar/Culture.g4: comments, strings, names, numbers) and requires:
+  - every character of a comment to be scoped comment.*, of a string string.*;
+  - every reserved word of Culture.g4 (read from the .g4 file, so a new keyword fails here
+    until the grammar has it) to be scoped as a keyword, storage type or language constant;
+  - no other name to be scoped as a keyword; every number to be constant.numeric.
+It also checks the package.json contributions point at files that exist.
+
+  tmgrammar.py [REPO]
+"""
+import json
+import pathlib
+import re
+import sys
+
+REPO = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parents[2]).resolve()
+EXT = REPO / "compiler" / "lsp" / "vscode"
+KEYWORD_SCOPES = ("keyword.", "storage.type.", "constant.language.", "variable.language.")
+
+
+class Grammar:
+    def __init__(self, data):
+        self.repository = data.get("repository", {})
+        self.top = data["patterns"]
+        self.cache = {}
+        self.count = 0
+        for rule in self.walk(data):
+            for key in ("match", "begin", "end"):
+                if key in rule:
+                    self.regex(rule[key])
+                    self.count += 1
+
+    def walk(self, node):
+        if isinstance(node, dict):
+            yield node
+            for value in node.values():
+                yield from self.walk(value)
+        elif isinstance(node, list):
+            for value in node:
+                yield from self.walk(value)
+
+    def regex(self, pattern):
+        if pattern not in self.cache:
+            try:
+                self.cache[pattern] = re.compile(pattern)
+            except re.error as e:
+                raise SystemExit(f"the grammar's regex {pattern!r} does not compile: {e}")
+        return self.cache[pattern]
+
+    def expand(self, patterns):
+        """The rules of a pattern list with includes resolved, in order."""
+        out = []
+        for rule in patterns:
+            if "include" in rule:
+                ref = rule["include"]
+                if ref == "$self":
+                    out += self.expand(self.top)
+                elif ref.startswith("#"):
+                    target = self.repository[ref[1:]]
+                    out += self.expand(target["patterns"]) if "patterns" in target and \
+                        "begin" not in target and "match" not in target else [target]
+                else:
+                    raise SystemExit(f"unsupported include {ref}")
+            elif "patterns" in rule and "begin" not in rule and "match" not in rule:
+                out += self.expand(rule["patterns"])
+            else:
+                out.append(rule)
+        return out
+
+    def tokenize(self, text):
+        """One scope list per character of the text (newlines get the enclosing scopes)."""
+        scopes = []
+        stack = []  # (begin/end rule, the scopes inside it)
+        for line in text.split("\n"):
+            line_scopes = [None] * len(line)
+            pos = 0
+            seen = set()  # (position, depth): a zero-length match may not repeat in place
+            while pos <= len(line):
+                base = stack[-1][1] if stack else ["source.culture"]
+                rules = self.expand(stack[-1][0].get("patterns", []) if stack else self.top)
+                best, best_rule = None, None
+                if stack:  # the end pattern first: it wins ties
+                    best = self.regex(stack[-1][0]["end"]).search(line, pos)
+                    best_rule = "end" if best else None
+                for rule in rules:
+                    m = self.regex(rule.get("match") or rule["begin"]).search(line, pos)
+                    if m and (best is None or m.start() < best.start()):
+                        best, best_rule = m, rule
+                if best is None or (best.start(), len(stack)) in seen:
+                    for i in range(pos, len(line)):
+                        line_scopes[i] = base
+                    break
+                if best.end() == best.start():
+                    seen.add((best.start(), len(stack)))
+                for i in range(pos, best.start()):
+                    line_scopes[i] = base
+                if best_rule == "end":
+                    rule, _ = stack.pop()
+                    outer = stack[-1][1] if stack else ["source.culture"]
+                    self.paint(line_scopes, best, outer + ([rule["name"]] if "name" in rule else []),
+                               rule.get("endCaptures", rule.get("captures", {})))
+                elif "match" in best_rule:
+                    self.paint(line_scopes, best, base + ([best_rule["name"]] if "name" in best_rule else []),
+                               best_rule.get("captures", {}))
+                else:
+                    inner = base + ([best_rule["name"]] if "name" in best_rule else [])
+                    self.paint(line_scopes, best, inner,
+                               best_rule.get("beginCaptures", best_rule.get("captures", {})))
+                    stack.append((best_rule, inner + ([best_rule["contentName"]]
+                                                      if "contentName" in best_rule else [])))
+                pos = best.end()
+            scopes += line_scopes + [stack[-1][1] if stack else ["source.culture"]]
+        return scopes[:len(text)]
+
+    @staticmethod
+    def paint(line_scopes, m, scopes, captures):
+        for i in range(m.start(), m.end()):
+            line_scopes[i] = scopes
+        for group, capture in captures.items():
+            g = int(group)
+            if m.group(g) is not None and "name" in capture:
+                for i in range(m.start(g), m.end(g)):
+                    line_scopes[i] = scopes + [capture["name"]]
+
+
+def culture_keywords():
+    g4 = (REPO / "grammar" / "Culture.g4").read_text()
+    words = set(re.findall(r"^[A-Z_]+\s*:\s*'([a-z_]+)'\s*;", g4, re.M))
+    if len(words) < 30:
+        raise SystemExit(f"found only {len(words)} keywords in Culture.g4: has its layout changed?")
+    return words
+
+
+TOKEN = re.compile(r'(?P<line_comment>//[^\n]*)|(?P<block_comment>/\*.*?(\*/|\Z))|'
+                   r'(?P<string>"(\\[^\r\n]|[^"\\\r\n])*"?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|'
+                   r'(?P<number>[0-9]+(\.[0-9]+)?)|(?P<other>.)', re.S)
+
+
+def check_file(grammar, path, keywords, failures):
+    text = path.read_text(encoding="utf-8")
+    scopes = grammar.tokenize(text)
+    where = lambda i: f"{path.relative_to(REPO)}:{text.count(chr(10), 0, i) + 1}"
+    for m in TOKEN.finditer(text):
+        kind, start, end = m.lastgroup, m.start(), m.end()
+        word = m.group()
+        span = [s or [] for s in scopes[start:end]]
+        innermost = [s[-1] if s else "" for s in span]
+        if kind in ("line_comment", "block_comment"):
+            if not all(any(x.startswith("comment.") for x in s) for s, c in zip(span, word) if c != "\n"):
+                failures.append(f"{where(start)}: comment `{word[:30]}` not scoped comment")
+        elif kind == "string":
+            if not all(any(x.startswith("string.") for x in s) for s in span):
+                failures.append(f"{where(start)}: string {word[:30]} not scoped string")
+        elif kind == "name":
+            is_keyword = innermost[0].startswith(KEYWORD_SCOPES)
+            if word in keywords and not is_keyword:
+                failures.append(f"{where(start)}: keyword `{word}` scoped {innermost[0] or 'nothing'}")
+            elif word not in keywords and innermost[0].startswith("keyword.") and word not in ("label", "unit"):
+                failures.append(f"{where(start)}: name `{word}` scoped as keyword {innermost[0]}")
+        elif kind == "number":
+            if not innermost[0].startswith("constant.numeric"):
+                failures.append(f"{where(start)}: number {word} scoped {innermost[0] or 'nothing'}")
+
+
+def main():
+    package = json.loads((EXT / "package.json").read_text())
+    failures = []
+    for entry in package["contributes"]["grammars"] + package["contributes"]["languages"]:
+        for key in ("path", "configuration"):
+            if key in entry and not (EXT / entry[key]).is_file():
+                failures.append(f"package.json: {entry[key]} does not exist")
+    json.loads((EXT / "language-configuration.json").read_text())
+    grammar = Grammar(json.loads((EXT / "syntaxes" / "culture.tmLanguage.json").read_text()))
+    keywords = culture_keywords()
+    # Each keyword alone, then in every example and module.
+    for word in sorted(keywords):
+        scope = (grammar.tokenize(word)[0] or [""])[-1]
+        if not scope.startswith(KEYWORD_SCOPES):
+            failures.append(f"keyword `{word}` of Culture.g4 alone is scoped {scope or 'nothing'}")
+    files = sorted((REPO / "examples").glob("*.culture")) + sorted((REPO / "stdlib").glob("**/*.culture"))
+    files += sorted((REPO / "tests" / "lsp" / "data").glob("*.culture"))
+    for path in files:
+        check_file(grammar, path, keywords, failures)
+    for f in failures[:50]:
+        print("FAIL", f)
+    print(f"{grammar.count} regexes, {len(keywords)} keywords, {len(files)} files: "
+          f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
