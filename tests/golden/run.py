@@ -80,6 +80,27 @@ def gen_deep_if() -> bytes:
             b"argument A \"a\" {\n    fact: " + expr + b"\n    attacks M\n}\n")
 
 
+def deep_fact(expr: bytes) -> bytes:
+    return (b"culture deep\nfeature x: int 0..9\nmotion M \"m\"\n"
+            b"argument A \"a\" {\n    fact: " + expr + b"\n    attacks M\n}\n")
+
+
+def gen_deep_implies() -> bytes:
+    # 30,000 right-associated `implies`: the generated parser recursed once per operator and
+    # overflowed the stack (no bracket, prefix or `if` to count).
+    return deep_fact(b" implies ".join([b"self.x > 0"] * 30_000))
+
+
+def gen_deep_in_range() -> bytes:
+    # `x in x in ... 1..2`: the middle operand of a range test is a full expression.
+    return deep_fact(b"self.x in " * 30_000 + b"0..1 .. 2")
+
+
+def gen_deep_not_compare() -> bytes:
+    # `not a == not b == ...`: each `not` opens an operand that swallows the rest.
+    return deep_fact(b" == ".join([b"not true"] * 30_000))
+
+
 def gen_long_operator_chains() -> bytes:
     # Flat chains of 3,000 `and`, `or` and `+` operands: must be rejected (E004, the tree is
     # too tall) in linear time; walking a chain's operands by index is quadratic.
@@ -134,6 +155,9 @@ GENERATED = {
     "deep_parens": gen_deep_parens,
     "deep_not": gen_deep_not,
     "deep_if": gen_deep_if,
+    "deep_implies": gen_deep_implies,
+    "deep_in_range": gen_deep_in_range,
+    "deep_not_compare": gen_deep_not_compare,
     "long_operator_chains": gen_long_operator_chains,
     "binary_garbage": gen_binary_garbage,
     "garbage_after_header": gen_garbage_after_header,

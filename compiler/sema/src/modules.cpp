@@ -11,15 +11,32 @@ namespace culture::sema {
 
 using diagnostics::Code;
 
+// Depth-first, with an explicit stack rather than recursion: a chain of thousands of modules
+// each importing the next must not overflow the C++ stack.
 void ModuleLoader::load_imports(const syntax::Module& root) {
     for (const syntax::ImportDecl& import : root.imports) {
-        load(import);
+        if (const syntax::Module* module = open(import)) {
+            stack_.push_back({&import, module, 0});
+        }
+        while (!stack_.empty()) {
+            Frame& top = stack_.back();
+            if (top.next < top.module->imports.size()) {
+                const syntax::ImportDecl& nested = top.module->imports[top.next++];
+                if (const syntax::Module* module = open(nested)) {
+                    stack_.push_back({&nested, module, 0}); // `top` is not used after this
+                }
+                continue;
+            }
+            state_[top.import->module] = State::Done;
+            order_.push_back(top.module);
+            stack_.pop_back();
+        }
     }
 }
 
-void ModuleLoader::load(const syntax::ImportDecl& import) {
+const syntax::Module* ModuleLoader::open(const syntax::ImportDecl& import) {
     if (import.module.empty()) {
-        return; // a syntax error, already reported
+        return nullptr; // a syntax error, already reported
     }
     auto [it, inserted] = state_.try_emplace(import.module, State::Loading);
     if (!inserted) {
@@ -27,10 +44,11 @@ void ModuleLoader::load(const syntax::ImportDecl& import) {
             diags_.report(Code::E015, import.range,
                           fmt::format("import cycle: `{}` imports itself", import.module));
             for (auto at = stack_.rbegin(); at != stack_.rend(); ++at) {
-                diags_.note(fmt::format("through `import {}`", (*at)->module), (*at)->range);
+                diags_.note(fmt::format("through `import {}`", at->import->module),
+                            at->import->range);
             }
         }
-        return; // importing twice is harmless
+        return nullptr; // importing twice is harmless
     }
     const std::filesystem::path relative = module_relative_path(import.module);
     const std::filesystem::path found = find_module(import.module, search_path_);
@@ -44,7 +62,7 @@ void ModuleLoader::load(const syntax::ImportDecl& import) {
                                   relative.string(),
                                   searched.empty() ? "(empty search path)" : searched));
         it->second = State::Failed;
-        return;
+        return nullptr;
     }
     std::string text;
     if (const std::optional<std::string> unsaved =
@@ -66,15 +84,9 @@ void ModuleLoader::load(const syntax::ImportDecl& import) {
             diags_.note("its header is here", module.header_range);
         }
         it->second = State::Failed;
-        return;
+        return nullptr;
     }
-    stack_.push_back(&import);
-    for (const syntax::ImportDecl& nested : module.imports) {
-        load(nested);
-    }
-    stack_.pop_back();
-    state_[import.module] = State::Done;
-    order_.push_back(&module);
+    return &module;
 }
 
 std::filesystem::path module_relative_path(std::string_view module) {

@@ -29,7 +29,15 @@ class ModuleLoader {
 
   private:
     enum class State : std::uint8_t { Loading, Done, Failed };
-    void load(const syntax::ImportDecl& import);
+    // Starts loading `import`: its parsed module when it must be descended into, nullptr when
+    // it was loaded already, failed (reported) or closes a cycle (reported).
+    const syntax::Module* open(const syntax::ImportDecl& import);
+
+    struct Frame {
+        const syntax::ImportDecl* import; // how `module` was reached, for cycle notes
+        const syntax::Module* module;
+        std::size_t next; // index of the next of module->imports to load
+    };
 
     std::vector<std::filesystem::path> search_path_;
     SourceReader read_source_;
@@ -38,7 +46,7 @@ class ModuleLoader {
     std::deque<syntax::Module> storage_; // stable addresses
     std::unordered_map<std::string, State> state_;
     std::vector<const syntax::Module*> order_;
-    std::vector<const syntax::ImportDecl*> stack_; // imports being loaded, for cycle notes
+    std::vector<Frame> stack_; // modules being loaded, outermost first
 };
 
 } // namespace culture::sema

@@ -4,13 +4,16 @@
 #include "CultureLexer.h"
 #include "CultureParser.h"
 #include "byte_stream.h"
+#include "depth_guard.h"
 #include "error_listener.h"
 #include "token_checks.h"
 #include "transformer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fmt/format.h>
 
 namespace culture::syntax {
 
@@ -38,8 +41,19 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
     if (diags.saturated()) {
         return empty;
     }
-    culture_grammar::CultureParser parser(&tokens);
+    GuardedParser parser(&tokens);
     parser.removeErrorListeners();
+    DepthGuardListener depth_guard(parser);
+    parser.addParseListener(&depth_guard);
+    auto too_deep = [&](const TooDeep& e) {
+        const auto at = static_cast<std::uint32_t>(e.at != nullptr ? e.at->getStartIndex() : 0);
+        const auto stop =
+            static_cast<std::uint32_t>(e.at != nullptr ? e.at->getStopIndex() + 1 : 0);
+        diags.report(diagnostics::Code::E004, {id, at, std::max(at + 1, stop)},
+                     fmt::format("nested too deeply: more than {} levels of the grammar here; "
+                                 "simplify the expression or split it with `def`",
+                                 kMaxParseDepth));
+    };
     // Two-stage parsing (ANTLR's advice): the fast SLL mode almost always succeeds on valid
     // input; only when it fails do we reparse with full LL and real error reporting.
     auto* interpreter = parser.getInterpreter<antlr4::atn::ParserATNSimulator>();
@@ -50,6 +64,9 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
         tree = parser.file_();
     } catch (const antlr4::ParseCancellationException&) {
         tree = nullptr;
+    } catch (const TooDeep& e) {
+        too_deep(e);
+        return empty;
     }
     lap("sll");
     if (tree == nullptr) {
@@ -62,6 +79,9 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
         try {
             tree = parser.file_();
         } catch (const TooManyErrors&) {
+            return empty;
+        } catch (const TooDeep& e) {
+            too_deep(e);
             return empty;
         }
         parser.removeErrorListeners();

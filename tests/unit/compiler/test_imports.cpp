@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 
 using namespace culture;
@@ -89,4 +90,35 @@ TEST_CASE("the stdlib is on the default path") {
                                    "argument B \"b\" { fact: at_least(x) attacks A }\n");
     INFO(out.render());
     CHECK(out.ok());
+}
+
+TEST_CASE("a chain of 10,000 modules each importing the next loads without deep recursion") {
+    // Import loading used to recurse once per module and overflowed the stack here.
+    TempTree tree;
+    constexpr int kChain = 10'000;
+    for (int i = 0; i < kChain; ++i) {
+        const std::string text =
+            i + 1 < kChain
+                ? fmt::format("module m{}\nimport m{}\n", i, i + 1)
+                : fmt::format("module m{}\ndef better(f: feature) = self.f > other.f\n", i);
+        tree.write(fmt::format("m{}.culture", i), text);
+    }
+    const auto out = test::compile("culture t\nimport m0\n" + std::string(kBody), with_path(tree));
+    INFO(out.render());
+    CHECK(out.ok());
+}
+
+TEST_CASE("a cycle closing at the end of a long chain names every module on the way") {
+    TempTree tree;
+    constexpr int kChain = 50;
+    for (int i = 0; i < kChain; ++i) {
+        tree.write(fmt::format("m{}.culture", i),
+                   fmt::format("module m{}\nimport m{}\n", i, (i + 1) % kChain));
+    }
+    const auto out = test::compile("culture t\nimport m0\n" + std::string(kBody), with_path(tree));
+    REQUIRE(test::has_code(out, "E015"));
+    const std::string text = out.render();
+    CHECK(text.find("import cycle: `m0` imports itself") != std::string::npos);
+    CHECK(text.find("through `import m49`") != std::string::npos);
+    CHECK(text.find("through `import m1`") != std::string::npos);
 }
