@@ -42,21 +42,11 @@ struct UsageError {
 };
 
 std::int32_t parse_budget(const std::string& text, std::string_view option) {
-    if (text == "unlimited") {
-        return dialogue::kUnlimitedBudget;
+    auto parsed = dialogue::parse_budget(text);
+    if (auto* error = std::get_if<std::string>(&parsed)) {
+        throw UsageError{fmt::format("{}: {}", option, *error)};
     }
-    std::int64_t value = 0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc{} || ptr != text.data() + text.size()) {
-        throw UsageError{fmt::format(
-            "{} '{}' is not a number (give an integer >= 0 or `unlimited`)", option, text)};
-    }
-    if (value < 0) {
-        throw UsageError{
-            fmt::format("{} {} is negative (a privacy budget is >= 0)", option, value)};
-    }
-    return value >= dialogue::kUnlimitedBudget ? dialogue::kUnlimitedBudget
-                                               : static_cast<std::int32_t>(value);
+    return std::get<std::int32_t>(parsed);
 }
 
 std::string strategy_list() {

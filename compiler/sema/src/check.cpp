@@ -24,6 +24,7 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
     checker.check_header(main);
     checker.check_features(main);
     checker.check_arguments(main);
+    checker.check_cost_totals(main);
     checker.check_attacks(main);
     checker.check_agents(main);
     checker.check_population(main);

@@ -1,6 +1,7 @@
 // Motions and arguments: names, sentences, costs, and verifiers (written out or taken from a
 // template).
 #include "checker.h"
+#include "culture/model/culture.h"
 
 #include <fmt/format.h>
 
@@ -114,6 +115,36 @@ void Checker::check_arguments(const syntax::Module& main) {
         report(Code::E056, main.header_range,
                "the culture declares no motion: add `motion NAME \"sentence\"`, the claim a "
                "dialogue is about");
+    }
+}
+
+// Spending is counted in int32 (model::kMaxTotalCost): a culture whose costs could add up past
+// it is refused here, at the declaration where the running total crosses the limit, rather than
+// by the loader of the .cbin that `build` would write or by a dialogue that silently overflows.
+void Checker::check_cost_totals(const syntax::Module& main) {
+    auto over = [&](std::int64_t total, SourceRange where, std::string_view what) {
+        report(Code::E047, where,
+               fmt::format("the {} add up to {} here, past the limit of {} (2^31 - 1) that "
+                           "privacy spending is counted in",
+                           what, total, model::kMaxTotalCost));
+    };
+    std::int64_t feature_total = 0;
+    for (const syntax::FeatureDecl& f : main.features) {
+        feature_total += f.cost && *f.cost > 0 ? *f.cost : 0;
+        if (feature_total > model::kMaxTotalCost) {
+            over(feature_total, f.cost_range, "feature costs");
+            break;
+        }
+    }
+    std::int64_t argument_total = 0;
+    for (std::size_t i = 0; i < main.arguments.size() && i < out.arguments.size(); ++i) {
+        const ir::Argument& a = out.arguments[i];
+        argument_total += model::spendable_cost(a.hypothesis_cost, a.fact_cost, a.motion);
+        if (argument_total > model::kMaxTotalCost) {
+            over(argument_total, main.arguments[i].cost.range,
+                 "argument costs (each hypothesis and fact counted once per side)");
+            break;
+        }
     }
 }
 

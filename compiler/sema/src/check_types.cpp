@@ -1,4 +1,5 @@
 #include "checker.h"
+#include "culture/model/culture.h"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -139,6 +140,11 @@ void Checker::check_header(const syntax::Module& main) {
     if (main.budget) {
         if (*main.budget < 0) {
             report(Code::E017, main.budget_range, "the budget cannot be negative");
+        } else if (*main.budget > model::kMaxBudget) {
+            report(Code::E017, main.budget_range,
+                   fmt::format("the budget is at most {} (2^31 - 1 is reserved for `unlimited`: "
+                               "omit `budget` for no limit)",
+                               model::kMaxBudget));
         } else {
             out.budget = static_cast<std::int32_t>(*main.budget);
         }

@@ -78,6 +78,7 @@ class Checker {
     void check_header(const syntax::Module& main);
     void check_features(const syntax::Module& main);
     void check_arguments(const syntax::Module& main);
+    void check_cost_totals(const syntax::Module& main); // check_arguments.cpp
     void check_attacks(const syntax::Module& main);
     void check_agents(const syntax::Module& main);
     void check_population(const syntax::Module& main);

@@ -144,8 +144,8 @@ class Reader {
         if (flag == 0) {
             return std::nullopt;
         }
-        if (budget < 0) {
-            fail_at(offset() - 4, fmt::format("negative {} {}", what, budget));
+        if (budget < 0 || budget > kMaxBudget) {
+            fail_at(offset() - 4, fmt::format("{} {} is outside 0..{}", what, budget, kMaxBudget));
         }
         return budget;
     }
@@ -382,15 +382,13 @@ void read_arguments(Reader& r, Culture& c) {
 void check_cost_totals(const Reader& r, const Culture& c) {
     std::int64_t nodes = 0;
     for (const Argument& a : c.arguments) {
-        nodes +=
-            2 * std::int64_t{a.hypothesis_cost} + (a.motion ? 0 : 2 * std::int64_t{a.fact_cost});
+        nodes += spendable_cost(a.hypothesis_cost, a.fact_cost, a.motion);
     }
     std::int64_t features = 0;
     for (const Feature& f : c.features) {
         features += f.cost;
     }
-    if (nodes > std::numeric_limits<std::int32_t>::max() ||
-        features > std::numeric_limits<std::int32_t>::max()) {
+    if (nodes > kMaxTotalCost || features > kMaxTotalCost) {
         r.fail("the privacy costs add up to more than 2^31 - 1");
     }
 }

@@ -81,23 +81,11 @@ const dialogue::Strategy& SessionState::strategy(std::string_view name) {
 }
 
 std::int32_t SessionState::budget(std::string_view text) const {
-    if (text == "unlimited" || text == "inf") {
-        return dialogue::kUnlimitedBudget;
+    auto parsed = dialogue::parse_budget(text);
+    if (auto* error = std::get_if<std::string>(&parsed)) {
+        throw CommandError(std::move(*error));
     }
-    std::int64_t value = 0;
-    const char* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc{} || ptr != end) {
-        throw CommandError(
-            fmt::format("budget '{}' is not a number (give an integer >= 0 or `unlimited`)", text));
-    }
-    if (value < 0) {
-        throw CommandError(fmt::format("budget {} is negative (give an integer >= 0)", value));
-    }
-    if (value >= dialogue::kUnlimitedBudget) {
-        return dialogue::kUnlimitedBudget;
-    }
-    return static_cast<std::int32_t>(value);
+    return std::get<std::int32_t>(parsed);
 }
 
 Game& SessionState::running_game() {

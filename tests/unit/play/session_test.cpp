@@ -33,7 +33,7 @@ TEST_CASE("bad commands print an error and never end the session") {
     CHECK(contains(run(s, "start belle cadence strategy sneaky"),
                    "unknown strategy 'sneaky' (strategies: random, min_cost"));
     CHECK(run(s, "start belle cadence budget -1") ==
-          "error: budget -1 is negative (give an integer >= 0)\n");
+          "error: budget -1 is negative (a privacy budget is >= 0)\n");
     CHECK(contains(run(s, "agent x age=500 health=minor"), "expected int 0..120"));
     CHECK(run(s, "help \"unterminated") == "error: unterminated \" quote\n");
     CHECK(run(s, "") == "");

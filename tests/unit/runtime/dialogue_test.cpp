@@ -1,4 +1,5 @@
 #include "culture/dialogue/dialogue.h"
+#include "culture/dialogue/player.h"
 #include "test_cultures.h"
 
 #include <doctest/doctest.h>
@@ -288,4 +289,20 @@ TEST_CASE("the strategy registry lists built-ins and accepts user strategies") {
     REQUIRE(s != nullptr);
     Dialogue d(tables, agent("a", 70, 3, 100, s.get()), agent("b", 60, 1, 100, s.get()));
     CHECK(c.node_name(*d.step()) == "WorseHealth.H.opp");
+}
+
+TEST_CASE("parse_budget: one rule for every place a user writes a budget") {
+    auto value = [](std::string_view text) { return std::get<std::int32_t>(parse_budget(text)); };
+    auto error = [](std::string_view text) { return std::get<std::string>(parse_budget(text)); };
+    CHECK(value("0") == 0);
+    CHECK(value("2147483646") == 2147483646);
+    CHECK(value("unlimited") == kUnlimitedBudget);
+    CHECK(value("inf") == kUnlimitedBudget);
+    // 2^31 - 1 is the sentinel: a finite budget that large must not silently become unlimited.
+    CHECK(error("2147483647").find("too large") != std::string::npos);
+    CHECK(error("99999999999999999999999").find("too large") != std::string::npos);
+    CHECK(error("-1").find("negative") != std::string::npos);
+    CHECK(error("").find("empty") != std::string::npos);
+    CHECK(error("12x").find("not a number") != std::string::npos);
+    CHECK(error(" 1").find("not a number") != std::string::npos);
 }

@@ -5,6 +5,8 @@
 #include "culture/model/culture.h"
 
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 namespace culture::dialogue {
@@ -21,5 +23,10 @@ struct Player {
 
 // A player from a sample agent of the culture.
 Player make_player(const model::Agent& agent, std::int32_t budget, const Strategy* strategy);
+
+// A budget as a user writes it (the command line, the REPL): `unlimited` (or `inf`), or an
+// integer 0..model::kMaxBudget. Anything else is an error message: an empty text, a sign, a
+// value so large it would collide with kUnlimitedBudget.
+std::variant<std::int32_t, std::string> parse_budget(std::string_view text);
 
 } // namespace culture::dialogue

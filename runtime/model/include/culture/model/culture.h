@@ -93,6 +93,20 @@ struct Argument {
     SourceLocation location;
 };
 
+// Privacy spending is counted in int32. A culture whose costs could add up past kMaxTotalCost
+// is refused (by the checker, with a location, and by the loader), so no sum overflows and no
+// finite budget is confused with kUnlimitedBudget (= INT32_MAX, the runtime's "no limit").
+inline constexpr std::int64_t kMaxTotalCost = 2'147'483'647;
+// The largest finite budget; INT32_MAX itself means "unlimited".
+inline constexpr std::int32_t kMaxBudget = 2'147'483'646;
+// What an argument's forms can cost in one dialogue, at most: under per-argument accounting
+// each side may utter its hypothesis and (not for motions) its fact. Under per-feature
+// accounting the bound is the sum of the feature costs instead.
+inline std::int64_t spendable_cost(std::int32_t hypothesis_cost, std::int32_t fact_cost,
+                                   bool motion) {
+    return 2 * std::int64_t{hypothesis_cost} + (motion ? 0 : 2 * std::int64_t{fact_cost});
+}
+
 // An attack between two base arguments (ArgumentId) or two expanded nodes (NodeId).
 struct Attack {
     std::uint32_t attacker = 0;
