@@ -22,7 +22,7 @@ add_library(culture_compiler
 target_include_directories(culture_compiler PUBLIC include)
 target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model
   PRIVATE culture_syntax culture_sema culture_codegen culture_agents culture_vm culture_base
-  culture_fmt culture_warnings)
+  culture_io culture_fmt culture_warnings)
 target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
 
 add_subdirectory(lsp)

@@ -1,5 +1,6 @@
 # Runtime libraries. None of them links the compiler.
 add_subdirectory(base)
+add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(vm)
 add_subdirectory(explain)

@@ -18,6 +18,7 @@ add_subdirectory(unit/compiler)
 add_subdirectory(unit/sim)
 add_subdirectory(browser)
 add_subdirectory(sim)
+add_subdirectory(cli)
 
 # The library layering (README "Architecture"): CMake links and #includes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -10,8 +10,8 @@ add_executable(culture
   cmd_solve.cpp
 )
 target_include_directories(culture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(culture PRIVATE culture_model culture_argu culture_version CLI11::CLI11
-  culture_fmt culture_warnings)
+target_link_libraries(culture PRIVATE culture_model culture_argu culture_io culture_version
+  CLI11::CLI11 culture_fmt culture_warnings)
 set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Start-up is most of a one-query `culture solve`, so the driver is linked fully static: no
 # dynamic loader, no relocations, fewer pages faulted in (perf stat, one dense 100-argument

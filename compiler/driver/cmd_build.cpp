@@ -1,6 +1,7 @@
 // culture build FILE -o out.cbin: compile and write the versioned binary culture.
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/io/file.h"
 #include "culture/model/serialize.h"
 
 #include <fmt/format.h>
@@ -27,6 +28,14 @@ void register_build(CLI::App& app, Context& ctx) {
         std::filesystem::path target = *output;
         if (target.empty()) {
             target = std::filesystem::path(*file).replace_extension(".cbin");
+        }
+        if (io::same_file(*file, target)) {
+            fmt::print(stderr,
+                       "culture build: error: the output {} is the input file; refusing "
+                       "to overwrite it (give another -o)\n",
+                       target.string());
+            ctx.exit_code = 2;
+            return;
         }
         if (auto error = model::save(*out.culture, target)) {
             fmt::print(stderr, "culture build: error: {}\n", *error);

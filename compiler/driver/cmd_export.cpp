@@ -8,12 +8,12 @@
 #include "culture/base/bitset.h"
 #include "culture/dialogue/objective.h"
 #include "culture/export/export.h"
+#include "culture/io/file.h"
 #include "culture/vm/verdicts.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <fmt/format.h>
-#include <fstream>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,8 +25,8 @@ namespace {
 struct ExportOptions {
     std::string file;
     std::string format = "i23";
-    std::string output;
-    std::string pro, opp; // agent specs, as for `culture play`; "draw": from the population
+    std::string output = "-"; // - is standard output
+    std::string pro, opp;     // agent specs, as for `culture play`; "draw": from the population
     std::uint64_t seed = 1;
 };
 
@@ -145,7 +145,7 @@ int render_graphviz(const std::string& dot_text, const std::string& format,
     unlink(dot_path);
     if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         fmt::print(stderr, "culture export: error: Graphviz's `dot` failed to write the {}{}\n",
-                   format, output.empty() ? "" : fmt::format(" `{}`", output));
+                   format, output == "-" ? "" : fmt::format(" `{}`", output));
         return 2;
     }
     return 0;
@@ -161,6 +161,17 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
         fmt::print(stderr,
                    "culture export: error: a pair's framework is written as i23 or apx, not {}\n",
                    opt.format);
+        return 2;
+    }
+    if (opt.output.empty()) {
+        fmt::print(stderr, "culture export: error: -o '': an empty file name (use - for standard "
+                           "output)\n");
+        return 2;
+    }
+    if (opt.output != "-" && io::same_file(opt.file, opt.output)) {
+        fmt::print(stderr,
+                   "culture export: error: -o {} is the input file; refusing to overwrite it\n",
+                   opt.output);
         return 2;
     }
     std::optional<model::Culture> culture = load_culture(opt.file, ctx);
@@ -181,15 +192,11 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
     } else {
         text = exporter::write(*culture, *exporter::parse_format(opt.format));
     }
-    if (opt.output.empty() || opt.output == "-") {
-        fmt::print("{}", text);
-        return 0;
-    }
-    std::ofstream out(opt.output, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-        fmt::print(stderr, "culture export: error: cannot write `{}`\n", opt.output);
+    const std::optional<io::Error> error = opt.output == "-"
+                                               ? io::write_stream(stdout, "standard output", text)
+                                               : io::write_file(opt.output, text);
+    if (error) {
+        fmt::print(stderr, "culture export: error: {}\n", error->message);
         return 2;
     }
     return 0;
@@ -208,7 +215,8 @@ void register_export(CLI::App& app, Context& ctx) {
                     "drawing rendered by Graphviz)")
         ->check(CLI::IsMember({"i23", "apx", "dot", "json", "svg", "png"}))
         ->capture_default_str();
-    cmd->add_option("-o,--output", opt->output, "Output file (default: standard output)");
+    cmd->add_option("-o,--output", opt->output,
+                    "Output file, or - for standard output (the default)");
     cmd->add_option("--pro", opt->pro,
                     "With --opp: the ground-truth framework of this pair (nodes whose verifiers "
                     "fail removed), i23 or apx. An agent's name, NAME:feature=value,..., or "

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "compile_support.h"
 #include "culture/agents/agent_spec.h"
+#include "culture/io/file.h"
 #include "culture/repl/run.h"
 #include "culture/repl/session.h"
 
@@ -44,11 +45,12 @@ int run_repl(const ReplOptions& opt, const Context& ctx) {
     repl::RunOptions run;
     run.echo = opt.echo;
     if (!opt.script.empty()) {
-        std::ifstream in(opt.script);
-        if (!in) {
-            fmt::print(stderr, "culture repl: error: cannot open script {}\n", opt.script);
+        auto text = io::read_file(opt.script);
+        if (auto* error = std::get_if<io::Error>(&text)) {
+            fmt::print(stderr, "culture repl: error: --script {}\n", error->message);
             return 2;
         }
+        std::istringstream in(std::move(std::get<std::string>(text)));
         return repl::run_script(session, in, std::cout, run);
     }
     return repl::run(session, run);

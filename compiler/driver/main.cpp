@@ -4,11 +4,70 @@
 #include "compile_support.h"
 #include "culture/version.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <fmt/format.h>
+#include <iostream>
 #include <string>
 #include <string_view>
+#include <system_error>
+
+namespace {
+
+// Every option that takes a value refuses an empty one, in every subcommand: an empty value
+// used to fall back silently to the default (`-o ''` overwrote FILE.cbin, `--budget ''` meant
+// the culture's budget).
+void refuse_empty_values(CLI::App& app) {
+    const CLI::Validator non_empty(
+        [](std::string& value) {
+            return value.empty() ? std::string("the value is empty") : std::string();
+        },
+        "");
+    for (CLI::Option* option : app.get_options()) {
+        if (option->get_type_size() != 0) {
+            option->check(non_empty);
+        }
+    }
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        refuse_empty_values(*sub);
+    }
+}
+
+// `culture bogus` should say that bogus is not a command, not that a command is required.
+bool names_unknown_command(CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        if (arg == "-I" || arg == "--import-path") {
+            ++i; // its value
+            continue;
+        }
+        if (arg.empty() || arg[0] == '-') {
+            continue;
+        }
+        if (app.get_subcommands([&](CLI::App* sub) { return sub->check_name(std::string(arg)); })
+                .empty()) {
+            std::string commands;
+            for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+                commands += (commands.empty() ? "" : ", ") + sub->get_name();
+            }
+            fmt::print(stderr, "culture: error: unknown command '{}' (commands: {})\n", arg,
+                       commands);
+            return true;
+        }
+        return false;
+    }
+    return false;
+}
+
+// Output that did not reach its destination is a failure, whichever command wrote it.
+bool standard_output_failed() {
+    std::cout.flush();
+    return std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     // CLI11 answers --version by throwing, and the first exception of a fully static binary
@@ -27,6 +86,10 @@ int main(int argc, char** argv) {
 #define CULTURE_COMMAND(name) culture::driver::register_##name(app, ctx);
 #include "command_list.def"
 #undef CULTURE_COMMAND
+    refuse_empty_values(app);
+    if (names_unknown_command(app, argc, argv)) {
+        return 2;
+    }
     // ICCMA harnesses spell the format option of `culture solve` "-fo"; CLI11 allows only
     // one-letter names after a single dash, so it is read as "--fo".
     for (int i = 1; i < argc; ++i) {
@@ -39,9 +102,18 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int status = app.exit(e);
         return status == 0 ? 0 : 2;
+    } catch (const std::system_error& e) {
+        // fmt::print throws this when a write to standard output fails.
+        fmt::print(stderr, "culture: error: cannot write: {}\n", e.what());
+        return 2;
     } catch (const std::exception& e) {
         fmt::print(stderr, "culture: internal error: {}\n", e.what());
         return 3;
+    }
+    if (standard_output_failed()) {
+        fmt::print(stderr, "culture: error: cannot write standard output: {}\n",
+                   std::strerror(errno != 0 ? errno : EIO));
+        return ctx.exit_code != 0 ? ctx.exit_code : 2;
     }
     return ctx.exit_code;
 }

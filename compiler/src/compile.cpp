@@ -4,6 +4,8 @@
 #include "culture/compiler/compile.h"
 
 #include "culture/codegen/generate.h"
+#include "culture/io/file.h"
+#include "culture/model/serialize.h"
 #include "culture/sema/check.h"
 #include "culture/syntax/parse.h"
 #include "population_check.h"
@@ -12,8 +14,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 
 namespace culture::compiler {
@@ -142,21 +142,27 @@ CompileOutput compile_source(std::string_view text, std::string_view display_nam
 }
 
 CompileOutput compile_file(const std::filesystem::path& path, const CompileOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    std::error_code ec;
-    if (!in || std::filesystem::is_directory(path, ec)) {
+    auto cannot = [&](std::string message) {
         CompileOutput out;
         out.sources.add(path.string(), "");
         Diagnostic d;
         d.code = diagnostics::Code::E006;
-        d.message = "cannot read `" + path.string() + "`";
+        d.message = std::move(message);
         d.has_range = false;
         out.diagnostics.push_back(std::move(d));
         return out;
+    };
+    auto text = io::read_file(path);
+    if (auto* error = std::get_if<io::Error>(&text)) {
+        return cannot(fmt::format("cannot read `{}`: {}", path.string(), error->reason));
     }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return compile_source(buffer.str(), path.string(), options);
+    const std::string& source = std::get<std::string>(text);
+    if (model::starts_with_magic(source)) {
+        return cannot(fmt::format("`{}` is a compiled culture (.cbin), not source: `check`, "
+                                  "`build` and `dump` read .culture files",
+                                  path.string()));
+    }
+    return compile_source(source, path.string(), options);
 }
 
 } // namespace culture::compiler

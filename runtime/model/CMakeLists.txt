@@ -6,4 +6,4 @@ add_library(culture_model
   src/disassemble.cpp
 )
 target_include_directories(culture_model PUBLIC include)
-target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_warnings)
+target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_io culture_warnings)

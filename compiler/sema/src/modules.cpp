@@ -1,11 +1,10 @@
 #include "modules.h"
 
+#include "culture/io/file.h"
 #include "culture/sema/module_path.h"
 #include "culture/syntax/parse.h"
 
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
 namespace culture::sema {
 
@@ -65,14 +64,18 @@ const syntax::Module* ModuleLoader::open(const syntax::ImportDecl& import) {
         return nullptr;
     }
     std::string text;
-    if (const std::optional<std::string> unsaved =
-            read_source_ ? read_source_(found) : std::nullopt) {
-        text = *unsaved;
+    if (std::optional<std::string> unsaved = read_source_ ? read_source_(found) : std::nullopt) {
+        text = std::move(*unsaved);
     } else {
-        std::ifstream in(found, std::ios::binary);
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        text = buffer.str();
+        auto read = io::read_file(found);
+        if (auto* error = std::get_if<io::Error>(&read)) {
+            diags_.report(Code::E006, import.range,
+                          fmt::format("cannot read module `{}` ({}): {}", import.module,
+                                      found.string(), error->reason));
+            it->second = State::Failed;
+            return nullptr;
+        }
+        text = std::move(std::get<std::string>(read));
     }
     const diagnostics::FileId id = sources_.add(found.string(), std::move(text));
     syntax::Module& module = storage_.emplace_back(syntax::parse(sources_.file(id), id, diags_));

@@ -25,6 +25,7 @@
 
 #include "culture/model/serialize.h"
 
+#include "culture/io/file.h"
 #include "culture/model/disassemble.h"
 #include "culture/model/expand.h"
 #include "culture/model/opcodes.h"
@@ -651,31 +652,30 @@ std::variant<Culture, LoadError> deserialize(const std::vector<std::uint8_t>& by
 }
 
 std::optional<std::string> save(const Culture& culture, const std::filesystem::path& path) {
-    std::vector<std::uint8_t> bytes = serialize(culture);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        return fmt::format("{}: cannot open for writing", path.string());
-    }
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    if (!out) {
-        return fmt::format("{}: write failed", path.string());
+    const std::vector<std::uint8_t> bytes = serialize(culture);
+    if (auto error = io::write_file(
+            path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()))) {
+        return std::move(error->message);
     }
     return std::nullopt;
 }
 
 std::variant<Culture, LoadError> load(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return LoadError{fmt::format("{}: cannot open", path.string())};
+    auto text = io::read_file(path);
+    if (auto* error = std::get_if<io::Error>(&text)) {
+        return LoadError{std::move(error->message)};
     }
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                    std::istreambuf_iterator<char>());
+    const std::string& raw = std::get<std::string>(text);
+    const std::vector<std::uint8_t> bytes(raw.begin(), raw.end());
     auto result = deserialize(bytes);
     if (auto* error = std::get_if<LoadError>(&result)) {
         error->message = fmt::format("{}: {}", path.string(), error->message);
     }
     return result;
+}
+
+bool starts_with_magic(std::string_view bytes) {
+    return bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0;
 }
 
 bool looks_compiled(const std::filesystem::path& path) {
@@ -684,7 +684,7 @@ bool looks_compiled(const std::filesystem::path& path) {
     if (!in.read(head, sizeof head)) {
         return false;
     }
-    return std::memcmp(head, kMagic, sizeof kMagic) == 0;
+    return starts_with_magic(std::string_view(head, sizeof head));
 }
 
 } // namespace culture::model

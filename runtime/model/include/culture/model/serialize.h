@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -27,7 +28,8 @@ std::uint64_t content_hash(const Culture& culture);
 std::optional<std::string> save(const Culture& culture, const std::filesystem::path& path);
 std::variant<Culture, LoadError> load(const std::filesystem::path& path);
 
-// True if the file starts with the .cbin magic.
+// True if the file (or the bytes) starts with the .cbin magic.
 bool looks_compiled(const std::filesystem::path& path);
+bool starts_with_magic(std::string_view bytes);
 
 } // namespace culture::model

@@ -1,0 +1,79 @@
+#!/bin/sh
+# Every subcommand under bad command lines and failing files: a clear error and the documented
+# exit code (0 ok, 1 bad input, 2 usage or I/O error), never a silent default or a success for
+# output that was not written.
+# Usage: robustness.sh path/to/culture path/to/examples
+set -u
+CULTURE="$1"
+EXAMPLES="$2"
+DIR=$(mktemp -d)
+trap 'chmod -R u+w "$DIR"; rm -rf "$DIR"' EXIT
+failures=0
+
+# expect NAME EXPECTED_EXIT STDERR_SUBSTRING -- ARGS...
+expect() {
+    name=$1 code=$2 err=$3
+    shift 4
+    "$CULTURE" "$@" >"$DIR/out" 2>"$DIR/err"
+    actual=$?
+    if [ "$actual" != "$code" ] || { [ -n "$err" ] && ! grep -qF -- "$err" "$DIR/err"; }; then
+        echo "FAIL $name: exit $actual (want $code), stderr:"
+        sed 's/^/  /' "$DIR/err" | head -5
+        failures=$((failures + 1))
+    fi
+}
+
+cp "$EXAMPLES/seat.culture" "$DIR/seat.culture"
+SEAT="$DIR/seat.culture"
+
+# Usage errors are named, not defaulted.
+expect unknown-command 2 "unknown command 'bogus'" -- bogus
+expect seed-negative 2 "--seed" -- play "$SEAT" --pro belle --opp cadence --seed -1
+expect budget-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --budget ''
+expect motion-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --motion ''
+expect output-empty 2 "the value is empty" -- build "$SEAT" -o ''
+[ -e "$DIR/seat.cbin" ] && { echo "FAIL output-empty: wrote seat.cbin"; failures=$((failures + 1)); }
+
+# Inputs that are not readable source.
+mkdir "$DIR/folder"
+expect check-directory 1 "is a directory" -- check "$DIR/folder"
+expect check-missing 1 "cannot open" -- check "$DIR/nope.culture"
+expect repl-script-directory 2 "is a directory" -- repl "$SEAT" --script "$DIR/folder"
+expect check-endless 1 "larger than the input limit" -- check /dev/zero
+expect build-ok 0 "" -- build "$SEAT" -o "$DIR/seat.cbin"
+expect check-cbin 1 "is a compiled culture" -- check "$DIR/seat.cbin"
+
+# Output: never over the input, never a success for bytes that were not written.
+cp "$SEAT" "$DIR/keep.culture"
+expect build-over-input 2 "is the input file" -- build "$DIR/keep.culture" -o "$DIR/keep.culture"
+expect export-over-input 2 "is the input file" -- export "$DIR/keep.culture" -o "$DIR/keep.culture"
+cmp -s "$SEAT" "$DIR/keep.culture" || { echo "FAIL: the input was overwritten"; failures=$((failures + 1)); }
+if [ -w /dev/full ]; then
+    expect export-dev-full 2 "No space left" -- export "$SEAT" -o /dev/full
+    expect build-dev-full 2 "No space left" -- build "$SEAT" -o /dev/full
+    for args in "check $SEAT" "dump --af $SEAT" "export $SEAT" \
+        "play $SEAT --pro belle --opp cadence" "solve --problems"; do
+        # shellcheck disable=SC2086
+        "$CULTURE" $args >/dev/full 2>"$DIR/err"
+        code=$?
+        if [ "$code" = 0 ]; then
+            echo "FAIL stdout-full: \`culture $args >/dev/full\` exited 0"
+            failures=$((failures + 1))
+        fi
+    done
+fi
+# A failed write leaves the previous file intact (written to a temporary, then renamed).
+expect build-first 0 "" -- build "$SEAT" -o "$DIR/out.cbin"
+cp "$DIR/out.cbin" "$DIR/before.cbin"
+chmod a-w "$DIR"
+if ! touch "$DIR/probe" 2>/dev/null; then # (root ignores permissions: skip)
+    expect build-readonly-dir 2 "temporary" -- build "$SEAT" -o "$DIR/out.cbin"
+    cmp -s "$DIR/out.cbin" "$DIR/before.cbin" || { echo "FAIL: partial output"; failures=$((failures + 1)); }
+fi
+chmod u+w "$DIR"
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures failures"
+    exit 1
+fi
+echo "all driver robustness checks pass"
