@@ -6,4 +6,9 @@ add_library(culture_model
   src/disassemble.cpp
 )
 target_include_directories(culture_model PUBLIC include)
-target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_io culture_warnings)
+# xxHash (Debian libxxhash-dev): the .cbin checksum; static when Debian's archive is there.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash) # cmake/archives.cmake
+target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_io ${CULTURE_XXHASH}
+  culture_warnings)

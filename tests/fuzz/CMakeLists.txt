@@ -8,5 +8,8 @@ target_link_options(fuzz_compile PRIVATE -fsanitize=fuzzer)
 
 # fuzz_load: the .cbin loader and the runtime on whatever it accepts.
 add_executable(fuzz_load fuzz_load.cpp)
-target_link_libraries(fuzz_load PRIVATE culture_dialogue culture_vm culture_model culture_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+target_link_libraries(fuzz_load PRIVATE culture_dialogue culture_vm culture_model
+  PkgConfig::XXHASH culture_warnings)
 target_link_options(fuzz_load PRIVATE -fsanitize=fuzzer)

@@ -2,6 +2,10 @@
 // deserialize must return a LoadError on bad input, never crash; and a culture it accepts must
 // be safe to disassemble, to expand into dialogue tables and to play with its sample agents on
 // both dialogue paths (which must agree).
+//
+// The input is a .cbin without its checksum: the target appends the right one, so that the
+// fuzzer explores the structural validation behind it rather than only the checksum test
+// (which refuses every mutated file). tests/unit/runtime/serialize_test.cpp covers that test.
 
 #include "culture/dialogue/dialogue.h"
 #include "culture/dialogue/fast.h"
@@ -13,11 +17,16 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
+#include <xxhash.h>
 
 using namespace culture;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::vector<std::uint8_t> bytes(data, data + size);
+    const std::uint64_t checksum = XXH64(bytes.data(), bytes.size(), 0);
+    for (int i = 0; i < 8; ++i) {
+        bytes.push_back(static_cast<std::uint8_t>(checksum >> (8 * i)));
+    }
     auto loaded = model::deserialize(bytes);
     auto* c = std::get_if<model::Culture>(&loaded);
     if (c == nullptr) {

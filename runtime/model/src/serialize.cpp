@@ -14,10 +14,13 @@
 //   node_attacks count, then attacker, target                            (NodeId)
 //   agents       count, then name, display name, optional budget, values, location
 //   population   u8 declared, distributions, constraint chunk ids
+//   checksum     u64 XXH64 (seed 0) of every byte before it
 //
 // A string is a u32 length and its bytes; a list is a u32 count and its elements; an optional is
 // a u8 flag and the value. Tables are written before the tables that refer to them, so the loader
 // validates every id against what it has already read and names the byte offset of the culprit.
+// The checksum is verified before anything else is read: a damaged or truncated file is refused
+// as such (about half of all one-bit flips used to load, some changing a verifier's constants).
 // Beyond ids and lengths it checks what the runtime relies on: every chunk passes validate_chunk;
 // costs are non-negative and add up within int32; hypotheses read only `self` and disclosures
 // cover what the verifiers read (so the two dialogue paths agree); nodes and node attacks are
@@ -37,6 +40,8 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <span>
+#include <xxhash.h>
 
 namespace culture::model {
 
@@ -84,7 +89,7 @@ struct Malformed {
 
 class Reader {
   public:
-    explicit Reader(const std::vector<std::uint8_t>& bytes) : bytes_(bytes) {}
+    explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
 
     std::size_t offset() const { return pos_; }
     std::size_t remaining() const { return bytes_.size() - pos_; }
@@ -172,7 +177,7 @@ class Reader {
     }
 
   private:
-    const std::vector<std::uint8_t>& bytes_;
+    std::span<const std::uint8_t> bytes_;
     std::size_t pos_ = 0;
 };
 
@@ -639,11 +644,43 @@ std::vector<std::uint8_t> serialize(const Culture& c) {
         }
     }
     write_ids(w, c.population.constraints);
-    return w.take();
+    std::vector<std::uint8_t> bytes = w.take();
+    w.u64(XXH64(bytes.data(), bytes.size(), 0));
+    const std::vector<std::uint8_t> checksum = w.take();
+    bytes.insert(bytes.end(), checksum.begin(), checksum.end());
+    return bytes;
 }
 
+namespace {
+
+std::uint32_t le32(const std::uint8_t* p) {
+    return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
+           std::uint32_t{p[3]} << 24;
+}
+
+} // namespace
+
 std::variant<Culture, LoadError> deserialize(const std::vector<std::uint8_t>& bytes) {
-    Reader r(bytes);
+    constexpr std::size_t kChecksumBytes = 8;
+    constexpr std::size_t kHeaderBytes = sizeof kMagic + 4;
+    std::span<const std::uint8_t> body(bytes);
+    // A file of another kind or version keeps its own message (bad magic, format version).
+    if (bytes.size() >= kHeaderBytes + kChecksumBytes &&
+        std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0 &&
+        le32(bytes.data() + sizeof kMagic) == kFormatVersion) {
+        body = body.first(bytes.size() - kChecksumBytes);
+        std::uint64_t stored = 0;
+        for (std::size_t i = 0; i < kChecksumBytes; ++i) {
+            stored |= std::uint64_t{bytes[body.size() + i]} << (8 * i);
+        }
+        if (stored != XXH64(body.data(), body.size(), 0)) {
+            return LoadError{fmt::format(
+                "checksum mismatch: the file is damaged or truncated ({} bytes); rebuild it with "
+                "`culture build`",
+                bytes.size())};
+        }
+    }
+    Reader r(body);
     try {
         return read_culture(r);
     } catch (const Malformed& e) {

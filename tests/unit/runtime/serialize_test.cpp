@@ -90,13 +90,28 @@ TEST_CASE("random cultures round-trip byte for byte") {
     }
 }
 
-TEST_CASE("every truncation of a .cbin is a LoadError naming a byte offset") {
+TEST_CASE("every truncation of a .cbin is a LoadError: a byte offset or the checksum") {
     auto bytes = model::serialize(rich_culture());
     for (std::size_t n = 0; n < bytes.size(); ++n) {
         std::vector<std::uint8_t> prefix(bytes.begin(), bytes.begin() + static_cast<long>(n));
         auto result = model::deserialize(prefix);
         REQUIRE(std::holds_alternative<model::LoadError>(result));
-        CHECK(std::get<model::LoadError>(result).message.rfind("byte ", 0) == 0);
+        const std::string& message = std::get<model::LoadError>(result).message;
+        CHECK((message.rfind("byte ", 0) == 0 || message.rfind("checksum mismatch", 0) == 0));
+    }
+}
+
+TEST_CASE("no single-bit flip of a .cbin loads: the checksum covers every byte") {
+    // Without it about half of all flips loaded, some changing a verifier's constants.
+    const auto bytes = model::serialize(rich_culture());
+    for (std::size_t at = 0; at < bytes.size(); ++at) {
+        for (int bit = 0; bit < 8; ++bit) {
+            auto damaged = bytes;
+            damaged[at] = static_cast<std::uint8_t>(damaged[at] ^ (1U << bit));
+            auto result = model::deserialize(damaged);
+            REQUIRE_MESSAGE(std::holds_alternative<model::LoadError>(result),
+                            "flipping bit " << bit << " of byte " << at << " still loads");
+        }
     }
 }
 
@@ -136,7 +151,7 @@ TEST_CASE("load errors say what is wrong and where") {
     CHECK(message(bad_version).find("format version 99") != std::string::npos);
     auto trailing = bytes;
     trailing.push_back(0);
-    CHECK(message(trailing).find("trailing") != std::string::npos);
+    CHECK(message(trailing).find("checksum mismatch") != std::string::npos);
     // A chunk whose feature operand is out of range fails validate_chunk.
     model::Culture c = rich_culture();
     c.code[c.chunks[c.arguments[1].fact].offset + 1] = 7;

@@ -14,7 +14,8 @@
 namespace culture::model {
 
 // Bumped whenever the .cbin layout or the opcode encoding changes.
-inline constexpr std::uint32_t kFormatVersion = 3;
+// 2: agent budgets; 3: Feature::default_value; 4: XXH64 checksum at the end.
+inline constexpr std::uint32_t kFormatVersion = 4;
 
 using FeatureId = std::uint32_t;  // index into Culture::features
 using ArgumentId = std::uint32_t; // index into Culture::arguments (base culture)
