@@ -6,6 +6,7 @@
 // Errors name the store and what is wrong; exit 1 for a bad or missing store, 2 for usage.
 
 #include "commands.h"
+#include "culture/io/file.h"
 #include "culture/results/export.h"
 #include "culture/results/store.h"
 #include "report_kinds.h"
@@ -31,6 +32,13 @@ int run_export(const ExportOptions& opt) {
             fmt::print("{:016x}\n", store.content_digest());
         }
         if (!opt.csv.empty()) {
+            if (io::same_file(opt.csv, store.path())) {
+                fmt::print(stderr,
+                           "culture export-results: error: --csv {} is the results store "
+                           "itself; give another file\n",
+                           opt.csv);
+                return 2;
+            }
             const std::string table =
                 opt.table.empty() ? store.info().tables.at(0).name : opt.table;
             results::export_csv(store, table, opt.csv);

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/io/file.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
 #include "culture/sim/scenario.h"
@@ -18,7 +19,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -49,13 +49,10 @@ struct UsageError {
     std::string message;
 };
 
-// Writes `text` to `path`, or says why it could not.
+// Writes `text` to `path` atomically (runtime/io), or says why it could not.
 bool write_file(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-        fmt::print(stderr, "culture sim: error: cannot write '{}'\n", path);
+    if (auto error = io::write_file(path, text)) {
+        fmt::print(stderr, "culture sim: error: {}\n", error->message);
         return false;
     }
     return true;
@@ -116,10 +113,10 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
         }
     }
     if (!opt.svg.empty() && !write_file(opt.svg, sim::trajectories_svg(replay))) {
-        return 1;
+        return 2; // an I/O error, as in `build` and `export`
     }
     if (!opt.html.empty() && !write_file(opt.html, sim::replay_html(replay))) {
-        return 1;
+        return 2;
     }
     return 0;
 }

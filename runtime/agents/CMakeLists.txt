@@ -8,4 +8,4 @@ add_library(culture_agents
 )
 target_include_directories(culture_agents PUBLIC include)
 target_link_libraries(culture_agents PUBLIC culture_model culture_base culture_explain
-  PRIVATE culture_vm nlohmann_json::nlohmann_json culture_fmt culture_warnings)
+  PRIVATE culture_vm culture_io nlohmann_json::nlohmann_json culture_fmt culture_warnings)

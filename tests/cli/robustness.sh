@@ -40,6 +40,8 @@ expect check-directory 1 "is a directory" -- check "$DIR/folder"
 expect check-missing 1 "cannot open" -- check "$DIR/nope.culture"
 expect repl-script-directory 2 "is a directory" -- repl "$SEAT" --script "$DIR/folder"
 expect check-endless 1 "larger than the input limit" -- check /dev/zero
+expect agents-endless 2 "larger than the input limit" -- play "$SEAT" --agents /dev/zero --pro belle --opp cadence
+expect agents-directory 2 "is a directory" -- play "$SEAT" --agents "$DIR/folder" --pro belle --opp cadence
 expect build-ok 0 "" -- build "$SEAT" -o "$DIR/seat.cbin"
 expect check-cbin 1 "is a compiled culture" -- check "$DIR/seat.cbin"
 

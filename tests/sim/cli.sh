@@ -54,4 +54,17 @@ status=0; "$culture" sim "$src/examples/boat.culture" --trials 2 --budget 30 2> 
 status=0; "$culture" sim "$src/examples/boat.culture" --trials 1 --budget 30 --quiet \
   --out "$work/study" 2> "$work/err.txt" > /dev/null || status=$?
 [ "$status" -eq 1 ] || fail "a second run into an existing store must be refused"
+# Files the user named are written completely or not at all, and a failure is not a success.
+if [ -w /dev/full ]; then
+  status=0; "$culture" sim "$src/examples/boat.culture" --seed 7 --budget 30 --svg /dev/full \
+    > /dev/null 2> "$work/err.txt" || status=$?
+  [ "$status" -eq 2 ] && grep -q "No space left" "$work/err.txt" || fail "--svg /dev/full"
+  status=0; "$culture" export-results "$work/study" --csv /dev/full 2> "$work/err.txt" \
+    || status=$?
+  [ "$status" -ne 0 ] && grep -q "No space left" "$work/err.txt" || fail "--csv /dev/full"
+fi
+status=0; "$culture" export-results "$work/study" --csv "$work/study/results.sqlite" \
+  2> "$work/err.txt" || status=$?
+[ "$status" -eq 2 ] && grep -q "is the results store" "$work/err.txt" || fail "--csv over the store"
+"$culture" export-results "$work/study" --digest > /dev/null || fail "the store survives"
 echo "sim cli: ok"

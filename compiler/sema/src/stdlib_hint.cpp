@@ -2,12 +2,12 @@
 // only on the error path: it reads the modules on the import path that the culture did not
 // import, looking for a `def` or `template` of the wanted name.
 #include "checker.h"
+#include "culture/io/file.h"
 
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <regex>
-#include <sstream>
+#include <variant>
 
 namespace culture::sema {
 
@@ -32,10 +32,12 @@ std::string Checker::stdlib_hint(const std::string& name) const {
             if (++seen > kMaxFiles) {
                 return {};
             }
-            std::ifstream in(it->path(), std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            const std::string source = text.str();
+            // Bounded like every input; an unreadable or oversized module gives no hint.
+            auto text = io::read_file(it->path());
+            if (std::holds_alternative<io::Error>(text)) {
+                continue;
+            }
+            const std::string& source = std::get<std::string>(text);
             std::smatch module;
             if (!std::regex_search(source, declares) ||
                 !std::regex_search(source, module, module_line)) {

@@ -1,11 +1,10 @@
 // JSON files of agent descriptions, for `culture play --agents FILE` and the REPL's `load`.
 
 #include "culture/agents/agent_spec.h"
+#include "culture/io/file.h"
 
 #include <fmt/format.h>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 namespace culture::agents {
 
@@ -96,13 +95,12 @@ Parsed<std::vector<model::Agent>> parse_agents_json(const model::Culture& cultur
 
 Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture,
                                                    const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) {
-        return SpecError{fmt::format("{}: cannot open file", path.string())};
+    auto text = io::read_file(path); // bounded: `--agents /dev/zero` stops at the input limit
+    if (auto* error = std::get_if<io::Error>(&text)) {
+        return SpecError{error->message};
     }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    Parsed<std::vector<model::Agent>> agents = parse_agents_json(culture, buffer.str());
+    Parsed<std::vector<model::Agent>> agents =
+        parse_agents_json(culture, std::get<std::string>(text));
     if (auto* error = std::get_if<SpecError>(&agents)) {
         return SpecError{fmt::format("{}: {}", path.string(), error->message)};
     }

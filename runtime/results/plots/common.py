@@ -47,9 +47,21 @@ def by(rows, key):
 
 
 def save(fig, out_dir, name):
+    """Writes NAME.png and NAME.svg, each to a temporary renamed over the target once complete,
+    so that a failed write (a full disk) leaves no partial figure for `culture report` to take."""
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=150)
+        target = os.path.join(out_dir, f"{name}.{ext}")
+        temporary = f"{target}.tmp"
+        try:
+            with open(temporary, "wb") as out:
+                fig.savefig(out, format=ext, dpi=150)
+                out.flush()
+                os.fsync(out.fileno())
+            os.replace(temporary, target)
+        finally:
+            if os.path.exists(temporary):
+                os.remove(temporary)
     plt.close(fig)
 
 

@@ -1,7 +1,8 @@
 #include "culture/results/export.h"
 
+#include "culture/io/file.h"
+
 #include <fmt/format.h>
-#include <fstream>
 
 namespace culture::results {
 
@@ -9,27 +10,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A file built in memory and written atomically on commit (runtime/io: temporary, sync,
+// rename), so a failed export leaves no partial file and the old one, if any, intact.
 class Output {
   public:
-    explicit Output(const fs::path& path) : path_(path), out_(path, std::ios::binary) {
-        if (!out_) {
-            throw StoreError(fmt::format("{}: cannot write the file", path.string()));
-        }
-    }
-    std::ofstream& stream() { return out_; }
-    void close() {
-        out_.close();
-        if (!out_) {
-            std::error_code ec;
-            fs::remove(path_, ec);
-            throw StoreError(
-                fmt::format("{}: writing failed (disk full?); nothing was kept", path_.string()));
+    explicit Output(fs::path path) : path_(std::move(path)) {}
+    std::string& text() { return text_; }
+    void commit() {
+        if (auto error = io::write_file(path_, text_)) {
+            throw StoreError(error->message + "; nothing was written");
         }
     }
 
   private:
     fs::path path_;
-    std::ofstream out_;
+    std::string text_;
 };
 
 std::string csv_cell(const std::string& cell) {
@@ -58,7 +53,8 @@ void export_csv(const Store& store, const std::string& table, const fs::path& ou
     Output file(out);
     std::vector<std::string> header = schema->keys;
     header.insert(header.end(), schema->values.begin(), schema->values.end());
-    file.stream() << join(header, ",") << '\n';
+    file.text() += join(header, ",");
+    file.text() += '\n';
     std::string line;
     store.for_each_row(table, [&](std::span<const std::int64_t> row) {
         line.clear();
@@ -66,9 +62,10 @@ void export_csv(const Store& store, const std::string& table, const fs::path& ou
             line += c == 0 ? "" : ",";
             line += std::to_string(row[c]);
         }
-        file.stream() << line << '\n';
+        file.text() += line;
+        file.text() += '\n';
     });
-    file.close();
+    file.commit();
 }
 
 void write_csv(const fs::path& out, const std::vector<std::string>& header,
@@ -76,21 +73,22 @@ void write_csv(const fs::path& out, const std::vector<std::string>& header,
     Output file(out);
     auto line = [&](const std::vector<std::string>& cells) {
         for (std::size_t c = 0; c < cells.size(); ++c) {
-            file.stream() << (c == 0 ? "" : ",") << csv_cell(cells[c]);
+            file.text() += c == 0 ? "" : ",";
+            file.text() += csv_cell(cells[c]);
         }
-        file.stream() << '\n';
+        file.text() += '\n';
     };
     line(header);
     for (const auto& row : rows) {
         line(row);
     }
-    file.close();
+    file.commit();
 }
 
 void write_text(const fs::path& out, const std::string& text) {
     Output file(out);
-    file.stream() << text;
-    file.close();
+    file.text() = text;
+    file.commit();
 }
 
 } // namespace culture::results
