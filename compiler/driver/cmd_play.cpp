@@ -86,12 +86,13 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
     try {
         std::vector<model::Agent> pool = culture.agents;
         if (!opt.agents_file.empty()) {
-            auto agents = agents::load_agents_json(culture, opt.agents_file);
+            // The file's agents change the culture's of the same name (agent_spec.h's rule).
+            auto agents = agents::load_agents_json(culture, opt.agents_file, pool);
             if (auto* error = std::get_if<agents::SpecError>(&agents)) {
                 throw UsageError{"--agents: " + error->message};
             }
             for (model::Agent& a : std::get<std::vector<model::Agent>>(agents)) {
-                pool.push_back(std::move(a));
+                agents::define_agent(pool, std::move(a));
             }
         }
         const model::Agent pro = resolve_agent(culture, opt.pro, "pro", pool, opt.seed);

@@ -102,6 +102,9 @@ std::optional<SpecError> apply_assignments(const model::Culture& culture,
                                            std::vector<bool>& given) {
     values.resize(culture.features.size(), 0);
     given.resize(culture.features.size(), false);
+    // As in the language (E043): a feature is assigned at most once per description;
+    // `age=60,age=61` used to keep the last value silently.
+    std::vector<std::string_view> assigned(culture.features.size());
     for (std::string_view raw : assignments) {
         const std::string_view item = trim(raw);
         const std::size_t eq = item.find('=');
@@ -114,6 +117,11 @@ std::optional<SpecError> apply_assignments(const model::Culture& culture,
             return SpecError{
                 fmt::format("unknown feature '{}' (features: {})", name, feature_names(culture))};
         }
+        if (!assigned[*feature].empty()) {
+            return SpecError{fmt::format("feature {} assigned twice ('{}' and '{}')", name,
+                                         assigned[*feature], item)};
+        }
+        assigned[*feature] = item;
         Parsed<model::Value> value = parse_value(culture, *feature, item.substr(eq + 1));
         if (auto* error = std::get_if<SpecError>(&value)) {
             return *error;
@@ -132,10 +140,9 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
             fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", name)};
     }
     model::Agent agent;
-    agent.name = std::move(name);
     std::vector<bool> given;
     if (base != nullptr) {
-        agent.values = base->values;
+        agent = *base; // its display name and budget too: the description changes that agent
     } else {
         agent.values.resize(culture.features.size(), 0);
         given.resize(culture.features.size(), false);
@@ -146,6 +153,7 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
             }
         }
     }
+    agent.name = std::move(name);
     if (auto error = apply_assignments(culture, assignments, agent.values, given)) {
         return SpecError{fmt::format("agent {}: {}", agent.name, error->message)};
     }
@@ -163,6 +171,25 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
         }
     }
     return agent;
+}
+
+const model::Agent* find_in_pool(const std::vector<model::Agent>& pool, std::string_view name) {
+    for (const model::Agent& agent : pool) {
+        if (agent.name == name) {
+            return &agent;
+        }
+    }
+    return nullptr;
+}
+
+void define_agent(std::vector<model::Agent>& pool, model::Agent agent) {
+    for (model::Agent& a : pool) {
+        if (a.name == agent.name) {
+            a = std::move(agent);
+            return;
+        }
+    }
+    pool.push_back(std::move(agent));
 }
 
 Parsed<model::Agent> find_agent(const std::vector<model::Agent>& pool, std::string_view name) {
@@ -198,13 +225,7 @@ Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string
         }
         rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     }
-    const model::Agent* base = nullptr;
-    for (const model::Agent& agent : pool) {
-        if (agent.name == name) {
-            base = &agent;
-        }
-    }
-    return make_agent(culture, name, assignments, base);
+    return make_agent(culture, name, assignments, find_in_pool(pool, name));
 }
 
 } // namespace culture::agents

@@ -40,12 +40,7 @@ void run_agent(SessionState& s, const Words& words, std::ostream& out) {
         throw CommandError("usage: agent NAME FEATURE=VALUE ...");
     }
     std::vector<std::string_view> assignments(words.begin() + 2, words.end());
-    const model::Agent* base = nullptr;
-    for (const model::Agent& a : s.agents) {
-        if (a.name == words[1]) {
-            base = &a;
-        }
-    }
+    const model::Agent* base = agents::find_in_pool(s.agents, words[1]);
     if (base == nullptr && words.size() == 2) {
         // `agent NAME` alone shows an agent.
         print_agent(s, s.agent(words[1]), out);
@@ -83,7 +78,8 @@ void run_draw(SessionState& s, const Words& words, std::ostream& out) {
 
 void run_load(SessionState& s, const Words& words, std::ostream& out) {
     expect_words(words, 1, 1, "load FILE.json");
-    std::vector<model::Agent> loaded = take(agents::load_agents_json(s.culture, words[1]));
+    std::vector<model::Agent> loaded =
+        take(agents::load_agents_json(s.culture, words[1], s.agents));
     for (model::Agent& a : loaded) {
         print_agent(s, a, out);
         s.define_agent(std::move(a));

@@ -1,5 +1,6 @@
 #include "session_state.h"
 
+#include "culture/agents/agent_spec.h"
 #include "culture/dialogue/framework.h"
 
 #include <charconv>
@@ -96,13 +97,7 @@ Game& SessionState::running_game() {
 }
 
 void SessionState::define_agent(model::Agent agent) {
-    for (model::Agent& a : agents) {
-        if (a.name == agent.name) {
-            a = std::move(agent);
-            return;
-        }
-    }
-    agents.push_back(std::move(agent));
+    agents::define_agent(agents, std::move(agent));
 }
 
 void expect_words(const std::vector<std::string>& words, std::size_t min, std::size_t max,

@@ -12,6 +12,12 @@ template <class T> std::string error_of(const agents::Parsed<T>& p) {
     return e ? e->message : std::string("(no error)");
 }
 
+// JSON descriptions over the culture's own agents, as `culture play --agents` reads them.
+agents::Parsed<std::vector<model::Agent>> json_agents(const model::Culture& c,
+                                                      std::string_view text) {
+    return agents::parse_agents_json(c, text, c.agents);
+}
+
 } // namespace
 
 TEST_CASE("feature values are read as a person writes them") {
@@ -59,7 +65,7 @@ TEST_CASE("bad agent descriptions name what is wrong and the choices") {
 
 TEST_CASE("JSON descriptions, as an object or an array") {
     const model::Culture c = test::seat_culture();
-    auto object = agents::parse_agents_json(
+    auto object = json_agents(
         c,
         R"({"dora": {"age": 70, "health": "chronic"}, "eve": {"age": 20, "health": "healthy"}})");
     REQUIRE(std::holds_alternative<std::vector<model::Agent>>(object));
@@ -69,17 +75,17 @@ TEST_CASE("JSON descriptions, as an object or an array") {
     CHECK(list[1].values == std::vector<model::Value>{20, 0});
 
     auto array =
-        agents::parse_agents_json(c, R"([{"name": "fay", "age": 5, "health": "serious"}])");
+        json_agents(c, R"([{"name": "fay", "age": 5, "health": "serious"}])");
     REQUIRE(std::holds_alternative<std::vector<model::Agent>>(array));
     CHECK(std::get<std::vector<model::Agent>>(array)[0].values == std::vector<model::Value>{5, 3});
 
-    CHECK(error_of(agents::parse_agents_json(c, "{")) == "not valid JSON");
-    CHECK(error_of(agents::parse_agents_json(c, R"({"g": {"age": 500, "health": "minor"}})")) ==
+    CHECK(error_of(json_agents(c, "{")) == "not valid JSON");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 500, "health": "minor"}})")) ==
           "agent g: '500' is not a value of feature age (expected int 0..120)");
-    CHECK(error_of(agents::parse_agents_json(c, R"([{"age": 5}])")) ==
+    CHECK(error_of(json_agents(c, R"([{"age": 5}])")) ==
           "element 0: expected an object with a \"name\" string");
-    CHECK(error_of(agents::parse_agents_json(c, R"({"g": {"age": [1], "health": "minor"}})"))
-              .find("must be a number") != std::string::npos);
+    CHECK(error_of(json_agents(c, R"({"g": {"age": [1], "health": "minor"}})"))
+              .find("takes a JSON integer, not [1]") != std::string::npos);
 }
 
 TEST_CASE("a feature an agent does not give takes its default, everywhere an agent is made") {
@@ -93,13 +99,73 @@ TEST_CASE("a feature an agent does not give takes its default, everywhere an age
     auto given = agents::parse_agent_spec(c, "dora:age=70,health=minor", c.agents);
     CHECK(std::get<model::Agent>(given).values == std::vector<model::Value>{70, 1});
     // JSON files.
-    auto json = agents::parse_agents_json(c, R"({"eve": {"age": 20}})");
+    auto json = json_agents(c, R"({"eve": {"age": 20}})");
     REQUIRE(std::holds_alternative<std::vector<model::Agent>>(json));
     CHECK(std::get<std::vector<model::Agent>>(json)[0].values == std::vector<model::Value>{20, 2});
     // A feature without a default must still be given.
-    CHECK(error_of(agents::parse_agents_json(c, R"({"eve": {"health": "minor"}})")) ==
+    CHECK(error_of(json_agents(c, R"({"eve": {"health": "minor"}})")) ==
           "agent eve: missing value for age (int 0..120)");
     // An existing agent changed inline keeps its own value, not the default.
     auto belle = agents::parse_agent_spec(c, "belle:age=61", c.agents);
     CHECK(std::get<model::Agent>(belle).values == std::vector<model::Value>{61, 1});
+}
+
+TEST_CASE("JSON values have the feature's type: \"30\" is not an int, 1 is not a bool") {
+    model::Culture c = test::seat_culture();
+    CHECK(error_of(json_agents(c, R"({"g": {"age": "30", "health": "minor"}})")) ==
+          "agent g: feature age takes a JSON integer, not \"30\"");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 30.5, "health": "minor"}})")) ==
+          "agent g: feature age takes a JSON integer, not 30.5");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 30, "health": 2}})")) ==
+          "agent g: feature health takes a value name as a JSON string, not 2");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 30, "height": 2}})")) ==
+          "agent g: unknown feature 'height' (features: age, health)");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 18446744073709551615, "health": "minor"}})"))
+              .find("is not a value of feature age") != std::string::npos);
+}
+
+TEST_CASE("a key or an agent given twice in JSON is an error, not the last one silently") {
+    model::Culture c = test::seat_culture();
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 30, "age": 31, "health": "minor"}})")) ==
+          "key \"age\" given twice (in g)");
+    CHECK(error_of(json_agents(c, R"({"g": {"age": 30, "health": "minor"}, "g": {"age": 1}})")) ==
+          "agent g is described twice");
+    CHECK(error_of(json_agents(c, R"([{"name": "g", "age": 3, "health": "minor"},
+                                      {"name": "g", "age": 4, "health": "minor"}])")) ==
+          "element 1: agent g is described twice");
+    CHECK(error_of(json_agents(c, R"([{"name": "g", "age": 3, "age": 4, "health": "minor"}])")) ==
+          "key \"age\" given twice (in an element)");
+}
+
+TEST_CASE("a feature given twice inline is refused, as E043 in the language") {
+    const model::Culture c = test::seat_culture();
+    CHECK(error_of(agents::parse_agent_spec(c, "x:age=60,age=61,health=minor", c.agents)) ==
+          "agent x: feature age assigned twice ('age=60' and 'age=61')");
+    CHECK(error_of(agents::parse_agent_spec(c, "belle:age=60,age=61", c.agents)) ==
+          "agent belle: feature age assigned twice ('age=60' and 'age=61')");
+}
+
+TEST_CASE("one rule: a description naming an existing agent changes it, inline or in JSON") {
+    model::Culture c = test::seat_culture();
+    c.agents[0].display_name = "Belle";
+    c.agents[0].budget = 7;
+    // JSON: the given feature replaces belle's, the rest of belle is kept.
+    auto json = json_agents(c, R"({"belle": {"age": 30}})");
+    REQUIRE(std::holds_alternative<std::vector<model::Agent>>(json));
+    const model::Agent& from_json = std::get<std::vector<model::Agent>>(json).at(0);
+    CHECK(from_json.values == std::vector<model::Value>{30, 1});
+    CHECK(from_json.display_name == "Belle");
+    CHECK(from_json.budget == 7);
+    // Inline: the same agent.
+    auto inline_agent = agents::parse_agent_spec(c, "belle:age=30", c.agents);
+    REQUIRE(std::holds_alternative<model::Agent>(inline_agent));
+    CHECK(std::get<model::Agent>(inline_agent).values == from_json.values);
+    CHECK(std::get<model::Agent>(inline_agent).budget == 7);
+    // Put into the pool, it takes belle's place: one belle, listed once.
+    std::vector<model::Agent> pool = c.agents;
+    agents::define_agent(pool, from_json);
+    REQUIRE(pool.size() == 2);
+    CHECK(pool[0].values == std::vector<model::Value>{30, 1});
+    CHECK(error_of(agents::find_agent(pool, "nobody")) ==
+          "unknown agent 'nobody' (agents: belle, cadence)");
 }

@@ -5,6 +5,14 @@
 // the REPL so that both accept the same syntax and give the same errors. Everywhere, a feature an
 // agent does not give takes the feature's `default` (as in the .culture file's agents); only a
 // feature without a default must be given.
+//
+// One rule for a description that names an agent which already exists (an agent of the culture
+// file, or one defined earlier in the REPL), whether it comes inline (`--pro belle:age=61`, the
+// REPL's `agent belle age=61`) or from a JSON file (`--agents`, the REPL's `load`): it changes
+// that agent. The features it gives replace the agent's values, the others (and its display name
+// and budget) are kept, and the changed agent takes the old one's place, so a name stands for one
+// agent. Within one description a feature is given at most once (as E043 in the language), and
+// a JSON file names each agent once.
 
 #include "culture/model/culture.h"
 
@@ -46,6 +54,10 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
 
 // Finds an agent by name among `pool`; the error lists the names there are.
 Parsed<model::Agent> find_agent(const std::vector<model::Agent>& pool, std::string_view name);
+// The agent of that name in `pool`, or nullptr.
+const model::Agent* find_in_pool(const std::vector<model::Agent>& pool, std::string_view name);
+// Puts `agent` into `pool`: in the place of the agent of the same name, else at the end.
+void define_agent(std::vector<model::Agent>& pool, model::Agent agent);
 
 // Reads "name" (an agent of the pool) or "name:feature=value,feature=value" (a new agent, or one
 // of the pool with some values changed).
@@ -53,13 +65,19 @@ Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string
                                       const std::vector<model::Agent>& pool);
 
 // Reads a JSON document of descriptions: either an object {"belle": {"age": 60, "health":
-// "minor"}, ...} or an array [{"name": "belle", "age": 60, ...}, ...]. Values may be JSON
-// numbers, booleans or strings (enum names).
+// "minor"}, ...} or an array [{"name": "belle", "age": 60, ...}, ...]. Values are typed as the
+// feature is: a JSON integer for an int feature (not "30"), true/false for a bool, a string
+// naming a value for an enum. A key given twice in an object and an agent named twice are
+// errors (JSON parsers usually keep the last one silently). A description naming an agent of
+// `pool` changes it (the rule above); the result holds the described agents, to be put into the
+// pool with define_agent.
 Parsed<std::vector<model::Agent>> parse_agents_json(const model::Culture& culture,
-                                                    std::string_view text);
-// The same, from a file; errors name the path.
+                                                    std::string_view text,
+                                                    const std::vector<model::Agent>& pool);
+// The same, from a file read within the input limit (culture/io); errors name the path.
 Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture,
-                                                   const std::filesystem::path& path);
+                                                   const std::filesystem::path& path,
+                                                   const std::vector<model::Agent>& pool);
 
 // A valid agent name: [A-Za-z_][A-Za-z0-9_-]*.
 bool is_agent_name(std::string_view name);
