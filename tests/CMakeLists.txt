@@ -28,3 +28,6 @@ add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}
 # `culture export --format svg|png` through Graphviz (installed by .ci/install-deps).
 add_test(NAME export/graphviz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/graphviz.sh
   $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export-work)
+# `culture export --format json`: the verifiers' source text when compiled from source only.
+add_test(NAME export/json_source COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/json_source.sh
+  $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export-json-work)

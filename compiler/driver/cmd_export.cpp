@@ -174,7 +174,8 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
                    opt.output);
         return 2;
     }
-    std::optional<model::Culture> culture = load_culture(opt.file, ctx);
+    std::vector<std::string> verifier_sources; // compiled from source only
+    std::optional<model::Culture> culture = load_culture(opt.file, ctx, &verifier_sources);
     if (!culture) {
         return 1;
     }
@@ -189,6 +190,9 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
             return 2;
         }
         text = write_pair(*culture, *pro, *opp, opt.format);
+    } else if (opt.format == "json") {
+        text =
+            exporter::write_json(*culture, verifier_sources.empty() ? nullptr : &verifier_sources);
     } else {
         text = exporter::write(*culture, *exporter::parse_format(opt.format));
     }

@@ -20,8 +20,10 @@ struct Context {
 };
 
 // Compiles a .culture file or loads a .cbin file (by its magic, not its name). Prints
-// diagnostics to stderr; nullopt when there were errors.
-std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx);
+// diagnostics to stderr; nullopt when there were errors. verifier_sources, when given, receives
+// the source text of each chunk's verifier if the culture was compiled (a .cbin has none).
+std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx,
+                                           std::vector<std::string>* verifier_sources = nullptr);
 
 void register_check(CLI::App& app, Context& ctx);          // culture check
 void register_build(CLI::App& app, Context& ctx);          // culture build

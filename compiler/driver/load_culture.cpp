@@ -40,7 +40,8 @@ void print_diagnostics(const compiler::CompileOutput& out) {
     }
 }
 
-std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx) {
+std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx,
+                                           std::vector<std::string>* verifier_sources) {
     if (model::looks_compiled(path)) {
         auto loaded = model::load(path);
         if (auto* error = std::get_if<model::LoadError>(&loaded)) {
@@ -51,6 +52,9 @@ std::optional<model::Culture> load_culture(const std::filesystem::path& path, co
     }
     compiler::CompileOutput out = compiler::compile_file(path, compile_options(ctx));
     print_diagnostics(out);
+    if (verifier_sources != nullptr) {
+        *verifier_sources = std::move(out.verifier_sources);
+    }
     return std::move(out.culture);
 }
 

@@ -118,7 +118,14 @@ void run(CompileOutput& out, const CompileOptions& options) {
             if (options.dump_ir) {
                 out.ir_dump = ir::dump(*checked);
             }
-            out.culture = codegen::generate(*checked, out.sources);
+            std::vector<SourceRange> verifier_ranges;
+            out.culture = codegen::generate(*checked, out.sources, &verifier_ranges);
+            for (const SourceRange& r : verifier_ranges) {
+                const std::string& text = out.sources.file(r.file).text();
+                out.verifier_sources.push_back(r.end > r.begin && r.end <= text.size()
+                                                   ? text.substr(r.begin, r.end - r.begin)
+                                                   : std::string());
+            }
             timer.lap("codegen");
             check_population(*checked, *out.culture, diags, options.warnings);
             if (diags.has_errors()) {

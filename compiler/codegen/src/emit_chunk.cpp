@@ -76,6 +76,7 @@ model::ChunkId ChunkEmitter::emit(ir::ExprId expr, std::string label,
     chunk.offset = static_cast<std::uint32_t>(out_.code.size());
     chunk.location = location(where, {});
     chunk_location_ = chunk.location;
+    verifier_ranges.push_back(expr == ir::kNoExpr ? diagnostics::SourceRange{} : where);
     depth_ = max_depth_ = 0;
     if (expr == ir::kNoExpr) {
         ir::Expr truth;

@@ -24,6 +24,9 @@ class ChunkEmitter {
     model::SourceLocation location(diagnostics::SourceRange range,
                                    model::SourceLocation fallback) const;
 
+    // The verifier range of each chunk emitted (empty for the constant true), in chunk order.
+    std::vector<diagnostics::SourceRange> verifier_ranges;
+
   private:
     void emit_expr(ir::ExprId id);
     void op(model::Opcode opcode, const ir::Expr& source);

@@ -45,7 +45,8 @@ model::FeatureKind kind_of(ir::Type t) {
 
 } // namespace
 
-model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& sources) {
+model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& sources,
+                        std::vector<diagnostics::SourceRange>* verifier_ranges) {
     model::Culture out;
     out.name = c.name;
     out.description = c.description;
@@ -136,6 +137,9 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
     }
 
     model::expand(out);
+    if (verifier_ranges != nullptr) {
+        *verifier_ranges = std::move(emitter.verifier_ranges);
+    }
     return out;
 }
 

@@ -23,7 +23,7 @@ nlohmann::ordered_json feature_names(const model::Culture& c,
 
 } // namespace
 
-std::string write_json(const model::Culture& c) {
+std::string write_json(const model::Culture& c, const std::vector<std::string>* verifier_sources) {
     nlohmann::ordered_json features = nlohmann::ordered_json::array();
     for (const model::Feature& f : c.features) {
         constexpr const char* kinds[] = {"enum", "int", "bool"};
@@ -38,11 +38,15 @@ std::string write_json(const model::Culture& c) {
     nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
     for (model::ChunkId id = 0; id < c.chunks.size(); ++id) {
         const model::Chunk& ch = c.chunks[id];
-        chunks.push_back({{"id", id + 1},
-                          {"label", ch.label},
-                          {"max_stack", ch.max_stack},
-                          {"location", location(ch.location)},
-                          {"disassembly", model::disassemble(c, id)}});
+        nlohmann::ordered_json chunk = {{"id", id + 1},
+                                        {"label", ch.label},
+                                        {"max_stack", ch.max_stack},
+                                        {"location", location(ch.location)}};
+        if (verifier_sources != nullptr && id < verifier_sources->size()) {
+            chunk["source"] = (*verifier_sources)[id];
+        }
+        chunk["disassembly"] = model::disassemble(c, id);
+        chunks.push_back(std::move(chunk));
     }
     nlohmann::ordered_json arguments = nlohmann::ordered_json::array();
     for (model::ArgumentId id = 0; id < c.arguments.size(); ++id) {

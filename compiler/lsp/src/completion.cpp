@@ -154,6 +154,12 @@ nlohmann::json completion(const Analysis& a, Position at,
         add_modules(items, search_path);
         return items.done();
     }
+    static const std::regex feature_default(
+        R"(^\s*feature\s+([A-Za-z_][A-Za-z0-9_]*)\s*:.*\bdefault\s+$)");
+    if (std::regex_search(before, m, feature_default)) {
+        add_values(a, items, m[1].str());
+        return items.done();
+    }
     if (std::regex_search(before, template_use)) {
         add_kind(a, items, SymbolKind::Template);
         return items.done();

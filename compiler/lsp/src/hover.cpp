@@ -99,7 +99,7 @@ std::string argument_hover(const Analysis& a, const Symbol& s) {
     const std::optional<model::ArgumentId> id = c ? c->find_argument(decl.name.text) : std::nullopt;
     if (!id) {
         if (decl.cost.present) {
-            out += fmt::format("\ncost: {}\n", source_text(a, decl.cost.range));
+            out += fmt::format("\n`{}`\n", source_text(a, decl.cost.range));
         }
         out +=
             "\n*The culture has errors: its expansion and attacks are shown once it compiles.*\n";

@@ -27,3 +27,36 @@ TEST_CASE("i23, apx and dot write the seat expansion") {
     CHECK(json.find("\"label\": \"Older.fact\"") != std::string::npos);
     CHECK(exporter::apx_name("a b") == "\"a b\"");
 }
+
+TEST_CASE("compiling from source gives each verifier's text, which the JSON export writes") {
+    const auto seat =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/seat.culture", test::test_options());
+    REQUIRE(seat.ok());
+    // Chunk order: Seat.hypothesis, Older.hypothesis, Older.fact, WorseHealth.hypothesis and
+    // .fact; missing hypotheses are the constant true, with no text.
+    REQUIRE(seat.verifier_sources.size() == seat.culture->chunks.size());
+    CHECK(seat.verifier_sources == std::vector<std::string>{"", "", "higher(age)",
+                                                            "self.health > healthy",
+                                                            "higher(health)"});
+    const std::string with = exporter::write_json(*seat.culture, &seat.verifier_sources);
+    CHECK(with.find("\"label\": \"WorseHealth.hypothesis\",\n      \"max_stack\": 2,\n      "
+                    "\"location\": {\n        \"line\": 28,\n        \"column\": 17\n      },\n"
+                    "      \"source\": \"self.health > healthy\"") != std::string::npos);
+    // Without the sources (a .cbin keeps none) the chunks have no "source".
+    CHECK(with.find("\"source\": \"higher(age)\"") != std::string::npos);
+    CHECK(exporter::write_json(*seat.culture).find("\"source\": \"higher(age)\"") ==
+          std::string::npos);
+    // A template's verifiers are the template's text; a population constraint its own.
+    const auto stop =
+        compiler::compile_file(CULTURE_EXAMPLES_DIR "/four_way_stop.culture", test::test_options());
+    REQUIRE(stop.ok());
+    const auto& chunks = stop.culture->chunks;
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+        if (chunks[i].label == "Emergency.fact") {
+            CHECK(stop.verifier_sources[i] == "self.f and not other.f");
+        }
+        if (chunks[i].label == "StraightOn.hypothesis") {
+            CHECK(stop.verifier_sources[i] == "self.manoeuvre == straight_on");
+        }
+    }
+}

@@ -47,6 +47,10 @@ struct CompileOutput {
     SourceManager sources;                 // every file read (the main one is FileId 0)
     std::string ast_dump;                  // when CompileOptions::dump_ast (even on errors)
     std::string ir_dump;                   // when CompileOptions::dump_ir and checking passed
+    // The source text of each chunk's verifier, in chunk order, when `culture` is set (empty for
+    // the constant true of a missing hypothesis; a template's verifier is the template's text).
+    // Only compiling from source knows it: model::Culture and .cbin files keep no source.
+    std::vector<std::string> verifier_sources;
 
     bool ok() const { return culture.has_value(); }
     std::size_t error_count() const;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace culture::exporter {
 
@@ -22,7 +23,10 @@ std::optional<Format> parse_format(std::string_view name);
 std::string write_i23(const model::Culture& culture);
 std::string write_apx(const model::Culture& culture);
 std::string write_dot(const model::Culture& culture);
-std::string write_json(const model::Culture& culture);
+// verifier_sources (CompileOutput::verifier_sources, when compiling from source): each chunk's
+// source text, written as the chunk's "source".
+std::string write_json(const model::Culture& culture,
+                       const std::vector<std::string>* verifier_sources = nullptr);
 std::string write(const model::Culture& culture, Format format);
 
 // `culture dump --af`: base culture, then every expanded node with id, cost, verifier and
