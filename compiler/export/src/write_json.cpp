@@ -42,7 +42,9 @@ std::string write_json(const model::Culture& c, const std::vector<std::string>* 
                                         {"label", ch.label},
                                         {"max_stack", ch.max_stack},
                                         {"location", location(ch.location)}};
-        if (verifier_sources != nullptr && id < verifier_sources->size()) {
+        // No text for the constant true of a missing hypothesis: nothing was written.
+        if (verifier_sources != nullptr && id < verifier_sources->size() &&
+            !(*verifier_sources)[id].empty()) {
             chunk["source"] = (*verifier_sources)[id];
         }
         chunk["disassembly"] = model::disassemble(c, id);

@@ -24,7 +24,7 @@ std::string write_i23(const model::Culture& culture);
 std::string write_apx(const model::Culture& culture);
 std::string write_dot(const model::Culture& culture);
 // verifier_sources (CompileOutput::verifier_sources, when compiling from source): each chunk's
-// source text, written as the chunk's "source".
+// source text, written as the chunk's "source" (absent for a missing hypothesis).
 std::string write_json(const model::Culture& culture,
                        const std::vector<std::string>* verifier_sources = nullptr);
 std::string write(const model::Culture& culture, Format format);
