@@ -187,14 +187,28 @@ void Server::notification(const std::string& method, const json& params) {
                                 doc.value("version", 0)));
     } else if (method == "textDocument/didChange") {
         const json& doc = params.at("textDocument");
-        const json& changes = params.at("contentChanges");
-        if (changes.empty()) {
-            return;
+        const std::string uri = doc.at("uri").get<std::string>();
+        const Document* open = workspace_.find(uri);
+        std::string text = open != nullptr ? open->text : std::string();
+        // Full synchronisation is what the server asks for (textDocumentSync.change = 1), but a
+        // change with a range (incremental) is applied too rather than taken for the whole text.
+        for (const json& change : params.at("contentChanges")) {
+            const std::string& replacement = change.at("text").get_ref<const std::string&>();
+            if (!change.contains("range")) {
+                text = replacement;
+                continue;
+            }
+            const LineIndex lines(text);
+            const json& range = change.at("range");
+            const auto at = [&](const char* end) {
+                return lines.offset({range.at(end).at("line").get<std::uint32_t>(),
+                                     range.at(end).at("character").get<std::uint32_t>()});
+            };
+            const std::uint32_t begin = at("start");
+            const std::uint32_t end = std::max(begin, at("end"));
+            text.replace(begin, end - begin, replacement);
         }
-        // Full synchronisation (textDocumentSync.change = 1): the last change is the whole text.
-        publish(workspace_.change(doc.at("uri").get<std::string>(),
-                                  changes.back().at("text").get<std::string>(),
-                                  doc.value("version", 0)));
+        publish(workspace_.change(uri, std::move(text), doc.value("version", 0)));
     } else if (method == "textDocument/didClose") {
         const std::string uri = params.at("textDocument").at("uri").get<std::string>();
         std::vector<std::string> touched = workspace_.close(uri);
