@@ -131,7 +131,10 @@ nlohmann::json completion(const Analysis& a, Position at,
     const std::uint32_t offset = doc.lines->offset(at);
     const std::uint32_t line_start = doc.lines->offset({at.line, 0});
     const std::string& text = doc.file->text();
-    std::string before = text.substr(line_start, offset - line_start);
+    // The context is local, and std::regex recurses per character: only the line's last 200
+    // bytes are looked at, so a pasted megabyte line cannot exhaust the stack.
+    const std::uint32_t from = offset - std::min<std::uint32_t>(offset - line_start, 200);
+    std::string before = text.substr(from, offset - from);
     // The word being typed is the client's to filter; what decides is what precedes it.
     while (!before.empty() &&
            (std::isalnum(static_cast<unsigned char>(before.back())) != 0 || before.back() == '_')) {
