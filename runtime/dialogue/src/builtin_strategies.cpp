@@ -72,8 +72,7 @@ class CorneringStrategy final : public Strategy {
   public:
     explicit CorneringStrategy(const DialogueTables& tables)
         : defensive_("defensive", tables,
-                     [&](NodeId n) { return std::int64_t{tables.attacks_received(n)}; }),
-          scratch_words_(tables.words()) {}
+                     [&](NodeId n) { return std::int64_t{tables.attacks_received(n)}; }) {}
     std::string_view name() const override { return "cornering"; }
     bool budget_blind() const override { return false; }
 
@@ -100,28 +99,24 @@ class CorneringStrategy final : public Strategy {
   private:
     int answer_class(const MoveContext& context, const DialogueTables& t, Role adversary,
                      NodeId m) const {
-        const Word* attackers = t.attackers_of(m);
         const Word* own = t.role_nodes(adversary);
-        const Word* hit_by_m = t.targets_of(m);
         const std::int64_t room = context.remaining(adversary);
         bool any_answer = false;
-        for (std::uint32_t w = 0; w < scratch_words_; ++w) {
-            Word answers = attackers[w] & own[w] & ~context.uttered[w] & ~context.attacked[w] &
-                           ~hit_by_m[w] & ~t.self_attacking()[w];
-            while (answers != 0) {
-                NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(answers));
-                answers &= answers - 1;
-                any_answer = true;
-                if (context.cost(adversary, n) <= room) {
-                    return 2; // the adversary can afford an answer
-                }
+        for (NodeId n : t.attackers(m)) {
+            if (!base::test_bit(own, n) || base::test_bit(context.uttered, n) ||
+                base::test_bit(context.attacked, n) || base::test_bit(t.self_attacking(), n) ||
+                t.attacks(m, n)) {
+                continue;
+            }
+            any_answer = true;
+            if (context.cost(adversary, n) <= room) {
+                return 2; // the adversary can afford an answer
             }
         }
         return any_answer ? 1 : 0;
     }
 
     RankingStrategy defensive_;
-    std::uint32_t scratch_words_;
 };
 
 // Ours, aimed at subjective fairness: a dialogue that ends in a concession is unfair, so avoid
@@ -164,23 +159,15 @@ class PrudentStrategy final : public Strategy {
     static void open_attackers(const MoveContext& c, Role who, NodeId target, NodeId first,
                                const NodeId* second, F&& f) {
         const DialogueTables& t = *c.tables;
-        const Word* attackers = t.attackers_of(target);
         const Word* own = t.role_nodes(who);
-        const Word* hit_first = t.targets_of(first);
-        const Word* hit_second = second != nullptr ? t.targets_of(*second) : nullptr;
-        for (std::uint32_t w = 0; w < t.words(); ++w) {
-            Word open = attackers[w] & own[w] & ~c.uttered[w] & ~c.attacked[w] & ~hit_first[w] &
-                        ~t.self_attacking()[w];
-            if (hit_second != nullptr) {
-                open &= ~hit_second[w];
+        for (NodeId n : t.attackers(target)) {
+            if (!base::test_bit(own, n) || base::test_bit(c.uttered, n) ||
+                base::test_bit(c.attacked, n) || base::test_bit(t.self_attacking(), n) ||
+                n == first || t.attacks(first, n) ||
+                (second != nullptr && (n == *second || t.attacks(*second, n)))) {
+                continue;
             }
-            while (open != 0) {
-                NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(open));
-                open &= open - 1;
-                if (n != first && (second == nullptr || n != *second)) {
-                    f(n);
-                }
-            }
+            f(n);
         }
     }
 

@@ -75,17 +75,14 @@ std::vector<NodeId> Dialogue::legal_moves() const {
         return out;
     }
     const DialogueTables& t = *tables_;
-    const Word* attackers = t.attackers_of(last_move());
     const Word* own = t.role_nodes(mover_);
-    for (std::uint32_t w = 0; w < t.words(); ++w) {
-        Word candidates =
-            attackers[w] & own[w] & ~uttered_[w] & ~attacked_[w] & ~t.self_attacking()[w];
-        base::for_each_bit(&candidates, 1, [&](std::uint32_t bit) {
-            NodeId n = w * 64 + bit;
-            if (verifies_for_mover(n)) {
-                out.push_back(n);
-            }
-        });
+    // Attackers come ascending, so the moves are listed in node order.
+    for (NodeId n : t.attackers(last_move())) {
+        if (base::test_bit(own, n) && !base::test_bit(uttered_.data(), n) &&
+            !base::test_bit(attacked_.data(), n) && !base::test_bit(t.self_attacking(), n) &&
+            verifies_for_mover(n)) {
+            out.push_back(n);
+        }
     }
     return out;
 }
@@ -206,9 +203,8 @@ void Dialogue::utter(NodeId n) {
         record.disclosed.push_back({f, v, fresh});
     }
     base::set_bit(uttered_.data(), n);
-    const Word* hits = t.targets_of(n);
-    for (std::uint32_t w = 0; w < t.words(); ++w) {
-        attacked_[w] |= hits[w];
+    for (NodeId hit : t.targets(n)) {
+        base::set_bit(attacked_.data(), hit);
     }
     moves_.push_back(std::move(record));
     mover_ = model::adversary(mover_);

@@ -1,5 +1,6 @@
-// The fast dialogue loop: every set is a few words, legality is a handful of ANDs per word,
-// ranking strategies are applied inline, nothing is allocated per dialogue.
+// The fast dialogue loop: legality is a handful of ANDs per word of the dense rows (small
+// cultures) or a walk over the last move's attackers (large sparse ones), ranking strategies
+// are applied inline, nothing is allocated per dialogue.
 
 #include "culture/dialogue/fast.h"
 
@@ -67,6 +68,7 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
                              const Descriptions& descriptions, std::int64_t* next_budget) {
     const DialogueTables& t = *tables_;
     const bool per_feature = t.accounting() == model::Accounting::PerFeature;
+    const bool dense = t.dense();
     const Strategy* strategies[2] = {&pro, &opp};
     const RankedAttackers* ranked[2] = {pro.ranked_attackers(), opp.ranked_attackers()};
     // Strategies that are neither ranked nor uniform see the full MoveContext: keep its sets.
@@ -89,29 +91,37 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
     FastResult result;
     path_length_ = 0;
     std::int64_t change = kNoChange;
+    // Where the steps lower `change`, or nullptr when no sweep asked for it.
+    std::int64_t* const change_at = next_budget != nullptr ? &change : nullptr;
 
-    auto cost_for = [&](int who, NodeId n) {
-        return per_feature ? t.cost(n, disclosed_[static_cast<std::size_t>(who)].data())
-                           : t.node_cost(n);
-    };
     auto utter = [&](int who, NodeId n, std::int32_t cost) {
         spent[static_cast<std::size_t>(who)] += cost;
-        const Word* hits = t.targets_of(n);
-        for (std::uint32_t w = 0; w < words_; ++w) {
-            available_[w] &= ~hits[w];
+        if (dense) {
+            const Word* hits = t.targets_of(n);
+            for (std::uint32_t w = 0; w < words_; ++w) {
+                available_[w] &= ~hits[w];
+            }
+            if (full_context) {
+                for (std::uint32_t w = 0; w < words_; ++w) {
+                    attacked_[w] |= hits[w];
+                }
+            }
+        } else {
+            for (NodeId hit : t.targets(n)) {
+                base::clear_bit(available_.data(), hit);
+                if (full_context) {
+                    base::set_bit(attacked_.data(), hit);
+                }
+            }
         }
         base::clear_bit(available_.data(), n);
         if (full_context) {
             base::set_bit(uttered_.data(), n);
-            for (std::uint32_t w = 0; w < words_; ++w) {
-                attacked_[w] |= hits[w];
-            }
         }
         if (per_feature) {
-            const Word* d = t.discloses(n);
             Word* mine = disclosed_[static_cast<std::size_t>(who)].data();
-            for (std::uint32_t w = 0; w < t.feature_words(); ++w) {
-                mine[w] |= d[w];
+            for (model::FeatureId f : t.discloses(n)) {
+                base::set_bit(mine, f);
             }
         }
         path_[path_length_++] = n;
@@ -157,90 +167,30 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
                     found = true;
                     break;
                 }
-                if (next_budget != nullptr) {
+                if (change_at != nullptr) {
                     // A better-ranked move that becomes affordable changes this step's choice.
                     change = std::min(change, std::int64_t{spent[m]} + c);
                 }
             }
         } else {
-            const Word* attackers = t.attackers_of(last);
-            const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
-            std::uint32_t affordable_count = 0;
-            if (!per_feature) {
-                // Affordability is one AND with the mask of nodes costing at most `room`.
-                const std::size_t levels = t.levels_within(room);
-                const Word* cheap = levels > 0 ? t.cheaper_or_equal(levels - 1) : nullptr;
-                Word legal_any = 0;
-                for (std::uint32_t w = 0; w < words_; ++w) {
-                    Word legal = attackers[w] & own[w] & available_[w];
-                    Word affordable = cheap != nullptr ? legal & cheap[w] : Word{0};
-                    legal_words_[w] = legal;
-                    affordable_words_[w] = affordable;
-                    legal_any |= legal;
-                    affordable_count += static_cast<std::uint32_t>(std::popcount(affordable));
-                }
-                any_legal = legal_any != 0;
-                if (next_budget != nullptr && any_legal) {
-                    // The cheapest unaffordable legal move: any change of the affordable set
-                    // may change the choice.
-                    const auto costs = t.cost_levels();
-                    for (std::size_t level = levels; level < costs.size(); ++level) {
-                        const Word* mask = t.cheaper_or_equal(level);
-                        Word grows = 0;
-                        for (std::uint32_t w = 0; w < words_; ++w) {
-                            grows |= legal_words_[w] & mask[w] & ~affordable_words_[w];
-                        }
-                        if (grows != 0) {
-                            change = std::min(change, std::int64_t{spent[m]} + costs[level]);
-                            break;
-                        }
-                    }
-                }
-            } else {
-                std::uint32_t legal_count = 0;
-                for (std::uint32_t w = 0; w < words_; ++w) {
-                    Word legal = attackers[w] & own[w] & available_[w];
-                    Word affordable = 0;
-                    while (legal != 0) {
-                        auto bit = static_cast<std::uint32_t>(std::countr_zero(legal));
-                        legal &= legal - 1;
-                        ++legal_count;
-                        std::int32_t cost = cost_for(mover, w * 64 + bit);
-                        if (cost <= room) {
-                            affordable |= Word{1} << bit;
-                            ++affordable_count;
-                        } else if (next_budget != nullptr) {
-                            // Any change of the affordable set may change the choice.
-                            change = std::min(change, std::int64_t{spent[m]} + cost);
-                        }
-                    }
-                    affordable_words_[w] = affordable;
-                }
-                any_legal = legal_count > 0;
-            }
-            if (affordable_count > 0) {
+            // The legal attackers of the last move, and among them the affordable ones: as bits
+            // in affordable_words_ (dense) or listed ascending in affordable_ (sparse).
+            const StepMoves moves = dense ? dense_moves(last, mover, room, spent[m], change_at)
+                                          : sparse_moves(last, mover, room, spent[m], change_at);
+            any_legal = moves.any_legal;
+            if (moves.affordable > 0) {
                 if (!rng) {
                     rng.emplace(seed);
                 }
                 if (strategies[m]->uniform()) {
-                    // The k-th affordable move, without listing them.
-                    auto k = static_cast<std::uint32_t>(rng->below(affordable_count));
-                    for (std::uint32_t w = 0;; ++w) {
-                        Word bits = affordable_words_[w];
-                        auto here = static_cast<std::uint32_t>(std::popcount(bits));
-                        if (k < here) {
-                            for (; k > 0; --k) {
-                                bits &= bits - 1;
-                            }
-                            chosen = w * 64 + static_cast<std::uint32_t>(std::countr_zero(bits));
-                            break;
-                        }
-                        k -= here;
-                    }
+                    auto k = static_cast<std::uint32_t>(rng->below(moves.affordable));
+                    chosen = dense ? kth_affordable_bit(k) : affordable_[k];
                 } else {
-                    std::uint32_t listed = 0;
-                    base::for_each_bit(affordable_words_.data(), words_,
-                                       [&](std::uint32_t n) { affordable_[listed++] = n; });
+                    if (dense) {
+                        std::uint32_t listed = 0;
+                        base::for_each_bit(affordable_words_.data(), words_,
+                                           [&](std::uint32_t n) { affordable_[listed++] = n; });
+                    }
                     MoveContext ctx;
                     ctx.tables = &t;
                     ctx.mover = mover == 0 ? Role::Pro : Role::Opp;
@@ -251,7 +201,8 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
                     ctx.spent = spent;
                     ctx.budget = budgets;
                     ctx.self = descriptions[m];
-                    chosen = strategies[m]->choose(ctx, {affordable_.data(), listed}, *rng);
+                    chosen =
+                        strategies[m]->choose(ctx, {affordable_.data(), moves.affordable}, *rng);
                 }
                 chosen_cost = cost_for(mover, chosen);
                 found = true;
@@ -272,6 +223,111 @@ FastResult FastDialogue::run(std::span<const Word> verdicts, std::array<std::int
         *next_budget = change;
     }
     return result;
+}
+
+std::int32_t FastDialogue::cost_for(int who, NodeId n) const {
+    return tables_->accounting() == model::Accounting::PerFeature
+               ? tables_->fresh_feature_cost(n, disclosed_[static_cast<std::size_t>(who)].data())
+               : tables_->node_cost(n);
+}
+
+// Dense rows: legality is a few ANDs per word, and under per-argument accounting so is
+// affordability (the mask of nodes costing at most `room`).
+FastDialogue::StepMoves FastDialogue::dense_moves(NodeId last, int mover, std::int64_t room,
+                                                  std::int32_t spent, std::int64_t* change) {
+    const DialogueTables& t = *tables_;
+    const Word* attackers = t.attackers_of(last);
+    const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
+    StepMoves out;
+    if (t.accounting() == model::Accounting::PerArgument) {
+        const std::size_t levels = t.levels_within(room);
+        const Word* cheap = levels > 0 ? t.cheaper_or_equal(levels - 1) : nullptr;
+        Word legal_any = 0;
+        for (std::uint32_t w = 0; w < words_; ++w) {
+            Word legal = attackers[w] & own[w] & available_[w];
+            Word affordable = cheap != nullptr ? legal & cheap[w] : Word{0};
+            legal_words_[w] = legal;
+            affordable_words_[w] = affordable;
+            legal_any |= legal;
+            out.affordable += static_cast<std::uint32_t>(std::popcount(affordable));
+        }
+        out.any_legal = legal_any != 0;
+        if (change != nullptr && out.any_legal) {
+            // The cheapest unaffordable legal move: any change of the affordable set may change
+            // the choice.
+            const auto costs = t.cost_levels();
+            for (std::size_t level = levels; level < costs.size(); ++level) {
+                const Word* mask = t.cheaper_or_equal(level);
+                Word grows = 0;
+                for (std::uint32_t w = 0; w < words_; ++w) {
+                    grows |= legal_words_[w] & mask[w] & ~affordable_words_[w];
+                }
+                if (grows != 0) {
+                    *change = std::min(*change, std::int64_t{spent} + costs[level]);
+                    break;
+                }
+            }
+        }
+        return out;
+    }
+    for (std::uint32_t w = 0; w < words_; ++w) {
+        Word legal = attackers[w] & own[w] & available_[w];
+        Word affordable = 0;
+        out.any_legal = out.any_legal || legal != 0;
+        while (legal != 0) {
+            auto bit = static_cast<std::uint32_t>(std::countr_zero(legal));
+            legal &= legal - 1;
+            std::int32_t cost = cost_for(mover, w * 64 + bit);
+            if (cost <= room) {
+                affordable |= Word{1} << bit;
+                ++out.affordable;
+            } else if (change != nullptr) {
+                // Any change of the affordable set may change the choice.
+                *change = std::min(*change, std::int64_t{spent} + cost);
+            }
+        }
+        affordable_words_[w] = affordable;
+    }
+    return out;
+}
+
+// Adjacency lists: a walk over the last move's attackers, which come ascending, so the
+// affordable ones are listed in the order the dense bits would give.
+FastDialogue::StepMoves FastDialogue::sparse_moves(NodeId last, int mover, std::int64_t room,
+                                                   std::int32_t spent, std::int64_t* change) {
+    const DialogueTables& t = *tables_;
+    const Word* own = t.role_nodes(mover == 0 ? Role::Pro : Role::Opp);
+    StepMoves out;
+    for (NodeId n : t.attackers(last)) {
+        if (!base::test_bit(available_.data(), n) || !base::test_bit(own, n)) {
+            continue;
+        }
+        out.any_legal = true;
+        const std::int32_t cost = cost_for(mover, n);
+        if (cost <= room) {
+            affordable_[out.affordable++] = n;
+        } else if (change != nullptr) {
+            // The cheapest unaffordable legal move: any change of the affordable set may change
+            // the choice.
+            *change = std::min(*change, std::int64_t{spent} + cost);
+        }
+    }
+    return out;
+}
+
+// The k-th set bit of affordable_words_ (dense), without listing them.
+NodeId FastDialogue::kth_affordable_bit(std::uint32_t k) const {
+    for (std::uint32_t w = 0;; ++w) {
+        Word bits = affordable_words_[w];
+        auto here = static_cast<std::uint32_t>(std::popcount(bits));
+        if (k < here) {
+            for (; k > 0; --k) {
+                bits &= bits - 1;
+            }
+            return w * 64 + static_cast<std::uint32_t>(std::countr_zero(bits));
+        }
+        k -= here;
+    }
 }
 
 } // namespace culture::dialogue

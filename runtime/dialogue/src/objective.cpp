@@ -28,15 +28,15 @@ void remove_failing(std::span<const Word> verdicts, base::Bitset& active) {
 
 struct ObjectiveOracle::State {
     const DialogueTables* tables;
-    argu::Framework framework;
+    const argu::Framework& framework; // the tables' own lists
     argu::Workspace workspace;
     base::Bitset active;
     vm::VerdictEvaluator evaluator;
     std::vector<Word> verdicts;
 
     explicit State(const DialogueTables& t)
-        : tables(&t), framework(framework_of(t.culture())), active(t.nodes(), true),
-          evaluator(t.culture()), verdicts(t.words()) {}
+        : tables(&t), framework(t.framework()), active(t.nodes(), true), evaluator(t.culture()),
+          verdicts(t.words()) {}
 };
 
 ObjectiveOracle::ObjectiveOracle(const DialogueTables& tables)

@@ -25,13 +25,14 @@ RankingStrategy::RankingStrategy(std::string name, const DialogueTables& tables,
     ranked_.begin.assign(std::size_t{n} + 1, 0);
     for (NodeId target = 0; target < n; ++target) {
         ranked_.begin[target + 1] =
-            ranked_.begin[target] + base::count_bits(tables.attackers_of(target), tables.words());
+            ranked_.begin[target] + static_cast<std::uint32_t>(tables.attackers(target).size());
     }
     ranked_.nodes.resize(ranked_.begin[n]);
     std::vector<std::uint32_t> fill(ranked_.begin.begin(), ranked_.begin.end() - 1);
     for (NodeId attacker : order) {
-        base::for_each_bit(tables.targets_of(attacker), tables.words(),
-                           [&](std::uint32_t target) { ranked_.nodes[fill[target]++] = attacker; });
+        for (NodeId target : tables.targets(attacker)) {
+            ranked_.nodes[fill[target]++] = attacker;
+        }
     }
 }
 

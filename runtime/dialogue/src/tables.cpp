@@ -1,24 +1,38 @@
 #include "culture/dialogue/tables.h"
 
+#include "culture/dialogue/framework.h"
+
 #include <algorithm>
 #include <fmt/format.h>
 #include <stdexcept>
 
 namespace culture::dialogue {
 
-DialogueTables::DialogueTables(const model::Culture& culture)
+bool choose_dense(std::size_t nodes, std::size_t attacks) {
+    if (nodes <= kAlwaysDenseNodes) {
+        return true;
+    }
+    // Two rows of words_for(nodes) words per node, against two lists of attacks plus offsets.
+    const std::size_t rows = 2 * nodes * std::size_t{base::words_for(nodes)} * sizeof(Word);
+    const std::size_t lists = 2 * (attacks + nodes + 1) * sizeof(NodeId);
+    return rows / kDenseToListRatio <= lists;
+}
+
+DialogueTables::DialogueTables(const model::Culture& culture, Layout layout)
     : culture_(&culture), nodes_(static_cast<std::uint32_t>(culture.nodes.size())),
       words_(base::words_for(culture.nodes.size())),
-      feature_words_(base::words_for(culture.features.size())), accounting_(culture.accounting) {
-    attackers_.assign(std::size_t{nodes_} * words_, 0);
-    targets_.assign(std::size_t{nodes_} * words_, 0);
+      feature_words_(base::words_for(culture.features.size())), framework_(framework_of(culture)),
+      accounting_(culture.accounting) {
+    dense_ = layout == Layout::Dense ||
+             (layout == Layout::Auto && choose_dense(nodes_, framework_.attack_count()));
     role_nodes_.assign(std::size_t{2} * words_, 0);
     self_attacking_.assign(words_, 0);
-    discloses_.assign(std::size_t{nodes_} * feature_words_, 0);
     attacks_made_.assign(nodes_, 0);
     attacks_received_.assign(nodes_, 0);
     roles_.reserve(nodes_);
     node_cost_.reserve(nodes_);
+    discloses_begin_.reserve(std::size_t{nodes_} + 1);
+    discloses_begin_.push_back(0);
     for (NodeId n = 0; n < nodes_; ++n) {
         Role r = culture.nodes[n].role;
         roles_.push_back(r);
@@ -28,26 +42,46 @@ DialogueTables::DialogueTables(const model::Culture& culture)
             throw std::invalid_argument(
                 fmt::format("{} has a negative privacy cost", culture.node_name(n)));
         }
-        for (model::FeatureId f : culture.node_discloses(n)) {
-            base::set_bit(&discloses_[std::size_t{n} * feature_words_], f);
-        }
+        const auto first = static_cast<std::ptrdiff_t>(disclosed_features_.size());
+        const std::vector<model::FeatureId>& features = culture.node_discloses(n);
+        disclosed_features_.insert(disclosed_features_.end(), features.begin(), features.end());
+        std::sort(disclosed_features_.begin() + first, disclosed_features_.end());
+        disclosed_features_.erase(
+            std::unique(disclosed_features_.begin() + first, disclosed_features_.end()),
+            disclosed_features_.end());
+        discloses_begin_.push_back(static_cast<std::uint32_t>(disclosed_features_.size()));
     }
+    disclosed_features_.shrink_to_fit();
     for (const model::Attack& a : culture.node_attacks) {
-        base::set_bit(&attackers_[std::size_t{a.target} * words_], a.attacker);
-        base::set_bit(&targets_[std::size_t{a.attacker} * words_], a.target);
         ++attacks_made_[a.attacker];
         ++attacks_received_[a.target];
         if (a.attacker == a.target) {
             base::set_bit(self_attacking_.data(), a.attacker);
         }
     }
+    if (dense_) {
+        attackers_.assign(std::size_t{nodes_} * words_, 0);
+        targets_.assign(std::size_t{nodes_} * words_, 0);
+        for (NodeId x = 0; x < nodes_; ++x) {
+            for (NodeId y : framework_.targets(x)) {
+                base::set_bit(&attackers_[std::size_t{y} * words_], x);
+                base::set_bit(&targets_[std::size_t{x} * words_], y);
+            }
+        }
+    }
     cost_levels_ = node_cost_;
     std::sort(cost_levels_.begin(), cost_levels_.end());
     cost_levels_.erase(std::unique(cost_levels_.begin(), cost_levels_.end()), cost_levels_.end());
-    level_masks_.assign(cost_levels_.size() * words_, 0);
-    for (std::size_t level = 0; level < cost_levels_.size(); ++level) {
+    cost_levels_.shrink_to_fit();
+    if (dense_) {
+        // At most one mask per node, so never more than the rows themselves.
+        level_masks_.assign(cost_levels_.size() * words_, 0);
         for (NodeId n = 0; n < nodes_; ++n) {
-            if (node_cost_[n] <= cost_levels_[level]) {
+            // Node n is in the masks of every level at or above its own cost.
+            const auto own = static_cast<std::size_t>(
+                std::lower_bound(cost_levels_.begin(), cost_levels_.end(), node_cost_[n]) -
+                cost_levels_.begin());
+            for (std::size_t level = own; level < cost_levels_.size(); ++level) {
                 base::set_bit(&level_masks_[level * words_], n);
             }
         }
@@ -73,11 +107,10 @@ DialogueTables::DialogueTables(const model::Culture& culture)
 
 std::int32_t DialogueTables::fresh_feature_cost(NodeId n, const Word* disclosed) const {
     std::int32_t total = 0;
-    const Word* d = discloses(n);
-    for (std::uint32_t w = 0; w < feature_words_; ++w) {
-        base::Word fresh = d[w] & ~disclosed[w];
-        base::for_each_bit(&fresh, 1,
-                           [&](std::uint32_t bit) { total += feature_cost_[w * 64 + bit]; });
+    for (model::FeatureId f : discloses(n)) {
+        if (!base::test_bit(disclosed, f)) {
+            total += feature_cost_[f];
+        }
     }
     return total;
 }
@@ -87,6 +120,15 @@ std::size_t DialogueTables::levels_within_slow(std::int64_t room) const {
         std::upper_bound(cost_levels_.begin(), cost_levels_.end(), room,
                          [](std::int64_t r, std::int32_t c) { return r < c; }) -
         cost_levels_.begin());
+}
+
+std::size_t DialogueTables::bytes() const {
+    auto held = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    return sizeof(*this) + framework_.bytes() + held(attackers_) + held(targets_) +
+           held(role_nodes_) + held(self_attacking_) + held(discloses_begin_) +
+           held(disclosed_features_) + held(roles_) + held(node_cost_) + held(feature_cost_) +
+           held(cost_levels_) + held(level_masks_) + held(levels_by_room_) + held(attacks_made_) +
+           held(attacks_received_);
 }
 
 std::optional<NodeId> DialogueTables::opening(std::optional<model::ArgumentId> motion) const {

@@ -1,7 +1,6 @@
 #include "session_state.h"
 
 #include "culture/agents/agent_spec.h"
-#include "culture/dialogue/framework.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -22,7 +21,7 @@ template <class T, class Name> std::string list_names(const std::vector<T>& item
 } // namespace
 
 SessionState::SessionState(model::Culture c)
-    : culture(std::move(c)), tables(culture), framework(dialogue::framework_of(culture)),
+    : culture(std::move(c)), tables(culture), framework(tables.framework()),
       agents(culture.agents) {}
 
 const model::Agent& SessionState::agent(std::string_view name) const {

@@ -37,8 +37,8 @@ struct SessionState {
     explicit SessionState(model::Culture c);
 
     model::Culture culture;
-    dialogue::DialogueTables tables; // refers to `culture`, which never moves (held by pointer)
-    argu::Framework framework;
+    dialogue::DialogueTables tables;  // refers to `culture`, which never moves (held by pointer)
+    const argu::Framework& framework; // the expanded framework: the tables' adjacency lists
     argu::Workspace workspace;
     std::vector<model::Agent> agents; // the culture's agents, then those defined in the session
     std::map<std::string, std::unique_ptr<dialogue::Strategy>, std::less<>> strategies;

@@ -254,22 +254,28 @@ struct Engine::Impl {
             return;
         }
         const dialogue::DialogueTables& t = context->tables();
-        std::vector<base::Word>& legal_now = legal[th];
-        const base::Word* attackers = t.attackers_of(moves.back());
-        const base::Word* own = t.role_nodes(moves.size() % 2 == 1 ? Role::Opp : Role::Pro);
-        const base::Word* self = t.self_attacking();
-        for (std::uint32_t w = 0; w < words; ++w) {
-            legal_now[w] = attackers[w] & own[w] & bits[w] & ~self[w];
-        }
+        // Closed: uttered or attacked by an uttered move. The scratch set is all zero between
+        // calls, so this costs the moves' attacks, not the nodes.
+        base::Word* closed = legal[th].data();
         for (model::NodeId u : moves) {
-            base::clear_bit(legal_now.data(), u);
-            const base::Word* hits = t.targets_of(u);
-            for (std::uint32_t w = 0; w < words; ++w) {
-                legal_now[w] &= ~hits[w];
+            base::set_bit(closed, u);
+            for (model::NodeId hit : t.targets(u)) {
+                base::set_bit(closed, hit);
             }
         }
-        base::for_each_bit(legal_now.data(), words,
-                           [&](std::uint32_t n) { at[2 * c.nodes[n].argument] += 1; });
+        const base::Word* own = t.role_nodes(moves.size() % 2 == 1 ? Role::Opp : Role::Pro);
+        for (model::NodeId n : t.attackers(moves.back())) {
+            if (base::test_bit(own, n) && base::test_bit(bits, n) &&
+                !base::test_bit(t.self_attacking(), n) && !base::test_bit(closed, n)) {
+                at[2 * c.nodes[n].argument] += 1;
+            }
+        }
+        for (model::NodeId u : moves) {
+            base::clear_bit(closed, u);
+            for (model::NodeId hit : t.targets(u)) {
+                base::clear_bit(closed, hit);
+            }
+        }
     }
 
     void pair_dialogues(unsigned th, std::size_t j, std::size_t k, std::uint64_t trial_seed) {

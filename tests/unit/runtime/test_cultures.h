@@ -135,4 +135,37 @@ inline model::Culture seat_culture() {
     return c;
 }
 
+// A chain of `arguments` arguments: A0 is the motion, each A(i) attacks A(i-1), each fact is
+// `self.age > other.age` and each argument costs 1. Its expansion has 4 * arguments - 2 nodes and
+// about 10 attacks per argument: the shape of a long generated culture.
+inline model::Culture chain_culture(std::uint32_t arguments) {
+    model::Culture c;
+    c.name = "chain";
+    c.features.push_back(int_feature("age", 0, 120, 1));
+    const model::ChunkId yes = always_true(c, "hypothesis");
+    const model::ChunkId older = higher(c, 0, "fact");
+    for (std::uint32_t i = 0; i < arguments; ++i) {
+        model::Argument a;
+        // (appended, not "A" + to_string: that trips a false -Wrestrict in g++ 12)
+        a.name = std::to_string(i);
+        a.name.insert(a.name.begin(), 'A');
+        a.sentence = a.name;
+        a.motion = i == 0;
+        a.hypothesis = yes;
+        a.fact = i == 0 ? yes : older;
+        if (i > 0) {
+            a.hypothesis_cost = 1;
+            a.fact_cost = 1;
+            a.hypothesis_discloses = {0};
+            a.fact_discloses = {0};
+            c.attacks.push_back({i, i - 1});
+        }
+        c.arguments.push_back(std::move(a));
+    }
+    model::expand(c);
+    c.agents.push_back({"older", {60}, {}, {}, {}});
+    c.agents.push_back({"younger", {40}, {}, {}, {}});
+    return c;
+}
+
 } // namespace culture::test

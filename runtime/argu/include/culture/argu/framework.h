@@ -7,6 +7,7 @@
 
 #include "culture/base/bitset.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -49,6 +50,13 @@ class Framework {
 
     // Every attack, sorted by (attacker, target).
     std::vector<Attack> attack_list() const;
+
+    // The bytes held by the lists and the self-attack set (their capacities).
+    std::size_t bytes() const {
+        return (in_begin_.capacity() + out_begin_.capacity()) * sizeof(std::uint32_t) +
+               (attackers_.capacity() + targets_.capacity()) * sizeof(NodeId) +
+               self_attacking_.words().capacity() * sizeof(base::Word);
+    }
 
   private:
     std::uint32_t size_ = 0;

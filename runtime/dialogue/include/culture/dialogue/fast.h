@@ -60,14 +60,29 @@ class FastDialogue {
                    const Strategy& pro, const Strategy& opp, std::uint64_t seed,
                    const Descriptions& descriptions, std::int64_t* next_budget);
 
+    // The legal moves of one step: whether there are any, and how many are affordable.
+    struct StepMoves {
+        bool any_legal = false;
+        std::uint32_t affordable = 0;
+    };
+    // One step's moves from the dense rows or from the adjacency lists; each lowers *change
+    // (if given) to the smallest budget at which the affordable set would differ.
+    StepMoves dense_moves(NodeId last, int mover, std::int64_t room, std::int32_t spent,
+                          std::int64_t* change);
+    StepMoves sparse_moves(NodeId last, int mover, std::int64_t room, std::int32_t spent,
+                           std::int64_t* change);
+    NodeId kth_affordable_bit(std::uint32_t k) const;
+    // What uttering n costs the player `who` (0 = pro) now.
+    std::int32_t cost_for(int who, NodeId n) const;
+
     const DialogueTables* tables_;
     NodeId opening_;
     std::uint32_t words_;
     // available = verifies & does not attack itself & not uttered & not attacked by an uttered node
     std::vector<Word> available_, uttered_, attacked_;
-    std::vector<Word> legal_words_, affordable_words_; // scratch of one step
+    std::vector<Word> legal_words_, affordable_words_; // scratch of one step (dense)
     std::array<std::vector<Word>, 2> disclosed_;
-    std::vector<NodeId> affordable_, path_;
+    std::vector<NodeId> affordable_, path_; // one step's affordable moves, listed; the moves
     std::uint32_t path_length_ = 0;
 };
 
