@@ -21,3 +21,12 @@ target_link_libraries(bench_argu PRIVATE culture_argu culture_experiment culture
 # bench_sim: one boat-simulator trial by phase (dialogues, physics, Frechet), one core.
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE culture_sim culture_compiler culture_fmt culture_warnings)
+
+# resources.py: time and peak RSS of check, build, play and repl on generated 10,000- and
+# 50,000-argument cultures (README "Resources"). ctest only smoke-runs it on 200 arguments: every
+# command must succeed and write its output; no figure is checked.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bench/resources_smoke
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/resources.py
+    --culture $<TARGET_FILE:culture> --sizes 200)
+set_tests_properties(bench/resources_smoke PROPERTIES LABELS bench TIMEOUT 300)
