@@ -1,6 +1,9 @@
-# The `culture` driver binary. Each subcommand is one cmd_<name>.cpp file; list it here and in
-# command_list.def.
-add_executable(culture
+# The `culture` driver. Each subcommand is one cmd_<name>.cpp file; list it here and in
+# command_list.def. The sources build once, as culture_driver's objects, for two executables:
+# `culture`, and `culture-mpi` where OpenMPI is found. They differ only in where a study's units
+# go (runtime/study/CMakeLists.txt): libmpi is shared only, and loading it costs every process
+# about 7 ms, so `culture` leaves it out and execs `culture-mpi` for `culture study --mpi`.
+add_library(culture_driver OBJECT
   main.cpp
   load_culture.cpp
   cmd_check.cpp
@@ -9,9 +12,29 @@ add_executable(culture
   cmd_export.cpp
   cmd_solve.cpp
 )
-target_include_directories(culture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(culture PRIVATE culture_model culture_argu culture_io culture_version
+target_include_directories(culture_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(culture_driver PUBLIC culture_model culture_argu culture_io culture_version
   CLI11::CLI11 culture_fmt culture_warnings)
+# The compiler's subcommands (check, build, dump, export).
+target_link_libraries(culture_driver PUBLIC culture_compiler culture_export)
+# `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).
+target_sources(culture_driver PRIVATE cmd_play.cpp cmd_repl.cpp)
+target_link_libraries(culture_driver PUBLIC culture_repl culture_agents culture_explain culture_dialogue)
+# Results stores of studies: export-results, merge, report (dispatch on the study kind).
+target_sources(culture_driver PRIVATE cmd_results.cpp report_kinds.cpp)
+target_link_libraries(culture_driver PUBLIC culture_results)
+# `culture sim`: the boat simulator.
+target_sources(culture_driver PRIVATE cmd_sim.cpp)
+target_link_libraries(culture_driver PUBLIC culture_sim)
+# Fairness studies: culture study (random, culture, tournament) and their report kinds.
+target_sources(culture_driver PRIVATE cmd_study.cpp)
+target_link_libraries(culture_driver PUBLIC culture_study)
+# `culture lsp`: the language server for editors.
+target_sources(culture_driver PRIVATE cmd_lsp.cpp)
+target_link_libraries(culture_driver PUBLIC culture_lsp)
+
+add_executable(culture)
+target_link_libraries(culture PRIVATE culture_driver culture_study_gather)
 set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Start-up is most of a one-query `culture solve`, so the driver is linked fully static: no
 # dynamic loader, no relocations, fewer pages faulted in (perf stat, one dense 100-argument
@@ -20,8 +43,8 @@ set_target_properties(culture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # needs the glibc the binary was built with: the same Debian release, as for any local build.
 # The price: the first exception a static binary throws sorts its unwind tables (about 10 ms;
 # `culture solve` throws none on its way, --help and parse errors do). The sanitizers need the
-# shared runtimes; a library found only shared (cmake/archives.cmake)
-# leaves the C++ runtime static only.
+# shared runtimes; a library found only shared (cmake/archives.cmake) leaves the C++
+# runtime static only.
 if(NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN AND NOT CULTURE_FUZZ
    AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   get_property(culture_shared_only GLOBAL PROPERTY CULTURE_SHARED_ONLY)
@@ -31,20 +54,10 @@ if(NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN AND NOT CULTURE_FUZZ
     target_link_options(culture PRIVATE -static)
   endif()
 endif()
-# The compiler's subcommands (check, build, dump, export).
-target_link_libraries(culture PRIVATE culture_compiler culture_export)
-# `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).
-target_sources(culture PRIVATE cmd_play.cpp cmd_repl.cpp)
-target_link_libraries(culture PRIVATE culture_repl culture_agents culture_explain culture_dialogue)
-# Results stores of studies: export-results, merge, report (dispatch on the study kind).
-target_sources(culture PRIVATE cmd_results.cpp report_kinds.cpp)
-target_link_libraries(culture PRIVATE culture_results)
-# `culture sim`: the boat simulator.
-target_sources(culture PRIVATE cmd_sim.cpp)
-target_link_libraries(culture PRIVATE culture_sim)
-# Fairness studies: culture study (random, culture, tournament) and their report kinds.
-target_sources(culture PRIVATE cmd_study.cpp)
-target_link_libraries(culture PRIVATE culture_study)
-# `culture lsp`: the language server for editors.
-target_sources(culture PRIVATE cmd_lsp.cpp)
-target_link_libraries(culture PRIVATE culture_lsp)
+
+if(CULTURE_HAVE_MPI)
+  add_executable(culture-mpi)
+  target_link_libraries(culture-mpi PRIVATE culture_driver culture_study_gather_mpi)
+  set_target_properties(culture-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_dependencies(culture culture-mpi) # built together: `culture study --mpi` execs it
+endif()

@@ -6,12 +6,37 @@
 #include "culture/dialogue/strategy.h"
 #include "culture/study/study.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <memory>
+#include <unistd.h>
 
 namespace culture::driver {
 
 namespace {
+
+// `culture` is linked without libmpi, whose loading would cost every process's start-up, and
+// `culture-mpi` beside it with (compiler/driver/CMakeLists.txt): under mpirun, each rank of
+// `culture study --mpi` becomes culture-mpi with the same arguments. Returns only on failure.
+int exec_culture_mpi(const Context& ctx) {
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    const std::filesystem::path mpi = self.parent_path() / "culture-mpi";
+    if (error || !std::filesystem::exists(mpi, error)) {
+        fmt::print(stderr,
+                   "culture study: error: --mpi runs culture-mpi, which is not beside this "
+                   "culture ({}): it is built where OpenMPI (libopenmpi-dev) is found\n",
+                   self.parent_path().string());
+        return 2;
+    }
+    ctx.argv[0] = const_cast<char*>(mpi.c_str());
+    ::execv(mpi.c_str(), ctx.argv);
+    fmt::print(stderr, "culture study: error: --mpi: cannot run {}: {}\n", mpi.string(),
+               std::strerror(errno));
+    return 2;
+}
 
 struct StudyCli {
     study::StudyOptions options;
@@ -35,6 +60,9 @@ int run_study_command(StudyCli& cli, const Context& ctx) {
     if (auto problem = study::validate(o)) {
         fmt::print(stderr, "culture study: error: {}\n", *problem);
         return 2;
+    }
+    if (o.mpi && !study::mpi_linked()) {
+        return exec_culture_mpi(ctx);
     }
     std::optional<model::Culture> culture;
     if (o.kind != study::Kind::Random) {

@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("culture ") + culture::kVersion);
     app.require_subcommand(1);
     culture::driver::Context ctx;
+    ctx.argv = argv;
     culture::driver::add_import_option(&app, ctx);
 #define CULTURE_COMMAND(name) culture::driver::register_##name(app, ctx);
 #include "command_list.def"

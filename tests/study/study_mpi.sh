@@ -12,4 +12,15 @@ mpirun -n 2 --allow-run-as-root --oversubscribe "$culture" study random $args --
 a=$("$culture" export-results "$work/single" --digest)
 b=$("$culture" export-results "$work/mpi" --digest)
 [ "$a" = "$b" ] || { echo "FAIL: MPI store $b differs from single-process $a" >&2; exit 1; }
-echo "study under MPI: ok"
+echo "study under MPI: same store as one process"
+
+# `culture` runs MPI through culture-mpi beside it; without that file, --mpi is a clear error.
+mkdir "$work/alone"
+cp "$culture" "$work/alone/culture"
+status=0
+"$work/alone/culture" study random $args --mpi --out "$work/alone/out" 2>"$work/alone/err" || status=$?
+[ "$status" = 2 ] || { echo "FAIL: --mpi without culture-mpi exited $status, not 2" >&2; exit 1; }
+grep -q "culture-mpi, which is not beside" "$work/alone/err" ||
+    { echo "FAIL: --mpi without culture-mpi said:" >&2; cat "$work/alone/err" >&2; exit 1; }
+[ ! -e "$work/alone/out" ] || { echo "FAIL: --mpi without culture-mpi wrote a store" >&2; exit 1; }
+echo "study --mpi without culture-mpi: refused"

@@ -1,5 +1,7 @@
 #include "gather.h"
 
+#include "culture/study/study.h"
+
 #include <stdexcept>
 
 #ifdef CULTURE_HAVE_MPI
@@ -45,6 +47,14 @@ results::UnitRows unpack(const std::vector<std::int64_t>& buffer) {
     return rows;
 }
 
+bool mpi_linked() {
+#ifdef CULTURE_HAVE_MPI
+    return true;
+#else
+    return false;
+#endif
+}
+
 Gather::Gather(const StudyOptions& options) : options_(options), mpi_(options.mpi) {
     if (!mpi_) {
         return;
@@ -55,8 +65,8 @@ Gather::Gather(const StudyOptions& options) : options_(options), mpi_(options.mp
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
 #else
-    throw std::runtime_error("--mpi: this culture was built without MPI (install OpenMPI "
-                             "(libopenmpi-dev) and rebuild)");
+    throw std::runtime_error("--mpi: this executable sends no units over MPI (run culture-mpi, "
+                             "which `culture study --mpi` execs)");
 #endif
 }
 

@@ -16,6 +16,10 @@ namespace culture::study {
 // with the timings; returns the exit status (0 done, 1 a store or input error, printed).
 int run_study(const StudyOptions& options, const model::Culture* culture);
 
+// Whether this executable sends units over MPI: true in `culture-mpi` only (see
+// runtime/study/CMakeLists.txt); run_study with options.mpi needs it.
+bool mpi_linked();
+
 // Checks that a culture can be studied: a motion to open dialogues with, a population to draw
 // agents from (or features that can all be drawn). Returns the problem, naming the culture.
 std::optional<std::string> check_culture(const model::Culture& culture, const std::string& file);
