@@ -39,14 +39,11 @@ test-tsan: deps
 bench: build
 	@./tests/bench/run.sh $(BUILD)
 
+# Every fuzz target (tests/fuzz) for FUZZ_SECONDS each, with clang's libFuzzer, ASan and UBSan.
 fuzz: deps
 	cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCULTURE_FUZZ=ON
-	cmake --build build-fuzz -j $(JOBS) --target fuzz_compile
-	mkdir -p build-fuzz/corpus build-fuzz/artifacts
-	cp examples/*.culture stdlib/std/*.culture tests/golden/*/*.culture build-fuzz/corpus/ 2>/dev/null || true
-	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ./build-fuzz/tests/fuzz/fuzz_compile -max_total_time=$${FUZZ_SECONDS:-60} -max_len=4096 \
-	  -timeout=5 -rss_limit_mb=2048 -dict=tests/fuzz/culture.dict -artifact_prefix=build-fuzz/artifacts/ \
-	  build-fuzz/corpus
+	cmake --build build-fuzz -j $(JOBS) --target culture fuzz_compile fuzz_load fuzz_agents fuzz_iccma fuzz_repl
+	./tests/fuzz/run.sh build-fuzz $${FUZZ_SECONDS:-60}
 
 golden-update: build
 	python3 tests/golden/run.py --culture $(BUILD)/culture --update

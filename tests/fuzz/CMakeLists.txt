@@ -13,3 +13,18 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(fuzz_load PRIVATE culture_dialogue culture_vm culture_model
   PkgConfig::XXHASH culture_warnings)
 target_link_options(fuzz_load PRIVATE -fsanitize=fuzzer)
+
+# fuzz_agents, fuzz_iccma, fuzz_repl: the other readers (agents JSON and specs, ICCMA files,
+# REPL scripts). The first and the last read against an example culture compiled at start.
+add_executable(fuzz_agents fuzz_agents.cpp)
+target_link_libraries(fuzz_agents PRIVATE culture_agents culture_compiler culture_warnings)
+add_executable(fuzz_iccma fuzz_iccma.cpp)
+target_link_libraries(fuzz_iccma PRIVATE culture_argu culture_warnings)
+add_executable(fuzz_repl fuzz_repl.cpp)
+target_link_libraries(fuzz_repl PRIVATE culture_repl culture_compiler culture_warnings)
+foreach(target fuzz_agents fuzz_repl)
+  target_compile_definitions(${target} PRIVATE CULTURE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
+foreach(target fuzz_agents fuzz_iccma fuzz_repl)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -44,7 +44,7 @@ class Gather {
     const StudyOptions& options_;
     bool mpi_ = false;
     int rank_ = 0, size_ = 1;
-    int finished_ = 0; // rank 0: ranks that said they are done
+    [[maybe_unused]] int finished_ = 0; // rank 0: ranks that said they are done (MPI only)
 };
 
 // A unit's rows as one buffer of integers and back (for MPI messages).
