@@ -7,4 +7,4 @@ add_library(culture_diagnostics
   src/suggest.cpp
 )
 target_include_directories(culture_diagnostics PUBLIC include ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(culture_diagnostics PUBLIC culture_fmt PRIVATE culture_warnings)
+target_link_libraries(culture_diagnostics PUBLIC culture_fmt PRIVATE culture_base culture_warnings)

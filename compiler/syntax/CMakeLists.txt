@@ -9,5 +9,5 @@ add_library(culture_syntax
   src/dump_ast.cpp
 )
 target_include_directories(culture_syntax PUBLIC include PRIVATE src)
-target_link_libraries(culture_syntax PUBLIC culture_diagnostics PRIVATE culture_grammar culture_fmt
+target_link_libraries(culture_syntax PUBLIC culture_diagnostics PRIVATE culture_grammar culture_base culture_fmt
   culture_warnings)

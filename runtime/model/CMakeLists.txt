@@ -10,5 +10,5 @@ target_include_directories(culture_model PUBLIC include)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash) # cmake/archives.cmake
-target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_io ${CULTURE_XXHASH}
+target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_base culture_io ${CULTURE_XXHASH}
   culture_warnings)

@@ -74,6 +74,18 @@ if ! touch "$DIR/probe" 2>/dev/null; then # (root ignores permissions: skip)
 fi
 chmod u+w "$DIR"
 
+# Text that is not UTF-8, or holds terminal controls, is refused at check time, located:
+# export --format json used to die on it with nlohmann's type_error.316.
+printf 'culture u\nmotion M "bad \377 byte"\n' >"$DIR/utf8.culture"
+expect json-invalid-utf8 1 "utf8.culture:2:15: error[E008]" -- export "$DIR/utf8.culture" --format json -o -
+printf 'culture e\nmotion M "clear \033[2J screen"\n' >"$DIR/esc.culture"
+expect build-escape-in-string 1 "esc.culture:2:17: error[E009]: control character U+001B" -- build "$DIR/esc.culture" -o "$DIR/esc.cbin"
+[ -e "$DIR/esc.cbin" ] && { echo "FAIL build-escape-in-string: wrote esc.cbin"; failures=$((failures + 1)); }
+# Agent names from --agents files and --pro are quoted with control characters replaced.
+printf '{"e\\u001b[2J": {"age": 30, "health": "minor"}}' >"$DIR/esc.json"
+expect agents-json-escape 2 "'e?[2J' is not a valid agent name" -- play "$SEAT" --agents "$DIR/esc.json" --pro belle --opp cadence
+if grep -q "$(printf '\033')" "$DIR/err"; then echo "FAIL agents-json-escape: ESC on stderr"; failures=$((failures + 1)); fi
+
 if [ "$failures" -ne 0 ]; then
     echo "$failures failures"
     exit 1

@@ -149,6 +149,28 @@ def gen_nul_in_comment() -> bytes:
     return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
 
 
+def gen_invalid_utf8() -> bytes:
+    # Invalid UTF-8 in a string, a comment and between tokens (a stray continuation byte, an
+    # overlong form, a surrogate, a truncated sequence): E008 at each run, never a crash later
+    # (export --format json used to die on it).
+    return (b"culture u\n// comment \xc3\x28 with a bad pair\n"
+            b"motion M \"bad \xff\xfe here\"\n"
+            b"argument A \"overlong \xc0\xaf and surrogate \xed\xa0\x80\" { fact: true attacks M }\n"
+            b"argument B \"cut \xe2\x82\" { fact: true attacks M } \x80\n")
+
+
+def gen_control_in_strings() -> bytes:
+    # NUL, ESC sequences, BEL, DEL, a C1 control (U+009B, the one-byte CSI) and a right-to-left
+    # override in strings: E009, one per literal. A tab is allowed.
+    return (b"culture c \"tab\tok\"\n"
+            b"motion M \"nul \x00 inside\"\n"
+            b"argument A \"esc \x1b[2J\x1b[31m red\" { fact: true attacks M }\n"
+            b"argument B \"bell \x07 del \x7f\" { fact: true attacks M }\n"
+            b"argument C \"c1 \xc2\x9b2J\" { fact: true attacks M }\n"
+            b"argument D \"rtl \xe2\x80\xae txt\" { fact: true attacks M }\n"
+            b"argument E \"fine: caf\xc3\xa9, \xe2\x82\xac, \xf0\x9f\x99\x82\" { fact: true attacks M }\n")
+
+
 GENERATED = {
     "long_line": gen_long_line,
     "long_unterminated_string": gen_long_string,
@@ -164,6 +186,8 @@ GENERATED = {
     "too_many_errors": gen_too_many_errors,
     "many_arguments_ok": gen_many_arguments_ok,
     "nul_in_comment": gen_nul_in_comment,
+    "invalid_utf8": gen_invalid_utf8,
+    "control_in_strings": gen_control_in_strings,
 }
 # Generated inputs that are valid cultures (the others must be rejected).
 GENERATED_GOOD = {"many_arguments_ok", "nul_in_comment"}

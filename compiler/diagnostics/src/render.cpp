@@ -2,6 +2,7 @@
 //   seat.culture:12:5: error[E021]: unknown name `hihger`
 //      12 |     fact: hihger(age)
 //         |           ^^^^^^
+#include "culture/base/text.h"
 #include "culture/diagnostics/diagnostic.h"
 
 #include <algorithm>
@@ -37,33 +38,7 @@ std::string_view severity_color(Severity s) {
     return "";
 }
 
-// Replaces control bytes and invalid UTF-8 with `?`, so that garbage input cannot corrupt a
-// terminal while valid UTF-8 (sentences, comments) still shows as written.
-std::string printable(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (std::size_t i = 0; i < text.size();) {
-        const auto u = static_cast<unsigned char>(text[i]);
-        if (u < 0x80) {
-            out.push_back(u == '\t' || (u >= 0x20 && u != 0x7f) ? text[i] : '?');
-            ++i;
-            continue;
-        }
-        const std::size_t length = u >= 0xf0 && u <= 0xf4 ? 4 : u >= 0xe0 ? 3 : u >= 0xc2 ? 2 : 0;
-        bool valid = length != 0 && i + length <= text.size() && u < 0xf5;
-        for (std::size_t k = 1; valid && k < length; ++k) {
-            valid = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
-        }
-        if (!valid) {
-            out.push_back('?');
-            ++i;
-            continue;
-        }
-        out.append(text.substr(i, length));
-        i += length;
-    }
-    return out;
-}
+using base::printable; // one definition of what a terminal may be shown
 
 void render_excerpt(std::string& out, const SourceFile& file, SourceRange range, bool color,
                     Severity severity) {

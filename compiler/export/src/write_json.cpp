@@ -107,7 +107,9 @@ std::string write_json(const model::Culture& c, const std::vector<std::string>* 
     if (c.default_budget) {
         out["budget"] = *c.default_budget;
     }
-    return out.dump(2) + "\n";
+    // Every text the culture holds is checked UTF-8 (lexer, .cbin loader); the source path is a
+    // file name, which Linux lets be any bytes: replaced rather than thrown on.
+    return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 } // namespace culture::exporter

@@ -1,6 +1,7 @@
 #include "token_checks.h"
 
 #include "CultureLexer.h"
+#include "culture/base/text.h"
 #include "culture/syntax/parse.h"
 
 #include <fmt/format.h>
@@ -79,6 +80,79 @@ std::string describe_byte(unsigned char c, bool hint) {
     return fmt::format("control character 0x{:02X}", c);
 }
 
+// Marks every byte that is not part of well-formed UTF-8 and reports the first of each line
+// (E008, with a count of the others, so binary garbage gives one error a line, not a flood):
+// source files are UTF-8 everywhere, comments and strings included, so that every later
+// consumer (JSON export, the terminal, the editor) can take the text as it is.
+std::vector<bool> report_invalid_utf8(const std::string& text, diagnostics::FileId id,
+                                      diagnostics::Diagnostics& diags) {
+    std::vector<bool> invalid;
+    std::size_t first = 0;     // first bad byte of the current line
+    std::size_t bad_bytes = 0; // bad bytes seen on the current line
+    auto report = [&] {
+        if (bad_bytes > 0) {
+            const auto at = static_cast<std::uint32_t>(first);
+            std::string message = fmt::format("invalid UTF-8: byte 0x{:02X}",
+                                              static_cast<unsigned char>(text[first]));
+            if (bad_bytes > 1) {
+                message += fmt::format(" (and {} more bad bytes on this line)", bad_bytes - 1);
+            }
+            diags.report(Code::E008, {id, at, at + 1},
+                         message + "; source files must be UTF-8 throughout");
+            bad_bytes = 0;
+        }
+    };
+    for (std::size_t i = 0; i < text.size() && !diags.saturated();) {
+        const auto u = static_cast<unsigned char>(text[i]);
+        if (u < 0x80) {
+            if (u == '\n') {
+                report();
+            }
+            ++i;
+            continue;
+        }
+        const std::size_t length = base::utf8_sequence_length(text, i);
+        if (length != 0) {
+            i += length;
+            continue;
+        }
+        if (invalid.empty()) {
+            invalid.assign(text.size(), false);
+        }
+        if (bad_bytes++ == 0) {
+            first = i;
+        }
+        invalid[i++] = true;
+    }
+    report();
+    return invalid;
+}
+
+// A string literal must hold displayable text: a raw NUL, ESC or other control character in a
+// sentence would reach the terminal of everyone who plays the culture (E009, once per literal).
+// Tabs are allowed; a newline is written `\n`. Invalid UTF-8 is E008's, reported already.
+void check_string_text(const std::string& text, std::uint32_t begin, std::uint32_t end,
+                       diagnostics::FileId id, diagnostics::Diagnostics& diags) {
+    const std::string_view body(text.data() + begin, end - begin);
+    for (std::size_t i = 0; i < body.size();) {
+        const std::size_t length = base::utf8_sequence_length(body, i);
+        if (length == 0) {
+            ++i;
+            continue;
+        }
+        const std::uint32_t cp = base::utf8_code_point(body, i, length);
+        if (base::is_control(cp)) {
+            const auto at = static_cast<std::uint32_t>(begin + i);
+            diags.report(Code::E009, {id, at, at + 1},
+                         fmt::format("{} inside a string; strings hold displayable text "
+                                     "(write a newline as \\n, a tab as \\t)",
+                                     base::describe({i, false, cp})));
+            return;
+        }
+        i += length;
+    }
+}
+
 } // namespace
 
 bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabulary& vocabulary,
@@ -86,6 +160,7 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
                   diagnostics::Diagnostics& diags) {
     const TokenShapes shapes = classify(vocabulary);
     const std::string& text = file.text();
+    const std::vector<bool> invalid_utf8 = report_invalid_utf8(text, id, diags);
     int depth = 0;
     int prefix_run = 0;
     int open_ifs = 0;
@@ -119,6 +194,14 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
         const auto begin = static_cast<std::uint32_t>(token->getStartIndex());
         const auto end = static_cast<std::uint32_t>(token->getStopIndex() + 1);
         if (type == L::BAD_CHAR) {
+            if (!invalid_utf8.empty() && invalid_utf8[begin]) {
+                // Reported as E008 already; hidden, and it ends a run of other bad bytes.
+                flush_bad();
+                if (writable != nullptr) {
+                    writable->setChannel(antlr4::Token::HIDDEN_CHANNEL);
+                }
+                continue;
+            }
             if (bad_run == nullptr || begin != bad_end) {
                 flush_bad();
                 bad_run = token;
@@ -130,6 +213,9 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
             continue;
         }
         flush_bad();
+        if (type == L::STRING || type == L::UNTERMINATED_STRING) {
+            check_string_text(text, begin, end, id, diags);
+        }
         if (type == L::UNTERMINATED_STRING) {
             diags.report(Code::E003, {id, begin, begin + 1},
                          "unterminated string: add the closing `\"` on the same line");

@@ -1,7 +1,7 @@
 // JSON files of agent descriptions, for `culture play --agents FILE` and the REPL's `load`.
 
 #include "culture/agents/agent_spec.h"
-
+#include "culture/base/text.h"
 #include "culture/io/file.h"
 
 #include <fmt/format.h>
@@ -32,14 +32,14 @@ std::variant<std::string, SpecError> feature_text(const model::Feature& feature,
             return value.is_number_unsigned() ? std::to_string(value.get<std::uint64_t>())
                                               : std::to_string(value.get<std::int64_t>());
         }
-        return SpecError{fmt::format("feature {} takes a JSON integer, not {}", feature.name,
-                                     value.dump())};
+        return SpecError{
+            fmt::format("feature {} takes a JSON integer, not {}", feature.name, value.dump())};
     case model::FeatureKind::Bool:
         if (value.is_boolean()) {
             return std::string(value.get<bool>() ? "true" : "false");
         }
-        return SpecError{fmt::format("feature {} takes true or false, not {}", feature.name,
-                                     value.dump())};
+        return SpecError{
+            fmt::format("feature {} takes true or false, not {}", feature.name, value.dump())};
     case model::FeatureKind::Enum:
         if (value.is_string()) {
             return value.get<std::string>();
@@ -55,7 +55,8 @@ Parsed<model::Agent> agent_from_object(const model::Culture& culture, std::strin
                                        const nlohmann::json& object, bool skip_name,
                                        const std::vector<model::Agent>& pool) {
     if (!object.is_object()) {
-        return SpecError{fmt::format("agent {} must be an object of feature values", name)};
+        return SpecError{
+            fmt::format("agent {} must be an object of feature values", base::printable(name))};
     }
     std::vector<std::string> texts;
     for (const auto& [key, value] : object.items()) {
@@ -64,12 +65,13 @@ Parsed<model::Agent> agent_from_object(const model::Culture& culture, std::strin
         }
         const std::optional<model::FeatureId> feature = culture.find_feature(key);
         if (!feature) {
-            return SpecError{fmt::format("agent {}: unknown feature '{}' (features: {})", name,
-                                         key, feature_names(culture))};
+            return SpecError{fmt::format("agent {}: unknown feature '{}' (features: {})",
+                                         base::printable(name), base::printable(key),
+                                         feature_names(culture))};
         }
         auto text = feature_text(culture.features[*feature], value);
         if (auto* error = std::get_if<SpecError>(&text)) {
-            return SpecError{fmt::format("agent {}: {}", name, error->message)};
+            return SpecError{fmt::format("agent {}: {}", base::printable(name), error->message)};
         }
         texts.push_back(key + "=" + std::get<std::string>(text));
     }
@@ -102,13 +104,13 @@ struct DuplicateKeys {
             path.resize(static_cast<std::size_t>(depth > 0 ? depth - 1 : 0));
             if (!open.empty() && !open.back().insert(key).second && !first) {
                 if (depth == 1) {
-                    first = fmt::format("agent {} is described twice", key);
+                    first = fmt::format("agent {} is described twice", base::printable(key));
                 } else {
                     std::string within;
                     for (const std::string& p : path) {
-                        within += p.empty() ? "" : fmt::format(" {}", p);
+                        within += p.empty() ? "" : fmt::format(" {}", base::printable(p));
                     }
-                    first = fmt::format("key \"{}\" given twice (in{})", key,
+                    first = fmt::format("key \"{}\" given twice (in{})", base::printable(key),
                                         within.empty() ? " an element" : within);
                 }
             }

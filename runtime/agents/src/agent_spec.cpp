@@ -1,5 +1,6 @@
 #include "culture/agents/agent_spec.h"
 
+#include "culture/base/text.h"
 #include "culture/explain/values.h"
 
 #include <charconv>
@@ -66,8 +67,9 @@ Parsed<model::Value> parse_value(const model::Culture& culture, model::FeatureId
     const model::Feature& f = culture.features.at(feature);
     text = trim(text);
     auto bad = [&] {
-        return SpecError{fmt::format("'{}' is not a value of feature {} (expected {})", text,
-                                     f.name, describe_domain(culture, feature))};
+        return SpecError{fmt::format("'{}' is not a value of feature {} (expected {})",
+                                     base::printable(text), f.name,
+                                     describe_domain(culture, feature))};
     };
     switch (f.kind) {
     case model::FeatureKind::Bool:
@@ -109,17 +111,19 @@ std::optional<SpecError> apply_assignments(const model::Culture& culture,
         const std::string_view item = trim(raw);
         const std::size_t eq = item.find('=');
         if (eq == std::string_view::npos) {
-            return SpecError{fmt::format("expected feature=value, got '{}'", item)};
+            return SpecError{
+                fmt::format("expected feature=value, got '{}'", base::printable(item))};
         }
         const std::string_view name = trim(item.substr(0, eq));
         const std::optional<model::FeatureId> feature = culture.find_feature(name);
         if (!feature) {
-            return SpecError{
-                fmt::format("unknown feature '{}' (features: {})", name, feature_names(culture))};
+            return SpecError{fmt::format("unknown feature '{}' (features: {})",
+                                         base::printable(name), feature_names(culture))};
         }
         if (!assigned[*feature].empty()) {
             return SpecError{fmt::format("feature {} assigned twice ('{}' and '{}')", name,
-                                         assigned[*feature], item)};
+                                         base::printable(assigned[*feature]),
+                                         base::printable(item))};
         }
         assigned[*feature] = item;
         Parsed<model::Value> value = parse_value(culture, *feature, item.substr(eq + 1));
@@ -136,8 +140,8 @@ Parsed<model::Agent> make_agent(const model::Culture& culture, std::string name,
                                 const std::vector<std::string_view>& assignments,
                                 const model::Agent* base) {
     if (!is_agent_name(name)) {
-        return SpecError{
-            fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)", name)};
+        return SpecError{fmt::format("'{}' is not a valid agent name (letters, digits, _ and -)",
+                                     base::printable(name))};
     }
     model::Agent agent;
     std::vector<bool> given;

@@ -28,6 +28,7 @@
 
 #include "culture/model/serialize.h"
 
+#include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/model/disassemble.h"
 #include "culture/model/expand.h"
@@ -140,6 +141,17 @@ class Reader {
         pos_ += n;
         return s;
     }
+    // A name, sentence or label: shown on terminals and exported as JSON, so it must be what the
+    // lexer lets a source hold (UTF-8 without control characters; a sentence's \n escape is a
+    // newline). The checksum only catches damage, not a file crafted with a valid checksum.
+    std::string text(std::string_view what) {
+        const std::size_t at = pos_ + 4;
+        std::string s = str(what);
+        if (auto problem = base::find_text_problem(s, /*allow_newline=*/true)) {
+            fail_at(at + problem->offset, fmt::format("{}: {}", what, base::describe(*problem)));
+        }
+        return s;
+    }
     // A u8 flag and an i32 budget (written even when absent), which must not be negative.
     std::optional<std::int32_t> optional_budget(std::string_view what) {
         const std::uint8_t flag = u8(what);
@@ -222,7 +234,7 @@ void read_features(Reader& r, Culture& c) {
     c.features.resize(n);
     for (Feature& f : c.features) {
         std::size_t at = r.offset();
-        f.name = r.str("feature name");
+        f.name = r.text("feature name");
         std::uint8_t kind = r.u8("feature kind");
         if (kind > static_cast<std::uint8_t>(FeatureKind::Bool)) {
             r.fail(fmt::format("feature '{}': unknown kind {}", f.name, kind));
@@ -231,14 +243,14 @@ void read_features(Reader& r, Culture& c) {
         std::uint32_t values = r.count("feature value name", 4);
         f.values.resize(values);
         for (std::string& v : f.values) {
-            v = r.str("feature value name");
+            v = r.text("feature value name");
         }
         f.min = r.i32("feature min");
         f.max = r.i32("feature max");
         f.cost = r.i32("feature cost");
-        f.label = r.str("feature label");
-        f.unit = r.str("feature unit");
-        f.unit_plural = r.str("feature unit plural");
+        f.label = r.text("feature label");
+        f.unit = r.text("feature unit");
+        f.unit_plural = r.text("feature unit plural");
         const std::uint8_t has_default = r.u8("feature default flag");
         const std::int32_t default_value = r.i32("feature default");
         if (has_default > 1) {
@@ -267,7 +279,7 @@ void read_chunks(Reader& r, Culture& c) {
     for (ChunkId id = 0; id < n; ++id) {
         std::size_t at = r.offset();
         Chunk& k = c.chunks[id];
-        k.label = r.str("chunk label");
+        k.label = r.text("chunk label");
         k.offset = r.u32("chunk offset");
         k.size = r.u32("chunk size");
         k.max_stack = r.u32("chunk max_stack");
@@ -361,9 +373,9 @@ void read_arguments(Reader& r, Culture& c) {
     c.arguments.resize(n);
     for (Argument& a : c.arguments) {
         const std::size_t at = r.offset();
-        a.name = r.str("argument name");
-        a.sentence = r.str("argument sentence");
-        a.hypothesis_sentence = r.str("hypothesis sentence");
+        a.name = r.text("argument name");
+        a.sentence = r.text("argument sentence");
+        a.hypothesis_sentence = r.text("hypothesis sentence");
         std::uint8_t motion = r.u8("argument motion flag");
         if (motion > 1) {
             r.fail(fmt::format("argument '{}': motion flag {} is not 0 or 1", a.name, motion));
@@ -463,8 +475,8 @@ void read_agents(Reader& r, Culture& c) {
     std::uint32_t n = r.count("agent", 25);
     c.agents.resize(n);
     for (Agent& agent : c.agents) {
-        agent.name = r.str("agent name");
-        agent.display_name = r.str("agent display name");
+        agent.name = r.text("agent name");
+        agent.display_name = r.text("agent display name");
         agent.budget = r.optional_budget("agent budget");
         std::size_t at = r.offset();
         std::uint32_t values = r.count("agent value", 4);
@@ -528,8 +540,8 @@ Culture read_culture(Reader& r) {
                                  kFormatVersion));
     }
     Culture c;
-    c.name = r.str("culture name");
-    c.description = r.str("culture description");
+    c.name = r.text("culture name");
+    c.description = r.text("culture description");
     c.source_path = r.str("source path");
     std::uint8_t accounting = r.u8("accounting");
     if (accounting > static_cast<std::uint8_t>(Accounting::PerFeature)) {

@@ -1,5 +1,6 @@
 #include "culture/repl/run.h"
 
+#include "culture/base/text.h"
 #include "culture/repl/line_editor.h"
 
 #include <csignal>
@@ -56,7 +57,7 @@ int run_script(Session& session, std::istream& in, std::ostream& out, const RunO
     std::string line;
     while (std::getline(in, line)) {
         if (options.echo) {
-            out << "> " << line << "\n";
+            out << "> " << base::printable(line) << "\n"; // the script is user text too
         }
         if (!session.execute(line, out)) {
             break;

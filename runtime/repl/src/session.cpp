@@ -1,6 +1,7 @@
 #include "culture/repl/session.h"
 
 #include "commands.h"
+#include "culture/base/text.h"
 #include "culture/dialogue/strategy.h"
 #include "tokenize.h"
 
@@ -40,11 +41,12 @@ bool Session::execute(std::string_view line, std::ostream& out) {
         command->run(*state_, tokens.words, out);
     } catch (const CommandError& e) {
         ++state_->errors;
-        out << "error: " << e.what() << "\n";
+        // Errors quote what the user typed or loaded: no control character reaches the terminal.
+        out << "error: " << base::printable(e.what(), /*allow_newline=*/true) << "\n";
     } catch (const std::exception& e) {
         // A bug, not bad input: say so, but keep the session alive.
         ++state_->errors;
-        out << "error: internal: " << e.what() << "\n";
+        out << "error: internal: " << base::printable(e.what(), /*allow_newline=*/true) << "\n";
     }
     return true;
 }

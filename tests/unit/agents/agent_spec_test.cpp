@@ -74,8 +74,7 @@ TEST_CASE("JSON descriptions, as an object or an array") {
     CHECK(list[0].name == "dora");
     CHECK(list[1].values == std::vector<model::Value>{20, 0});
 
-    auto array =
-        json_agents(c, R"([{"name": "fay", "age": 5, "health": "serious"}])");
+    auto array = json_agents(c, R"([{"name": "fay", "age": 5, "health": "serious"}])");
     REQUIRE(std::holds_alternative<std::vector<model::Agent>>(array));
     CHECK(std::get<std::vector<model::Agent>>(array)[0].values == std::vector<model::Value>{5, 3});
 
@@ -168,4 +167,30 @@ TEST_CASE("one rule: a description naming an existing agent changes it, inline o
     CHECK(pool[0].values == std::vector<model::Value>{30, 1});
     CHECK(error_of(agents::find_agent(pool, "nobody")) ==
           "unknown agent 'nobody' (agents: belle, cadence)");
+}
+
+TEST_CASE("user text echoed in errors never carries control characters to the terminal") {
+    const model::Culture c = test::seat_culture();
+    auto clean = [](const std::string& message) {
+        return message.find('\x1b') == std::string::npos &&
+               message.find('\x07') == std::string::npos;
+    };
+    // A JSON \u001b escape decodes to ESC: in an agent name, a feature key or a value.
+    const std::string name = error_of(json_agents(c, R"({"e\u001b[2J": {"age": 5}})"));
+    CHECK(name.find("'e?[2J' is not a valid agent name") != std::string::npos);
+    CHECK(clean(name));
+    const std::string key = error_of(json_agents(c, R"({"g": {"a\u001bge": 5}})"));
+    CHECK(key.find("unknown feature 'a?ge'") != std::string::npos);
+    CHECK(clean(key));
+    const std::string value =
+        error_of(json_agents(c, R"({"g": {"age": 5, "health": "\u0007bad"}})"));
+    CHECK(value.find("'?bad' is not a value of feature health") != std::string::npos);
+    CHECK(clean(value));
+    const std::string twice = error_of(json_agents(c, R"({"x\u001b": {}, "x\u001b": {}})"));
+    CHECK(twice == "agent x? is described twice");
+    // Inline descriptions (--pro / --opp) too.
+    const std::string inline_name =
+        error_of(agents::parse_agent_spec(c, "x\x1b[31m:age=3,health=minor", c.agents));
+    CHECK(inline_name.find("'x?[31m' is not a valid agent name") != std::string::npos);
+    CHECK(clean(inline_name));
 }

@@ -181,6 +181,27 @@ TEST_CASE("load errors say what is wrong and where") {
     CHECK(message(model::serialize(d)).find("fact chunk 99 out of range") != std::string::npos);
 }
 
+TEST_CASE("a crafted .cbin (valid checksum) holding text no source can hold is refused") {
+    auto message = [](const model::Culture& c) {
+        auto r = model::deserialize(model::serialize(c));
+        REQUIRE(std::holds_alternative<model::LoadError>(r));
+        return std::get<model::LoadError>(r).message;
+    };
+    model::Culture esc = rich_culture();
+    esc.arguments[1].sentence = "red \x1b[31m text";
+    CHECK(message(esc).find("argument sentence: control character U+001B") != std::string::npos);
+    model::Culture utf8 = rich_culture();
+    utf8.agents[0].name = "bel\xffle";
+    CHECK(message(utf8).find("agent name: invalid UTF-8 (byte 0xFF)") != std::string::npos);
+    model::Culture c1 = rich_culture();
+    c1.features[0].values.push_back("\xc2\x9b");
+    CHECK(message(c1).find("control character U+009B") != std::string::npos);
+    // What the lexer lets through still loads: UTF-8 text, tabs, the newline of a \n escape.
+    model::Culture fine = rich_culture();
+    fine.arguments[1].sentence = "caf\xc3\xa9\tline\nnext \xf0\x9f\x99\x82";
+    CHECK(load_ok(model::serialize(fine)).arguments[1].sentence == fine.arguments[1].sentence);
+}
+
 TEST_CASE("save, load and looks_compiled work on files and name the path on error") {
     auto dir = std::filesystem::temp_directory_path() / "culture_runtime_serialize_test";
     std::filesystem::create_directories(dir);

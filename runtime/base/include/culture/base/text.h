@@ -1,0 +1,133 @@
+#pragma once
+// The one definition of "text a terminal can show": valid UTF-8 without control characters.
+// The lexer rejects strings that break it, the .cbin loader and the agents reader refuse such
+// names and sentences, and whatever prints user-controlled text (diagnostics, play, the REPL)
+// passes it through printable() so that an ESC sequence or a stray byte cannot drive the
+// terminal.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace culture::base {
+
+// The length of the well-formed UTF-8 sequence starting at text[i] (1 to 4), or 0 when the
+// bytes there are not one (stray continuation byte, overlong form, surrogate, past U+10FFFF,
+// truncated sequence).
+inline std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+    const unsigned char u = byte(0);
+    if (u < 0x80) {
+        return 1;
+    }
+    std::size_t length = 0;
+    unsigned char low = 0x80; // bounds of the second byte (RFC 3629's table)
+    unsigned char high = 0xbf;
+    if (u >= 0xc2 && u <= 0xdf) {
+        length = 2;
+    } else if (u >= 0xe0 && u <= 0xef) {
+        length = 3;
+        low = u == 0xe0 ? 0xa0 : 0x80;
+        high = u == 0xed ? 0x9f : 0xbf;
+    } else if (u >= 0xf0 && u <= 0xf4) {
+        length = 4;
+        low = u == 0xf0 ? 0x90 : 0x80;
+        high = u == 0xf4 ? 0x8f : 0xbf;
+    } else {
+        return 0;
+    }
+    if (i + length > text.size() || byte(1) < low || byte(1) > high) {
+        return 0;
+    }
+    for (std::size_t k = 2; k < length; ++k) {
+        if ((byte(k) & 0xc0) != 0x80) {
+            return 0;
+        }
+    }
+    return length;
+}
+
+// The code point of the well-formed sequence of `length` bytes at text[i].
+inline std::uint32_t utf8_code_point(std::string_view text, std::size_t i, std::size_t length) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    if (length == 1) {
+        return u;
+    }
+    std::uint32_t cp = u & (0x7fu >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+        cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3fu);
+    }
+    return cp;
+}
+
+// A code point that moves the cursor, switches the terminal's mode or reorders what is shown:
+// C0 controls except tab (and newline when `allow_newline`), DEL, the C1 controls
+// U+0080..U+009F, and the bidirectional overrides and isolates (U+202A..U+202E,
+// U+2066..U+2069) that make text display differently from what it is.
+inline bool is_control(std::uint32_t cp, bool allow_newline = false) {
+    if (cp == '\t' || (allow_newline && cp == '\n')) {
+        return false;
+    }
+    return cp < 0x20 || (cp >= 0x7f && cp <= 0x9f) || (cp >= 0x202a && cp <= 0x202e) ||
+           (cp >= 0x2066 && cp <= 0x2069);
+}
+
+// What is wrong with `text` as displayable text, if anything.
+struct TextProblem {
+    std::size_t offset;  // byte offset of the first bad byte
+    bool invalid_utf8;   // true: not UTF-8 here; false: a control character
+    std::uint32_t value; // the byte (invalid UTF-8) or the code point (control)
+};
+
+inline std::optional<TextProblem> find_text_problem(std::string_view text,
+                                                    bool allow_newline = false) {
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t length = utf8_sequence_length(text, i);
+        if (length == 0) {
+            return TextProblem{i, true, static_cast<unsigned char>(text[i])};
+        }
+        const std::uint32_t cp = utf8_code_point(text, i, length);
+        if (is_control(cp, allow_newline)) {
+            return TextProblem{i, false, cp};
+        }
+        i += length;
+    }
+    return std::nullopt;
+}
+
+// A one-line description of a problem, e.g. "invalid UTF-8 (byte 0xFF)" or "control character
+// U+001B".
+inline std::string describe(const TextProblem& p) {
+    constexpr char kHex[] = "0123456789ABCDEF";
+    std::string out = p.invalid_utf8 ? "invalid UTF-8 (byte 0x" : "control character U+";
+    const int digits = p.invalid_utf8 ? 2 : 4;
+    for (int d = digits - 1; d >= 0; --d) {
+        out.push_back(kHex[(p.value >> (4 * d)) & 0xfu]);
+    }
+    if (p.invalid_utf8) {
+        out.push_back(')');
+    }
+    return out;
+}
+
+// `text` with every control character and every byte of invalid UTF-8 replaced by `?`; valid
+// UTF-8 (sentences, names) shows as written. Newlines are kept when `allow_newline`.
+inline std::string printable(std::string_view text, bool allow_newline = false) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t length = utf8_sequence_length(text, i);
+        if (length == 0 || is_control(utf8_code_point(text, i, length), allow_newline)) {
+            out.push_back('?');
+            i += length == 0 ? 1 : length;
+            continue;
+        }
+        out.append(text.substr(i, length));
+        i += length;
+    }
+    return out;
+}
+
+} // namespace culture::base
