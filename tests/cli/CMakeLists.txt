@@ -3,3 +3,10 @@
 add_test(NAME cli_robustness
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh $<TARGET_FILE:culture>
           ${CMAKE_SOURCE_DIR}/examples)
+# Property: 200 random cultures that build play the same from the .cbin as from source
+# (about 600 processes: labelled slow, so the sanitizer pass of CI skips it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli_cbin_property
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cbin_property.py
+          $<TARGET_FILE:culture> --count 200)
+set_tests_properties(cli_cbin_property PROPERTIES LABELS slow)

@@ -76,8 +76,8 @@ std::string excerpt(std::string_view line) {
 
 class Reader {
   public:
-    Reader(LineReader& lines, std::string file, Format format)
-        : lines_(lines), file_(std::move(file)) {
+    Reader(LineReader& lines, std::string file, Format format, ReadLimits limits)
+        : lines_(lines), file_(std::move(file)), limits_(limits) {
         result_.format = format;
     }
 
@@ -135,8 +135,16 @@ class Reader {
         return false;
     }
 
-    void add_attack(NodeId attacker, NodeId target) {
+    // False (the error recorded) past kMaxAttacks: memory grows with what has been read.
+    bool add_attack(NodeId attacker, NodeId target) {
+        if (attacks_.size() >= limits_.attacks) {
+            fail(lines_.line_number(),
+                 fmt::format("more than the limit of {} attacks (see the README's Limits)",
+                             limits_.attacks));
+            return false;
+        }
         attacks_.push_back({{attacker, target}, lines_.line_number()});
+        return true;
     }
 
     void read_i23() {
@@ -156,10 +164,16 @@ class Reader {
                         fmt::format("expected the header \"p af N\", found \"{}\"", excerpt(line)));
                 }
                 const auto parsed = parse_uint(tok[2]);
-                if (!parsed || *parsed > kMaxArguments) {
+                if (!parsed) {
+                    return fail(
+                        lines_.line_number(),
+                        fmt::format("the argument count \"{}\" is not a number", excerpt(tok[2])));
+                }
+                if (*parsed > limits_.arguments) {
                     return fail(lines_.line_number(),
-                                fmt::format("the argument count \"{}\" is not a number in 0..{}",
-                                            excerpt(tok[2]), kMaxArguments));
+                                fmt::format("{} arguments: more than the limit of {} (see the "
+                                            "README's Limits)",
+                                            excerpt(tok[2]), limits_.arguments));
                 }
                 n = *parsed;
                 header = true;
@@ -178,7 +192,9 @@ class Reader {
                 }
                 ends[k] = static_cast<NodeId>(*v - 1);
             }
-            add_attack(ends[0], ends[1]);
+            if (!add_attack(ends[0], ends[1])) {
+                return;
+            }
         }
         if (!header && !failed()) {
             fail(lines_.line_number(), "missing the header \"p af N\" (empty file?)");
@@ -196,8 +212,10 @@ class Reader {
             fail(lines_.line_number(), "empty argument name");
             return false;
         }
-        if (result_.names.size() >= kMaxArguments) {
-            fail(lines_.line_number(), fmt::format("more than {} arguments", kMaxArguments));
+        if (result_.names.size() >= limits_.arguments) {
+            fail(lines_.line_number(),
+                 fmt::format("more than the limit of {} arguments (see the README's Limits)",
+                             limits_.arguments));
             return false;
         }
         auto [it, fresh] =
@@ -263,7 +281,9 @@ class Reader {
                     }
                     ends[k] = *id;
                 }
-                add_attack(ends[0], ends[1]);
+                if (!add_attack(ends[0], ends[1])) {
+                    return;
+                }
             } else {
                 return fail(lines_.line_number(),
                             fmt::format("expected \"arg(a).\" or \"att(a,b).\", found \"{}\"",
@@ -311,7 +331,9 @@ class Reader {
                 }
                 ends[k] = *id;
             }
-            add_attack(ends[0], ends[1]);
+            if (!add_attack(ends[0], ends[1])) {
+                return;
+            }
         }
         size_ = result_.names.size();
     }
@@ -349,6 +371,7 @@ class Reader {
 
     LineReader& lines_;
     std::string file_;
+    ReadLimits limits_;
     ReadResult result_;
     std::string line_;
     std::vector<Located> attacks_;
@@ -401,12 +424,13 @@ ReadResult read_framework(const std::filesystem::path& path, Format format) {
         return r;
     }
     LineReader lines(file.get());
-    return Reader(lines, path.string(), format).run();
+    return Reader(lines, path.string(), format, ReadLimits{}).run();
 }
 
-ReadResult read_framework_text(std::string_view text, Format format, std::string file) {
+ReadResult read_framework_text(std::string_view text, Format format, std::string file,
+                               ReadLimits limits) {
     LineReader lines(text);
-    return Reader(lines, std::move(file), format).run();
+    return Reader(lines, std::move(file), format, limits).run();
 }
 
 std::optional<NodeId> find_argument(const ReadResult& read, std::string_view name) {

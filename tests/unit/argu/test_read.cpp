@@ -60,6 +60,32 @@ TEST_CASE("malformed i23 files name the line and the problem") {
               .find("t.af:1: error: line longer") == 0);
 }
 
+TEST_CASE("frameworks past the size limits are refused where they cross them, in every format") {
+    // The i23 header is checked before anything is allocated: `p af 50000000` used to take 1.9 GB.
+    CHECK(error_of("p af 50000000\n", Format::I23) ==
+          "t.af:1: error: 50000000 arguments: more than the limit of 2000000 (see the README's "
+          "Limits)");
+    const ReadResult at_limit = read_framework_text("p af 2000000\n", Format::I23, "t.af");
+    CHECK_FALSE(at_limit.error);
+    CHECK(at_limit.framework.size() == kMaxArguments);
+    // Smaller limits, to reach them cheaply: the line that crosses one is named.
+    const ReadLimits small{3, 2};
+    auto error_small = [&](std::string_view text, Format format) {
+        const ReadResult r = read_framework_text(text, format, "t.af", small);
+        return r.error ? r.error->to_string() : "";
+    };
+    CHECK(error_small("p af 4\n", Format::I23).find("t.af:1: error: 4 arguments: more than") == 0);
+    CHECK(error_small("p af 3\n1 2\n2 3\n3 1\n", Format::I23) ==
+          "t.af:4: error: more than the limit of 2 attacks (see the README's Limits)");
+    CHECK(error_small("arg(a).\narg(b).\narg(c).\narg(d).\n", Format::Apx) ==
+          "t.af:4: error: more than the limit of 3 arguments (see the README's Limits)");
+    CHECK(error_small("arg(a).\narg(b).\natt(a,b).\natt(b,a).\natt(a,a).\n", Format::Apx)
+              .find("t.af:5: error: more than the limit of 2 attacks") == 0);
+    CHECK(error_small("a\nb\n#\na b\nb a\na a\n", Format::Tgf)
+              .find("t.af:6: error: more than the limit of 2 attacks") == 0);
+    CHECK_FALSE(read_framework_text("p af 3\n1 2\n2 3\n", Format::I23, "t.af", small).error);
+}
+
 TEST_CASE("malformed apx and tgf files name the line and the problem") {
     CHECK(error_of("arg(a).\natt(a,b).\n", Format::Apx) ==
           "t.af:2: error: attack names the undeclared argument \"b\"");

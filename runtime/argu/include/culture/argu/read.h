@@ -34,16 +34,26 @@ struct ReadResult {
     std::optional<ReadError> error; // set on failure (framework then empty)
 };
 
+// The largest framework a reader accepts; beyond it the file is refused at the line that crosses
+// the bound (for i23, the header: before anything is allocated). The bounds keep the reader's
+// and the solver's memory under about 1 GB (~40 bytes per argument for the framework, the
+// workspace and the output, ~40 per attack while reading: its line, the sort, the CSR arrays)
+// and the read under a minute; `p af 50000000` used to allocate 1.9 GB for an empty framework.
+inline constexpr std::uint64_t kMaxArguments = 2'000'000;
+inline constexpr std::uint64_t kMaxAttacks = 20'000'000;
+struct ReadLimits {
+    std::uint64_t arguments = kMaxArguments;
+    std::uint64_t attacks = kMaxAttacks;
+};
+
 ReadResult read_framework(const std::filesystem::path& path, Format format);
-// Reads from memory (tests, fuzzing); `file` names the source in errors.
-ReadResult read_framework_text(std::string_view text, Format format, std::string file);
+// Reads from memory (tests, fuzzing, with smaller limits); `file` names the source in errors.
+ReadResult read_framework_text(std::string_view text, Format format, std::string file,
+                               ReadLimits limits = {});
 
 // Finds an argument by its name as the format spells it (for i23, "1".."N").
 std::optional<NodeId> find_argument(const ReadResult& read, std::string_view name);
 // The name of an argument as the file spells it.
 std::string argument_name(const ReadResult& read, NodeId id);
-
-// Arguments beyond this are refused with an error rather than attempted.
-inline constexpr std::uint64_t kMaxArguments = 50'000'000;
 
 } // namespace culture::argu
