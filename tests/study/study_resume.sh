@@ -1,5 +1,5 @@
 #!/bin/sh
-# kill -9 at random moments, then --resume: the final store has the content of an uninterrupted
+# kill -9 at random moments of progress, then --resume: the final store has the content of an uninterrupted
 # run. A real run (small sizes, a few seconds); the test insists that at least one kill left a
 # partial store (some trials committed, not all), so it cannot pass by killing finished runs.
 # Usage: study_resume.sh CULTURE_BINARY
@@ -8,12 +8,10 @@ culture=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-trials=300
+trials=600
 args="--trials $trials --agents 16 --budgets 0..30 --seed 11 --threads 2 --quiet"
 
-start=$(date +%s%N)
 "$culture" study random $args --out "$work/whole" 2>/dev/null
-took_ms=$((($(date +%s%N) - start) / 1000000))
 want=$("$culture" export-results "$work/whole" --digest)
 
 units() {
@@ -27,13 +25,19 @@ units() {
 partial=0
 "$culture" study random $args --out "$work/killed" 2>/dev/null &
 pid=$!
-# Kills at random moments in 20..70% of the uninterrupted run's time after each (re)start.
-for ms in $(awk -v t="$took_ms" 'BEGIN { srand(); for (i = 0; i < 4; i++) printf "%d ", t * (0.2 + 0.5 * rand()) }'); do
-    sleep "$(awk "BEGIN { print $ms / 1000 }")"
+# Four kills, each at a random moment (0..300 ms) after the (re)started run has committed new
+# trials: waiting for progress rather than for a fixed time keeps the test meaningful on a
+# machine of any speed (units commit at least every half second).
+for round in 1 2 3 4; do
+    before=$(units)
+    while kill -0 "$pid" 2>/dev/null && [ "$(units)" -le "$before" ]; do
+        sleep 0.05
+    done
+    sleep "$(awk -v r="$round" 'BEGIN { srand(); print 0.3 * rand() }')"
     kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
     n=$(units)
-    echo "killed after $ms ms: $n of $trials trials committed"
+    echo "kill $round: $n of $trials trials committed"
     if [ "$n" -gt 0 ] && [ "$n" -lt "$trials" ]; then partial=1; fi
     "$culture" study random $args --resume --out "$work/killed" 2>/dev/null &
     pid=$!
