@@ -17,7 +17,7 @@ namespace culture::driver {
 struct Context {
     int exit_code = 0;
     std::vector<std::string> import_paths; // -I, shared by every subcommand that compiles
-    char** argv = nullptr;                 // the command line, for `study --mpi` to exec culture-mpi
+    char** argv = nullptr; // the command line, for `study --mpi` to exec culture-mpi
 };
 
 // Compiles a .culture file or loads a .cbin file (by its magic, not its name). Prints

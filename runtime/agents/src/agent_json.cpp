@@ -12,15 +12,6 @@ namespace culture::agents {
 
 namespace {
 
-std::string feature_names(const model::Culture& culture) {
-    std::string out;
-    for (const model::Feature& f : culture.features) {
-        out += out.empty() ? "" : ", ";
-        out += f.name;
-    }
-    return out.empty() ? "none" : out;
-}
-
 // A feature's JSON value as the text parse_value reads, if it has the feature's JSON type: an
 // integer for int features (a string "30" is refused, as are 30.5 and true), a boolean for bool
 // features, a string for enum features. parse_value then checks the domain.

@@ -22,15 +22,6 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-std::string feature_names(const model::Culture& culture) {
-    std::string out;
-    for (const model::Feature& f : culture.features) {
-        out += out.empty() ? "" : ", ";
-        out += f.name;
-    }
-    return out.empty() ? "none" : out;
-}
-
 std::optional<std::int64_t> parse_integer(std::string_view text) {
     std::int64_t out = 0;
     const char* end = text.data() + text.size();
@@ -230,6 +221,15 @@ Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string
         rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     }
     return make_agent(culture, name, assignments, find_in_pool(pool, name));
+}
+
+std::string feature_names(const model::Culture& culture) {
+    std::string out;
+    for (const model::Feature& f : culture.features) {
+        out += out.empty() ? "" : ", ";
+        out += f.name;
+    }
+    return out.empty() ? "none" : out;
 }
 
 } // namespace culture::agents

@@ -82,4 +82,8 @@ Parsed<std::vector<model::Agent>> load_agents_json(const model::Culture& culture
 // A valid agent name: [A-Za-z_][A-Za-z0-9_-]*.
 bool is_agent_name(std::string_view name);
 
+// The culture's feature names, comma-separated ("none" without features), for the errors of
+// descriptions (inline and JSON) that name an unknown feature.
+std::string feature_names(const model::Culture& culture);
+
 } // namespace culture::agents
