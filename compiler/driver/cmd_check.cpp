@@ -1,4 +1,5 @@
-// culture check FILE: compile, print every diagnostic, exit 0 (no errors) or 1.
+// culture check FILE: compile a culture, or check a module file alone; print every diagnostic,
+// exit 0 (no errors) or 1.
 #include "commands.h"
 #include "compile_support.h"
 #include "culture/explain/explain.h"
@@ -9,7 +10,9 @@ namespace culture::driver {
 
 void register_check(CLI::App& app, Context& ctx) {
     auto* cmd = app.add_subcommand(
-        "check", "Type-check a .culture file and print its diagnostics (exit 0 ok, 1 errors)");
+        "check",
+        "Type-check a .culture file (a culture, or a module alone) and print its diagnostics "
+        "(exit 0 ok, 1 errors)");
     auto file = std::make_shared<std::string>();
     auto werror = std::make_shared<bool>(false);
     auto quiet = std::make_shared<bool>(false);
@@ -18,12 +21,22 @@ void register_check(CLI::App& app, Context& ctx) {
     cmd->add_flag("-q,--quiet", *quiet, "Print nothing when there are no diagnostics");
     add_import_option(cmd, ctx);
     cmd->callback([&ctx, file, werror, quiet] {
-        const compiler::CompileOutput out = compiler::compile_file(*file, compile_options(ctx));
+        compiler::CompileOptions options = compile_options(ctx);
+        options.allow_module = true;
+        const compiler::CompileOutput out = compiler::compile_file(*file, options);
         print_diagnostics(out);
-        const bool failed = !out.ok() || (*werror && out.warning_count() > 0);
+        const bool failed = !(out.ok() || out.module) || (*werror && out.warning_count() > 0);
+        using explain::count_phrase;
+        if (!*quiet && out.module) {
+            const compiler::CompileOutput::Module& m = *out.module;
+            fmt::print("{}: ok (module {}: {}, {}, {}, {})\n", *file, m.name,
+                       count_phrase(m.types, "type", "types"),
+                       count_phrase(m.helpers, "helper", "helpers"),
+                       count_phrase(m.templates, "template", "templates"),
+                       count_phrase(out.warning_count(), "warning", "warnings"));
+        }
         if (!*quiet && out.ok()) {
             const model::Culture& c = *out.culture;
-            using explain::count_phrase;
             fmt::print("{}: ok ({}, {}, {}, {}, {})\n", *file,
                        count_phrase(c.features.size(), "feature", "features"),
                        count_phrase(c.arguments.size(), "argument", "arguments"),

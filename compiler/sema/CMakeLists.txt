@@ -7,6 +7,7 @@ add_library(culture_sema
   src/check_arguments.cpp
   src/check_attacks.cpp
   src/check_agents.cpp
+  src/check_declarations.cpp
   src/evaluate.cpp
   src/warnings.cpp
   src/stdlib_hint.cpp

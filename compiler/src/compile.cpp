@@ -112,8 +112,14 @@ void run(CompileOutput& out, const CompileOptions& options) {
         check_options.import_path = import_search_path(options);
         check_options.warnings = options.warnings;
         check_options.read_source = options.read_module;
+        check_options.allow_module = options.allow_module;
         std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
         timer.lap("check");
+        if (options.allow_module && module.kind == syntax::Module::Kind::Module &&
+            !diags.has_errors()) {
+            out.module = {module.name.text, module.types.size(), module.defs.size(),
+                          module.templates.size()};
+        }
         if (checked && !diags.has_errors()) {
             if (options.dump_ir) {
                 out.ir_dump = ir::dump(*checked);

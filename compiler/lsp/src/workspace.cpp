@@ -135,18 +135,12 @@ std::shared_ptr<const Analysis> Workspace::analyse(const Document& doc) const {
         return unsaved(path);
     };
     const std::string name = doc.path.empty() ? doc.uri : doc.path.string();
+    options.allow_module = true; // a module is checked alone, as by `culture check`
     out->output = compiler::compile_source(doc.text, name, options);
     options.read_module = nullptr;
 
     out->units.push_back(make_unit(doc.path, doc.uri, doc.text, 0));
     out->is_module = out->units[0].ast.kind == syntax::Module::Kind::Module;
-    if (out->is_module) {
-        // A module is checked through the cultures that import it; alone, only what the parser
-        // and the declarations say counts (not "this file is a module").
-        std::erase_if(out->output.diagnostics, [](const compiler::Diagnostic& d) {
-            return d.code == diagnostics::Code::E010;
-        });
-    }
     // The modules it imports, transitively, each once, found as the compiler finds them.
     const std::vector<std::filesystem::path> search = search_path();
     std::set<std::string> seen;

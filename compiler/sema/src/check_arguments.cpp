@@ -73,9 +73,7 @@ void Checker::check_arguments(const syntax::Module& main) {
                 continue;
             }
             const syntax::TemplateDecl& tmpl = *t->second;
-            if (!tmpl.fact) {
-                report(Code::E039, tmpl.name.range,
-                       fmt::format("template `{}` needs a `fact:` verifier", tmpl.name.text));
+            if (!template_has_fact(tmpl)) {
                 continue;
             }
             Env bound;
@@ -116,6 +114,14 @@ void Checker::check_arguments(const syntax::Module& main) {
                "the culture declares no motion: add `motion NAME \"sentence\"`, the claim a "
                "dialogue is about");
     }
+}
+
+bool Checker::template_has_fact(const syntax::TemplateDecl& t) {
+    if (!t.fact) {
+        report(Code::E039, t.name.range,
+               fmt::format("template `{}` needs a `fact:` verifier", t.name.text));
+    }
+    return t.fact != nullptr;
 }
 
 // Spending is counted in int32 (model::kMaxTotalCost): a culture whose costs could add up past

@@ -25,7 +25,7 @@ ExprId Checker::check_verifier(const syntax::Expr& e, const Env& env, ExprContex
     if (id == ir::kNoExpr) {
         return id;
     }
-    if (out.exprs[id].type != Type::boolean()) {
+    if (!matches(out.exprs[id].type, Type::boolean())) {
         report(Code::E031, e.range,
                fmt::format("{} must be a bool expression, but this is {}", ctx.what,
                            type_name(out.exprs[id].type)));
@@ -76,28 +76,10 @@ bool Checker::bind_params(const std::vector<syntax::Param>& params,
                 continue;
             }
         } else {
-            std::optional<Type> expected;
-            if (p.kind == syntax::Param::Kind::Int) {
-                expected = Type::integer();
-            } else if (p.kind == syntax::Param::Kind::Bool) {
-                expected = Type::boolean();
-            } else {
-                auto t = types.find(p.type_name.text);
-                if (t == types.end()) {
-                    report(Code::E021, p.type_name.range,
-                           fmt::format("unknown type `{}`", p.type_name.text));
-                    ok = false;
-                    continue;
-                }
-                syntax::TypeExpr named;
-                named.kind = syntax::TypeExpr::Kind::Named;
-                named.name = p.type_name;
-                named.range = p.type_name.range;
-                expected = resolve_type(named, p.type_name.text);
-                if (!expected) {
-                    ok = false;
-                    continue;
-                }
+            const std::optional<Type> expected = param_type(p);
+            if (!expected) {
+                ok = false;
+                continue;
             }
             b.value = check_expr(arg, outer, ctx, expected);
             if (b.value == ir::kNoExpr) {
@@ -105,7 +87,7 @@ bool Checker::bind_params(const std::vector<syntax::Param>& params,
                 continue;
             }
             b.type = out.exprs[b.value].type;
-            if (b.type != *expected) {
+            if (!matches(b.type, *expected)) {
                 report(Code::E030, arg.range,
                        fmt::format("parameter `{}` of `{}` is {}, but the argument is {}",
                                    p.name.text, callee, type_name(*expected), type_name(b.type)));
@@ -116,6 +98,28 @@ bool Checker::bind_params(const std::vector<syntax::Param>& params,
         bound.params.push_back(std::move(b));
     }
     return ok;
+}
+
+std::optional<Type> Checker::param_type(const syntax::Param& p) {
+    switch (p.kind) {
+    case syntax::Param::Kind::Feature:
+        return std::nullopt;
+    case syntax::Param::Kind::Int:
+        return Type::integer();
+    case syntax::Param::Kind::Bool:
+        return Type::boolean();
+    case syntax::Param::Kind::Named:
+        break;
+    }
+    if (types.count(p.type_name.text) == 0) {
+        report(Code::E021, p.type_name.range, fmt::format("unknown type `{}`", p.type_name.text));
+        return std::nullopt;
+    }
+    syntax::TypeExpr named;
+    named.kind = syntax::TypeExpr::Kind::Named;
+    named.name = p.type_name;
+    named.range = p.type_name.range;
+    return resolve_type(named, p.type_name.text);
 }
 
 ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& ctx,
@@ -147,7 +151,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (id == ir::kNoExpr) {
             return false;
         }
-        if (type_of(id) != want) {
+        if (!matches(type_of(id), want)) {
             report(Code::E030, where.range,
                    fmt::format("`{}` needs {} operands, but this is {}", op, type_name(want),
                                type_name(type_of(id))));
@@ -209,6 +213,9 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
             return ir::kNoExpr;
         }
         const std::vector<EnumValue>& candidates = found->second;
+        if (hint && hint->kind == Type::Kind::Error && candidates.size() > 1) {
+            return constant(Type::error(), 0); // compared with a feature parameter's value
+        }
         if (hint && hint->kind == Type::Kind::Enum) {
             for (const EnumValue& v : candidates) {
                 if (v.enum_id == hint->enum_id) {
@@ -243,7 +250,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (other && !ctx.allow_other) {
             report(ctx.other_code, e.range,
                    fmt::format("{} may read only `self`, but this reads `other.{}`", ctx.what,
-                               out.features[*f].name));
+                               *f == kAnyFeature ? e.name.text : out.features[*f].name));
             if (ctx.where.file != e.range.file || ctx.where.begin != e.range.begin) {
                 note(fmt::format("{} is here", ctx.what), ctx.where);
             }
@@ -251,9 +258,12 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         }
         ir::Expr x;
         x.op = other ? ir::Op::LoadOther : ir::Op::LoadSelf;
+        x.range = e.range;
+        if (*f == kAnyFeature) {
+            return add(x, ctx); // its type is Type::error(): any
+        }
         x.type = out.features[*f].type;
         x.feature = *f;
-        x.range = e.range;
         if (x.type.kind == Type::Kind::Error) {
             return ir::kNoExpr;
         }
@@ -282,7 +292,13 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
             if (!f) {
                 return ir::kNoExpr;
             }
+            if (*f == kAnyFeature) {
+                return constant(Type::error(), 0);
+            }
             const ir::Feature& feature = out.features[*f];
+            if (feature.type.kind == Type::Kind::Error) {
+                return ir::kNoExpr; // its type was reported
+            }
             return constant(feature.type, name == "lowest" ? feature.min : feature.max);
         }
         if (name == "min" || name == "max" || name == "abs") {
@@ -323,13 +339,12 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
             return ir::kNoExpr;
         }
         const syntax::DefDecl& def = *d->second;
-        for (const syntax::DefDecl* active : ctx.calls) {
-            if (active == &def) {
-                report(Code::E035, e.range,
-                       fmt::format("helper `{}` calls itself; helpers cannot recurse", name));
-                note(fmt::format("`{}` is declared here", name), def.name.range);
-                return ir::kNoExpr;
-            }
+        if (std::find(ctx.calls.begin(), ctx.calls.end(), &def) != ctx.calls.end() ||
+            checking_alone(def)) {
+            report(Code::E035, e.range,
+                   fmt::format("helper `{}` calls itself; helpers cannot recurse", name));
+            note(fmt::format("`{}` is declared here", name), def.name.range);
+            return ir::kNoExpr;
         }
         if (ctx.calls.size() >= kMaxHelperDepth) {
             report(Code::E035, e.range,
@@ -340,6 +355,9 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (!bind_params(def.params, args, e.range, def.name.range, name, env, ctx, bound) ||
             !def.body) {
             return ir::kNoExpr;
+        }
+        if (alone_ != nullptr) {
+            return call_alone(def, e.range, ctx);
         }
         ctx.calls.push_back(&def);
         expansions.push_back({e.range, fmt::format("helper `{}`", name)});
@@ -418,13 +436,13 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         const std::string_view op_name = kCompareNames[static_cast<int>(e.compare_op)];
         const bool equality =
             e.compare_op == syntax::CompareOp::Eq || e.compare_op == syntax::CompareOp::Ne;
-        if (ta != tb) {
+        if (!matches(ta, tb)) {
             report(Code::E030, e.range,
                    fmt::format("`{}` compares {} with {}; both sides must have the same type",
                                op_name, type_name(ta), type_name(tb)));
             return ir::kNoExpr;
         }
-        if (!equality && ta.kind == Type::Kind::Bool) {
+        if (!equality && (ta.kind == Type::Kind::Bool || tb.kind == Type::Kind::Bool)) {
             report(Code::E030, e.range,
                    fmt::format("`{}` orders ints or values of one enum, not bools", op_name));
             return ir::kNoExpr;
@@ -447,7 +465,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                 ok = false;
                 continue;
             }
-            if (type_of(v) != tx) {
+            if (!matches(type_of(v), tx)) {
                 report(Code::E030, e.operands[i]->range,
                        fmt::format("the set holds {} values, but this is {}", type_name(tx),
                                    type_name(type_of(v))));
@@ -483,7 +501,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
             return x;
         }
         const Type tx = type_of(x);
-        if (tx.kind != Type::Kind::Int && tx.kind != Type::Kind::Enum) {
+        if (tx.kind == Type::Kind::Bool) {
             report(Code::E030, e.operands[0]->range,
                    fmt::format("`in LO..HI` needs an int or enum value, but this is {}",
                                type_name(tx)));
@@ -517,13 +535,14 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (!ok_c || t == ir::kNoExpr || f == ir::kNoExpr) {
             return ir::kNoExpr;
         }
-        if (type_of(t) != type_of(f)) {
+        if (!matches(type_of(t), type_of(f))) {
             report(Code::E030, e.range,
                    fmt::format("the branches of `if` differ: {} and {}", type_name(type_of(t)),
                                type_name(type_of(f))));
             return ir::kNoExpr;
         }
-        return make(ir::Op::Select, type_of(t), {c, t, f});
+        const bool any = type_of(t).kind == Type::Kind::Error;
+        return make(ir::Op::Select, any ? type_of(f) : type_of(t), {c, t, f});
     }
     }
     return ir::kNoExpr;

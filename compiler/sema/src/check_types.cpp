@@ -10,6 +10,25 @@ namespace culture::sema {
 diagnostics::Diagnostic* Checker::report(Code code, SourceRange range, std::string message) {
     const std::uint64_t key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
                               (std::uint64_t{range.file} << 32) ^ range.begin;
+    // A declaration checked on its own (check_declarations.cpp) repeats no error that a use of
+    // it, or another declaration expanding it, reported at this place already; the errors of
+    // an imported module's declarations say where the module is imported.
+    const bool error = code_severity(code) == diagnostics::Severity::Error;
+    if (error && !placed_.insert(key).second && alone_ != nullptr) {
+        last_suppressed_ = true;
+        return nullptr;
+    }
+    diagnostics::Diagnostic* d = report_once(code, range, key, std::move(message));
+    if (d != nullptr && alone_ != nullptr) {
+        for (const auto& [text, where] : alone_->notes) {
+            diags_.note(text, where);
+        }
+    }
+    return d;
+}
+
+diagnostics::Diagnostic* Checker::report_once(Code code, SourceRange range, std::uint64_t key,
+                                              std::string message) {
     // Inside a helper or template expanded for the culture, the author's line is the use
     // site (the outermost one); the place inside the module becomes a note, as rustc does for
     // macros. Errors in the call's own arguments are outside every expansion's range.

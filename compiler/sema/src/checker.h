@@ -7,6 +7,7 @@
 //   check_arguments.cpp  motions, arguments, templates
 //   check_attacks.cpp    attack clauses -> the attack relation
 //   check_agents.cpp     agents and the population
+//   check_declarations.cpp  every type, helper and template on its own, used or not
 
 #include "culture/diagnostics/diagnostic.h"
 #include "culture/diagnostics/suggest.h"
@@ -36,6 +37,14 @@ struct Binding {
     ExprId value = ir::kNoExpr; // !is_feature: the argument, already checked
     Type type;                  // !is_feature
 };
+
+// A declaration checked on its own binds each `feature` parameter to kAnyFeature: its value has
+// any type (Type::error(), which no expression has otherwise) and matches every type, since the
+// parameter may name a feature of any type. Only its uses say which.
+inline constexpr FeatureId kAnyFeature = 0xffffffffU;
+inline bool matches(Type a, Type b) {
+    return a == b || a.kind == Type::Kind::Error || b.kind == Type::Kind::Error;
+}
 
 struct Env {
     std::vector<Binding> params;
@@ -82,6 +91,17 @@ class Checker {
     void check_attacks(const syntax::Module& main);
     void check_agents(const syntax::Module& main);
     void check_population(const syntax::Module& main);
+    // Last: the declarations of each file (imported modules, then the main file) on their own.
+    // `notes` (where a module is imported) go with each error found in them.
+    struct DeclarationFile {
+        const syntax::Module* module;
+        std::vector<std::pair<std::string, SourceRange>> notes;
+    };
+    void check_declarations(const std::vector<DeclarationFile>& files);
+    // There, a call is not expanded: it has the type of the helper's body checked on its own
+    // (once), so checking stays linear and an error in the helper is reported once, in it.
+    ExprId call_alone(const syntax::DefDecl& def, SourceRange call, ExprContext& ctx);
+    bool checking_alone(const syntax::DefDecl& def) const; // its body is being checked
     // Where `attacker` is said to attack `target` (check_attacks.cpp): the target's name, range
     // or `below` in the attacker's clauses; the attacker's name if none says so.
     SourceRange attack_site(const syntax::Module& main, ir::ArgumentId attacker,
@@ -99,6 +119,11 @@ class Checker {
                      const std::vector<syntax::ExprPtr>& args, SourceRange call,
                      SourceRange callee_decl, const std::string& callee, const Env& outer,
                      ExprContext& ctx, Env& bound);
+
+    // The type a value parameter declares (E021 when unknown). The `feature` kind has none.
+    std::optional<Type> param_type(const syntax::Param& p);
+    // A template must have a `fact:` verifier (E039 otherwise).
+    bool template_has_fact(const syntax::TemplateDecl& t);
 
     // Types and values (check_types.cpp).
     std::optional<Type> resolve_type(const syntax::TypeExpr& t, const std::string& owner);
@@ -154,9 +179,21 @@ class Checker {
     std::vector<Expansion> expansions;
 
   private:
+    diagnostics::Diagnostic* report_once(Code code, SourceRange range, std::uint64_t key,
+                                         std::string message);
     diagnostics::SourceManager& sources_;
     diagnostics::Diagnostics& diags_;
     std::unordered_set<std::uint64_t> reported_;
+    std::unordered_set<std::uint64_t> placed_; // (code, place) of every error, also of uses'
+    const DeclarationFile* alone_ = nullptr;   // check_declarations: the file being checked
+    struct AloneDef {
+        const DeclarationFile* file = nullptr;
+        bool checking = false, done = false;
+        std::optional<Type> type; // done: the body's type; nullopt after an error
+    };
+    std::optional<Type> def_alone(const syntax::DefDecl& def);
+    std::unordered_map<const syntax::DefDecl*, AloneDef> alone_defs_;
+    std::size_t alone_depth_ = 0; // helpers being checked on their own for a call, nested
     bool last_suppressed_ = false;
     int type_depth_ = 0;
 };

@@ -28,6 +28,7 @@ void ModuleLoader::load_imports(const syntax::Module& root) {
             }
             state_[top.import->module] = State::Done;
             order_.push_back(top.module);
+            via_.push_back({top.import, stack_.front().import});
             stack_.pop_back();
         }
     }

@@ -26,6 +26,13 @@ class ModuleLoader {
     // dependency order (a module after the modules it imports).
     void load_imports(const syntax::Module& root);
     const std::vector<const syntax::Module*>& modules() const { return order_; }
+    // How modules()[i] was first reached: its own import, and the root's import that led to it
+    // (the same one for a module the root imports itself).
+    struct Via {
+        const syntax::ImportDecl* import;
+        const syntax::ImportDecl* root;
+    };
+    const std::vector<Via>& via() const { return via_; }
 
   private:
     enum class State : std::uint8_t { Loading, Done, Failed };
@@ -46,6 +53,7 @@ class ModuleLoader {
     std::deque<syntax::Module> storage_; // stable addresses
     std::unordered_map<std::string, State> state_;
     std::vector<const syntax::Module*> order_;
+    std::vector<Via> via_;     // parallel to order_
     std::vector<Frame> stack_; // modules being loaded, outermost first
 };
 

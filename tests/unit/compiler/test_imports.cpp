@@ -122,3 +122,39 @@ TEST_CASE("a cycle closing at the end of a long chain names every module on the 
     CHECK(text.find("through `import m49`") != std::string::npos);
     CHECK(text.find("through `import m1`") != std::string::npos);
 }
+
+TEST_CASE("an unused broken declaration of a module is an error there, noted at the import") {
+    TempTree tree;
+    tree.write("my/cmp.culture", "module my.cmp\ndef better(f: feature) = self.f > other.f\n"
+                                 "def unused(n: int) = n and true\n");
+    tree.write("my/all.culture", "module my.all\nimport my.cmp\n");
+    const auto out =
+        test::compile("culture t\nimport my.all\n" + std::string(kBody), with_path(tree));
+    REQUIRE(out.diagnostics.size() == 1);
+    const compiler::Diagnostic& d = out.diagnostics[0];
+    CHECK(d.code == diagnostics::Code::E030);
+    CHECK(out.sources.file(d.range.file).name().ends_with("cmp.culture"));
+    REQUIRE(d.notes.size() == 2); // the module's own import, then the culture's that led to it
+    CHECK(out.sources.file(d.notes[0].range.file).name().ends_with("all.culture"));
+    CHECK(d.notes[1].range.file == 0);
+}
+
+TEST_CASE("a module file checked alone (allow_module) gives no culture, and is E010 otherwise") {
+    TempTree tree;
+    tree.write("my/cmp.culture", "module my.cmp\ndef better(f: feature) = self.f > other.f\n");
+    const std::string module = "module my.top\nimport my.cmp\ntype T = enum { a, b }\n"
+                               "def top(f: feature) = better(f) and self.f > lowest(f)\n";
+    compiler::CompileOptions options = with_path(tree);
+    options.allow_module = true;
+    const auto alone = test::compile(module, options);
+    INFO(alone.render());
+    CHECK(alone.diagnostics.empty());
+    CHECK_FALSE(alone.ok());
+    REQUIRE(alone.module.has_value());
+    CHECK(alone.module->name == "my.top");
+    CHECK(alone.module->types == 1);
+    CHECK(alone.module->helpers == 1);
+    const auto built = test::compile(module, with_path(tree));
+    CHECK_FALSE(built.module.has_value());
+    CHECK(test::has_code(built, "E010"));
+}

@@ -34,7 +34,10 @@ struct CompileOptions {
     // The text of an imported module's file when the caller holds a newer one (the editor's
     // unsaved buffers); unset or nullopt: the file on disk.
     std::function<std::optional<std::string>(const std::filesystem::path&)> read_module;
-    bool warnings = true;         // run the W0xx analyses
+    bool warnings = true; // run the W0xx analyses
+    // A module file is checked alone (its declarations and imports; CompileOutput::module)
+    // instead of being E010: `culture check` and the language server. It gives no culture.
+    bool allow_module = false;
     std::size_t max_errors = 100; // stop collecting errors beyond this many
     // Text dumps for `culture dump`: filled into CompileOutput when asked for.
     bool dump_ast = false;
@@ -51,6 +54,12 @@ struct CompileOutput {
     // the constant true of a missing hypothesis; a template's verifier is the template's text).
     // Only compiling from source knows it: model::Culture and .cbin files keep no source.
     std::vector<std::string> verifier_sources;
+    // A module file checked alone (CompileOptions::allow_module) without errors: what it holds.
+    struct Module {
+        std::string name; // "std.compare"
+        std::size_t types = 0, helpers = 0, templates = 0;
+    };
+    std::optional<Module> module;
 
     bool ok() const { return culture.has_value(); }
     std::size_t error_count() const;

@@ -23,6 +23,9 @@ struct CheckOptions {
     std::vector<std::filesystem::path> import_path; // folders searched for `import a.b`
     SourceReader read_source;                       // unset: every module is read from disk
     bool warnings = true;
+    // A module file (`module a.b`) is checked alone: its declarations and its imports; no IR is
+    // returned. Otherwise a module is E010 (it cannot be built).
+    bool allow_module = false;
 };
 
 std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::SourceManager& sources,
