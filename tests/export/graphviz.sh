@@ -6,9 +6,7 @@ set -eu
 culture=$1
 src=$2
 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/../support/testlib.sh"
 
 "$culture" export "$src/examples/seat.culture" --format svg -o "$work/seat.svg"
 grep -q "<svg" "$work/seat.svg" || fail "no SVG written"

@@ -6,9 +6,7 @@ set -eu
 culture=$1
 src=$2
 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/../support/testlib.sh"
 
 "$culture" export "$src/examples/seat.culture" --format json -o "$work/from_source.json"
 grep -q '"source": "higher(age)"' "$work/from_source.json" || fail "Older.fact's source"

@@ -23,15 +23,16 @@ checked strictly: a malformed frame fails the case.
   golden.py --culture build/culture DIR            check every case in the folder
   golden.py --culture build/culture DIR --update   rewrite the expectations (review the diff)
 """
-import argparse
-import difflib
 import json
 import pathlib
 import shlex
 import subprocess
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+import golden_cases  # noqa: E402
+
+ROOT = golden_cases.ROOT
 
 
 def file_text(spec):
@@ -145,37 +146,5 @@ def run(binary, case):
     return normalise(text) + f"--- exit {p.returncode} ---\n"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--culture", required=True, help="the culture binary")
-    ap.add_argument("--update", action="store_true", help="rewrite the .out files")
-    ap.add_argument("dirs", nargs="+", type=pathlib.Path)
-    args = ap.parse_args()
-    binary = str(pathlib.Path(args.culture).resolve())
-    cases = sorted(c.resolve() for d in args.dirs for c in d.iterdir() if c.suffix == ".jsonl")
-    if not cases:
-        print("no cases found", file=sys.stderr)
-        return 1
-    failed = 0
-    for case in cases:
-        actual = run(binary, case)
-        expected_path = case.with_name(case.name + ".out")
-        if args.update:
-            if not expected_path.exists() or expected_path.read_text(encoding="utf-8") != actual:
-                expected_path.write_text(actual, encoding="utf-8")
-                print(f"updated {expected_path.relative_to(ROOT)}")
-            continue
-        expected = expected_path.read_text(encoding="utf-8") if expected_path.exists() else ""
-        if actual != expected:
-            failed += 1
-            print(f"FAIL {case.relative_to(ROOT)}")
-            sys.stdout.writelines(difflib.unified_diff(
-                expected.splitlines(True), actual.splitlines(True),
-                f"{expected_path.name} (expected)", "actual"))
-    if not args.update:
-        print(f"{len(cases) - failed}/{len(cases)} golden cases pass")
-    return 1 if failed else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(golden_cases.main(__doc__, (".jsonl",), run))

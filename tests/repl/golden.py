@@ -12,14 +12,15 @@ then `--- exit N ---`.
   golden.py --culture build/culture DIR...            check every case in the folders
   golden.py --culture build/culture DIR... --update   rewrite the expectations (review the diff)
 """
-import argparse
-import difflib
 import pathlib
 import shlex
 import subprocess
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+import golden_cases  # noqa: E402
+
+ROOT = golden_cases.ROOT
 
 
 def command_for(binary, case):
@@ -50,38 +51,5 @@ def run(binary, case):
     return text + f"--- exit {p.returncode} ---\n"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--culture", required=True, help="the culture binary")
-    ap.add_argument("--update", action="store_true", help="rewrite the .out files")
-    ap.add_argument("dirs", nargs="+", type=pathlib.Path)
-    args = ap.parse_args()
-    binary = str(pathlib.Path(args.culture).resolve())
-    cases = sorted(c.resolve() for d in args.dirs for c in d.iterdir()
-                   if c.suffix in (".repl", ".play"))
-    if not cases:
-        print("no cases found", file=sys.stderr)
-        return 1
-    failed = 0
-    for case in cases:
-        actual = run(binary, case)
-        expected_path = case.with_name(case.name + ".out")
-        if args.update:
-            if not expected_path.exists() or expected_path.read_text() != actual:
-                expected_path.write_text(actual)
-                print(f"updated {expected_path.relative_to(ROOT)}")
-            continue
-        expected = expected_path.read_text() if expected_path.exists() else ""
-        if actual != expected:
-            failed += 1
-            print(f"FAIL {case.relative_to(ROOT)}")
-            sys.stdout.writelines(difflib.unified_diff(
-                expected.splitlines(True), actual.splitlines(True),
-                f"{expected_path.name} (expected)", "actual"))
-    if not args.update:
-        print(f"{len(cases) - failed}/{len(cases)} golden cases pass")
-    return 1 if failed else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(golden_cases.main(__doc__, (".repl", ".play"), run))

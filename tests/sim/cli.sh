@@ -5,9 +5,7 @@ set -eu
 culture=$1
 src=$2
 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/../support/testlib.sh"
 
 "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
   --html "$work/trial.html" --svg "$work/trial.svg" > "$work/trial.txt"

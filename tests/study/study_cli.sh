@@ -9,9 +9,7 @@
 set -eu
 culture=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/../support/testlib.sh"
 
 # expect_error "message part" command...: the command fails (exit != 0) and says the message.
 expect_error() {

@@ -3,8 +3,7 @@
 # Usage: study_mpi.sh CULTURE_BINARY
 set -eu
 culture=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/../support/testlib.sh"
 args="--trials 7 --agents 9 --budgets 0..10 --seed 5 --threads 1 --quiet"
 "$culture" study random $args --out "$work/single" 2>/dev/null
 mpirun -n 2 --allow-run-as-root --oversubscribe "$culture" study random $args --mpi \

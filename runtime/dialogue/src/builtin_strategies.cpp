@@ -12,6 +12,59 @@ namespace culture::dialogue {
 
 namespace {
 
+// The structural answers the look-ahead strategies (cornering, prudent) reason about: calls
+// f(n) for each node n of role `who` that attacks `target` and would still be open once the
+// nodes `then_uttered` are uttered too (n is none of them, not uttered, not attacked by
+// anything uttered or by them, not self-attacking), ascending; stops when f returns false.
+// Dense tables AND the rows a word at a time (the paper's cultures, where this is the inner
+// loop of every move choice); sparse ones walk the attacker list.
+template <class F>
+void for_each_open_attacker(const MoveContext& c, Role who, NodeId target,
+                            std::span<const NodeId> then_uttered, F&& f) {
+    const DialogueTables& t = *c.tables;
+    const Word* own = t.role_nodes(who);
+    const auto excluded = [&](NodeId n) {
+        for (NodeId x : then_uttered) {
+            if (n == x) {
+                return true;
+            }
+        }
+        return false;
+    };
+    if (!t.dense()) {
+        for (NodeId n : t.attackers(target)) {
+            if (!base::test_bit(own, n) || base::test_bit(c.uttered, n) ||
+                base::test_bit(c.attacked, n) || base::test_bit(t.self_attacking(), n) ||
+                excluded(n)) {
+                continue;
+            }
+            bool hit = false;
+            for (NodeId x : then_uttered) {
+                hit = hit || t.attacks(x, n);
+            }
+            if (!hit && !f(n)) {
+                return;
+            }
+        }
+        return;
+    }
+    const Word* attackers = t.attackers_of(target);
+    const Word* self = t.self_attacking();
+    for (std::uint32_t w = 0; w < t.words(); ++w) {
+        Word open = attackers[w] & own[w] & ~c.uttered[w] & ~c.attacked[w] & ~self[w];
+        for (NodeId x : then_uttered) {
+            open &= ~t.targets_of(x)[w];
+        }
+        while (open != 0) {
+            const NodeId n = w * 64 + static_cast<std::uint32_t>(std::countr_zero(open));
+            open &= open - 1;
+            if (!excluded(n) && !f(n)) {
+                return;
+            }
+        }
+    }
+}
+
 class RandomStrategy final : public Strategy {
   public:
     std::string_view name() const override { return "random"; }
@@ -78,7 +131,6 @@ class CorneringStrategy final : public Strategy {
 
     NodeId choose(const MoveContext& context, std::span<const NodeId> affordable,
                   base::Rng&) const override {
-        const DialogueTables& t = *context.tables;
         const Role adversary = model::adversary(context.mover);
         const auto rank = defensive_.ranking();
         NodeId best = affordable.front();
@@ -87,7 +139,7 @@ class CorneringStrategy final : public Strategy {
             if (best_class == 0 && rank[m] > rank[best]) {
                 continue; // cannot beat an unanswerable move ranked higher
             }
-            int cls = answer_class(context, t, adversary, m);
+            int cls = answer_class(context, adversary, m);
             if (cls < best_class || (cls == best_class && rank[m] < rank[best])) {
                 best = m;
                 best_class = cls;
@@ -97,23 +149,14 @@ class CorneringStrategy final : public Strategy {
     }
 
   private:
-    int answer_class(const MoveContext& context, const DialogueTables& t, Role adversary,
-                     NodeId m) const {
-        const Word* own = t.role_nodes(adversary);
+    static int answer_class(const MoveContext& context, Role adversary, NodeId m) {
         const std::int64_t room = context.remaining(adversary);
-        bool any_answer = false;
-        for (NodeId n : t.attackers(m)) {
-            if (!base::test_bit(own, n) || base::test_bit(context.uttered, n) ||
-                base::test_bit(context.attacked, n) || base::test_bit(t.self_attacking(), n) ||
-                t.attacks(m, n)) {
-                continue;
-            }
-            any_answer = true;
-            if (context.cost(adversary, n) <= room) {
-                return 2; // the adversary can afford an answer
-            }
-        }
-        return any_answer ? 1 : 0;
+        int cls = 0;
+        for_each_open_attacker(context, adversary, m, std::span(&m, 1), [&](NodeId n) {
+            cls = context.cost(adversary, n) <= room ? 2 : 1;
+            return cls != 2; // the adversary can afford an answer: nothing worse can follow
+        });
+        return cls;
     }
 
     RankingStrategy defensive_;
@@ -153,24 +196,6 @@ class PrudentStrategy final : public Strategy {
     }
 
   private:
-    // Calls f(n) for each node of role `who` that attacks `target` and is still open after
-    // `first` (and `second`, if given) are uttered.
-    template <class F>
-    static void open_attackers(const MoveContext& c, Role who, NodeId target, NodeId first,
-                               const NodeId* second, F&& f) {
-        const DialogueTables& t = *c.tables;
-        const Word* own = t.role_nodes(who);
-        for (NodeId n : t.attackers(target)) {
-            if (!base::test_bit(own, n) || base::test_bit(c.uttered, n) ||
-                base::test_bit(c.attacked, n) || base::test_bit(t.self_attacking(), n) ||
-                n == first || t.attacks(first, n) ||
-                (second != nullptr && (n == *second || t.attacks(*second, n)))) {
-                continue;
-            }
-            f(n);
-        }
-    }
-
     static int count_traps(const MoveContext& c, NodeId m) {
         const Role me = c.mover;
         const Role them = model::adversary(me);
@@ -179,19 +204,22 @@ class PrudentStrategy final : public Strategy {
         int traps = 0;
         bool they_can_answer = false;
         bool they_can_afford = false;
-        open_attackers(c, them, m, m, nullptr, [&](NodeId a) {
+        for_each_open_attacker(c, them, m, std::span(&m, 1), [&](NodeId a) {
             they_can_answer = true;
             if (c.cost(them, a) > their_room) {
-                return;
+                return true;
             }
             they_can_afford = true;
             bool i_can_reply = false;
             bool i_can_afford = false;
-            open_attackers(c, me, a, m, &a, [&](NodeId r) {
+            const NodeId both[] = {m, a};
+            for_each_open_attacker(c, me, a, both, [&](NodeId r) {
                 i_can_reply = true;
-                i_can_afford = i_can_afford || c.cost(me, r) <= my_room;
+                i_can_afford = c.cost(me, r) <= my_room;
+                return !i_can_afford; // one affordable reply is enough
             });
             traps += (i_can_reply && !i_can_afford) ? 1 : 0;
+            return true;
         });
         traps += (they_can_answer && !they_can_afford) ? 1 : 0;
         return traps;
