@@ -202,26 +202,43 @@ std::optional<Type> Checker::resolve_type(const syntax::TypeExpr& t, const std::
         return Type::enumeration(id);
     }
     case syntax::TypeExpr::Kind::Named: {
-        auto it = types.find(t.name.text);
-        if (it == types.end()) {
-            report(Code::E021, t.name.range, fmt::format("unknown type `{}`", t.name.text));
-            return std::nullopt;
+        // The chain of names is followed in a loop (a long chain of aliases needs no deep
+        // recursion) until a type that is not a name; a name met twice closes a cycle.
+        std::vector<const syntax::TypeDecl*> chain;
+        std::unordered_set<const syntax::TypeDecl*> seen;
+        const syntax::TypeExpr* at = &t;
+        std::optional<std::optional<Type>> resolved; // unset: the chain goes on
+        while (!resolved && at->kind == syntax::TypeExpr::Kind::Named) {
+            auto it = types.find(at->name.text);
+            if (it == types.end()) {
+                report(Code::E021, at->name.range, fmt::format("unknown type `{}`", at->name.text));
+                resolved.emplace(std::nullopt);
+            } else if (auto cached = resolved_types.find(it->second);
+                       cached != resolved_types.end()) {
+                resolved.emplace(cached->second);
+            } else if (!seen.insert(it->second).second) {
+                std::string cycle;
+                for (auto from = std::find(chain.begin(), chain.end(), it->second);
+                     from != chain.end(); ++from) {
+                    cycle += (*from)->name.text + " -> ";
+                }
+                report(Code::E021, at->name.range,
+                       fmt::format("type `{}` is defined in terms of itself ({}{})", at->name.text,
+                                   cycle, at->name.text));
+                resolved.emplace(std::nullopt);
+            } else {
+                chain.push_back(it->second);
+                at = &it->second->type;
+            }
         }
-        auto cached = resolved_types.find(it->second);
-        if (cached != resolved_types.end()) {
-            return cached->second;
+        if (!resolved) {
+            // A named int type keeps its bounds in the TypeDecl; features copy them below.
+            resolved = resolve_type(*at, chain.back()->name.text);
         }
-        if (++type_depth_ > 64) {
-            --type_depth_;
-            report(Code::E021, t.name.range,
-                   fmt::format("type `{}` is defined in terms of itself", t.name.text));
-            return std::nullopt;
+        for (const syntax::TypeDecl* decl : chain) {
+            resolved_types[decl] = *resolved;
         }
-        // A named int type keeps its bounds in the TypeDecl; features copy them below.
-        std::optional<Type> resolved = resolve_type(it->second->type, it->second->name.text);
-        --type_depth_;
-        resolved_types[it->second] = resolved;
-        return resolved;
+        return *resolved;
     }
     }
     return std::nullopt;
@@ -231,8 +248,8 @@ namespace {
 
 // The int bounds a type expression denotes, following `type` names.
 std::pair<std::int64_t, std::int64_t> int_bounds(const syntax::TypeExpr& t, const Checker& c) {
-    const syntax::TypeExpr* at = &t;
-    for (int guard = 0; guard < 64 && at->kind == syntax::TypeExpr::Kind::Named; ++guard) {
+    const syntax::TypeExpr* at = &t; // resolved: the chain of names ends
+    while (at->kind == syntax::TypeExpr::Kind::Named) {
         auto it = c.types.find(at->name.text);
         if (it == c.types.end()) {
             break;

@@ -195,7 +195,6 @@ class Checker {
     std::unordered_map<const syntax::DefDecl*, AloneDef> alone_defs_;
     std::size_t alone_depth_ = 0; // helpers being checked on their own for a call, nested
     bool last_suppressed_ = false;
-    int type_depth_ = 0;
 };
 
 // IR trees taller than this (after helpers are expanded) are rejected, which bounds the

@@ -2,6 +2,7 @@
 #include "helpers.h"
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 using namespace culture;
 using test::codes;
@@ -104,4 +105,20 @@ TEST_CASE("several errors are all reported in source order") {
 argument A "a" { fact: self.nope > 1  attacks Seat }
 argument B "b" { hypothesis: other.age > 1 fact: self.age > 1  attacks Nobody })");
     CHECK(codes(out) == std::vector<std::string>{"E022", "E032", "E052"});
+}
+
+TEST_CASE("a long chain of type names resolves with its bounds; a cycle of any length is E021") {
+    std::string chain = "culture t\n";
+    for (int i = 0; i < 500; ++i) {
+        chain += fmt::format("type T{} = T{}\n", i, i + 1);
+    }
+    chain += "type T500 = int 3..7\nfeature x: T0\nmotion M \"m\"\n";
+    const auto ok = compile(chain);
+    INFO(ok.render());
+    REQUIRE(ok.ok());
+    CHECK(ok.culture->features[0].min == 3);
+    CHECK(ok.culture->features[0].max == 7);
+    const auto cycle = compile("culture t\ntype A = B\ntype B = C\ntype C = A\nmotion M \"m\"\n");
+    CHECK(codes(cycle) == std::vector<std::string>{"E021"});
+    CHECK(cycle.diagnostics.at(0).message.find("(A -> B -> C -> A)") != std::string::npos);
 }
