@@ -103,6 +103,7 @@ std::optional<Type> Checker::def_alone(const syntax::DefDecl& d) {
     alone_ = caller;
     state.checking = false; // an unordered_map's entries stay where they are
     state.done = true;
+    state.other_read = ctx.other_read;
     state.type = body == ir::kNoExpr ? std::nullopt : std::optional<Type>(out.exprs[body].type);
     return state.type;
 }
@@ -123,6 +124,19 @@ ExprId Checker::call_alone(const syntax::DefDecl& def, SourceRange call, ExprCon
     }
     if (!type) {
         return ir::kNoExpr; // reported in the helper
+    }
+    if (const std::optional<SourceRange> read = alone_defs_[&def].other_read) {
+        ctx.other_read = ctx.other_read.value_or(*read);
+        // Not where a use expanding the helper reported that read already.
+        if (!ctx.allow_other && placed_.count(place_key(ctx.other_code, *read)) == 0) {
+            report(ctx.other_code, call,
+                   fmt::format("{} may read only `self`, but helper `{}` reads `other`", ctx.what,
+                               def.name.text));
+            note("`other` is read here", *read);
+        }
+        if (!ctx.allow_other) {
+            return ir::kNoExpr;
+        }
     }
     ir::Expr value;
     value.type = *type;

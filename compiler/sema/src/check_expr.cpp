@@ -247,6 +247,9 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (!f) {
             return ir::kNoExpr;
         }
+        if (other && !ctx.other_read) {
+            ctx.other_read = e.range;
+        }
         if (other && !ctx.allow_other) {
             report(ctx.other_code, e.range,
                    fmt::format("{} may read only `self`, but this reads `other.{}`", ctx.what,

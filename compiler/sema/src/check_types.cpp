@@ -8,8 +8,7 @@
 namespace culture::sema {
 
 diagnostics::Diagnostic* Checker::report(Code code, SourceRange range, std::string message) {
-    const std::uint64_t key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
-                              (std::uint64_t{range.file} << 32) ^ range.begin;
+    const std::uint64_t key = place_key(code, range);
     // A declaration checked on its own (check_declarations.cpp) repeats no error that a use of
     // it, or another declaration expanding it, reported at this place already; the errors of
     // an imported module's declarations say where the module is imported.
@@ -37,8 +36,7 @@ diagnostics::Diagnostic* Checker::report_once(Code code, SourceRange range, std:
         const bool in_arguments = range.file == use.site.file && range.begin >= use.site.begin &&
                                   range.end <= use.site.end;
         if (!in_arguments) {
-            const std::uint64_t use_key = (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
-                                          (std::uint64_t{use.site.file} << 32) ^ use.site.begin;
+            const std::uint64_t use_key = place_key(code, use.site);
             last_suppressed_ = !reported_.insert(use_key).second;
             if (last_suppressed_) {
                 return nullptr;

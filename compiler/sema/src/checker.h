@@ -61,9 +61,10 @@ struct Env {
 // Where an expression is being checked: what it may read and how to describe it.
 struct ExprContext {
     bool allow_other = true;
-    Code other_code = Code::E032; // reported when `other` is read but not allowed
-    std::string what;             // "the hypothesis of `Older`"
-    SourceRange where;            // the verifier, for notes
+    Code other_code = Code::E032;          // reported when `other` is read but not allowed
+    std::optional<SourceRange> other_read; // the first `other.x` read (through helpers too)
+    std::string what;                      // "the hypothesis of `Older`"
+    SourceRange where;                     // the verifier, for notes
     bool height_reported = false;
     std::size_t nodes = 0; // IR nodes made for this verifier (helpers expanded)
     bool too_big = false;  // the node budget ran out: stop checking, already reported
@@ -181,6 +182,10 @@ class Checker {
   private:
     diagnostics::Diagnostic* report_once(Code code, SourceRange range, std::uint64_t key,
                                          std::string message);
+    static std::uint64_t place_key(Code code, SourceRange range) {
+        return (std::uint64_t{static_cast<std::uint16_t>(code)} << 48) ^
+               (std::uint64_t{range.file} << 32) ^ range.begin;
+    }
     diagnostics::SourceManager& sources_;
     diagnostics::Diagnostics& diags_;
     std::unordered_set<std::uint64_t> reported_;
@@ -189,7 +194,8 @@ class Checker {
     struct AloneDef {
         const DeclarationFile* file = nullptr;
         bool checking = false, done = false;
-        std::optional<Type> type; // done: the body's type; nullopt after an error
+        std::optional<Type> type;              // done: the body's type; nullopt after an error
+        std::optional<SourceRange> other_read; // done: its first read of `other`, if any
     };
     std::optional<Type> def_alone(const syntax::DefDecl& def);
     std::unordered_map<const syntax::DefDecl*, AloneDef> alone_defs_;

@@ -53,3 +53,31 @@ argument D "d" { fact: t(age) attacks Seat }
 )");
     CHECK(codes(out) == std::vector<std::string>{"E021", "E033", "E021", "E021"});
 }
+
+TEST_CASE("declarations are checked on their own once: a used one's error is not repeated") {
+    const std::string decls = R"(
+def reads(f: feature) = self.f >= other.f
+def twice(f: feature) = reads(f)
+template claims(f: feature) {
+    hypothesis: twice(f)
+    fact: reads(f)
+}
+def wrong(n: int) = n and true
+def calls_wrong(n: int) = wrong(n) or n > 1
+)";
+    // Unused: the hypothesis reading `other` through two helpers, and `wrong` (not again for
+    // `calls_wrong`, which only calls it).
+    const auto unused = test::compile(std::string(test::kPrelude) + decls);
+    INFO(unused.render());
+    CHECK(codes(unused) == std::vector<std::string>{"E032", "E030"});
+    // Used: each error once, at the use (with its note inside), none at the declarations.
+    const auto used = test::compile(std::string(test::kPrelude) + decls + R"(
+argument A "a" = claims(age) attacks Seat
+argument B "b" { fact: calls_wrong(3) attacks Seat }
+)");
+    INFO(used.render());
+    CHECK(codes(used) == std::vector<std::string>{"E032", "E030"});
+    for (const compiler::Diagnostic& d : used.diagnostics) {
+        CHECK(d.notes.size() >= 1);
+    }
+}
