@@ -3,6 +3,7 @@
 // become UTF-16 columns of each file's own text.
 #include "language_features.h"
 
+#include <algorithm>
 #include <map>
 
 namespace culture::lsp {
@@ -74,17 +75,27 @@ nlohmann::json diagnostics_of(const Analysis& analysis) {
         nlohmann::json related = nlohmann::json::array();
         std::string message = d.message;
         SourceRange range{0, 0, 0};
+        const diagnostics::Note* at_import = nullptr; // the compiler's note at the import
         if (d.has_range && d.range.file == 0) {
             range = d.range;
         } else if (d.has_range) {
-            // Inside a module: shown at the import that brought it in, pointing there.
+            // Inside a module: shown at the import that brought it in, pointing there. The
+            // compiler names that import in a note when it knows it (a declaration of the
+            // module checked on its own).
             const std::filesystem::path module =
                 normal_path(analysis.output.sources.file(d.range.file).name());
-            range = anchor_in_document(analysis, module);
+            auto in_document = std::find_if(d.notes.begin(), d.notes.end(), [](const auto& n) {
+                return n.has_range && n.range.file == 0;
+            });
+            at_import = in_document == d.notes.end() ? nullptr : &*in_document;
+            range = at_import ? at_import->range : anchor_in_document(analysis, module);
             related.push_back({{"location", files.location(d.range)},
                                {"message", "the error is here, in " + module.filename().string()}});
         }
         for (const diagnostics::Note& note : d.notes) {
+            if (&note == at_import) {
+                continue; // the diagnostic is shown there
+            }
             if (note.has_range) {
                 related.push_back(
                     {{"location", files.location(note.range)}, {"message", note.message}});
