@@ -71,14 +71,21 @@ void Checker::note(std::string message, SourceRange range) {
 
 ExprId Checker::add(ir::Expr e, ExprContext& ctx) {
     std::uint32_t tallest = 0;
+    std::uint64_t size = 1;
     for (int i = 0; i < ir::arity(e.op); ++i) {
         if (e.operands[static_cast<std::size_t>(i)] == ir::kNoExpr) {
             return ir::kNoExpr; // an operand failed (and was reported)
         }
-        tallest = std::max(tallest, out.exprs[e.operands[static_cast<std::size_t>(i)]].height);
+        const ir::Expr& operand = out.exprs[e.operands[static_cast<std::size_t>(i)]];
+        tallest = std::max(tallest, operand.height);
+        size += operand.size;
     }
     e.height = tallest + 1;
-    if (++ctx.nodes > kMaxVerifierNodes) {
+    // Both the nodes made (memory) and the tree they stand for (what codegen emits, and every
+    // pass that walks the verifier): `def h(v: int) = v + v` makes one node per call, but
+    // h(h(...h(self.x)...)) nested 40 deep is a tree of 2^40 operations.
+    e.size = static_cast<std::uint32_t>(std::min<std::uint64_t>(size, kMaxVerifierNodes + 1));
+    if (++ctx.nodes > kMaxVerifierNodes || e.size > kMaxVerifierNodes) {
         if (!ctx.too_big) {
             ctx.too_big = true;
             report(Code::E004, ctx.where,

@@ -69,7 +69,10 @@ struct Expr {
     FeatureId feature = 0;  // LoadSelf, LoadOther
     std::array<ExprId, 3> operands{kNoExpr, kNoExpr, kNoExpr};
     std::uint32_t height = 1; // 1 + the tallest operand
-    SourceRange range;        // the source expression (possibly inside a helper or template)
+    // Operations once shared operands are written out (1 + the operands' sizes): a helper's
+    // value parameter is one node however often the body reads it, but codegen emits the tree.
+    std::uint32_t size = 1;
+    SourceRange range; // the source expression (possibly inside a helper or template)
 };
 
 struct EnumType {
