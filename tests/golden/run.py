@@ -145,6 +145,26 @@ def gen_many_arguments_ok() -> bytes:
     return b"\n".join(lines) + b"\n"
 
 
+def gen_attacks_below(arguments: int) -> bytes:
+    # Every argument attacks all those before it: n(n-1)/2 attacks from a source linear in n.
+    lines = [b"culture dense", b"feature x: int 0..100", b"motion A0 \"m\""]
+    for i in range(1, arguments):
+        lines.append(b"argument A%d \"a\" { fact: self.x > other.x attacks below }" % i)
+    return b"\n".join(lines) + b"\n"
+
+
+def gen_attacks_at_limit() -> bytes:
+    # 1,414 arguments: 998,991 attacks, the largest `below` culture under the limit of
+    # 1,000,000 attacks (kMaxCultureAttacks): accepted.
+    return gen_attacks_below(1414)
+
+
+def gen_attacks_past_limit() -> bytes:
+    # One argument more: its `below` brings the attacks to 1,000,405, E059 at that clause. Before
+    # the limit, 10,000 such arguments (50 million attacks) took 67 s and 2.9 GB (issue #9).
+    return gen_attacks_below(1415)
+
+
 def gen_nul_in_comment() -> bytes:
     return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
 
@@ -185,12 +205,14 @@ GENERATED = {
     "garbage_after_header": gen_garbage_after_header,
     "too_many_errors": gen_too_many_errors,
     "many_arguments_ok": gen_many_arguments_ok,
+    "attacks_at_limit": gen_attacks_at_limit,
+    "attacks_past_limit": gen_attacks_past_limit,
     "nul_in_comment": gen_nul_in_comment,
     "invalid_utf8": gen_invalid_utf8,
     "control_in_strings": gen_control_in_strings,
 }
 # Generated inputs that are valid cultures (the others must be rejected).
-GENERATED_GOOD = {"many_arguments_ok", "nul_in_comment"}
+GENERATED_GOOD = {"many_arguments_ok", "nul_in_comment", "attacks_at_limit"}
 # Generated cases too big for a sanitizer build in reasonable time (CTest label `slow`).
 SLOW = {"long_line", "long_unterminated_string"}
 

@@ -1,6 +1,7 @@
 // Sample agents and the population random agents are drawn from.
 #include "checker.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace culture::sema {
@@ -238,6 +239,7 @@ void Checker::check_population(const syntax::Module& main) {
             break;
         }
     }
+    std::size_t operations = 0; // of the constraints so far (kMaxPopulationOperations)
     for (const syntax::ExprPtr& c : p.constraints) {
         ExprContext ctx;
         ctx.allow_other = false;
@@ -245,6 +247,16 @@ void Checker::check_population(const syntax::Module& main) {
         ctx.what = "a population constraint";
         ctx.where = c->range;
         const ExprId id = check_verifier(*c, Env{}, ctx);
+        operations += std::max<std::size_t>(id == ir::kNoExpr ? 0 : out.exprs[id].size, ctx.nodes);
+        if (operations > kMaxPopulationOperations) {
+            report(Code::E060, c->range,
+                   fmt::format("the population's `require` constraints add up to {} operations "
+                               "here (helpers expanded), past the limit of {}: they are "
+                               "evaluated for every candidate agent (up to 65,536 by `check`, up "
+                               "to 10,000 per drawn agent)",
+                               operations, kMaxPopulationOperations));
+            break;
+        }
         if (id != ir::kNoExpr) {
             pop.constraints.push_back(id);
             pop.constraint_ranges.push_back(c->range);

@@ -3,6 +3,7 @@
 #include "checker.h"
 #include "culture/model/culture.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace culture::sema {
@@ -15,6 +16,23 @@ std::int32_t checked_cost(Checker& c, std::int64_t value, SourceRange where) {
         return 0;
     }
     return static_cast<std::int32_t>(value);
+}
+
+// Charges a checked verifier to the culture's budget of operations (kMaxCultureOperations):
+// its tree as codegen writes it, or the nodes made when it failed. False, with E060 at the
+// verifier, when the budget runs out: the caller then checks no more verifiers.
+bool charge(Checker& c, const ExprContext& ctx, ExprId id, std::size_t& total) {
+    const std::size_t size = id == ir::kNoExpr ? 0 : c.out.exprs[id].size;
+    total += std::max(size, ctx.nodes);
+    if (total <= kMaxCultureOperations) {
+        return true;
+    }
+    c.report(Code::E060, ctx.where,
+             fmt::format("the verifiers add up to {} operations with {} (helpers and templates "
+                         "expanded), past the limit of {} operations for all the verifiers of a "
+                         "culture",
+                         total, ctx.what, kMaxCultureOperations));
+    return false;
 }
 
 } // namespace
@@ -42,6 +60,8 @@ void Checker::check_arguments(const syntax::Module& main) {
         argument_names.push_back(a.name.range);
     }
     bool any_motion = false;
+    std::size_t operations = 0; // of every verifier so far (kMaxCultureOperations)
+    bool exhausted = false;
     for (std::size_t i = 0; i < main.arguments.size(); ++i) {
         const syntax::ArgumentDecl& a = main.arguments[i];
         ir::Argument& arg = out.arguments[i];
@@ -52,6 +72,9 @@ void Checker::check_arguments(const syntax::Module& main) {
                        "a motion has no verified fact; give it one `cost N`");
             }
             continue;
+        }
+        if (exhausted) {
+            continue; // reported at the verifier that crossed the budget
         }
         ExprContext hypothesis_ctx;
         hypothesis_ctx.allow_other = false;
@@ -90,14 +113,22 @@ void Checker::check_arguments(const syntax::Module& main) {
             expansions.push_back({a.template_range, fmt::format("template `{}`", tmpl.name.text)});
             if (tmpl.hypothesis) {
                 arg.hypothesis = check_verifier(*tmpl.hypothesis, bound, hypothesis_ctx);
+                exhausted = !charge(*this, hypothesis_ctx, arg.hypothesis, operations);
             }
-            arg.fact = check_verifier(*tmpl.fact, bound, fact_ctx);
+            if (!exhausted) {
+                arg.fact = check_verifier(*tmpl.fact, bound, fact_ctx);
+                exhausted = !charge(*this, fact_ctx, arg.fact, operations);
+            }
             expansions.pop_back();
             continue;
         }
         if (a.hypothesis) {
             hypothesis_ctx.where = arg.hypothesis_range = a.hypothesis->range;
             arg.hypothesis = check_verifier(*a.hypothesis, Env{}, hypothesis_ctx);
+            exhausted = !charge(*this, hypothesis_ctx, arg.hypothesis, operations);
+            if (exhausted) {
+                continue;
+            }
         }
         if (!a.fact) {
             report(Code::E039, a.name.range,
@@ -107,6 +138,7 @@ void Checker::check_arguments(const syntax::Module& main) {
         } else {
             fact_ctx.where = arg.fact_range = a.fact->range;
             arg.fact = check_verifier(*a.fact, Env{}, fact_ctx);
+            exhausted = !charge(*this, fact_ctx, arg.fact, operations);
         }
     }
     if (!any_motion && main.kind == syntax::Module::Kind::Culture) {

@@ -1,7 +1,8 @@
 // Attack clauses -> the attack relation R. `attacks below` on n arguments states n(n-1)/2
 // attacks, so everything here is linear in the attacks produced: targets are deduplicated with
 // epoch stamps (no sets), and since attackers are visited in order only each attacker's own
-// targets need sorting.
+// targets need sorting. The culture's attacks are capped (kMaxCultureAttacks, E059 at the clause
+// that crosses it): n(n-1)/2 is 50 million for 10,000 arguments.
 #include "checker.h"
 
 #include <algorithm>
@@ -145,6 +146,16 @@ void Checker::check_attacks(const syntax::Module& main) {
                     in_attacker[t] = a + 1;
                     targets.push_back(t);
                 }
+            }
+            const std::size_t total = out.attacks.size() + targets.size();
+            if (total > kMaxCultureAttacks) {
+                // Stop here: expanding the remaining `below`s would cost n^2 even unstored.
+                report(Code::E059, clause.range,
+                       fmt::format("the culture's attacks add up to {} with this clause "
+                                   "(`below` and ranges expanded), past the limit of {} "
+                                   "attacks a culture may state",
+                                   total, kMaxCultureAttacks));
+                return;
             }
         }
         std::sort(targets.begin(), targets.end());

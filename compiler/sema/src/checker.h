@@ -210,5 +210,17 @@ inline constexpr std::size_t kMaxHelperDepth = 64;
 // Helpers are expanded in place, so `def h(v: int) = g(v) + g(v)` doubles per level; a verifier
 // that grows beyond this many IR nodes is rejected instead of exhausting memory.
 inline constexpr std::size_t kMaxVerifierNodes = std::size_t{1} << 18;
+// The whole culture's work is bounded too, not only each verifier's (issue #9): every verifier
+// is written out as bytecode (about 11 bytes per operation with its line table in a .cbin) and
+// evaluated per agent, or per pair of agents in a study; `attacks below` on n arguments states
+// n(n-1)/2 attacks, and each costs 40 bytes in a .cbin (itself and its 4 expanded attacks). The
+// limits keep the worst accepted culture's .cbin under the 64 MiB a .cbin may be
+// (io::kMaxInputBytes) and its check, build and play under about a second and 200 MB; a
+// population's constraints are evaluated for up to 65,536 candidates by check and up to 10,000
+// times per drawn agent, so they get a budget of their own. E060 / E059 at the verifier or the
+// clause that crosses the limit (README "Limits").
+inline constexpr std::size_t kMaxCultureOperations = std::size_t{1} << 21;
+inline constexpr std::size_t kMaxPopulationOperations = std::size_t{1} << 10;
+inline constexpr std::size_t kMaxCultureAttacks = 1'000'000;
 
 } // namespace culture::sema
