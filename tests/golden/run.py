@@ -165,6 +165,18 @@ def gen_attacks_past_limit() -> bytes:
     return gen_attacks_below(1415)
 
 
+def gen_agent_values_past_limit() -> bytes:
+    # Every agent holds a value for every feature, defaults included: 2,000 features and 2,001
+    # empty agents (a 94 KB source) would hold 4,002,000 values, past the limit of 4,000,000
+    # (kMaxAgentValues): E061 at the last agent. 4,000 x 10,000 (284 KB) took 327 MB to check
+    # and built a 161 MB .cbin before the limit (issue #9).
+    lines = [b"culture wide"]
+    lines += [b"feature f%d: bool default false" % i for i in range(2000)]
+    lines += [b"motion M \"m\"", b"argument X \"x\" { fact: self.f0 attacks M }"]
+    lines += [b"agent a%d {}" % i for i in range(2001)]
+    return b"\n".join(lines) + b"\n"
+
+
 def gen_nul_in_comment() -> bytes:
     return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
 
@@ -207,6 +219,7 @@ GENERATED = {
     "many_arguments_ok": gen_many_arguments_ok,
     "attacks_at_limit": gen_attacks_at_limit,
     "attacks_past_limit": gen_attacks_past_limit,
+    "agent_values_past_limit": gen_agent_values_past_limit,
     "nul_in_comment": gen_nul_in_comment,
     "invalid_utf8": gen_invalid_utf8,
     "control_in_strings": gen_control_in_strings,

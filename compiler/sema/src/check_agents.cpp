@@ -10,6 +10,14 @@ void Checker::check_agents(const syntax::Module& main) {
     std::unordered_map<std::string, SourceRange> names;
     const std::size_t nf = out.features.size();
     for (const syntax::AgentDecl& a : main.agents) {
+        const std::size_t values = (out.agents.size() + 1) * nf;
+        if (values > kMaxAgentValues) {
+            report(Code::E061, a.name.range,
+                   fmt::format("agent `{}` brings the sample agents' feature values to {} ({} "
+                               "agents x {} features, defaults included), past the limit of {}",
+                               a.name.text, values, out.agents.size() + 1, nf, kMaxAgentValues));
+            return;
+        }
         auto [it, inserted] = names.try_emplace(a.name.text, a.name.range);
         if (!inserted) {
             report(Code::E020, a.name.range, fmt::format("agent `{}` declared twice", a.name.text));

@@ -222,5 +222,10 @@ inline constexpr std::size_t kMaxVerifierNodes = std::size_t{1} << 18;
 inline constexpr std::size_t kMaxCultureOperations = std::size_t{1} << 21;
 inline constexpr std::size_t kMaxPopulationOperations = std::size_t{1} << 10;
 inline constexpr std::size_t kMaxCultureAttacks = 1'000'000;
+// Each sample agent holds a value for every feature (defaults filled in), so a source of N
+// features with defaults and M empty agents `agent a {}` holds N x M values: 4,000 features and
+// 10,000 agents (a 284 KB source) made 40 million, 327 MB to check and a 161 MB .cbin. E061 at
+// the agent that crosses the limit (16 MB of values in a .cbin).
+inline constexpr std::size_t kMaxAgentValues = 4'000'000;
 
 } // namespace culture::sema
