@@ -37,8 +37,25 @@ void register_build(CLI::App& app, Context& ctx) {
             ctx.exit_code = 2;
             return;
         }
-        if (auto error = model::save(*out.culture, target)) {
-            fmt::print(stderr, "culture build: error: {}\n", *error);
+        // The language's limits (attacks, verifier operations, agents' values) each keep a .cbin
+        // under what a .cbin may be when read back (io::kMaxInputBytes); a culture near several
+        // of them at once, or with very long names and sentences, could still pass it. Refused
+        // here rather than written for `play` to refuse.
+        const std::vector<std::uint8_t> bytes = model::serialize(*out.culture);
+        if (bytes.size() > io::kMaxInputBytes) {
+            fmt::print(stderr,
+                       "culture build: error: {}: the compiled culture would be {} bytes, more "
+                       "than the {} MiB a .cbin may be (the input limit), with {} attacks, {} "
+                       "bytes of verifier code and {} agents; nothing written\n",
+                       *file, bytes.size(), io::kMaxInputBytes >> 20, out.culture->attacks.size(),
+                       out.culture->code.size(), out.culture->agents.size());
+            ctx.exit_code = 1;
+            return;
+        }
+        if (auto error =
+                io::write_file(target, std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                                        bytes.size()))) {
+            fmt::print(stderr, "culture build: error: {}\n", error->message);
             ctx.exit_code = 2;
             return;
         }

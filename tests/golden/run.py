@@ -177,6 +177,24 @@ def gen_agent_values_past_limit() -> bytes:
     return b"\n".join(lines) + b"\n"
 
 
+def gen_cbin_too_large() -> bytes:
+    # Near two limits at once (998,991 attacks: 40 MB of a .cbin; 1.97 million verifier
+    # operations: 22 MB), with sentences of 6,000 characters (8.5 MB): each limit alone keeps a
+    # .cbin under the 64 MiB input limit, together they make 71 MB. `check` accepts the culture;
+    # `build` refuses to write what `play` could not read.
+    lines = [b"// run: build {file} -o cbin_too_large.cbin", b"culture big",
+             b"feature x: int 0..100", b"def g0(v: int) = v + v"]
+    lines += [b"def g%d(v: int) = g%d(v) + g%d(v)" % (k, k - 1, k - 1) for k in range(1, 16)]
+    lines.append(b"motion A0 \"m\"")
+    sentence = b"s" * 6000
+    for i in range(1, 1414):
+        fact = b"self.x > other.x"
+        if i <= 5:
+            fact = b"g15(other.x) + g14(self.x) > 0 hypothesis: g15(self.x) + g14(self.x) > 0"
+        lines.append(b"argument A%d \"%s\" { fact: %s attacks below }" % (i, sentence, fact))
+    return b"\n".join(lines) + b"\n"
+
+
 def gen_nul_in_comment() -> bytes:
     return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
 
@@ -220,6 +238,7 @@ GENERATED = {
     "attacks_at_limit": gen_attacks_at_limit,
     "attacks_past_limit": gen_attacks_past_limit,
     "agent_values_past_limit": gen_agent_values_past_limit,
+    "cbin_too_large": gen_cbin_too_large,
     "nul_in_comment": gen_nul_in_comment,
     "invalid_utf8": gen_invalid_utf8,
     "control_in_strings": gen_control_in_strings,
