@@ -3,6 +3,36 @@
 // them with explicit accessors: one rule per construct, alternatives labelled where they differ.
 grammar Culture;
 
+@parser::members {
+// Whether the name at LA(1) may be an expression's operand: an identifier always; a contextual
+// keyword unless the token after it could never follow an operand (an identifier other than a
+// population item's `age ~`, a literal, `self`, `other`, `not`, `if`, a type word, `below`, `{`,
+// `:`, `=`, `~`, `.`). Then the keyword begins the next declaration or item
+// (`def lower(`, `attacks Seat`, `fact:`), so an unfinished expression ends before it, as it did
+// when every keyword was reserved. No complete expression is read differently.
+bool keywordIsOperand() {
+    if (_input->LA(1) == IDENT) {
+        return true;
+    }
+    const size_t next = _input->LA(2);
+    switch (next) {
+    case antlr4::Token::EOF:
+        return true;
+    case IDENT:
+        // `require x == type` followed by the population item `age ~ ...`
+        return getVocabulary().getLiteralName(_input->LA(3)) == "'~'";
+    case STRING: case INT: case FLOAT: case SELF: case OTHER: case NOT: case IF: case TRUE:
+    case FALSE: case INT_KW: case BOOL: case ENUM: case BELOW:
+        return false;
+    default:
+        break;
+    }
+    const std::string literal = getVocabulary().getLiteralName(next);
+    return literal != "'{'" && literal != "':'" && literal != "'='" && literal != "'~'" &&
+           literal != "'.'";
+}
+}
+
 file_ : declaration* EOF ;
 
 declaration
@@ -21,22 +51,22 @@ declaration
     | populationDecl
     ;
 
-cultureDecl    : CULTURE IDENT STRING? ;
+cultureDecl    : CULTURE name STRING? ;
 moduleDecl     : MODULE dottedName ;
 importDecl     : IMPORT dottedName ;
-dottedName     : IDENT ('.' IDENT)* ;
-accountingDecl : ACCOUNTING IDENT ;
+dottedName     : name ('.' name)* ;
+accountingDecl : ACCOUNTING name ;
 budgetDecl     : BUDGET signedInt ;
 
-typeDecl : TYPE IDENT '=' typeExpr ;
+typeDecl : TYPE typeName '=' typeExpr ;
 typeExpr
     : INT_KW signedInt '..' signedInt                 # intType
     | BOOL                                            # boolType
-    | ENUM '{' IDENT (',' IDENT)* ','? '}'            # enumType
-    | IDENT                                           # namedType
+    | ENUM '{' name (',' name)* ','? '}'              # enumType
+    | typeName                                        # namedType
     ;
 
-featureDecl   : FEATURE IDENT ':' typeExpr featureOption* ;
+featureDecl   : FEATURE name ':' typeExpr featureOption* ;
 // `label "..."` and `unit "..." [, "..."]` are contextual words (checked by the AST builder),
 // so that `label` and `unit` stay free as feature and argument names.
 featureOption
@@ -45,8 +75,8 @@ featureOption
     | IDENT STRING (',' STRING)?                      # textOption
     ;
 
-motionDecl   : MOTION IDENT STRING costSpec? attacksClause* ;
-argumentDecl : ARGUMENT IDENT STRING hypothesisSentence? costSpec? (argumentBody | templateUse) ;
+motionDecl   : MOTION name STRING costSpec? attacksClause* ;
+argumentDecl : ARGUMENT name STRING hypothesisSentence? costSpec? (argumentBody | templateUse) ;
 // What the speaker says when raising the hypothesis ("I may be older than you."): optional, the
 // explanation derives it from the sentence otherwise.
 hypothesisSentence : HYPOTHESIS STRING ;
@@ -60,32 +90,32 @@ bodyItem
     | FACT ':' expr                                   # factItem
     | attacksClause                                   # attacksItem
     ;
-templateUse   : '=' IDENT '(' callArgs? ')' attacksClause* ;
-attacksClause : ATTACKS attackTarget (',' attackTarget)* (EXCEPT IDENT (',' IDENT)*)? ;
+templateUse   : '=' name '(' callArgs? ')' attacksClause* ;
+attacksClause : ATTACKS attackTarget (',' attackTarget)* (EXCEPT name (',' name)*)? ;
 attackTarget
-    : IDENT '..' IDENT                                # rangeTarget
+    : name '..' name                                  # rangeTarget
     | BELOW                                           # belowTarget
-    | IDENT                                           # nameTarget
+    | name                                            # nameTarget
     ;
 
-templateDecl : TEMPLATE IDENT '(' params? ')' '{' templateItem* '}' ;
+templateDecl : TEMPLATE name '(' params? ')' '{' templateItem* '}' ;
 templateItem
     : HYPOTHESIS ':' expr                             # templateHypothesis
     | FACT ':' expr                                   # templateFact
     ;
-defDecl   : DEF IDENT '(' params? ')' '=' expr ;
+defDecl   : DEF name '(' params? ')' '=' expr ;
 params    : param (',' param)* ;
-param     : IDENT ':' paramType ;
-paramType : FEATURE | INT_KW | BOOL | IDENT ;
+param     : name ':' paramType ;
+paramType : FEATURE | INT_KW | BOOL | typeName ;
 
 // `agent city_bus "City bus" budget 10 { ... }`: an optional display name and privacy budget.
-agentDecl  : AGENT IDENT STRING? agentBudget? '{' (assignment (',' assignment)* ','?)? '}' ;
+agentDecl  : AGENT name STRING? agentBudget? '{' (assignment (',' assignment)* ','?)? '}' ;
 agentBudget : BUDGET signedInt ;
-assignment : IDENT '=' literal ;
+assignment : name '=' literal ;
 
 populationDecl : POPULATION '{' populationItem* '}' ;
 populationItem
-    : IDENT '~' distribution                          # distributionItem
+    : name '~' distribution                           # distributionItem
     | REQUIRE expr                                    # requireItem
     ;
 distribution
@@ -96,8 +126,27 @@ distribution
 weight : literal ':' number ;
 number : INT | FLOAT ;
 
-literal   : signedInt | TRUE | FALSE | IDENT ;
+literal   : signedInt | TRUE | FALSE | name ;
 signedInt : '-'? INT ;
+
+// Names. A word that is a keyword only in one position (a declaration's first word, a feature
+// option, `uniform`, `require`, ...) is also a name everywhere a name is accepted: `feature cost:
+// int 0..9 cost 2` declares a feature `cost`. `name` lists these contextual keywords (one token
+// set, so that a missing name is recovered from as a missing token); every other keyword is reserved: the type words (`int`, `bool`, `enum`), `below` (an attack target,
+// where a name also goes) and the words of expressions (`if then else`, `not and or implies in`,
+// `true false`, `self other`). `feature` is a name everywhere but where a type is named (`p:
+// feature` is a parameter kind), so type names are `typeName`. Keep tests/lsp/tmgrammar.py and
+// grammar/README.md in step with these lists.
+name
+    : IDENT | FEATURE | CULTURE | MODULE | IMPORT | ACCOUNTING | BUDGET | TYPE | COST | DEFAULT
+    | MOTION | ARGUMENT | HYPOTHESIS | FACT | ATTACKS | EXCEPT | TEMPLATE | DEF | AGENT
+    | POPULATION | UNIFORM | REQUIRE
+    ;
+typeName
+    : IDENT | CULTURE | MODULE | IMPORT | ACCOUNTING | BUDGET | TYPE | COST | DEFAULT
+    | MOTION | ARGUMENT | HYPOTHESIS | FACT | ATTACKS | EXCEPT | TEMPLATE | DEF | AGENT
+    | POPULATION | UNIFORM | REQUIRE
+    ;
 
 // Expressions: one left-recursive rule, alternatives from the tightest binding to the loosest
 // (ANTLR turns it into precedence climbing). One rule instead of one per level keeps the parse
@@ -117,10 +166,10 @@ expr
     | INT                                             # intLiteral
     | TRUE                                            # trueLiteral
     | FALSE                                           # falseLiteral
-    | SELF '.' IDENT                                  # selfFeature
-    | OTHER '.' IDENT                                 # otherFeature
-    | IDENT '(' callArgs? ')'                         # call
-    | IDENT                                           # name
+    | SELF '.' {keywordIsOperand()}? name             # selfFeature
+    | OTHER '.' {keywordIsOperand()}? name            # otherFeature
+    | name '(' callArgs? ')'                          # call
+    | {keywordIsOperand()}? name                      # nameExpr
     | '(' expr ')'                                    # parens
     ;
 compareOp : '==' | '!=' | '<' | '<=' | '>' | '>=' ;
@@ -128,7 +177,7 @@ addOp     : '+' | '-' ;
 mulOp     : '*' | '/' | '%' ;
 callArgs : expr (',' expr)* ;
 
-// Keywords (reserved).
+// Keywords: reserved, except those `keywordName` accepts as names (contextual).
 CULTURE    : 'culture' ;
 MODULE     : 'module' ;
 IMPORT     : 'import' ;

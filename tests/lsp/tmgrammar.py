@@ -8,6 +8,11 @@ grammar/Culture.g4: comments, strings, names, numbers) and requires:
   - every character of a comment to be scoped comment.*, of a string string.*;
   - every reserved word of Culture.g4 (read from the .g4 file, so a new keyword fails here
     until the grammar has it) to be scoped as a keyword, storage type or language constant;
+  - every contextual keyword (the words Culture.g4's `name` rule accepts as names) to be scoped
+    as a keyword exactly where it acts as one, as `role()` reads the token stream by the
+    grammar's name slots (`feature cost: int 0..9 cost 2`: a name, then a keyword), and each
+    one to be seen as a keyword somewhere in the files (so a new contextual keyword fails until
+    the TextMate grammar has it and a file uses it);
   - no other name to be scoped as a keyword; every number to be constant.numeric.
 It also checks the package.json contributions point at files that exist.
 
@@ -129,11 +134,72 @@ class Grammar:
 
 
 def culture_keywords():
+    """(reserved, contextual): the keywords of Culture.g4, split by its `name` rule."""
     g4 = (REPO / "grammar" / "Culture.g4").read_text()
-    words = set(re.findall(r"^[A-Z_]+\s*:\s*'([a-z_]+)'\s*;", g4, re.M))
-    if len(words) < 30:
-        raise SystemExit(f"found only {len(words)} keywords in Culture.g4: has its layout changed?")
-    return words
+    tokens = dict(re.findall(r"^([A-Z_]+)\s*:\s*'([a-z_]+)'\s*;", g4, re.M))
+    if len(tokens) < 30:
+        raise SystemExit(f"found only {len(tokens)} keywords in Culture.g4: has its layout changed?")
+    rule = re.search(r"^name\s*:(.*?);", g4, re.M | re.S)
+    if rule is None or "IDENT" not in rule.group(1):
+        raise SystemExit("no `name : IDENT | ...` rule in Culture.g4: has its layout changed?")
+    contextual = {tokens[t] for t in re.findall(r"[A-Z_]+", rule.group(1)) if t in tokens}
+    return set(tokens.values()) - contextual, contextual
+
+
+OPERATOR_WORDS = {"and", "or", "not", "implies", "in", "if", "then", "else"}
+DECLARATIONS = {"culture", "module", "import", "accounting", "type", "feature", "motion",
+                "argument", "template", "def", "agent"}
+# What may come after these, when they act as keywords, is a name (or an expression).
+NAME_AFTER_KEYWORD = DECLARATIONS | {"default", "attacks", "except", "require", "uniform"}
+NAME_AFTER_PUNCTUATION = {".", ",", "(", "=", ":", "~", "..", "==", "!=", "<", "<=", ">", ">=",
+                          "+", "-", "*", "/", "%"}
+
+
+def role(tokens, i, reserved, contextual, memo):
+    """Whether tokens[i] (a word) acts as a keyword: the grammar's name slots, read off the
+    neighbouring tokens. tokens are (kind, text, first_on_line)."""
+    if i in memo:
+        return memo[i]
+    kind, w, first = tokens[i]
+    get = lambda j: tokens[j][1] if 0 <= j < len(tokens) else ""
+    is_num = lambda t: t[:1].isdigit()
+    is_word = lambda t: (t[:1].isalpha() or t[:1] == "_") and t not in OPERATOR_WORDS
+    p, n, n2 = get(i - 1), get(i + 1), get(i + 2)
+    if w in reserved:
+        out = True
+    elif w not in contextual:
+        out = False
+    elif p == ".":
+        out = False
+    elif w in ("hypothesis", "fact") and n == ":":
+        out = not (is_num(n2) and p in ("{", ","))  # else a weight `{ fact: 3 }`
+    elif w == "feature" and p == ":" and n in (",", ")"):
+        out = True  # the parameter kind
+    elif w in ("hypothesis", "fact") and (is_num(n) or n == "-") and p in ("cost", ","):
+        out = True  # `cost hypothesis 1, fact 2`
+    elif w == "uniform" and p == "~" and (is_num(n) or n == "-" or is_word(n)) and get(i + 2) != "~":
+        out = True
+    elif p in NAME_AFTER_PUNCTUATION or p in OPERATOR_WORDS or \
+            (p in NAME_AFTER_KEYWORD and role(tokens, i - 1, reserved, contextual, memo)):
+        out = False
+    elif w in DECLARATIONS:
+        out = first and is_word(n)
+    elif w == "population":
+        out = n == "{"
+    elif w == "budget":
+        out = is_num(n) or (n == "-" and is_num(n2))
+    elif w == "cost":
+        out = is_num(n) or n in ("-", "hypothesis")
+    elif w == "hypothesis":
+        out = n.startswith('"')
+    elif w in ("default", "uniform"):
+        out = is_num(n) or n == "-" or is_word(n)
+    elif w in ("attacks", "except", "require"):
+        out = is_word(n) or (w == "require" and (is_num(n) or n in ("-", "(", "not", "if")))
+    else:
+        out = False
+    memo[i] = out
+    return out
 
 
 TOKEN = re.compile(r'(?P<line_comment>//[^\n]*)|(?P<block_comment>/\*.*?(\*/|\Z))|'
@@ -141,11 +207,24 @@ TOKEN = re.compile(r'(?P<line_comment>//[^\n]*)|(?P<block_comment>/\*.*?(\*/|\Z)
                    r'(?P<number>[0-9]+(\.[0-9]+)?)|(?P<other>.)', re.S)
 
 
-def check_file(grammar, path, keywords, failures):
+def check_file(grammar, path, keywords, failures, seen):
+    reserved, contextual = keywords
     text = path.read_text(encoding="utf-8")
     scopes = grammar.tokenize(text)
     where = lambda i: f"{path.relative_to(REPO)}:{text.count(chr(10), 0, i) + 1}"
-    for m in TOKEN.finditer(text):
+    matches = list(TOKEN.finditer(text))
+    tokens, index = [], {}  # the significant tokens, for role()
+    for m in matches:
+        if m.lastgroup in ("name", "number", "string") or (m.lastgroup == "other" and not m.group().isspace()):
+            line_start = text.rfind("\n", 0, m.start()) + 1
+            word = m.group()
+            if m.lastgroup == "other" and tokens and tokens[-1][1] + word in ("==", "!=", "<=", ">=", ".."):
+                tokens[-1] = ("other", tokens[-1][1] + word, tokens[-1][2])
+                continue
+            index[m.start()] = len(tokens)
+            tokens.append((m.lastgroup, word, text[line_start:m.start()].strip() == ""))
+    memo = {}
+    for m in matches:
         kind, start, end = m.lastgroup, m.start(), m.end()
         word = m.group()
         span = [s or [] for s in scopes[start:end]]
@@ -158,9 +237,17 @@ def check_file(grammar, path, keywords, failures):
                 failures.append(f"{where(start)}: string {word[:30]} not scoped string")
         elif kind == "name":
             is_keyword = innermost[0].startswith(KEYWORD_SCOPES)
-            if word in keywords and not is_keyword:
+            if word in reserved and not is_keyword:
                 failures.append(f"{where(start)}: keyword `{word}` scoped {innermost[0] or 'nothing'}")
-            elif word not in keywords and innermost[0].startswith("keyword.") and word not in ("label", "unit"):
+            elif word in contextual:
+                acts = role(tokens, index[start], reserved, contextual, memo)
+                if acts:
+                    seen.add(word)
+                if acts != is_keyword:
+                    failures.append(f"{where(start)}: contextual keyword `{word}` acts as a "
+                                    f"{'keyword' if acts else 'name'} but is scoped "
+                                    f"{innermost[0] or 'nothing'}")
+            elif word not in reserved and innermost[0].startswith("keyword.") and word not in ("label", "unit"):
                 failures.append(f"{where(start)}: name `{word}` scoped as keyword {innermost[0]}")
         elif kind == "number":
             if not innermost[0].startswith("constant.numeric"):
@@ -177,18 +264,27 @@ def main():
     json.loads((EXT / "language-configuration.json").read_text())
     grammar = Grammar(json.loads((EXT / "syntaxes" / "culture.tmLanguage.json").read_text()))
     keywords = culture_keywords()
-    # Each keyword alone, then in every example and module.
-    for word in sorted(keywords):
+    reserved, contextual = keywords
+    # Each reserved word alone, then every example and module, and the golden case of the
+    # contextual keywords used as names.
+    for word in sorted(reserved):
         scope = (grammar.tokenize(word)[0] or [""])[-1]
         if not scope.startswith(KEYWORD_SCOPES):
             failures.append(f"keyword `{word}` of Culture.g4 alone is scoped {scope or 'nothing'}")
     files = sorted((REPO / "examples").glob("*.culture")) + sorted((REPO / "stdlib").glob("**/*.culture"))
     files += sorted((REPO / "tests" / "lsp" / "data").glob("*.culture"))
+    files += [REPO / "tests" / "golden" / "good" / "contextual_keywords.culture",
+              REPO / "tests" / "golden" / "good" / "lib" / "module" / "type.culture"]
+    seen = set()
     for path in files:
-        check_file(grammar, path, keywords, failures)
+        check_file(grammar, path, keywords, failures, seen)
+    for word in sorted(contextual - seen):
+        failures.append(f"contextual keyword `{word}` of Culture.g4 is never used as a keyword in "
+                        f"the files checked: use it in tests/golden/good/contextual_keywords.culture")
     for f in failures[:50]:
         print("FAIL", f)
-    print(f"{grammar.count} regexes, {len(keywords)} keywords, {len(files)} files: "
+    print(f"{grammar.count} regexes, {len(reserved)} reserved and {len(contextual)} contextual "
+          f"keywords, {len(files)} files: "
           f"{len(failures)} failure(s)")
     return 1 if failures else 0
 

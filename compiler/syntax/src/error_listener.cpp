@@ -1,6 +1,7 @@
 #include "error_listener.h"
 
 #include "CultureParser.h"
+#include "token_checks.h"
 
 #include <algorithm>
 #include <cctype>
@@ -60,6 +61,18 @@ std::string expected_list(antlr4::Parser& parser) {
         return {};
     }
     const std::vector<ssize_t> types = expected.toList();
+    // Where a name goes, the contextual keywords (Culture.g4's `name` rule) are names too: one
+    // item, "a name". `feature` is one of them except where a type is named (`p: feature`).
+    const antlr4::misc::IntervalSet names = name_tokens(parser);
+    const auto feature = static_cast<size_t>(CultureParser::FEATURE);
+    bool name_expected = true;
+    for (ssize_t t : names.toList()) {
+        if (static_cast<size_t>(t) != feature && !expected.contains(static_cast<size_t>(t))) {
+            name_expected = false;
+        }
+    }
+    const bool feature_is_name =
+        name_expected && !expected.contains(static_cast<size_t>(CultureParser::INT_KW));
     const bool expression = expected.contains(static_cast<size_t>(CultureParser::INT)) &&
                             expected.contains(static_cast<size_t>(CultureParser::SELF)) &&
                             expected.contains(static_cast<size_t>(CultureParser::IDENT));
@@ -79,6 +92,10 @@ std::string expected_list(antlr4::Parser& parser) {
         if (expression && starts_expression) {
             continue;
         }
+        if (name_expected && type != CultureParser::IDENT && names.contains(type) &&
+            (type != feature || feature_is_name)) {
+            continue;
+        }
         items.push_back(describe_expected(type, parser.getVocabulary()));
     }
     if (items.empty()) {
@@ -96,7 +113,7 @@ std::string expected_list(antlr4::Parser& parser) {
 }
 
 // A hint for the mistakes authors make most: a keyword where a name goes, `=` for `==`.
-std::string hint(antlr4::Parser& parser, antlr4::Token* offending) {
+std::string hint(antlr4::Parser& parser, antlr4::Token* offending, bool failed_predicate) {
     if (offending == nullptr || offending->getType() == antlr4::Token::EOF) {
         return {};
     }
@@ -111,11 +128,25 @@ std::string hint(antlr4::Parser& parser, antlr4::Token* offending) {
     const bool word = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
         return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_';
     });
-    if (word && type != CultureParser::IDENT &&
-        expected.contains(static_cast<size_t>(CultureParser::IDENT))) {
+    const bool name_expected = expected.contains(static_cast<size_t>(CultureParser::IDENT));
+    if (word && name_expected && !name_tokens(parser).contains(type)) {
         return fmt::format(" (`{}` is a reserved word of the language and cannot be a name; "
                            "rename it, for example `{}_`)",
                            text, text);
+    }
+    if (word && type != CultureParser::IDENT && name_tokens(parser).contains(type) &&
+        (failed_predicate || (name_expected && expected.contains(static_cast<size_t>(type))))) {
+        // A contextual keyword where an operand goes, followed by what no operand is: the
+        // grammar's keywordIsOperand() took it for the start of the next declaration or item.
+        return fmt::format(" (`{}` begins the next declaration or item here, so what is "
+                           "before it is unfinished)",
+                           text);
+    }
+    if (type == CultureParser::FEATURE && name_expected &&
+        !expected.contains(static_cast<size_t>(CultureParser::FEATURE))) {
+        // The one contextual keyword that is not a type name: `p: feature` is a parameter kind.
+        return " (`feature` cannot name a type: a parameter `p: feature` takes a feature; rename "
+               "it, for example `feature_`)";
     }
     if (text == "=") {
         // Where `=` itself is not expected, it is a comparison written as in mathematics.
@@ -133,7 +164,16 @@ std::string hint(antlr4::Parser& parser, antlr4::Token* offending) {
 
 void ErrorListener::syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* offending,
                                 size_t /*line*/, size_t /*column*/, const std::string& message,
-                                std::exception_ptr /*error*/) {
+                                std::exception_ptr error) {
+    bool failed_predicate = false;
+    if (error) {
+        try {
+            std::rethrow_exception(error);
+        } catch (const antlr4::FailedPredicateException&) {
+            failed_predicate = true;
+        } catch (...) {
+        }
+    }
     diagnostics::SourceRange range{file_, 0, 0};
     if (offending != nullptr && offending->getType() != antlr4::Token::EOF) {
         range.begin = static_cast<std::uint32_t>(offending->getStartIndex());
@@ -152,7 +192,7 @@ void ErrorListener::syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* o
         if (!missing && !expected.empty()) {
             text += fmt::format("; expected {}", expected);
         }
-        text += hint(*parser, offending);
+        text += hint(*parser, offending, failed_predicate);
     } else {
         text = message; // lexer: cannot happen (BAD_CHAR catches everything), kept for safety
     }

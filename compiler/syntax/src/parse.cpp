@@ -35,13 +35,13 @@ Module parse(const diagnostics::SourceFile& file, FileId id, diagnostics::Diagno
     };
     tokens.fill();
     lap("lex");
-    if (!check_tokens(tokens, lexer.getVocabulary(), file, id, diags)) {
+    GuardedParser parser(&tokens);
+    if (!check_tokens(tokens, lexer.getVocabulary(), name_tokens(parser), file, id, diags)) {
         return empty;
     }
     if (diags.saturated()) {
         return empty;
     }
-    GuardedParser parser(&tokens);
     parser.removeErrorListeners();
     DepthGuardListener depth_guard(parser);
     parser.addParseListener(&depth_guard);

@@ -1,6 +1,7 @@
 #include "token_checks.h"
 
 #include "CultureLexer.h"
+#include "CultureParser.h"
 #include "culture/base/text.h"
 #include "culture/syntax/parse.h"
 
@@ -20,7 +21,8 @@ struct TokenShapes {
     std::vector<bool> minus;
 };
 
-TokenShapes classify(const antlr4::dfa::Vocabulary& vocabulary) {
+TokenShapes classify(const antlr4::dfa::Vocabulary& vocabulary,
+                     const antlr4::misc::IntervalSet& names) {
     TokenShapes t;
     const std::size_t n = vocabulary.getMaxTokenType() + 1;
     t.shape.assign(n, Shape::Other);
@@ -39,10 +41,17 @@ TokenShapes classify(const antlr4::dfa::Vocabulary& vocabulary) {
          {L::INT, L::IDENT, L::TRUE, L::FALSE, L::FLOAT, L::STRING, L::SELF, L::OTHER}) {
         t.shape[type] = Shape::Operand;
     }
+    for (const ssize_t type : names.toList()) {
+        if (type >= 0 && static_cast<std::size_t>(type) < n) {
+            t.shape[static_cast<std::size_t>(type)] = Shape::Operand;
+        }
+    }
     return t;
 }
 
-// Declarations and verifier items start fresh expressions.
+// Declarations and verifier items start fresh expressions. These words are contextual keywords
+// (also names, in expressions too), so check_tokens takes one for an item's start only where a
+// name cannot be: after a complete operand (or `bool`), or (`hypothesis:`, `fact:`) before `:`.
 bool starts_item(std::size_t type) {
     switch (type) {
     case L::HYPOTHESIS:
@@ -155,10 +164,16 @@ void check_string_text(const std::string& text, std::uint32_t begin, std::uint32
 
 } // namespace
 
+antlr4::misc::IntervalSet name_tokens(const antlr4::Parser& parser) {
+    const antlr4::atn::ATN& atn = parser.getATN();
+    return atn.nextTokens(atn.ruleToStartState[culture_grammar::CultureParser::RuleName]);
+}
+
 bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabulary& vocabulary,
-                  const diagnostics::SourceFile& file, diagnostics::FileId id,
-                  diagnostics::Diagnostics& diags) {
-    const TokenShapes shapes = classify(vocabulary);
+                  const antlr4::misc::IntervalSet& names, const diagnostics::SourceFile& file,
+                  diagnostics::FileId id, diagnostics::Diagnostics& diags) {
+    const TokenShapes shapes = classify(vocabulary, names);
+    const std::vector<antlr4::Token*>& all = tokens.getTokens();
     const std::string& text = file.text();
     const std::vector<bool> invalid_utf8 = report_invalid_utf8(text, id, diags);
     int depth = 0;
@@ -166,6 +181,7 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
     int open_ifs = 0;
     std::vector<int> ifs_at_level{0};
     bool previous_operand = false;
+    std::size_t previous_type = antlr4::Token::EOF;
     antlr4::Token* bad_run = nullptr; // first token of a run of bad characters
     std::uint32_t bad_end = 0;
     auto flush_bad = [&] {
@@ -185,7 +201,18 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
             bad_run = nullptr;
         }
     };
-    for (antlr4::Token* token : tokens.getTokens()) {
+    // The type of the next token the parser sees (comments are skipped by the lexer already).
+    auto next_type = [&](std::size_t i) -> std::size_t {
+        for (++i; i < all.size(); ++i) {
+            const std::size_t t = all[i]->getType();
+            if (t != L::BAD_CHAR && t != L::UNTERMINATED_COMMENT) {
+                return t;
+            }
+        }
+        return antlr4::Token::EOF;
+    };
+    for (std::size_t index = 0; index < all.size(); ++index) {
+        antlr4::Token* token = all[index];
         const std::size_t type = token->getType();
         if (type == antlr4::Token::EOF) {
             break;
@@ -231,7 +258,10 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
             continue;
         }
         const Shape shape = type < shapes.shape.size() ? shapes.shape[type] : Shape::Other;
-        if (starts_item(type)) {
+        const bool before_colon = (type == L::HYPOTHESIS || type == L::FACT) &&
+                                  vocabulary.getLiteralName(next_type(index)) == "':'";
+        // `feature f: bool` is the one declaration that ends in a keyword.
+        if (starts_item(type) && (previous_operand || previous_type == L::BOOL || before_colon)) {
             open_ifs -= ifs_at_level.back();
             ifs_at_level.back() = 0;
             prefix_run = 0;
@@ -254,6 +284,7 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, const antlr4::dfa::Vocabula
             prefix_run = 0;
         }
         previous_operand = shape == Shape::Operand || shape == Shape::Close;
+        previous_type = type;
         if (depth + prefix_run + open_ifs > kMaxNesting) {
             diags.report(Code::E004, {id, begin, end},
                          fmt::format("nesting deeper than {} levels (brackets, `not`, `-`, "

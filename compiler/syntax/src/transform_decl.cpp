@@ -51,6 +51,13 @@ Ident Transformer::ident(antlr4::tree::TerminalNode* node) const {
     return {std::string(text(node)), range(node)};
 }
 
+Ident Transformer::ident(antlr4::ParserRuleContext* name) const {
+    if (name == nullptr || name->children.size() != 1) {
+        return {std::string(), range(static_cast<antlr4::Token*>(nullptr))};
+    }
+    return ident(dynamic_cast<antlr4::tree::TerminalNode*>(name->children[0]));
+}
+
 Module Transformer::transformFile(P::File_Context& ctx) {
     Module out;
     out.file = id_;
@@ -92,8 +99,8 @@ void Transformer::transformDeclaration(P::DeclarationContext& ctx, Module& out, 
             if (out.accounting) {
                 diags_.report(Code::E017, range(a), "accounting declared twice");
                 diags_.note("first declared here", out.accounting->range);
-            } else if (a->IDENT() != nullptr) {
-                out.accounting = ident(a->IDENT());
+            } else if (a->name() != nullptr) {
+                out.accounting = ident(a->name());
             }
         }
     } else if (auto* b = ctx.budgetDecl()) {
@@ -150,7 +157,7 @@ void Transformer::transformHeader(antlr4::ParserRuleContext& ctx, Module& out, b
     }
     if (auto* c = dynamic_cast<P::CultureDeclContext*>(&ctx)) {
         out.kind = Module::Kind::Culture;
-        out.name = ident(c->IDENT());
+        out.name = ident(c->name());
         if (c->STRING() != nullptr) {
             out.description = transformString(c->STRING());
         }
@@ -166,11 +173,11 @@ std::string Transformer::transformDottedName(P::DottedNameContext* ctx) {
     if (ctx == nullptr) {
         return name;
     }
-    for (auto* part : ctx->IDENT()) {
+    for (auto* part : ctx->name()) {
         if (!name.empty()) {
             name += '.';
         }
-        name += text(part);
+        name += ident(part).text;
     }
     return name;
 }
@@ -180,12 +187,12 @@ ImportDecl Transformer::transformImport(P::ImportDeclContext& ctx) {
 }
 
 TypeDecl Transformer::transformTypeDecl(P::TypeDeclContext& ctx) {
-    return {ident(ctx.IDENT()), transformTypeExpr(ctx.typeExpr()), range(&ctx)};
+    return {ident(ctx.typeName()), transformTypeExpr(ctx.typeExpr()), range(&ctx)};
 }
 
 FeatureDecl Transformer::transformFeature(P::FeatureDeclContext& ctx) {
     FeatureDecl out;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.type = transformTypeExpr(ctx.typeExpr());
     out.range = range(&ctx);
     SourceRange label_range, unit_range;
@@ -265,7 +272,7 @@ CostSpec Transformer::transformCostSpec(P::CostSpecContext* ctx) {
 ArgumentDecl Transformer::transformMotion(P::MotionDeclContext& ctx) {
     ArgumentDecl out;
     out.motion = true;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.sentence = transformString(ctx.STRING());
     out.sentence_range = range(ctx.STRING());
     out.cost = transformCostSpec(ctx.costSpec());
@@ -280,7 +287,7 @@ ArgumentDecl Transformer::transformMotion(P::MotionDeclContext& ctx) {
 
 ArgumentDecl Transformer::transformArgument(P::ArgumentDeclContext& ctx) {
     ArgumentDecl out;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.sentence = transformString(ctx.STRING());
     out.sentence_range = range(ctx.STRING());
     if (P::HypothesisSentenceContext* h = ctx.hypothesisSentence()) {
@@ -322,7 +329,7 @@ void Transformer::transformBody(P::ArgumentBodyContext& ctx, ArgumentDecl& out) 
 
 void Transformer::transformTemplateUse(P::TemplateUseContext& ctx, ArgumentDecl& out) {
     out.uses_template = true;
-    out.template_name = ident(ctx.IDENT());
+    out.template_name = ident(ctx.name());
     out.template_args = transformCallArgs(ctx.callArgs());
     out.template_range = range(&ctx);
     for (P::AttacksClauseContext* clause : ctx.attacksClause()) {
@@ -340,7 +347,7 @@ AttacksClause Transformer::transformAttacks(P::AttacksClauseContext& ctx) {
             out.targets.push_back(transformAttackTarget(*target));
         }
     }
-    for (auto* name : ctx.IDENT()) {
+    for (auto* name : ctx.name()) {
         out.except.push_back(ident(name));
     }
     return out;
@@ -351,19 +358,19 @@ AttackTarget Transformer::transformAttackTarget(P::AttackTargetContext& ctx) {
     out.range = range(&ctx);
     if (auto* r = dynamic_cast<P::RangeTargetContext*>(&ctx)) {
         out.kind = AttackTarget::Kind::Range;
-        out.first = ident(r->IDENT(0));
-        out.last = ident(r->IDENT(1));
+        out.first = ident(r->name(0));
+        out.last = ident(r->name(1));
     } else if (dynamic_cast<P::BelowTargetContext*>(&ctx) != nullptr) {
         out.kind = AttackTarget::Kind::Below;
     } else if (auto* n = dynamic_cast<P::NameTargetContext*>(&ctx)) {
-        out.first = ident(n->IDENT());
+        out.first = ident(n->name());
     }
     return out;
 }
 
 TemplateDecl Transformer::transformTemplate(P::TemplateDeclContext& ctx) {
     TemplateDecl out;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.params = transformParams(ctx.params());
     out.range = range(&ctx);
     for (P::TemplateItemContext* item : ctx.templateItem()) {
@@ -388,7 +395,7 @@ TemplateDecl Transformer::transformTemplate(P::TemplateDeclContext& ctx) {
 
 DefDecl Transformer::transformDef(P::DefDeclContext& ctx) {
     DefDecl out;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.params = transformParams(ctx.params());
     out.body = transformExpr(ctx.expr());
     out.range = range(&ctx);
@@ -405,7 +412,7 @@ std::vector<Param> Transformer::transformParams(P::ParamsContext* ctx) {
             continue;
         }
         Param param;
-        param.name = ident(p->IDENT());
+        param.name = ident(p->name());
         param.range = range(p);
         if (P::ParamTypeContext* type = p->paramType()) {
             if (type->FEATURE() != nullptr) {
@@ -416,7 +423,7 @@ std::vector<Param> Transformer::transformParams(P::ParamsContext* ctx) {
                 param.kind = Param::Kind::Bool;
             } else {
                 param.kind = Param::Kind::Named;
-                param.type_name = ident(type->IDENT());
+                param.type_name = ident(type->typeName());
             }
         }
         out.push_back(std::move(param));
@@ -426,7 +433,7 @@ std::vector<Param> Transformer::transformParams(P::ParamsContext* ctx) {
 
 AgentDecl Transformer::transformAgent(P::AgentDeclContext& ctx) {
     AgentDecl out;
-    out.name = ident(ctx.IDENT());
+    out.name = ident(ctx.name());
     out.range = range(&ctx);
     if (ctx.STRING() != nullptr) {
         out.display_name = transformString(ctx.STRING());
@@ -437,7 +444,7 @@ AgentDecl Transformer::transformAgent(P::AgentDeclContext& ctx) {
     }
     for (P::AssignmentContext* a : ctx.assignment()) {
         if (a != nullptr) {
-            out.values.push_back({ident(a->IDENT()), transformLiteral(a->literal())});
+            out.values.push_back({ident(a->name()), transformLiteral(a->literal())});
         }
     }
     return out;

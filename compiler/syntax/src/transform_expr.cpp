@@ -193,24 +193,24 @@ ExprPtr Transformer::transformAtom(P::ExprContext& ctx) {
     if (auto* s = dynamic_cast<P::SelfFeatureContext*>(&ctx)) {
         ExprPtr e = error_expr(where);
         e->kind = ExprKind::SelfFeature;
-        e->name = ident(s->IDENT());
+        e->name = ident(s->name());
         return e;
     }
     if (auto* o = dynamic_cast<P::OtherFeatureContext*>(&ctx)) {
         ExprPtr e = error_expr(where);
         e->kind = ExprKind::OtherFeature;
-        e->name = ident(o->IDENT());
+        e->name = ident(o->name());
         return e;
     }
     if (auto* c = dynamic_cast<P::CallContext*>(&ctx)) {
         ExprPtr e = make(ExprKind::Call, where, transformCallArgs(c->callArgs()));
-        e->name = ident(c->IDENT());
+        e->name = ident(c->name());
         return e;
     }
-    if (auto* n = dynamic_cast<P::NameContext*>(&ctx)) {
+    if (auto* n = dynamic_cast<P::NameExprContext*>(&ctx)) {
         ExprPtr e = error_expr(where);
         e->kind = ExprKind::Name;
-        e->name = ident(n->IDENT());
+        e->name = ident(n->name());
         return e;
     }
     if (auto* p = dynamic_cast<P::ParensContext*>(&ctx)) {

@@ -23,12 +23,12 @@ TypeExpr Transformer::transformTypeExpr(P::TypeExprContext* ctx) {
         out.kind = TypeExpr::Kind::Bool;
     } else if (auto* e = dynamic_cast<P::EnumTypeContext*>(ctx)) {
         out.kind = TypeExpr::Kind::Enum;
-        for (auto* value : e->IDENT()) {
+        for (auto* value : e->name()) {
             out.values.push_back(ident(value));
         }
     } else if (auto* n = dynamic_cast<P::NamedTypeContext*>(ctx)) {
         out.kind = TypeExpr::Kind::Named;
-        out.name = ident(n->IDENT());
+        out.name = ident(n->typeName());
     }
     return out;
 }
@@ -45,9 +45,9 @@ Literal Transformer::transformLiteral(P::LiteralContext* ctx) {
     } else if (ctx->TRUE() != nullptr || ctx->FALSE() != nullptr) {
         out.kind = Literal::Kind::Bool;
         out.bool_value = ctx->TRUE() != nullptr;
-    } else if (ctx->IDENT() != nullptr) {
+    } else if (ctx->name() != nullptr) {
         out.kind = Literal::Kind::Name;
-        out.name = ident(ctx->IDENT());
+        out.name = ident(ctx->name());
     }
     return out;
 }
@@ -141,7 +141,7 @@ PopulationDecl Transformer::transformPopulation(P::PopulationDeclContext& ctx) {
     for (P::PopulationItemContext* item : ctx.populationItem()) {
         if (auto* d = dynamic_cast<P::DistributionItemContext*>(item)) {
             PopulationDecl::FeatureDistribution fd;
-            fd.feature = ident(d->IDENT());
+            fd.feature = ident(d->name());
             if (d->distribution() != nullptr) {
                 fd.distribution = transformDistribution(*d->distribution());
             }

@@ -69,6 +69,9 @@ class Transformer {
     SourceRange range(antlr4::tree::TerminalNode* node) const;
     SourceRange range(antlr4::Token* token) const;
     Ident ident(antlr4::tree::TerminalNode* node) const;
+    // A `name` or `typeName` (an identifier or a contextual keyword): one token, or a token the
+    // parser's error recovery made up (then an empty name, as for a missing IDENT).
+    Ident ident(antlr4::ParserRuleContext* name) const;
     std::string_view text(antlr4::tree::TerminalNode* node) const;
     // A token the parser's error recovery made up (`budget ten` gets a missing INT): the syntax
     // error is reported already, so nothing may be said about its value.

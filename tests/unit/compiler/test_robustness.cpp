@@ -59,6 +59,23 @@ TEST_CASE("10,000-deep nesting is an error, not a stack overflow") {
     CHECK(ok.ok());
 }
 
+TEST_CASE("contextual keywords read as names do not hide nesting, nor count as nesting") {
+    // `fact` and `def` begin items, which restart the nesting count; as names inside an
+    // expression they must not.
+    const std::string helper = "culture t\nfeature x: int 0..9\nmotion M \"m\"\n";
+    const std::string use = "argument A \"a\" { fact: f(self.x) > 0 attacks M }\n";
+    CHECK(has_code(test::compile(helper + "def f(fact: int) = " +
+                                 repeat("if fact > 0 then 1 else ", 10000) + "0\n" + use),
+                   "E004"));
+    CHECK(has_code(test::compile(helper + "def def(v: int) = v\ndef f(v: int) = " +
+                                 repeat("if def(v) > 0 then 1 else ", 10000) + "0\n" + use),
+                   "E004"));
+    // A flat chain of them is an operand after operand, not a run of prefix minuses.
+    const auto ok =
+        test::compile(helper + "def f(cost: int) = " + repeat("cost - ", 500) + "cost\n" + use);
+    CHECK(ok.ok());
+}
+
 TEST_CASE("deep helper chains and exponential helper blow-up are bounded") {
     std::string text = "culture t\nfeature x: int 0..9\nmotion M \"m\"\n";
     text += "def h0(v: int) = v\n";
