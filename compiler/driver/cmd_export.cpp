@@ -106,6 +106,10 @@ std::string write_pair(const model::Culture& c, const model::Agent& pro, const m
 
 // Renders DOT text with Graphviz's `dot` (a program, so that the driver needs no Graphviz
 // library) into `output` (empty: standard output). 0 on success, else the error is printed.
+// The largest framework --format svg|png hands to Graphviz (see run_export).
+constexpr std::size_t kMaxDrawnAttacks = 500;
+constexpr std::size_t kMaxDrawnNodes = 1000;
+
 int render_graphviz(const std::string& dot_text, const std::string& format,
                     const std::string& output) {
     char dot_path[] = "/tmp/culture-export-XXXXXX";
@@ -180,6 +184,20 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
         return 1;
     }
     if (opt.format == "svg" || opt.format == "png") {
+        // Graphviz's layered layout grows much faster than the graph: `attacks below` on 15
+        // arguments (476 expanded attacks) took 14 s to draw, on 20 (836) over a minute, from a
+        // source of a few hundred bytes. boat.culture, the largest example, has 350.
+        if (culture->node_attacks.size() > kMaxDrawnAttacks ||
+            culture->nodes.size() > kMaxDrawnNodes) {
+            fmt::print(stderr,
+                       "culture export: error: {}: the expanded framework has {} nodes and {} "
+                       "attacks, more than --format {} draws (at most {} nodes and {} attacks: "
+                       "Graphviz's layout takes minutes beyond); write --format dot and draw a "
+                       "part of it, or use i23, apx or json\n",
+                       opt.file, culture->nodes.size(), culture->node_attacks.size(), opt.format,
+                       kMaxDrawnNodes, kMaxDrawnAttacks);
+            return 1;
+        }
         return render_graphviz(exporter::write_dot(*culture), opt.format, opt.output);
     }
     std::string text;

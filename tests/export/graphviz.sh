@@ -23,4 +23,19 @@ status=0
 "$culture" export "$src/examples/seat.culture" --format svg -o "$work/missing/x.svg" \
   2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "failed to write" "$work/err.txt" || fail "an unwritable output"
+# A framework too large to draw is refused before Graphviz runs (it took minutes on a few
+# hundred dense attacks): `attacks below` on 20 arguments is 836 expanded attacks.
+{
+  echo 'culture dense'
+  echo 'feature x: int 0..9'
+  echo 'motion A0 "m"'
+  for i in $(seq 1 19); do echo "argument A$i \"a\" { fact: self.x > other.x attacks below }"; done
+} > "$work/dense.culture"
+status=0
+"$culture" export "$work/dense.culture" --format svg -o "$work/dense.svg" 2> "$work/err.txt" \
+  || status=$?
+[ "$status" -eq 1 ] || fail "a framework too large to draw exits 1 (got $status)"
+grep -q "78 nodes and 836 attacks, more than --format svg draws (at most 1000 nodes and 500 attacks" \
+  "$work/err.txt" || fail "the refusal names the size and the limit: $(cat "$work/err.txt")"
+[ ! -e "$work/dense.svg" ] || fail "nothing is written when the drawing is refused"
 echo ok
