@@ -222,6 +222,9 @@ void Transformer::transformTextOption(P::TextOptionContext& ctx, FeatureDecl& ou
                                       SourceRange& label_range, SourceRange& unit_range) {
     const std::string_view word = text(ctx.IDENT());
     const std::vector<antlr4::tree::TerminalNode*> strings = ctx.STRING();
+    if (strings.empty()) {
+        return; // the parser recovered from a missing string (`unit+s "years"`), already reported
+    }
     const SourceRange where = range(&ctx);
     auto twice = [&](std::string_view what, SourceRange first) {
         diags_.report(Code::E043, where, fmt::format("the feature's {} is given twice", what));
