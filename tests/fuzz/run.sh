@@ -41,13 +41,16 @@ for f in "$root"/examples/*.culture; do
 done
 
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# The timeout is 30 s because the compiler's work limits admit a culture that takes about a
+# second in Release (E060_culture_operations, at 2^21 verifier operations) and 8-15 s in this
+# ASan + coverage build on a loaded machine; a hang still shows as one.
 for target in compile load agents iccma repl; do
     dict=""
     [ "$target" = compile ] && dict="-dict=$root/tests/fuzz/culture.dict"
     mkdir -p "$build/artifacts/$target"
     log="$build/fuzz_$target.log"
     start=$(date +%s)
-    if ! "$fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+    if ! "$fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=4096 -timeout=30 \
         -rss_limit_mb=2048 $dict -artifact_prefix="$build/artifacts/$target/" \
         "$corpus/$target" >"$log" 2>&1; then
         echo "fuzz_$target: FINDING after $(($(date +%s) - start)) s (log $log):" >&2
