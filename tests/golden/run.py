@@ -195,6 +195,17 @@ def gen_cbin_too_large() -> bytes:
     return b"\n".join(lines) + b"\n"
 
 
+def gen_enum_values_past_limit() -> bytes:
+    # Each enum feature holds its type's values: 1,001 features of a 1,000-value enum (a 30 KB
+    # source) would hold 1,001,000, past the limit of 1,000,000 (kMaxFeatureValues): E062 at
+    # the last feature's type. 1,000 features of a 10,000-value enum (96 KB) took 322 MB to
+    # check before the limit (issue #9).
+    lines = [b"culture enums", b"type E = enum {" + b", ".join(b"v%d" % i for i in range(1000)) + b"}"]
+    lines += [b"feature f%d: E default v0" % i for i in range(1001)]
+    lines += [b"motion M \"m\"", b"argument X \"x\" { fact: self.f0 == v1 attacks M }"]
+    return b"\n".join(lines) + b"\n"
+
+
 def gen_nul_in_comment() -> bytes:
     return b"culture nul\n// a comment with a NUL \x00 inside\nmotion M \"m\"\n"
 
@@ -239,6 +250,7 @@ GENERATED = {
     "attacks_past_limit": gen_attacks_past_limit,
     "agent_values_past_limit": gen_agent_values_past_limit,
     "cbin_too_large": gen_cbin_too_large,
+    "enum_values_past_limit": gen_enum_values_past_limit,
     "nul_in_comment": gen_nul_in_comment,
     "invalid_utf8": gen_invalid_utf8,
     "control_in_strings": gen_control_in_strings,

@@ -267,6 +267,7 @@ std::pair<std::int64_t, std::int64_t> int_bounds(const syntax::TypeExpr& t, cons
 } // namespace
 
 void Checker::check_features(const syntax::Module& main) {
+    std::size_t held_values = 0; // held by the enum features so far (kMaxFeatureValues)
     for (const syntax::FeatureDecl& f : main.features) {
         auto [it, inserted] =
             features.try_emplace(f.name.text, static_cast<FeatureId>(out.features.size()));
@@ -296,6 +297,15 @@ void Checker::check_features(const syntax::Module& main) {
                 feature.max = static_cast<std::int32_t>(out.enums[type->enum_id].values.size()) - 1;
                 if (feature.max < 0) {
                     report(Code::E036, f.type.range, "an enum needs at least one value");
+                }
+                if (held_values <= kMaxFeatureValues) {
+                    held_values += out.enums[type->enum_id].values.size();
+                    if (held_values > kMaxFeatureValues) {
+                        report(Code::E062, f.type.range,
+                               fmt::format("`{}` brings the values its enum features hold to {} "
+                                           "(each holds its type's values), past the limit of {}",
+                                           f.name.text, held_values, kMaxFeatureValues));
+                    }
                 }
                 break;
             case Type::Kind::Error:

@@ -227,5 +227,10 @@ inline constexpr std::size_t kMaxCultureAttacks = 1'000'000;
 // 10,000 agents (a 284 KB source) made 40 million, 327 MB to check and a 161 MB .cbin. E061 at
 // the agent that crosses the limit (16 MB of values in a .cbin).
 inline constexpr std::size_t kMaxAgentValues = 4'000'000;
+// A feature of an enum type holds the type's value names (in the compiled culture and the
+// .cbin, and as weights in a population), so `type E = enum {10,000 values}` and 1,000 features
+// of type E (a 96 KB source) made 10 million names: 322 MB to check, an 89 MB .cbin. E062 at the
+// feature that crosses the limit.
+inline constexpr std::size_t kMaxFeatureValues = 1'000'000;
 
 } // namespace culture::sema
