@@ -362,11 +362,18 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (alone_ != nullptr) {
             return call_alone(def, e.range, ctx);
         }
+        std::string key = expansion_key(def, bound, ctx, hint);
+        if (failed_expansions_.count(key) != 0) {
+            return ir::kNoExpr;
+        }
         ctx.calls.push_back(&def);
         expansions.push_back({e.range, fmt::format("helper `{}`", name)});
         const ExprId body = check_expr(*def.body, bound, ctx, hint);
         expansions.pop_back();
         ctx.calls.pop_back();
+        if (body == ir::kNoExpr) {
+            failed_expansions_.insert(std::move(key));
+        }
         return body;
     }
     case ExprKind::Unary: {
@@ -549,6 +556,22 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
     }
     }
     return ir::kNoExpr;
+}
+
+// What decides how a helper's body checks: the helper, what each parameter is bound to (a
+// feature, or a value's type), whether `other` may be read, and the expected type.
+std::string Checker::expansion_key(const syntax::DefDecl& def, const Env& bound,
+                                   const ExprContext& ctx, std::optional<Type> hint) {
+    std::string key = fmt::format("{}:{}:{}", static_cast<const void*>(&def), ctx.allow_other,
+                                  hint ? static_cast<int>(hint->kind) : -1);
+    if (hint) {
+        key += fmt::format(".{}", hint->enum_id);
+    }
+    for (const Binding& b : bound.params) {
+        key += b.is_feature ? fmt::format(":f{}", b.feature)
+                            : fmt::format(":t{}.{}", static_cast<int>(b.type.kind), b.type.enum_id);
+    }
+    return key;
 }
 
 } // namespace culture::sema

@@ -201,6 +201,13 @@ class Checker {
     std::unordered_map<const syntax::DefDecl*, AloneDef> alone_defs_;
     std::size_t alone_depth_ = 0; // helpers being checked on their own for a call, nested
     bool last_suppressed_ = false;
+    // Helper expansions that failed, by helper and binding (expansion_key): a failure makes no
+    // IR nodes, so the node budget would not stop `def d6(n: int) = d5(n) + d5(n)` over a
+    // failing d5 from re-expanding it 2^k times (a 1.4 KB source ran for minutes). The same
+    // call again fails the same way, and its errors are already reported.
+    std::unordered_set<std::string> failed_expansions_;
+    static std::string expansion_key(const syntax::DefDecl& def, const Env& bound,
+                                     const ExprContext& ctx, std::optional<Type> hint);
 };
 
 // IR trees taller than this (after helpers are expanded) are rejected, which bounds the
