@@ -257,8 +257,9 @@ GENERATED = {
 }
 # Generated inputs that are valid cultures (the others must be rejected).
 GENERATED_GOOD = {"many_arguments_ok", "nul_in_comment", "attacks_at_limit"}
-# Generated cases too big for a sanitizer build in reasonable time (CTest label `slow`).
-SLOW = {"long_line", "long_unterminated_string"}
+# Generated cases too big for a sanitizer build in reasonable time (CTest label `slow`): the two
+# at the attack and .cbin limits take 40-60 s under ASan on a loaded machine, 2-5 s in Release.
+SLOW = {"long_line", "long_unterminated_string", "attacks_at_limit", "cbin_too_large"}
 
 
 # --- Cases ------------------------------------------------------------------------------------
