@@ -362,8 +362,10 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         if (alone_ != nullptr) {
             return call_alone(def, e.range, ctx);
         }
-        std::string key = expansion_key(def, bound, ctx, hint);
-        if (failed_expansions_.count(key) != 0) {
+        // The key is made only once something failed: a culture without errors (heavy
+        // verifiers make a million calls) never formats one.
+        if (!failed_expansions_.empty() &&
+            failed_expansions_.count(expansion_key(def, bound, ctx, hint)) != 0) {
             return ir::kNoExpr;
         }
         ctx.calls.push_back(&def);
@@ -372,7 +374,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
         expansions.pop_back();
         ctx.calls.pop_back();
         if (body == ir::kNoExpr) {
-            failed_expansions_.insert(std::move(key));
+            failed_expansions_.insert(expansion_key(def, bound, ctx, hint));
         }
         return body;
     }
