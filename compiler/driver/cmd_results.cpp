@@ -11,14 +11,34 @@
 #include "culture/results/store.h"
 #include "report_kinds.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <memory>
+#include <optional>
+#include <unistd.h>
 
 namespace culture::driver {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// The files SQLite keeps beside a store: an output written over one of them loses the store's
+// committed units.
+bool is_store_file(const fs::path& out, const fs::path& store) {
+    std::error_code ec;
+    const fs::path target = fs::weakly_canonical(fs::absolute(out), ec);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+        const fs::path file(store.string() + suffix);
+        if (io::same_file(out, file) ||
+            (!ec && target == fs::weakly_canonical(fs::absolute(file), ec))) {
+            return true;
+        }
+    }
+    return false;
+}
 
 struct ExportOptions {
     std::string dir, csv, table;
@@ -27,26 +47,28 @@ struct ExportOptions {
 
 int run_export(const ExportOptions& opt) {
     try {
+        if (!opt.digest && opt.csv.empty()) {
+            fmt::print(stderr, "culture export-results: error: give --csv FILE or --digest\n");
+            return 2;
+        }
         const results::Store store = results::Store::open(opt.dir);
         if (opt.digest) {
             fmt::print("{:016x}\n", store.content_digest());
         }
         if (!opt.csv.empty()) {
-            if (io::same_file(opt.csv, store.path())) {
+            if (opt.csv != "-" && is_store_file(opt.csv, store.path())) {
                 fmt::print(stderr,
-                           "culture export-results: error: --csv {} is the results store "
-                           "itself; give another file\n",
+                           "culture export-results: error: --csv {} is the results store or one "
+                           "of its journal files; give another file\n",
                            opt.csv);
                 return 2;
             }
             const std::string table =
                 opt.table.empty() ? store.info().tables.at(0).name : opt.table;
             results::export_csv(store, table, opt.csv);
-            fmt::print(stderr, "wrote table {} of {} to {}\n", table, opt.dir, opt.csv);
-        }
-        if (!opt.digest && opt.csv.empty()) {
-            fmt::print(stderr, "culture export-results: error: give --csv FILE or --digest\n");
-            return 2;
+            if (opt.csv != "-") {
+                fmt::print(stderr, "wrote table {} of {} to {}\n", table, opt.dir, opt.csv);
+            }
         }
         return 0;
     } catch (const results::StoreError& e) {
@@ -60,22 +82,52 @@ struct MergeOptions {
     std::vector<std::string> inputs;
 };
 
+// Every input is opened and checked against the first before anything is written; the units
+// are then written in one transaction, so a failed merge leaves the output as it was (or no
+// output store at all).
 int run_merge(const MergeOptions& opt) {
+    const fs::path out_store = fs::path(opt.out) / results::kStoreFile;
+    std::error_code ec;
+    const bool existed = fs::exists(out_store, ec);
+    const bool folder_existed = fs::exists(opt.out, ec);
     try {
-        const results::Store first = results::Store::open(opt.inputs.at(0));
-        results::RunInfo info = first.info();
+        std::vector<results::Store> inputs;
+        for (const std::string& in : opt.inputs) {
+            inputs.push_back(results::Store::open(in));
+            if (fs::exists(out_store, ec) && io::same_file(inputs.back().path(), out_store)) {
+                fmt::print(stderr, "culture merge: error: {} is the output store itself\n", in);
+                return 2;
+            }
+        }
+        for (std::size_t i = 1; i < inputs.size(); ++i) {
+            inputs[0].check_mergeable(inputs[i]);
+        }
+        results::RunInfo info = inputs[0].info();
         for (results::Param& p : info.params) {
             if (p.may_differ_in_merge) {
                 p.value = "merged";
             }
         }
-        results::Store out = results::Store::resume(opt.out, info);
-        std::size_t units = 0;
-        for (const std::string& in : opt.inputs) {
-            units += out.merge_from(in);
+        try {
+            results::Store out = results::Store::resume(opt.out, info);
+            std::size_t units = 0;
+            for (const results::Store& in : inputs) {
+                units += out.merge_from(in);
+            }
+            out.commit();
+            fmt::print(stderr, "merged {} units into {} ({} in all)\n", units, opt.out,
+                       out.done_units().size());
+        } catch (...) {
+            if (!existed) { // no partial output store
+                for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+                    fs::remove(fs::path(out_store.string() + suffix), ec);
+                }
+                if (!folder_existed) {
+                    fs::remove(opt.out, ec);
+                }
+            }
+            throw;
         }
-        fmt::print(stderr, "merged {} units into {} ({} in all)\n", units, opt.out,
-                   out.done_units().size());
         return 0;
     } catch (const results::StoreError& e) {
         fmt::print(stderr, "culture merge: error: {}\n", e.what());
@@ -83,14 +135,80 @@ int run_merge(const MergeOptions& opt) {
     }
 }
 
+// Why `out` cannot receive a report of the store at `store`, if it cannot: it holds the store
+// (a study folder), or it is something else than a previous report.
+std::optional<std::string> check_report_folder(const fs::path& out, const fs::path& store) {
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(out, ec);
+    const fs::path file = fs::weakly_canonical(fs::absolute(store), ec);
+    const auto [end, unused] =
+        std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+    if (end == folder.end()) {
+        return fmt::format("--out {} holds the results store {}: give a folder of its own",
+                           out.string(), store.string());
+    }
+    if (!fs::exists(out, ec)) {
+        return std::nullopt;
+    }
+    if (!fs::is_directory(out, ec)) {
+        return fmt::format("--out {} is a file, not a report folder", out.string());
+    }
+    if (!fs::exists(out / "summary.md", ec) && !fs::is_empty(out, ec)) {
+        return fmt::format("--out {} exists and is not a report (no summary.md): give a new "
+                           "folder, or remove it",
+                           out.string());
+    }
+    return std::nullopt;
+}
+
+// Puts the complete folder `built` in the place of `out`: atomically swapped with a previous
+// report (renameat2 RENAME_EXCHANGE), which is then removed.
+std::optional<std::string> replace_folder(const fs::path& built, const fs::path& out) {
+    std::error_code ec;
+    if (!fs::exists(out, ec)) {
+        fs::rename(built, out, ec);
+        return ec ? std::optional(fmt::format("{}: cannot put the report in place: {}",
+                                              out.string(), ec.message()))
+                  : std::nullopt;
+    }
+    if (::renameat2(AT_FDCWD, built.c_str(), AT_FDCWD, out.c_str(), RENAME_EXCHANGE) != 0) {
+        // A file system without the exchange: move the old report aside first.
+        const fs::path old = built.string() + ".old";
+        fs::rename(out, old, ec);
+        if (!ec) {
+            fs::rename(built, out, ec);
+        }
+        if (ec) {
+            return fmt::format("{}: cannot put the report in place: {}", out.string(),
+                               ec.message());
+        }
+        fs::remove_all(old, ec);
+        return std::nullopt;
+    }
+    fs::remove_all(built, ec); // now the previous report
+    return std::nullopt;
+}
+
 struct ReportOptions {
     std::string dir, out;
 };
 
+// A report is built in a temporary folder beside its destination and put in place when it is
+// complete (swapped atomically with the previous report), so a failed or killed report leaves
+// the previous one or none, never a mix.
 int run_report(const ReportOptions& opt) {
+    std::optional<fs::path> building;
+    auto clean = [&] {
+        if (building) {
+            std::error_code ec;
+            fs::remove_all(*building, ec);
+        }
+    };
     try {
         const results::Store store = results::Store::open(opt.dir);
-        const fs::path out = opt.out.empty() ? fs::path(opt.dir) / "report" : fs::path(opt.out);
+        const fs::path out = fs::absolute(opt.out.empty() ? store.path().parent_path() / "report"
+                                                          : fs::path(opt.out))
+                                 .lexically_normal();
         const ReportKind* kind = find_report_kind(store.info().kind);
         if (kind == nullptr) {
             fmt::print(stderr,
@@ -99,20 +217,46 @@ int run_report(const ReportOptions& opt) {
                        opt.dir, store.info().kind, report_kind_names());
             return 1;
         }
+        if (auto refusal = check_report_folder(out, store.path())) {
+            fmt::print(stderr, "culture report: error: {}\n", *refusal);
+            return 2;
+        }
+        building = out.parent_path() / fmt::format(".{}.building-{}", out.filename().string(),
+                                                   static_cast<long>(::getpid()));
         std::error_code ec;
-        fs::create_directories(out / "data", ec);
+        fs::remove_all(*building, ec);
+        fs::create_directories(*building / "data", ec);
         if (ec) {
             fmt::print(stderr, "culture report: error: {}: cannot create the folder: {}\n",
-                       out.string(), ec.message());
-            return 1;
+                       building->string(), ec.message());
+            return 2;
         }
-        kind->render(store, out);
+        if (store.done_units().empty()) {
+            results::write_text(*building / "summary.md",
+                                fmt::format("# Report of a `{}` study\n\nThe store holds no "
+                                            "finished unit yet: nothing to report.\n",
+                                            store.info().kind));
+            fmt::print(stderr, "culture report: {} holds no finished unit: the report says so\n",
+                       opt.dir);
+        } else {
+            kind->render(store, *building);
+        }
+        if (auto error = replace_folder(*building, out)) {
+            fmt::print(stderr, "culture report: error: {}\n", *error);
+            clean();
+            return 2;
+        }
+        building.reset();
         fmt::print(stderr, "report of the `{}` study in {}: {}\n", store.info().kind, opt.dir,
                    (out / "summary.md").string());
         return 0;
     } catch (const results::StoreError& e) {
+        clean();
         fmt::print(stderr, "culture report: error: {}\n", e.what());
         return 1;
+    } catch (...) {
+        clean();
+        throw;
     }
 }
 

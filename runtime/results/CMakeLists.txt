@@ -9,6 +9,7 @@ culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash)
 
 add_library(culture_results
   src/store.cpp
+  src/schema.cpp
   src/stats.cpp
   src/export.cpp
   src/plot.cpp

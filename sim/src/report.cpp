@@ -7,9 +7,9 @@
 #include "culture/sim/study.h"
 
 #include <array>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
-#include <sstream>
 
 namespace culture::sim {
 
@@ -18,27 +18,21 @@ namespace {
 struct Metric {
     const char* name;   // as in the CSV and the figure
     const char* label;  // for people
-    std::size_t column; // in a row of the `boat` table
-    double unit;        // stored integer x unit = value
+    const char* column; // of the `boat` table
 };
 
-// Columns of the boat table: unit, boat, strategy, trial, then the values in this order.
 constexpr std::array<Metric, 6> kMetrics{{
-    {"lat_accel", "area under abs. lateral acceleration (m/s)", 4, 1e-6},
-    {"yaw_rate", "area under abs. yaw rate (rad)", 5, 1e-6},
-    {"lat_jerk", "area under abs. lateral jerk (m/s^2)", 6, 1e-6},
-    {"objective_unfairness", "objective unfairness, Frechet(N, O) (m)", 7, 1e-3},
-    {"subjective_unfairness", "subjective unfairness, Frechet(N, S) (m)", 8, 1e-3},
-    {"subjectivity_gap", "subjectivity gap, Frechet(S, O) (m)", 9, 1e-3},
+    {"lat_accel", "area under abs. lateral acceleration (m/s)", "lat_accel_area"},
+    {"yaw_rate", "area under abs. yaw rate (rad)", "yaw_rate_area"},
+    {"lat_jerk", "area under abs. lateral jerk (m/s^2)", "lat_jerk_area"},
+    {"objective_unfairness", "objective unfairness, Frechet(N, O) (m)", "objective_unfairness"},
+    {"subjective_unfairness", "subjective unfairness, Frechet(N, S) (m)", "subjective_unfairness"},
+    {"subjectivity_gap", "subjectivity gap, Frechet(S, O) (m)", "subjectivity_gap"},
 }};
 
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-        out.push_back(item);
-    }
-    return out;
+// A fixed-point value of `column` in its SI unit.
+double si(const results::RowView& row, const results::TableSchema& table, results::ColumnId c) {
+    return static_cast<double>(row[c]) / std::pow(10.0, table.at(c.position).decimals);
 }
 
 std::string stars(double p) {
@@ -52,8 +46,14 @@ std::string number(double v) {
 } // namespace
 
 void render_report(const results::Store& store, const std::filesystem::path& out) {
-    const results::RunInfo& info = store.info();
-    const std::vector<std::string> strategies = split(info.param("strategies")->value);
+    store.expect_tables(study_tables());
+    const std::vector<std::string> strategies = store.require_list("strategies");
+    const double budget = store.require_number("budget");
+    if (budget != std::floor(budget) || budget < 0 || budget > 1e9) {
+        throw results::StoreError(fmt::format("{}: parameter `budget` = {} is not a budget",
+                                              store.path().string(), budget));
+    }
+    const auto two_g = 2 * static_cast<std::int64_t>(budget);
     const std::filesystem::path data = out / "data";
     std::filesystem::create_directories(data);
 
@@ -64,16 +64,24 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     // Trial 0: per strategy and boat, N-O + N-S, to pick the boat of the trajectory figure.
     std::map<std::pair<std::int64_t, std::int64_t>, double> trial0;
     std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> trial0_unit;
-    store.for_each_row("boat", [&](std::span<const std::int64_t> row) {
-        const auto s = static_cast<std::size_t>(row[2]);
+    const results::TableSchema& boat = *store.info().table("boat");
+    std::array<results::ColumnId, kMetrics.size()> metric_columns{};
+    for (std::size_t m = 0; m < kMetrics.size(); ++m) {
+        metric_columns[m] = boat.column(kMetrics[m].column);
+    }
+    const auto objective = boat.column("objective_unfairness"),
+               subjective = boat.column("subjective_unfairness");
+    store.for_each_row("boat", [&](const results::RowView& row) {
+        const auto s = static_cast<std::size_t>(row["strategy"]); // checked by the store
         for (std::size_t m = 0; m < kMetrics.size(); ++m) {
-            const double v = static_cast<double>(row[kMetrics[m].column]) * kMetrics[m].unit;
+            const double v = si(row, boat, metric_columns[m]);
             values[m][s].push_back(v);
             long_rows.push_back({strategies[s], kMetrics[m].name, number(v)});
         }
-        if (row[3] == 0) {
-            trial0[{row[2], row[1]}] = static_cast<double>(row[7] + row[8]);
-            trial0_unit[{row[2], row[1]}] = row[0];
+        if (row["trial"] == 0) {
+            trial0[{row["strategy"], row["boat"]}] =
+                static_cast<double>(row[objective] + row[subjective]);
+            trial0_unit[{row["strategy"], row["boat"]}] = row["unit"];
         }
     });
     results::write_csv(data / "boat_metrics.csv", {"strategy", "metric", "value"}, long_rows);
@@ -83,8 +91,8 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
-        info.param("culture")->value, info.param("trials")->value, info.param("budget")->value,
-        2 * std::stoi(info.param("budget")->value), info.param("seed")->value,
+        store.require("culture").value, store.require("trials").value,
+        store.require("budget").value, two_g, store.require("seed").value,
         results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
@@ -123,11 +131,22 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     results::write_csv(data / "welch.csv", {"metric", "a", "b", "mean_a", "mean_b", "t", "p"},
                        welch_rows);
 
-    // Trial outcomes: step limits, collisions, dialogues. Columns of the trial table: unit,
-    // strategy, trial, then per run (Nominal, Subjective, Objective) steps, step limit reached,
-    // arrived, collisions, minimum separation, then dialogues, conceded, unfair winners.
+    // Trial outcomes: step limits, collisions, dialogues, per run (Nominal, Subjective,
+    // Objective).
     static constexpr const char* kRunNames[] = {"Nominal", "Subjective", "Objective"};
-    constexpr std::size_t kDialogues = 18, kConceded = 19, kUnfair = 20;
+    static constexpr const char* kRunPrefix[] = {"nominal", "subjective", "objective"};
+    const results::TableSchema& trial_table = *store.info().table("trial");
+    struct RunColumns {
+        results::ColumnId steps, limit, arrived, collisions;
+    };
+    std::array<RunColumns, 3> run_columns{};
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::string p = kRunPrefix[k];
+        run_columns[k] = {trial_table.column(p + "_steps"), trial_table.column(p + "_step_limit"),
+                          trial_table.column(p + "_arrived"),
+                          trial_table.column(p + "_collisions")};
+    }
+    const auto nominal_separation = trial_table.column("nominal_min_separation");
     struct Totals {
         std::int64_t trials = 0, dialogues = 0, conceded = 0, unfair = 0;
         std::array<std::int64_t, 3> limit{}, collisions{}, steps{};
@@ -137,28 +156,29 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     // Every run that ended at the step limit, by name: such a trial is reported, not hidden.
     std::vector<std::string> limited;
     std::vector<std::vector<std::string>> limited_rows;
-    store.for_each_row("trial", [&](std::span<const std::int64_t> row) {
-        const auto s = static_cast<std::size_t>(row[1]);
+    store.for_each_row("trial", [&](const results::RowView& row) {
+        const auto s = static_cast<std::size_t>(row["strategy"]); // checked by the store
         Totals& t = totals[s];
         ++t.trials;
         for (std::size_t k = 0; k < 3; ++k) {
-            const std::size_t base = 3 + 5 * k;
-            t.steps[k] += row[base];
-            t.limit[k] += row[base + 1];
-            t.collisions[k] += row[base + 3];
-            if (row[base + 1] != 0) {
-                limited_rows.push_back({strategies[s], std::to_string(row[2]), kRunNames[k],
-                                        std::to_string(row[base + 2])});
+            const RunColumns& c = run_columns[k];
+            t.steps[k] += row[c.steps];
+            t.limit[k] += row[c.limit];
+            t.collisions[k] += row[c.collisions];
+            if (row[c.limit] != 0) {
+                limited_rows.push_back({strategies[s], std::to_string(row["trial"]), kRunNames[k],
+                                        std::to_string(row[c.arrived])});
                 limited.push_back(fmt::format("{} trial {} ({} run: {} boats arrived)",
-                                              strategies[s], row[2], kRunNames[k], row[base + 2]));
+                                              strategies[s], row["trial"], kRunNames[k],
+                                              row[c.arrived]));
             }
         }
-        if (row[7] >= 0) {
-            t.min_separation = std::min(t.min_separation, static_cast<double>(row[7]) * 1e-3);
+        if (row[nominal_separation] >= 0) {
+            t.min_separation = std::min(t.min_separation, si(row, trial_table, nominal_separation));
         }
-        t.dialogues += row[kDialogues];
-        t.conceded += row[kConceded];
-        t.unfair += row[kUnfair];
+        t.dialogues += row["dialogues"];
+        t.conceded += row["conceded"];
+        t.unfair += row["unfair_winner"];
     });
     auto percent = [](std::int64_t part, std::int64_t whole) {
         return 100.0 * static_cast<double>(part) /
@@ -223,11 +243,18 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     const auto unit_it = trial0_unit.find({pick_s, pick_boat});
     if (unit_it != trial0_unit.end()) {
         static constexpr const char* kRuns[] = {"nominal", "subjective", "objective"};
-        store.for_each_row("path", [&](std::span<const std::int64_t> row) {
-            if (row[0] == unit_it->second && row[2] == pick_boat) {
-                path_rows.push_back({kRuns[row[1]], std::to_string(row[3]),
-                                     number(static_cast<double>(row[4]) * 0.1),
-                                     number(static_cast<double>(row[5]) * 0.1)});
+        const results::TableSchema& path = *store.info().table("path");
+        const auto x = path.column("x"), y = path.column("y");
+        store.for_each_row("path", [&](const results::RowView& row) {
+            if (row["unit"] == unit_it->second && row["boat"] == pick_boat) {
+                const std::int64_t run = row["run"];
+                if (run < 0 || run > 2) {
+                    throw results::StoreError(
+                        fmt::format("{}: table `path`, unit {}: run {} (runs are 0, 1, 2)",
+                                    store.path().string(), row["unit"], run));
+                }
+                path_rows.push_back({kRuns[run], std::to_string(row["sample"]),
+                                     number(si(row, path, x)), number(si(row, path, y))});
             }
         });
     }
@@ -240,20 +267,20 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     // strategy, dialogues), summarised in the markdown and drawn as the ECDF.
     std::vector<std::vector<std::string>> privacy_rows;
     std::vector<std::map<std::int64_t, std::int64_t>> histograms(strategies.size());
-    store.for_each_row("privacy", [&](std::span<const std::int64_t> row) {
-        privacy_rows.push_back({strategies[static_cast<std::size_t>(row[2])],
-                                std::to_string(row[1]), std::to_string(row[3])});
-        histograms[static_cast<std::size_t>(row[2])][row[1]] += row[3];
+    store.for_each_row("privacy", [&](const results::RowView& row) {
+        const auto s = static_cast<std::size_t>(row["strategy"]); // checked by the store
+        privacy_rows.push_back(
+            {strategies[s], std::to_string(row["cost"]), std::to_string(row["dialogues"])});
+        histograms[s][row["cost"]] += row["dialogues"];
     });
     results::write_csv(data / "privacy.csv", {"strategy", "cost", "dialogues"}, privacy_rows);
     if (!privacy_rows.empty()) {
-        const std::int64_t two_g = 2 * std::stoll(info.param("budget")->value);
         md += fmt::format(
             "\nPrivacy efficiency: {} unrestricted dialogues per strategy between random pairs of "
             "{} agents drawn from the population; z is the privacy cost both agents spent.\n\n"
             "| strategy | dialogues | mean z | median z | 90th percentile | z = 0 | z > 2g = {} "
             "|\n|---|---|---|---|---|---|---|\n",
-            info.param("privacy_dialogues")->value, info.param("privacy_agents")->value, two_g);
+            store.require("privacy_dialogues").value, store.require("privacy_agents").value, two_g);
         for (std::size_t s = 0; s < strategies.size(); ++s) {
             const auto& h = histograms[s];
             std::int64_t n = 0, sum = 0, above = 0;

@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <ctime>
 #include <fmt/format.h>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -30,9 +31,6 @@ constexpr std::int64_t kPrivacyUnit = 1'000'000'000;
 // The "trial" whose seeds draw the privacy experiment's population and pairs.
 constexpr std::uint64_t kPrivacyTrial = 0xFFFF'FFFF;
 
-// Table order in UnitRows::rows.
-enum Table : std::size_t { kTrialTable, kBoatTable, kPathTable, kPrivacyTable };
-
 std::int64_t fixed(double value, double unit) {
     return std::isfinite(value) ? std::llround(value / unit) : -1;
 }
@@ -45,6 +43,7 @@ std::string culture_digest(const model::Culture& culture) {
 struct Shared {
     const model::Culture& culture;
     const StudyOptions& options;
+    const results::RunInfo& info; // the tables rows are built through
     SimParams params;
     std::shared_ptr<const experiment::Context> context;   // every strategy of the study
     std::vector<std::unique_ptr<Negotiator>> negotiators; // by strategy, on `context`
@@ -80,40 +79,56 @@ results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int6
     worker.dialogue_seconds += thread_seconds() - start;
     const TrialResult r = evaluate_trial(scenario, verdicts, shared.params, *worker.trial);
 
-    results::UnitRows rows;
-    rows.unit = unit;
-    rows.rows.resize(4);
-    auto& t = rows.rows[kTrialTable];
-    t = {unit, static_cast<std::int64_t>(s), static_cast<std::int64_t>(trial)};
-    for (const RunSummary& run : r.runs) {
-        t.insert(t.end(), {run.steps, run.hit_step_limit ? 1 : 0, run.arrived, run.collisions,
-                           fixed(run.min_separation, 1e-3)});
+    results::UnitRows rows(shared.info, unit);
+    auto t = rows.row("trial");
+    t.set("unit", unit).set("strategy", static_cast<std::int64_t>(s));
+    t.set("trial", static_cast<std::int64_t>(trial));
+    static constexpr const char* kRuns[] = {"nominal", "subjective", "objective"};
+    for (std::size_t k = 0; k < r.runs.size(); ++k) {
+        const RunSummary& run = r.runs[k];
+        const std::string name = kRuns[k];
+        t.set(name + "_steps", run.steps)
+            .set(name + "_step_limit", run.hit_step_limit ? 1 : 0)
+            .set(name + "_arrived", run.arrived)
+            .set(name + "_collisions", run.collisions)
+            .set(name + "_min_separation", fixed(run.min_separation, 1e-3));
     }
-    t.insert(t.end(), {r.dialogues, r.conceded, r.unfair_winner});
+    t.set("dialogues", r.dialogues).set("conceded", r.conceded);
+    t.set("unfair_winner", r.unfair_winner);
     for (std::uint32_t i = 0; i < n; ++i) {
         const BoatMetrics& m = r.boats[i];
-        rows.rows[kBoatTable].insert(
-            rows.rows[kBoatTable].end(),
-            {unit, i, static_cast<std::int64_t>(s), static_cast<std::int64_t>(trial),
-             fixed(m.lat_accel_area, 1e-6), fixed(m.yaw_rate_area, 1e-6),
-             fixed(m.lat_jerk_area, 1e-6), fixed(m.objective_unfairness, 1e-3),
-             fixed(m.subjective_unfairness, 1e-3), fixed(m.subjectivity_gap, 1e-3),
-             fixed(m.min_separation, 1e-3)});
+        rows.row("boat")
+            .set("unit", unit)
+            .set("boat", i)
+            .set("strategy", static_cast<std::int64_t>(s))
+            .set("trial", static_cast<std::int64_t>(trial))
+            .set("lat_accel_area", fixed(m.lat_accel_area, 1e-6))
+            .set("yaw_rate_area", fixed(m.yaw_rate_area, 1e-6))
+            .set("lat_jerk_area", fixed(m.lat_jerk_area, 1e-6))
+            .set("objective_unfairness", fixed(m.objective_unfairness, 1e-3))
+            .set("subjective_unfairness", fixed(m.subjective_unfairness, 1e-3))
+            .set("subjectivity_gap", fixed(m.subjectivity_gap, 1e-3))
+            .set("min_separation", fixed(m.min_separation, 1e-3));
     }
     if (trial < o.path_trials) {
-        auto& p = rows.rows[kPathTable];
         for (std::size_t k = 0; k < 3; ++k) {
             for (std::uint32_t i = 0; i < n; ++i) {
                 const BoatTrack& track = worker.trial->runs[k].boats[i];
                 const std::uint32_t every = shared.params.run.frechet_every;
                 std::int64_t sample = 0;
                 for (std::size_t j = 0; j < track.path.size(); j += every, ++sample) {
-                    p.insert(p.end(), {unit, static_cast<std::int64_t>(k), i, sample,
-                                       fixed(track.path[j].x, 0.1), fixed(track.path[j].y, 0.1)});
+                    rows.row("path")
+                        .set("unit", unit)
+                        .set("run", static_cast<std::int64_t>(k))
+                        .set("boat", i)
+                        .set("sample", sample)
+                        .set("x", fixed(track.path[j].x, 0.1))
+                        .set("y", fixed(track.path[j].y, 0.1));
                 }
             }
         }
     }
+    rows.finish();
     return rows;
 }
 
@@ -139,21 +154,58 @@ results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::in
         }
         ++histogram[static_cast<std::size_t>(z)];
     }
-    results::UnitRows rows;
-    rows.unit = unit;
-    rows.rows.resize(4);
+    results::UnitRows rows(shared.info, unit);
     for (std::size_t z = 0; z < histogram.size(); ++z) {
         if (histogram[z] > 0) {
-            rows.rows[kPrivacyTable].insert(
-                rows.rows[kPrivacyTable].end(),
-                {unit, static_cast<std::int64_t>(z), static_cast<std::int64_t>(s), histogram[z]});
+            rows.row("privacy")
+                .set("unit", unit)
+                .set("cost", static_cast<std::int64_t>(z))
+                .set("strategy", static_cast<std::int64_t>(s))
+                .set("dialogues", histogram[z]);
         }
     }
+    rows.finish();
     worker.privacy_seconds += thread_seconds() - start;
     return rows;
 }
 
 } // namespace
+
+std::vector<results::TableSchema> study_tables() {
+    using results::count;
+    using results::fixed;
+    // -1: not finite (no other boat, say). Fixed point: the value in SI units x 10^decimals.
+    auto metre = [](std::string name, int decimals, std::int64_t min = 0) {
+        return results::with_special(fixed(std::move(name), decimals, "m", min), -1, "none");
+    };
+    const results::Column strategy = results::index("strategy", "strategies");
+    results::TableSchema trial{"trial", {count("unit")}, {strategy, count("trial")}};
+    for (const char* run : {"nominal", "subjective", "objective"}) {
+        const std::string r = run;
+        trial.values.insert(trial.values.end(),
+                            {count(r + "_steps"), results::integer(r + "_step_limit", 0, 1),
+                             count(r + "_arrived"), count(r + "_collisions"),
+                             metre(r + "_min_separation", 3)});
+    }
+    trial.values.insert(trial.values.end(),
+                        {count("dialogues"), count("conceded"), count("unfair_winner")});
+    const std::int64_t lowest = std::numeric_limits<std::int64_t>::min() + 1;
+    return {
+        trial,
+        {"boat",
+         {count("unit"), count("boat")},
+         {strategy, count("trial"),
+          results::with_special(fixed("lat_accel_area", 6, "m/s"), -1, "none"),
+          results::with_special(fixed("yaw_rate_area", 6, "rad"), -1, "none"),
+          results::with_special(fixed("lat_jerk_area", 6, "m/s^2"), -1, "none"),
+          metre("objective_unfairness", 3), metre("subjective_unfairness", 3),
+          metre("subjectivity_gap", 3), metre("min_separation", 3)}},
+        {"path",
+         {count("unit"), count("run"), count("boat"), count("sample")},
+         {fixed("x", 1, "m", lowest), fixed("y", 1, "m", lowest)}},
+        {"privacy", {count("unit"), count("cost")}, {strategy, count("dialogues")}},
+    };
+}
 
 results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o) {
     results::RunInfo info;
@@ -175,25 +227,7 @@ results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o
         {"step_limit", std::to_string(o.step_limit)},
         {"model", "boat-1"}, // bump when the model's constants or rules change
     };
-    const std::vector<std::string> run_columns{"steps", "step_limit", "arrived", "collisions",
-                                               "min_separation_mm"};
-    results::TableSchema trial{"trial", {"unit"}, {"strategy", "trial"}};
-    for (const char* run : {"nominal", "subjective", "objective"}) {
-        for (const std::string& c : run_columns) {
-            trial.values.push_back(std::string(run) + "_" + c);
-        }
-    }
-    trial.values.insert(trial.values.end(), {"dialogues", "conceded", "unfair_winner"});
-    info.tables = {
-        trial,
-        {"boat",
-         {"unit", "boat"},
-         {"strategy", "trial", "lat_accel_area_u", "yaw_rate_area_u", "lat_jerk_area_u",
-          "objective_unfairness_mm", "subjective_unfairness_mm", "subjectivity_gap_mm",
-          "min_separation_mm"}},
-        {"path", {"unit", "run", "boat", "sample"}, {"x_dm", "y_dm"}},
-        {"privacy", {"unit", "cost"}, {"strategy", "dialogues"}},
-    };
+    info.tables = study_tables();
     return info;
 }
 
@@ -217,12 +251,12 @@ StudyTimings run_study(const model::Culture& culture, const StudyOptions& o,
         throw std::invalid_argument(
             fmt::format("--step-limit must be between 1 and {}", kMaxStepLimit));
     }
-    Shared shared{culture, o, SimParams{}, make_context(culture, o.strategies), {}};
+    const results::RunInfo info = study_info(culture, o);
+    Shared shared{culture, o, info, SimParams{}, make_context(culture, o.strategies), {}};
     shared.params.run.max_steps = o.step_limit;
     for (const std::string& s : o.strategies) {
         shared.negotiators.push_back(std::make_unique<Negotiator>(shared.context, s, o.budget));
     }
-    const results::RunInfo info = study_info(culture, o);
     results::Store store =
         o.resume ? results::Store::resume(out, info) : results::Store::create(out, info);
 

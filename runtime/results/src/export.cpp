@@ -2,6 +2,7 @@
 
 #include "culture/io/file.h"
 
+#include <cstdio>
 #include <fmt/format.h>
 
 namespace culture::results {
@@ -40,7 +41,62 @@ std::string csv_cell(const std::string& cell) {
 
 } // namespace
 
+namespace {
+
+std::string column_header(const Column& column) {
+    return column.type == ColumnType::Fixed && !column.unit.empty()
+               ? fmt::format("{} ({})", column.name, column.unit)
+               : column.name;
+}
+
+std::string cell_text(const Column& column, std::int64_t value,
+                      const std::vector<std::string>& names) {
+    if (column.special && value == *column.special) {
+        return column.special_label;
+    }
+    switch (column.type) {
+    case ColumnType::Index:
+        return names.at(static_cast<std::size_t>(value)); // checked by the store's reader
+    case ColumnType::Hash:
+        return fmt::format("{:016x}", static_cast<std::uint64_t>(value));
+    case ColumnType::Fixed: {
+        if (column.decimals == 0) {
+            return std::to_string(value);
+        }
+        // Exactly: the integer's digits with the point put back.
+        std::uint64_t scale = 1;
+        for (int d = 0; d < column.decimals; ++d) {
+            scale *= 10;
+        }
+        const std::uint64_t magnitude = value < 0
+                                            ? std::uint64_t{0} - static_cast<std::uint64_t>(value)
+                                            : static_cast<std::uint64_t>(value);
+        return fmt::format("{}{}.{:0{}}", value < 0 ? "-" : "", magnitude / scale,
+                           magnitude % scale, column.decimals);
+    }
+    case ColumnType::Integer:
+        break;
+    }
+    return std::to_string(value);
+}
+
+} // namespace
+
 void export_csv(const Store& store, const std::string& table, const fs::path& out) {
+    std::string text = table_csv(store, table);
+    if (out == "-") {
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+            std::fflush(stdout) != 0) {
+            throw StoreError("cannot write the CSV to standard output");
+        }
+        return;
+    }
+    Output file(out);
+    file.text() = std::move(text);
+    file.commit();
+}
+
+std::string table_csv(const Store& store, const std::string& table) {
     const TableSchema* schema = store.info().table(table);
     if (schema == nullptr) {
         std::vector<std::string> names;
@@ -50,22 +106,25 @@ void export_csv(const Store& store, const std::string& table, const fs::path& ou
         throw StoreError(fmt::format("{}: no table '{}' (tables: {})", store.path().string(), table,
                                      join(names)));
     }
-    Output file(out);
-    std::vector<std::string> header = schema->keys;
-    header.insert(header.end(), schema->values.begin(), schema->values.end());
-    file.text() += join(header, ",");
-    file.text() += '\n';
-    std::string line;
-    store.for_each_row(table, [&](std::span<const std::int64_t> row) {
-        line.clear();
-        for (std::size_t c = 0; c < row.size(); ++c) {
-            line += c == 0 ? "" : ",";
-            line += std::to_string(row[c]);
+    // The names each Index column stands for.
+    std::vector<std::vector<std::string>> names(schema->width());
+    std::vector<std::string> header;
+    for (std::size_t c = 0; c < schema->width(); ++c) {
+        const Column& column = schema->at(c);
+        if (column.type == ColumnType::Index) {
+            names[c] = store.require_list(column.list);
         }
-        file.text() += line;
-        file.text() += '\n';
+        header.push_back(csv_cell(column_header(column)));
+    }
+    std::string text = join(header, ",") + '\n';
+    store.for_each_row(table, [&](const RowView& row) {
+        for (std::size_t c = 0; c < row.cells().size(); ++c) {
+            text += c == 0 ? "" : ",";
+            text += csv_cell(cell_text(schema->at(c), row.cells()[c], names[c]));
+        }
+        text += '\n';
     });
-    file.commit();
+    return text;
 }
 
 void write_csv(const fs::path& out, const std::vector<std::string>& header,

@@ -50,7 +50,7 @@ std::uint64_t name_hash(const std::string& name) {
     return XXH3_64bits(name.data(), name.size());
 }
 
-// budgets table: value columns in run_info order.
+// Counters of a budget row and of a match (the store's columns are named in collect()).
 enum Count : std::size_t {
     kDialogues,
     kConceded,
@@ -117,6 +117,7 @@ struct Engine::Impl {
     std::size_t rows;       // budget rows: LO..HI then unlimited (random/culture kinds)
     std::size_t sweep_size; // results of a sweep: budgets 0..HI
     bool audit_on, tournament;
+    results::RunInfo schema; // the tables rows are built through (study_tables)
 
     // Per trial.
     std::optional<model::Culture> generated;
@@ -140,6 +141,8 @@ struct Engine::Impl {
           sweep_size(options.unrestricted ? 0 : static_cast<std::size_t>(options.budget_hi + 1)),
           audit_on(options.kind == Kind::Culture), tournament(options.kind == Kind::Tournament),
           workers(p.size()), tallies(p.size()), scratch(p.size()), legal(p.size()) {
+        schema.kind = kind_name(options.kind);
+        schema.tables = study_tables(options.kind);
         for (const std::string& s : options.strategies) {
             strategy_hash.push_back(name_hash(s));
         }
@@ -396,9 +399,7 @@ struct Engine::Impl {
     }
 
     results::UnitRows collect(std::int64_t trial) {
-        results::UnitRows out;
-        out.unit = trial;
-        out.rows.resize(tournament ? 2 : audit_on ? 4 : 3); // the tables of run_info()
+        results::UnitRows out(schema, trial);
         const model::Culture& c = context->culture();
         Tally total;
         total.reset(strategies, rows, c.arguments.size(), audit_on, tournament);
@@ -424,59 +425,84 @@ struct Engine::Impl {
         }
         const auto n = static_cast<std::int64_t>(agents.size());
         const auto hash = static_cast<std::int64_t>(fixed != nullptr ? 0 : model::content_hash(c));
-        out.rows[0] = {trial,
-                       static_cast<std::int64_t>(c.arguments.size()),
-                       static_cast<std::int64_t>(c.nodes.size()),
-                       static_cast<std::int64_t>(c.attacks.size()),
-                       hash,
-                       n * (n - 1),
-                       total.gt_pro,
-                       total.gt_arcs};
+        auto size = [](std::size_t v) { return static_cast<std::int64_t>(v); };
+        out.row("trials")
+            .set("trial", trial)
+            .set("arguments", size(c.arguments.size()))
+            .set("nodes", size(c.nodes.size()))
+            .set("attacks", size(c.attacks.size()))
+            .set("culture_hash", hash)
+            .set("pairs", n * (n - 1))
+            .set("gt_pro", total.gt_pro)
+            .set("gt_arcs", total.gt_arcs);
         auto budget_of = [&](std::size_t row) -> std::int64_t {
             return row + 1 == rows ? -1 : o.budget_lo + static_cast<std::int64_t>(row);
         };
         if (tournament) {
-            auto& m = out.rows[1];
             for (std::size_t sp = 0; sp < strategies; ++sp) {
                 for (std::size_t so = 0; so < strategies; ++so) {
                     const std::int64_t* cnt = &total.matches[(sp * strategies + so) * kMatchCounts];
-                    m.insert(m.end(),
-                             {trial, static_cast<std::int64_t>(sp), static_cast<std::int64_t>(so)});
-                    m.insert(m.end(), cnt, cnt + kMatchCounts);
+                    out.row("matches")
+                        .set("trial", trial)
+                        .set("pro", size(sp))
+                        .set("opp", size(so))
+                        .set("dialogues", cnt[kMDialogues])
+                        .set("pro_wins", cnt[kMProWins])
+                        .set("conceded", cnt[kMConceded])
+                        .set("wrong", cnt[kMWrong]);
                 }
             }
+            out.finish();
             return out;
         }
-        auto& b = out.rows[1];
-        auto& p = out.rows[2];
         for (std::size_t s = 0; s < strategies; ++s) {
             for (std::size_t row = 0; row < rows; ++row) {
                 const std::int64_t* cnt = &total.budgets[(s * rows + row) * kCounts];
-                b.insert(b.end(), {trial, static_cast<std::int64_t>(s), budget_of(row)});
-                b.insert(b.end(), cnt, cnt + kCounts);
+                out.row("budgets")
+                    .set("trial", trial)
+                    .set("strategy", size(s))
+                    .set("budget", budget_of(row))
+                    .set("dialogues", cnt[kDialogues])
+                    .set("conceded", cnt[kConceded])
+                    .set("wrong", cnt[kWrong])
+                    .set("pro_wins", cnt[kProWins])
+                    .set("c1", cnt[kC1])
+                    .set("c2", cnt[kC2])
+                    .set("c3", cnt[kC3])
+                    .set("re_arcs", cnt[kReArcs])
+                    .set("flips", cnt[kFlips])
+                    .set("differs_unlimited", cnt[kDiffersUnlimited]);
             }
             for (std::size_t cost = 0; cost < total.privacy[s].size(); ++cost) {
                 if (total.privacy[s][cost] != 0) {
-                    p.insert(p.end(), {trial, static_cast<std::int64_t>(s),
-                                       static_cast<std::int64_t>(cost), total.privacy[s][cost]});
+                    out.row("privacy")
+                        .set("trial", trial)
+                        .set("strategy", size(s))
+                        .set("cost", size(cost))
+                        .set("dialogues", total.privacy[s][cost]);
                 }
             }
         }
         if (audit_on) {
-            auto& a = out.rows[3];
             const std::size_t args = c.arguments.size();
             for (std::size_t s = 0; s < strategies; ++s) {
                 for (std::size_t row = 0; row < rows; ++row) {
                     for (std::size_t arg = 0; arg < args; ++arg) {
                         const std::int64_t* cnt = &total.audit[((s * rows + row) * args + arg) * 2];
                         if (cnt[0] != 0 || cnt[1] != 0) {
-                            a.insert(a.end(), {trial, static_cast<std::int64_t>(s), budget_of(row),
-                                               static_cast<std::int64_t>(arg), cnt[0], cnt[1]});
+                            out.row("audit")
+                                .set("trial", trial)
+                                .set("strategy", size(s))
+                                .set("budget", budget_of(row))
+                                .set("argument", size(arg))
+                                .set("unaffordable", cnt[0])
+                                .set("decided", cnt[1]);
                         }
                     }
                 }
             }
         }
+        out.finish();
         return out;
     }
 };

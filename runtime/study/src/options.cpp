@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <fmt/format.h>
+#include <limits>
 
 namespace culture::study {
 
@@ -159,6 +160,43 @@ std::pair<std::int64_t, std::int64_t> shard_range(std::int64_t trials, std::int6
     return {trials * index / count, trials * (index + 1) / count};
 }
 
+std::vector<results::TableSchema> study_tables(Kind kind) {
+    using results::count;
+    // `strategy`, `pro` and `opp` index the `strategies` parameter; budget -1 is the unlimited
+    // budget.
+    const results::Column budget = results::with_special(
+        results::integer("budget", 0, std::numeric_limits<std::int32_t>::max()), -1, "unlimited");
+    std::vector<results::TableSchema> tables;
+    tables.push_back(
+        {"trials",
+         {count("trial")},
+         {count("arguments"), count("nodes"), count("attacks"), results::hash("culture_hash"),
+          count("pairs"), count("gt_pro"), count("gt_arcs")}});
+    if (kind == Kind::Tournament) {
+        tables.push_back(
+            {"matches",
+             {count("trial"), results::index("pro", "strategies"),
+              results::index("opp", "strategies")},
+             {count("dialogues"), count("pro_wins"), count("conceded"), count("wrong")}});
+        return tables;
+    }
+    tables.push_back(
+        {"budgets",
+         {count("trial"), results::index("strategy", "strategies"), budget},
+         {count("dialogues"), count("conceded"), count("wrong"), count("pro_wins"), count("c1"),
+          count("c2"), count("c3"), count("re_arcs"), count("flips"), count("differs_unlimited")}});
+    tables.push_back({"privacy",
+                      {count("trial"), results::index("strategy", "strategies"), count("cost")},
+                      {count("dialogues")}});
+    if (kind == Kind::Culture) {
+        tables.push_back(
+            {"audit",
+             {count("trial"), results::index("strategy", "strategies"), budget, count("argument")},
+             {count("unaffordable"), count("decided")}});
+    }
+    return tables;
+}
+
 results::RunInfo run_info(const StudyOptions& o, std::uint64_t culture_hash) {
     results::RunInfo info;
     info.kind = kind_name(o.kind);
@@ -192,26 +230,7 @@ results::RunInfo run_info(const StudyOptions& o, std::uint64_t culture_hash) {
     }
     add("shard", o.shard, true);
 
-    // Row tables. `strategy` (and pro/opp) index the `strategies` parameter; budget -1 is the
-    // unlimited budget.
-    info.tables.push_back(
-        {"trials",
-         {"trial"},
-         {"arguments", "nodes", "attacks", "culture_hash", "pairs", "gt_pro", "gt_arcs"}});
-    if (o.kind == Kind::Tournament) {
-        info.tables.push_back(
-            {"matches", {"trial", "pro", "opp"}, {"dialogues", "pro_wins", "conceded", "wrong"}});
-        return info;
-    }
-    info.tables.push_back({"budgets",
-                           {"trial", "strategy", "budget"},
-                           {"dialogues", "conceded", "wrong", "pro_wins", "c1", "c2", "c3",
-                            "re_arcs", "flips", "differs_unlimited"}});
-    info.tables.push_back({"privacy", {"trial", "strategy", "cost"}, {"dialogues"}});
-    if (o.kind == Kind::Culture) {
-        info.tables.push_back(
-            {"audit", {"trial", "strategy", "budget", "argument"}, {"unaffordable", "decided"}});
-    }
+    info.tables = study_tables(o.kind);
     return info;
 }
 

@@ -9,28 +9,6 @@
 
 namespace culture::study {
 
-namespace {
-
-std::vector<std::string> split(const std::string& text, char sep) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t at = text.find(sep, start);
-        out.push_back(text.substr(start, at - start));
-        if (at == std::string::npos) {
-            return out;
-        }
-        start = at + 1;
-    }
-}
-
-double param_double(const results::Store& store, const char* name, double fallback) {
-    const results::Param* p = store.info().param(name);
-    return p != nullptr ? std::stod(p->value) : fallback;
-}
-
-} // namespace
-
 std::string budget_label(std::int64_t budget) {
     return budget < 0 ? std::string("unlimited") : std::to_string(budget);
 }
@@ -63,15 +41,21 @@ std::size_t BudgetSamples::trial_count() const {
 
 BudgetSamples load_budget_samples(const results::Store& store) {
     BudgetSamples s;
-    s.strategies = split(store.info().param("strategies")->value, ',');
-    s.y1 = param_double(store, "y1", s.y1);
-    s.y2 = param_double(store, "y2", s.y2);
+    s.strategies = store.require_list("strategies");
+    s.y1 = store.require_number("y1");
+    s.y2 = store.require_number("y2");
     s.metrics = {"l_SL", "l_OL", "global", "pro_wins", "flips", "differs_unlimited"};
+    const results::TableSchema& table = *store.info().table("budgets");
+    const auto strategy = table.column("strategy"), budget = table.column("budget"),
+               dialogues = table.column("dialogues"), conceded = table.column("conceded"),
+               wrong = table.column("wrong"), c1 = table.column("c1"), c2 = table.column("c2"),
+               c3 = table.column("c3"), pro_wins = table.column("pro_wins"),
+               flips = table.column("flips"), differs = table.column("differs_unlimited");
     // First pass: the budgets present.
     std::vector<std::int64_t> budgets;
-    store.for_each_row("budgets", [&](std::span<const std::int64_t> r) {
-        if (std::find(budgets.begin(), budgets.end(), r[2]) == budgets.end()) {
-            budgets.push_back(r[2]);
+    store.for_each_row("budgets", [&](const results::RowView& r) {
+        if (std::find(budgets.begin(), budgets.end(), r[budget]) == budgets.end()) {
+            budgets.push_back(r[budget]);
         }
     });
     std::sort(budgets.begin(), budgets.end(), [](std::int64_t a, std::int64_t b) {
@@ -81,26 +65,24 @@ BudgetSamples load_budget_samples(const results::Store& store) {
     s.samples.assign(s.metrics.size(),
                      std::vector<std::vector<std::vector<double>>>(
                          s.strategies.size(), std::vector<std::vector<double>>(budgets.size())));
-    // Columns: trial strategy budget | dialogues conceded wrong pro_wins c1 c2 c3 re_arcs flips
-    // differs_unlimited.
-    store.for_each_row("budgets", [&](std::span<const std::int64_t> r) {
-        const auto strategy = static_cast<std::size_t>(r[1]);
-        const std::size_t b = s.budget_index(r[2]);
-        const auto dialogues = static_cast<double>(r[3]);
-        if (dialogues <= 0 || strategy >= s.strategies.size()) {
+    store.for_each_row("budgets", [&](const results::RowView& r) {
+        const auto st = static_cast<std::size_t>(r[strategy]); // checked by the store
+        const std::size_t b = s.budget_index(r[budget]);
+        const auto n = static_cast<double>(r[dialogues]);
+        if (n <= 0) {
             return;
         }
-        const double pairs = dialogues / 2; // unordered pairs: both role orders are played
-        const double k = static_cast<double>(r[7]) + s.y1 * static_cast<double>(r[8]) +
-                         s.y2 * static_cast<double>(r[9]);
-        const double values[] = {static_cast<double>(r[4]) / dialogues,
-                                 static_cast<double>(r[5]) / dialogues,
+        const double pairs = n / 2; // unordered pairs: both role orders are played
+        const double k = static_cast<double>(r[c1]) + s.y1 * static_cast<double>(r[c2]) +
+                         s.y2 * static_cast<double>(r[c3]);
+        const double values[] = {static_cast<double>(r[conceded]) / n,
+                                 static_cast<double>(r[wrong]) / n,
                                  k / pairs,
-                                 static_cast<double>(r[6]) / dialogues,
-                                 static_cast<double>(r[11]) / dialogues,
-                                 static_cast<double>(r[12]) / dialogues};
+                                 static_cast<double>(r[pro_wins]) / n,
+                                 static_cast<double>(r[flips]) / n,
+                                 static_cast<double>(r[differs]) / n};
         for (std::size_t m = 0; m < s.metrics.size(); ++m) {
-            s.samples[m][strategy][b].push_back(values[m]);
+            s.samples[m][st][b].push_back(values[m]);
         }
     });
     return s;
@@ -122,11 +104,14 @@ void write_curves(const BudgetSamples& s, const std::filesystem::path& path) {
 }
 
 bool write_privacy(const results::Store& store, const std::filesystem::path& path) {
-    const std::vector<std::string> strategies = split(store.info().param("strategies")->value, ',');
+    const std::vector<std::string> strategies = store.require_list("strategies");
     std::vector<std::map<std::int64_t, std::int64_t>> hist(strategies.size());
     bool any = false;
-    store.for_each_row("privacy", [&](std::span<const std::int64_t> r) {
-        hist.at(static_cast<std::size_t>(r[1]))[r[2]] += r[3];
+    const results::TableSchema& table = *store.info().table("privacy");
+    const auto strategy = table.column("strategy"), cost_column = table.column("cost"),
+               dialogues = table.column("dialogues");
+    store.for_each_row("privacy", [&](const results::RowView& r) {
+        hist.at(static_cast<std::size_t>(r[strategy]))[r[cost_column]] += r[dialogues];
         any = true;
     });
     std::vector<std::vector<std::string>> rows;

@@ -42,22 +42,23 @@ std::vector<ArgumentInfo> arguments_of(const results::Store& store) {
 } // namespace
 
 void report_culture(const results::Store& store, const std::filesystem::path& out) {
+    store.expect_tables(study_tables(Kind::Culture));
     const BudgetSamples s = load_budget_samples(store);
     const std::vector<ArgumentInfo> args = arguments_of(store);
     // Totals over trials: dialogues and conceded per (strategy, budget); the audit per argument.
     std::map<std::pair<std::int64_t, std::int64_t>, std::pair<std::int64_t, std::int64_t>> totals;
-    store.for_each_row("budgets", [&](std::span<const std::int64_t> r) {
-        auto& t = totals[{r[1], r[2]}];
-        t.first += r[3];
-        t.second += r[4];
+    store.for_each_row("budgets", [&](const results::RowView& r) {
+        auto& t = totals[{r["strategy"], r["budget"]}];
+        t.first += r["dialogues"];
+        t.second += r["conceded"];
     });
     std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>,
              std::pair<std::int64_t, std::int64_t>>
         audit;
-    store.for_each_row("audit", [&](std::span<const std::int64_t> r) {
-        auto& a = audit[{r[1], r[2], r[3]}];
-        a.first += r[4];
-        a.second += r[5];
+    store.for_each_row("audit", [&](const results::RowView& r) {
+        auto& a = audit[{r["strategy"], r["budget"], r["argument"]}];
+        a.first += r["unaffordable"];
+        a.second += r["decided"];
     });
     std::vector<std::vector<std::string>> rows;
     for (std::size_t st = 0; st < s.strategies.size(); ++st) {

@@ -18,10 +18,10 @@ const std::vector<std::int64_t> kShown = {5, 10, 20, 40, -1};
 // Share of ordered pairs omega gives the proponent, and GT arcs per unordered pair.
 std::pair<double, double> ground_truth(const results::Store& store) {
     double pairs = 0, pro = 0, arcs = 0;
-    store.for_each_row("trials", [&](std::span<const std::int64_t> r) {
-        pairs += static_cast<double>(r[5]);
-        pro += static_cast<double>(r[6]);
-        arcs += static_cast<double>(r[7]);
+    store.for_each_row("trials", [&](const results::RowView& r) {
+        pairs += static_cast<double>(r["pairs"]);
+        pro += static_cast<double>(r["gt_pro"]);
+        arcs += static_cast<double>(r["gt_arcs"]);
     });
     return {pairs > 0 ? pro / pairs : 0, pairs > 0 ? arcs / (pairs / 2) : 0};
 }
@@ -71,6 +71,7 @@ std::string report_budgets(const results::Store& store, const std::filesystem::p
 }
 
 void report_random(const results::Store& store, const std::filesystem::path& out) {
+    store.expect_tables(study_tables(Kind::Random));
     std::string md = "# Random-culture fairness study\n\n";
     md += report_budgets(store, out, "random", {"local_global", "local_objective"});
     md += run_section(store);

@@ -13,40 +13,33 @@
 namespace culture::study {
 
 void report_tournament(const results::Store& store, const std::filesystem::path& out) {
-    std::vector<std::string> strategies;
-    {
-        const std::string list = store.info().param("strategies")->value;
-        std::size_t start = 0;
-        for (;;) {
-            const std::size_t at = list.find(',', start);
-            strategies.push_back(list.substr(start, at - start));
-            if (at == std::string::npos) {
-                break;
-            }
-            start = at + 1;
-        }
-    }
+    store.expect_tables(study_tables(Kind::Tournament));
+    const std::vector<std::string> strategies = store.require_list("strategies");
     const std::size_t n = strategies.size();
     const char* metrics[] = {"pro_wins", "l_OL", "l_SL"};
     // samples[metric][pro][opp] = per-trial rates.
     std::vector<std::vector<std::vector<std::vector<double>>>> samples(
         3, std::vector<std::vector<std::vector<double>>>(n, std::vector<std::vector<double>>(n)));
-    store.for_each_row("matches", [&](std::span<const std::int64_t> r) {
-        const auto d = static_cast<double>(r[3]);
-        const auto p = static_cast<std::size_t>(r[1]), o = static_cast<std::size_t>(r[2]);
-        if (d > 0 && p < n && o < n) {
-            samples[0][p][o].push_back(static_cast<double>(r[4]) / d);
-            samples[1][p][o].push_back(static_cast<double>(r[6]) / d);
-            samples[2][p][o].push_back(static_cast<double>(r[5]) / d);
+    const results::TableSchema& table = *store.info().table("matches");
+    const auto pro = table.column("pro"), opp = table.column("opp"),
+               dialogues = table.column("dialogues"), pro_wins = table.column("pro_wins"),
+               wrong = table.column("wrong"), conceded = table.column("conceded");
+    store.for_each_row("matches", [&](const results::RowView& r) {
+        const auto d = static_cast<double>(r[dialogues]);
+        // The store checked both indices against `strategies`.
+        const auto p = static_cast<std::size_t>(r[pro]), o = static_cast<std::size_t>(r[opp]);
+        if (d > 0) {
+            samples[0][p][o].push_back(static_cast<double>(r[pro_wins]) / d);
+            samples[1][p][o].push_back(static_cast<double>(r[wrong]) / d);
+            samples[2][p][o].push_back(static_cast<double>(r[conceded]) / d);
         }
     });
     std::vector<std::vector<std::string>> rows;
     std::string md = fmt::format(
         "# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
         "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
-        store.fact("culture").value_or("(unrecorded culture)"),
-        store.info().param("budget_pro")->value, store.info().param("budget_opp")->value,
-        interval_caption(n > 0 ? samples[0][0][0].size() : 0));
+        store.fact("culture").value_or("(unrecorded culture)"), store.require("budget_pro").value,
+        store.require("budget_opp").value, interval_caption(n > 0 ? samples[0][0][0].size() : 0));
     md += "![tournament](tournament.png)\n\n";
     const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
                             "Subjective local loss l_SL"};

@@ -26,12 +26,25 @@ RunInfo info(const std::string& seed = "1", const std::string& shard = "1/1") {
     RunInfo i;
     i.kind = "demo";
     i.params = {{"seed", seed, false}, {"trials", "4", false}, {"shard", shard, true}};
-    i.tables = {{"rates", {"trial", "budget"}, {"wins", "losses"}}, {"totals", {"trial"}, {"n"}}};
+    i.tables = {{"rates", {count("trial"), count("budget")}, {count("wins"), count("losses")}},
+                {"totals", {count("trial")}, {count("n")}}};
     return i;
 }
 
+// Rows built by column name through the schema.
 UnitRows unit(std::int64_t t) {
-    return {t, {{t, 0, 10 * t, 1, t, 1, 10 * t + 1, 2}, {t, 100 + t}}};
+    static const RunInfo schema = info();
+    UnitRows rows(schema, t);
+    for (std::int64_t b = 0; b < 2; ++b) {
+        rows.row("rates")
+            .set("trial", t)
+            .set("budget", b)
+            .set("wins", 10 * t + b)
+            .set("losses", 1 + b);
+    }
+    rows.row("totals").set("n", 100 + t).set("trial", t);
+    rows.finish();
+    return rows;
 }
 
 } // namespace

@@ -223,7 +223,8 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     // The privacy experiment's histogram holds every dialogue.
     const results::Store store = results::Store::open(root / "one");
     std::int64_t dialogues = 0;
-    store.for_each_row("privacy", [&](std::span<const std::int64_t> row) { dialogues += row[3]; });
+    store.for_each_row("privacy",
+                       [&](const results::RowView& row) { dialogues += row["dialogues"]; });
     CHECK(dialogues == 2 * 300);
     std::filesystem::remove_all(root);
 }

@@ -47,6 +47,8 @@ struct StudyTimings {
 
 // The store's description (kind, parameters, tables) for these options.
 results::RunInfo study_info(const model::Culture& culture, const StudyOptions& options);
+// The boat study's row tables, declared once: what the study writes and its report reads.
+std::vector<results::TableSchema> study_tables();
 
 // Runs the study into `out` (results::kStoreFile). `progress(done, total)` is called from the
 // calling thread after every commit. Throws results::StoreError, CultureError or

@@ -10,9 +10,14 @@
 
 namespace culture::results {
 
-// Writes `table` (all its columns, ordered by key) as CSV with a header line. Throws StoreError
-// if the table does not exist or the file cannot be written completely.
+// Writes `table` (all its columns, ordered by key) as CSV with a header line, in the columns'
+// meanings: names for indices into a list (strategy names), SI values for fixed-point columns
+// (header "x (m)"), hexadecimal for hashes, labels for special values ("unlimited"). `out` "-"
+// is standard output. Throws StoreError if the table does not exist or the file cannot be
+// written completely (nothing is written then).
 void export_csv(const Store& store, const std::string& table, const std::filesystem::path& out);
+// The CSV text of `table` (export_csv).
+std::string table_csv(const Store& store, const std::string& table);
 
 // A CSV file from a header and rows of already formatted cells. Throws StoreError on failure
 // (a full disk included: the stream is checked after the close).

@@ -53,6 +53,8 @@ std::optional<std::string> validate(StudyOptions& options);
 // The parameters recorded in the store (those that decide the results; the shard may differ
 // between stores that merge), and the row tables of the study's kind.
 results::RunInfo run_info(const StudyOptions& options, std::uint64_t culture_hash);
+// The row tables of a study kind, declared once: what the engine writes and its report reads.
+std::vector<results::TableSchema> study_tables(Kind kind);
 
 // The trials [begin, end) of shard k of N: contiguous, deterministic, covering all trials.
 std::pair<std::int64_t, std::int64_t> shard_range(std::int64_t trials, std::int64_t index,
