@@ -12,7 +12,10 @@
 #include "report_kinds.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <memory>
@@ -189,6 +192,29 @@ std::optional<std::string> replace_folder(const fs::path& built, const fs::path&
     return std::nullopt;
 }
 
+// The temporary folder a report of `out` is built in by process `pid`.
+std::string building_name(const fs::path& out, pid_t pid) {
+    return fmt::format(".{}.building-{}", out.filename().string(), static_cast<long>(pid));
+}
+
+// Removes what reports of `out` killed before they finished left (their process is gone).
+void remove_stale_builds(const fs::path& out) {
+    std::error_code ec;
+    const std::string prefix = "." + out.filename().string() + ".building-";
+    for (const auto& entry : fs::directory_iterator(out.parent_path(), ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0) {
+            continue;
+        }
+        const std::string digits = name.substr(prefix.size());
+        const long pid = std::strtol(digits.c_str(), nullptr, 10);
+        if (pid == static_cast<long>(::getpid()) ||
+            (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+            fs::remove_all(entry.path(), ec);
+        }
+    }
+}
+
 struct ReportOptions {
     std::string dir, out;
 };
@@ -221,10 +247,9 @@ int run_report(const ReportOptions& opt) {
             fmt::print(stderr, "culture report: error: {}\n", *refusal);
             return 2;
         }
-        building = out.parent_path() / fmt::format(".{}.building-{}", out.filename().string(),
-                                                   static_cast<long>(::getpid()));
+        building = out.parent_path() / building_name(out, ::getpid());
         std::error_code ec;
-        fs::remove_all(*building, ec);
+        remove_stale_builds(out);
         fs::create_directories(*building / "data", ec);
         if (ec) {
             fmt::print(stderr, "culture report: error: {}: cannot create the folder: {}\n",

@@ -15,3 +15,7 @@ if(CULTURE_HAVE_MPI AND CULTURE_MPIRUN)
     set_tests_properties(study_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
+add_test(NAME study_store_damage
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store_damage.sh $<TARGET_FILE:culture>)
+# About 200 commands on damaged copies of a store: a minute on a loaded machine.
+set_tests_properties(study_store_damage PROPERTIES LABELS slow)

@@ -737,6 +737,14 @@ Store Store::resume(const fs::path& dir, const RunInfo& info, const StoreOptions
         // Nothing to resume: a fresh run.
         return create(dir, info, options);
     }
+    if (fs::is_regular_file(impl->path, ec) && fs::file_size(impl->path, ec) == 0 && !ec) {
+        // An empty file holds nothing (older versions left one when the disk was full at
+        // creation): the run starts afresh.
+        impl->lock_for_writing();
+        fs::remove(impl->path, ec);
+        impl.reset();
+        return create(dir, info, options);
+    }
     impl->lock_for_writing();
     impl->open_uri(file_uri(impl->path, ""), SQLITE_OPEN_READWRITE, options);
     impl->read_info();
@@ -772,6 +780,10 @@ Store Store::resume(const fs::path& dir, const RunInfo& info, const StoreOptions
         throw StoreError(fmt::format("--resume: {} was written by another version of the study "
                                      "({})",
                                      dir.string(), e.what()));
+    }
+    // A resumed run adds to what is there: every stored value must be sound first.
+    for (const TableSchema& t : store.info().tables) {
+        store.for_each_row(t.name, [](const RowView&) {});
     }
     return store;
 }
