@@ -183,3 +183,84 @@ TEST_CASE("CSV export") {
     CHECK_THROWS_WITH_AS(export_csv(s, "nope", dir.path / "x.csv"),
                          doctest::Contains("tables: rates, totals"), StoreError);
 }
+
+TEST_CASE("rows are built by column name; a unit that does not match the schema is refused") {
+    const RunInfo schema = info();
+    UnitRows rows(schema, 1);
+    rows.row("totals").set("trial", 1);
+    CHECK_THROWS_WITH_AS(rows.finish(), doctest::Contains("leaves column n unset"),
+                         std::logic_error);
+    UnitRows twice(schema, 1);
+    CHECK_THROWS_AS(twice.row("totals").set("n", 1).set("n", 2), std::logic_error);
+    CHECK_THROWS_WITH_AS(UnitRows(schema, 1).row("nope"), doctest::Contains("no table `nope`"),
+                         StoreError);
+    CHECK_THROWS_WITH_AS(UnitRows(schema, 1).row("totals").set("x", 1),
+                         doctest::Contains("no column `x`"), StoreError);
+    TempDir dir("mismatch");
+    Store s = Store::create(dir.path, info());
+    UnitRows extra = unit(1);
+    extra.rows.push_back({1, 2});
+    CHECK_THROWS_WITH_AS(s.add(extra), doctest::Contains("rows for 3 tables, the study declares 2"),
+                         StoreError);
+    UnitRows other = unit(1);
+    other.unit = 2;
+    CHECK_THROWS_WITH_AS(s.add(other),
+                         doctest::Contains("a row of unit 1 among the rows of unit 2"), StoreError);
+    UnitRows negative = unit(1);
+    negative.rows[1][1] = -5; // n is a count
+    CHECK_THROWS_WITH_AS(s.add(negative), doctest::Contains("column `n`, unit 1: -5 is outside"),
+                         StoreError);
+}
+
+TEST_CASE("a reader checks the tables against the declaration, naming the difference") {
+    TempDir dir("expect");
+    { Store::create(dir.path, info()); }
+    const Store s = Store::open(dir.path);
+    std::vector<TableSchema> declared = info().tables;
+    CHECK_NOTHROW(s.expect_tables(declared));
+    declared[0].values[0].name = "draws";
+    CHECK_THROWS_WITH_AS(s.expect_tables(declared),
+                         doctest::Contains("table `rates`: column 3 is `wins`, the study declares "
+                                           "`draws`"),
+                         StoreError);
+    declared = info().tables;
+    declared.push_back({"more", {count("trial")}, {}});
+    CHECK_THROWS_WITH_AS(s.expect_tables(declared), doctest::Contains("has no table `more`"),
+                         StoreError);
+    CHECK_THROWS_WITH_AS(s.require("nothing"), doctest::Contains("no parameter `nothing`"),
+                         StoreError);
+    CHECK_THROWS_WITH_AS(s.require_number("seed") == 1 ? s.require_number("shard") : 0,
+                         doctest::Contains("`shard` = '1/1' is not a number"), StoreError);
+}
+
+TEST_CASE("CSV export writes names, SI values and labels") {
+    RunInfo i;
+    i.kind = "demo";
+    i.params = {{"strategies", "defensive,random", false}};
+    i.tables = {{"boats",
+                 {count("trial"), index("strategy", "strategies"),
+                  with_special(integer("budget", 0, 100), -1, "unlimited")},
+                 {fixed("x", 3, "m", -1000000), hash("id")}}};
+    TempDir dir("si");
+    {
+        Store s = Store::create(dir.path, i);
+        UnitRows rows(i, 0);
+        rows.row("boats")
+            .set("trial", 0)
+            .set("strategy", 1)
+            .set("budget", -1)
+            .set("x", -1234)
+            .set("id", 255);
+        rows.row("boats")
+            .set("trial", 0)
+            .set("strategy", 0)
+            .set("budget", 7)
+            .set("x", 5)
+            .set("id", -1);
+        s.add(std::move(rows));
+        s.commit();
+    }
+    CHECK(table_csv(Store::open(dir.path), "boats") ==
+          "trial,strategy,budget,x (m),id\n0,defensive,7,0.005,ffffffffffffffff\n"
+          "0,random,unlimited,-1.234,00000000000000ff\n");
+}
