@@ -5,6 +5,7 @@ add_executable(sim_tests
   boat_test.cpp
   frechet_test.cpp
   trial_test.cpp
+  hand_checked_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE culture_sim culture_compiler doctest::doctest
   culture_warnings)

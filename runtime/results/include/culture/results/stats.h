@@ -1,6 +1,8 @@
 #pragma once
-// Statistics for study reports, with Boost.Math's Student t distribution: the mean of
-// per-trial values with its confidence interval, and Welch's unequal-variance t-test.
+// Statistics for study reports, with Boost.Math: the mean of per-trial values with its
+// confidence interval (Student's t), Welch's unequal-variance t-test for independent samples,
+// and for paired samples (the simulator runs every strategy on the same trials: the same boats,
+// starts and goals) the paired t-test and Wilcoxon's signed-rank test.
 
 #include <cstddef>
 #include <span>
@@ -17,6 +19,12 @@ struct Summary {
 // n = 0 gives all zeros; n = 1 an interval of width 0 (no spread can be estimated).
 Summary summarize(std::span<const double> values, double confidence = 0.99);
 
+// The same for a share (a rate in [0, 1], e.g. the share of dialogues conceded): the t interval
+// clipped to [0, 1]. The share's true mean lies in [0, 1], so clipping loses no coverage; the
+// symmetric t interval crosses a bound when the mean is near it and the trials are few (a mean
+// of 0.002 +- 0.004), and an interval reaching below 0 claims nothing a reader can use.
+Summary summarize_share(std::span<const double> values, double confidence = 0.99);
+
 struct Welch {
     double t = 0, df = 0, p = 1; // two-sided p-value
 };
@@ -24,5 +32,24 @@ struct Welch {
 // Welch's t-test of equal means. Samples with fewer than 2 values or no variance at all give
 // t = 0, p = 1 when the means are equal and p = 0 when they differ.
 Welch welch_test(std::span<const double> a, std::span<const double> b);
+
+// Tests of a paired sample: a[i] and b[i] are measured on the same unit (trial, boat).
+struct Paired {
+    std::size_t n = 0;          // pairs
+    double mean_difference = 0; // mean of a[i] - b[i]
+    // Paired t-test of a zero mean difference: t, df = n - 1, two-sided p. Fewer than 2 pairs
+    // or differences without variance give t = 0 and p = 1 when every difference is 0, else 0.
+    double t = 0, df = 0, p_t = 1;
+    // Wilcoxon's signed-rank test of a median difference of 0 (zero differences dropped, ties
+    // given their mean rank): w_plus is the sum of the ranks of the positive differences over
+    // `ranked` non-zero differences; p exact (the distribution of W+ by counting) when there are
+    // at most 50 and no ties, else the normal approximation with the tie and continuity
+    // corrections. p = 1 when every difference is 0.
+    std::size_t ranked = 0;
+    double w_plus = 0, p_wilcoxon = 1;
+    bool exact = false;
+};
+// Throws std::invalid_argument when the samples differ in size.
+Paired paired_test(std::span<const double> a, std::span<const double> b);
 
 } // namespace culture::results
