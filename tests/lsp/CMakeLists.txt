@@ -17,3 +17,7 @@ set_tests_properties(lsp/examples PROPERTIES LABELS lsp)
 add_test(NAME lsp/tmgrammar
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tmgrammar.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(lsp/tmgrammar PROPERTIES LABELS lsp)
+# A burst of full-text edits of a 1 MB document is analysed once, for its last text.
+add_test(NAME lsp/coalesce
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/coalesce.py --culture $<TARGET_FILE:culture>)
+set_tests_properties(lsp/coalesce PROPERTIES LABELS lsp)

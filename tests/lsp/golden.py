@@ -6,6 +6,10 @@ holds one item per line (blank lines and `#` comments are ignored):
   {...}                 a JSON-RPC message, framed with Content-Length and sent
   RAW "json string"     bytes sent exactly as written (framing errors, bad headers)
   ARGS --opt value      extra arguments of `culture lsp` (first lines only)
+  PAUSE                 the user pauses: the server publishes the diagnostics of the changes
+                        before it (it coalesces consecutive didChange notifications otherwise);
+                        sent as a request of an unknown method, whose answer is left out of the
+                        expected output
 Inside messages, strings may use $ROOT (the repository's absolute path), and three objects are
 replaced before sending:
   {"$file": "examples/seat.culture", "replace": [["old", "new"], ...]}
@@ -28,6 +32,7 @@ import pathlib
 import shlex
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
 import golden_cases  # noqa: E402
@@ -84,13 +89,21 @@ def frame(body):
     return b"Content-Length: %d\r\n\r\n" % len(body) + body
 
 
+PAUSE_ID = "golden-pause-"
+
+
 def parse_case(case):
     args, data = [], b""
+    pauses = 0
     for number, line in enumerate(case.read_text(encoding="utf-8").splitlines(), 1):
         line = line.strip()
         if not line or line.startswith("#"):
             continue
-        if line.startswith("ARGS "):
+        if line == "PAUSE":
+            pauses += 1
+            pause = {"jsonrpc": "2.0", "id": f"{PAUSE_ID}{pauses}", "method": "$/golden/pause"}
+            data += frame(json.dumps(pause).encode("utf-8"))
+        elif line.startswith("ARGS "):
             args += shlex.split(line[5:])
         elif line.startswith("RAW "):
             data += json.loads(line[4:]).encode("utf-8")
@@ -125,17 +138,25 @@ def normalise(text):
 
 def run(binary, case):
     args, data = parse_case(case)
-    try:
-        p = subprocess.run([binary, "lsp"] + args, cwd=ROOT, input=data, capture_output=True,
-                           timeout=60)
-    except subprocess.TimeoutExpired:
-        return "--- timeout ---\n"
+    # The session is a file, not a pipe: every message is there from the start, so which
+    # didChange notifications the server coalesces (all those before the next other message)
+    # does not depend on timing.
+    with tempfile.TemporaryFile() as session:
+        session.write(data)
+        session.seek(0)
+        try:
+            p = subprocess.run([binary, "lsp"] + args, cwd=ROOT, stdin=session,
+                               capture_output=True, timeout=60)
+        except subprocess.TimeoutExpired:
+            return "--- timeout ---\n"
     try:
         messages = unframe(p.stdout)
     except ValueError as e:
         return f"--- bad framing: {e} ---\n"
     text = ""
     for m in messages:
+        if str(m.get("id", "")).startswith(PAUSE_ID):
+            continue
         info = m.get("result", {}) if isinstance(m.get("result"), dict) else {}
         if "serverInfo" in info:
             info["serverInfo"]["version"] = "$VERSION"

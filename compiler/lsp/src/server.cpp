@@ -7,6 +7,7 @@
 #include "transport.h"
 #include "workspace.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -39,11 +40,17 @@ class Server {
     // Handles one message; false once `exit` was received.
     bool handle(const std::string& body);
     bool shut_down() const { return shutdown_; }
+    // Publishes the diagnostics that changes left unpublished (see defer).
+    void flush();
 
   private:
     json request(const std::string& method, const json& params);
     void notification(const std::string& method, const json& params);
     void publish(const std::vector<std::string>& uris);
+    // A didChange only records the new text: its diagnostics are published by flush(), when
+    // the next message is not a change or no message is waiting. A burst of full-text edits is
+    // thus analysed once, for its last text, instead of once per edit.
+    void defer(const std::vector<std::string>& uris);
     std::shared_ptr<const Analysis> analysis_of(const json& params);
     void respond_error(const json& id, int code, const std::string& message);
 
@@ -55,6 +62,7 @@ class Server {
     bool shutdown_ = false;
     bool exit_ = false;
     bool hierarchical_symbols_ = false;
+    std::vector<std::string> unpublished_; // URIs changed since their diagnostics were sent
 };
 
 void Server::respond_error(const json& id, int code, const std::string& message) {
@@ -84,6 +92,9 @@ bool Server::handle(const std::string& body) {
     }
     const std::string method = message["method"].get<std::string>();
     const json params = message.contains("params") ? message["params"] : json::object();
+    if (method != "textDocument/didChange") {
+        flush(); // whatever this message answers or does comes after the changes' diagnostics
+    }
     if (!has_id) {
         try {
             notification(method, params);
@@ -208,7 +219,7 @@ void Server::notification(const std::string& method, const json& params) {
             const std::uint32_t end = std::max(begin, at("end"));
             text.replace(begin, end - begin, replacement);
         }
-        publish(workspace_.change(uri, std::move(text), doc.value("version", 0)));
+        defer(workspace_.change(uri, std::move(text), doc.value("version", 0)));
     } else if (method == "textDocument/didClose") {
         const std::string uri = params.at("textDocument").at("uri").get<std::string>();
         std::vector<std::string> touched = workspace_.close(uri);
@@ -220,6 +231,20 @@ void Server::notification(const std::string& method, const json& params) {
         publish(touched);
     }
     // Anything else ($/cancelRequest, initialized, didSave, ...) needs nothing from the server.
+}
+
+void Server::defer(const std::vector<std::string>& uris) {
+    for (const std::string& uri : uris) {
+        if (std::find(unpublished_.begin(), unpublished_.end(), uri) == unpublished_.end()) {
+            unpublished_.push_back(uri);
+        }
+    }
+}
+
+void Server::flush() {
+    std::vector<std::string> uris;
+    uris.swap(unpublished_);
+    publish(uris);
 }
 
 void Server::publish(const std::vector<std::string>& uris) {
@@ -244,6 +269,9 @@ int serve(std::istream& in, std::ostream& out, std::ostream& log, const ServerOp
     Transport transport(in, out, log, options.max_message_bytes);
     Server server(transport, log, options);
     for (;;) {
+        if (!transport.input_waiting()) {
+            server.flush(); // idle: the last change of a burst gets its diagnostics now
+        }
         Incoming incoming = transport.read();
         if (incoming.kind == Incoming::Kind::End || incoming.kind == Incoming::Kind::Broken) {
             if (!server.shut_down()) {

@@ -147,6 +147,12 @@ Incoming Transport::read() {
     return {Incoming::Kind::Message, std::move(body)};
 }
 
+bool Transport::input_waiting() const {
+    // libstdc++'s file buffers (std::cin once sync_with_stdio(false)) count what the pipe or
+    // file holds beyond their own buffer; string streams count what is left.
+    return in_.rdbuf()->in_avail() > 0;
+}
+
 void Transport::write(const nlohmann::json& message) {
     // Invalid UTF-8 in a document's text must not make dump() throw: replace it.
     const std::string body = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

@@ -31,6 +31,9 @@ class Transport {
     Transport(std::istream& in, std::ostream& out, std::ostream& log, std::size_t max_body)
         : in_(in), out_(out), log_(log), max_body_(max_body) {}
     Incoming read();
+    // Whether input is already there to read (buffered, or waiting in the pipe or file), so
+    // that read() would not block.
+    bool input_waiting() const;
     void write(const nlohmann::json& message);
 
   private:
