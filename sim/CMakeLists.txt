@@ -1,8 +1,14 @@
-# culture_sim: the speedboat simulator of the paper's section 6 (vessel model, controller,
-# potential fields, scenario, runs, metrics, Frechet distances) and its adapter from a culture to
-# the pairs' verdicts (negotiate.cpp, the only file that knows of cultures; its dialogues go
-# through the runtime's experiment API). Links the runtime,
-# never the compiler.
+# The speedboat simulator of the paper's section 6, in three targets, each above the one before
+# (README "Architecture"; tests/layering checks it):
+#   culture_sim        the library: vessel model, controller, potential fields, scenario, world
+#                      and runs, trial metrics, Frechet distances, the model's identity (params),
+#                      and the adapter from a culture to the pairs' verdicts (negotiate.cpp, the
+#                      only file that knows of cultures; its dialogues go through the runtime's
+#                      experiment API). Links the runtime, never the compiler, the REPL or the
+#                      study runner; starts no thread.
+#   culture_sim_views  one trial shown: its trajectories as SVG, its HTML replay.
+#   culture_sim_study  the boat study, a kind on the one study runner (runtime/study), and its
+#                      report.
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(culture_sim
@@ -14,21 +20,23 @@ add_library(culture_sim
   src/frechet.cpp
   src/trial.cpp
   src/negotiate.cpp
-  src/study.cpp
-  src/report.cpp
+  src/params.cpp
 )
 target_include_directories(culture_sim PUBLIC include)
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_experiment culture_model
-  culture_dialogue culture_vm culture_explain culture_base culture_results
-  PRIVATE culture_agents culture_repl culture_warnings)
-find_package(Threads REQUIRED)
-target_link_libraries(culture_sim PRIVATE Threads::Threads)
+  culture_dialogue culture_vm culture_explain culture_base
+  PRIVATE culture_agents culture_fmt culture_warnings)
 
 # The replay page is written as a plain HTML file and compiled in as one string.
 set(CULTURE_REPLAY_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CULTURE_REPLAY_PAGE})
 file(READ ${CULTURE_REPLAY_PAGE} CULTURE_REPLAY_HTML)
 configure_file(src/replay_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp @ONLY)
-target_sources(culture_sim PRIVATE src/svg.cpp src/replay.cpp
+add_library(culture_sim_views src/svg.cpp src/replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_template.cpp)
-target_link_libraries(culture_sim PRIVATE culture_fmt nlohmann_json::nlohmann_json)
+target_link_libraries(culture_sim_views PUBLIC culture_sim
+  PRIVATE culture_fmt nlohmann_json::nlohmann_json culture_warnings)
+
+add_library(culture_sim_study src/study.cpp src/report.cpp)
+target_link_libraries(culture_sim_study PUBLIC culture_sim culture_study culture_results
+  PRIVATE culture_fmt culture_warnings)

@@ -25,7 +25,7 @@ target_sources(culture_driver PRIVATE cmd_results.cpp report_kinds.cpp)
 target_link_libraries(culture_driver PUBLIC culture_results)
 # `culture sim`: the boat simulator.
 target_sources(culture_driver PRIVATE cmd_sim.cpp)
-target_link_libraries(culture_driver PUBLIC culture_sim)
+target_link_libraries(culture_driver PUBLIC culture_sim culture_sim_views culture_sim_study)
 # Fairness studies: culture study (random, culture, tournament) and their report kinds.
 target_sources(culture_driver PRIVATE cmd_study.cpp)
 target_link_libraries(culture_driver PUBLIC culture_study)

@@ -13,8 +13,8 @@
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
+#include "culture/explain/of_dialogue.h"
 #include "culture/explain/values.h"
-#include "culture/repl/transcript.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -151,8 +151,8 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
                              dialogue::make_player(opp, opp_budget, opp_strategy.get()), config);
         d.run();
         const explain::Transcript transcript =
-            repl::transcript_of(d, repl::explain_player(pro, pro_budget, pro_name),
-                                repl::explain_player(opp, opp_budget, opp_name));
+            explain::transcript_of(d, explain::explain_player(pro, pro_budget, pro_name),
+                                   explain::explain_player(opp, opp_budget, opp_name));
         if (opt.json) {
             fmt::print("{}\n", explain::to_json(culture, transcript).dump());
         } else {

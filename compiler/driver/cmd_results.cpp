@@ -3,7 +3,8 @@
 //   culture export-results DIR --digest                    the store's content digest
 //   culture merge OUT IN...                                combine stores of one study (shards)
 //   culture report DIR [--out FOLDER]                      figures + summary, by study kind
-// Errors name the store and what is wrong; exit 1 for a bad or missing store, 2 for usage.
+// Errors name the store and what is wrong; exit 1 for a bad or missing store, 2 for usage or a
+// file that cannot be written (the one contract: culture/base/error.h).
 
 #include "commands.h"
 #include "culture/io/file.h"
@@ -76,7 +77,7 @@ int run_export(const ExportOptions& opt) {
         return 0;
     } catch (const results::StoreError& e) {
         fmt::print(stderr, "culture export-results: error: {}\n", e.what());
-        return 1;
+        return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     }
 }
 
@@ -134,7 +135,7 @@ int run_merge(const MergeOptions& opt) {
         return 0;
     } catch (const results::StoreError& e) {
         fmt::print(stderr, "culture merge: error: {}\n", e.what());
-        return 1;
+        return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     }
 }
 
@@ -278,7 +279,7 @@ int run_report(const ReportOptions& opt) {
     } catch (const results::StoreError& e) {
         clean();
         fmt::print(stderr, "culture report: error: {}\n", e.what());
-        return 1;
+        return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     } catch (...) {
         clean();
         throw;

@@ -3,8 +3,11 @@
 
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/base/error.h"
 #include "culture/dialogue/strategy.h"
+#include "culture/study/runner.h"
 #include "culture/study/study.h"
+#include "strict_options.h"
 
 #include <cerrno>
 #include <cstring>
@@ -15,8 +18,6 @@
 
 namespace culture::driver {
 
-namespace {
-
 // `culture` is linked without libmpi, whose loading would cost every process's start-up, and
 // `culture-mpi` beside it with (compiler/driver/CMakeLists.txt): under mpirun, each rank of
 // `culture study --mpi` becomes culture-mpi with the same arguments. Returns only on failure.
@@ -25,18 +26,18 @@ int exec_culture_mpi(const Context& ctx) {
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
     const std::filesystem::path mpi = self.parent_path() / "culture-mpi";
     if (error || !std::filesystem::exists(mpi, error)) {
-        fmt::print(stderr,
-                   "culture study: error: --mpi runs culture-mpi, which is not beside this "
-                   "culture ({}): it is built where OpenMPI (libopenmpi-dev) is found\n",
-                   self.parent_path().string());
-        return 2;
+        throw base::UsageError(
+            fmt::format("--mpi runs culture-mpi, which is not beside this culture ({}): it is "
+                        "built where OpenMPI (libopenmpi-dev) is found",
+                        self.parent_path().string()));
     }
     ctx.argv[0] = const_cast<char*>(mpi.c_str());
     ::execv(mpi.c_str(), ctx.argv);
-    fmt::print(stderr, "culture study: error: --mpi: cannot run {}: {}\n", mpi.string(),
-               std::strerror(errno));
-    return 2;
+    throw base::IoError(
+        fmt::format("--mpi: cannot run {}: {}", mpi.string(), std::strerror(errno)));
 }
+
+namespace {
 
 struct StudyCli {
     study::StudyOptions options;
@@ -48,18 +49,15 @@ int run_study_command(StudyCli& cli, const Context& ctx) {
     if (cli.convention == "paper") {
         o.convention = random::Convention::Paper;
     } else if (cli.convention != "authors") {
-        fmt::print(stderr, "culture study: error: --convention '{}': give `paper` or `authors`\n",
-                   cli.convention);
-        return 2;
+        throw base::UsageError(
+            fmt::format("--convention '{}': give `paper` or `authors`", cli.convention));
     }
     if (o.mpi && o.shard != "1/1") {
-        fmt::print(stderr, "culture study: error: --shard and --mpi: under MPI each rank takes "
-                           "its own shard; give one or the other\n");
-        return 2;
+        throw base::UsageError("--shard and --mpi: under MPI each rank takes its own shard; give "
+                               "one or the other");
     }
     if (auto problem = study::validate(o)) {
-        fmt::print(stderr, "culture study: error: {}\n", *problem);
-        return 2;
+        throw base::UsageError(*problem);
     }
     if (o.mpi && !study::mpi_linked()) {
         return exec_culture_mpi(ctx);
@@ -71,8 +69,7 @@ int run_study_command(StudyCli& cli, const Context& ctx) {
             return 1;
         }
         if (auto problem = study::check_culture(*culture, o.culture_file)) {
-            fmt::print(stderr, "culture study: error: {}\n", *problem);
-            return 1;
+            throw base::InputError(*problem);
         }
     }
     return study::run_study(o, culture ? &*culture : nullptr);
@@ -81,15 +78,16 @@ int run_study_command(StudyCli& cli, const Context& ctx) {
 void add_common(CLI::App* cmd, StudyCli& cli) {
     study::StudyOptions& o = cli.options;
     cmd->add_option("--out", o.out, "Output folder (results.sqlite is written there)")->required();
-    cmd->add_option("--seed", o.seed,
-                    "Run seed: every culture, agent and dialogue seed derives "
-                    "from it (default 1)");
-    cmd->add_option("--trials", o.trials, "Trials (default 1; random: the paper ran 1900)");
-    cmd->add_option("--agents", o.agents, "Agents per trial (default 50)");
-    cmd->add_option("--strategies", o.strategies,
-                    "Strategies (default: random min_cost offensive defensive)")
-        ->delimiter(',');
-    cmd->add_option("--threads", o.threads, "Threads (default: all cores)");
+    add_integer(cmd, "--seed", o.seed,
+                "Run seed: every culture, agent and dialogue seed derives from it (default 1)");
+    add_integer(cmd, "--trials", o.trials, "Trials (default 1; random: the paper ran 1900)");
+    add_integer(cmd, "--agents", o.agents, "Agents per trial (default 50)");
+    add_list(cmd, "--strategies", o.strategies,
+             "Strategies, comma-separated (default: random,min_cost,offensive,defensive)");
+    add_integer(cmd, "--threads", o.threads,
+                fmt::format("Threads (default: all cores; never more than the agents; at most {})",
+                            study::kMaxThreads),
+                0U, study::kMaxThreads);
     cmd->add_option("--shard", o.shard,
                     "Compute shard k of N of the trials (k/N; merge the "
                     "stores with `culture merge`)");
@@ -126,10 +124,10 @@ void register_study(CLI::App& app, Context& ctx) {
     random->add_option("--convention", random_cli->convention,
                        "Random cultures as the `authors`' code made them (default) or as the "
                        "`paper` describes them");
-    random->add_option("--arguments", random_cli->options.arguments,
-                       "Arguments per culture, the motion included (default 50)");
-    random->add_option("--attacks", random_cli->options.attacks,
-                       "Attack samples (authors) or distinct attacks (paper) (default 400)");
+    add_integer(random, "--arguments", random_cli->options.arguments,
+                "Arguments per culture, the motion included (default 50)");
+    add_integer(random, "--attacks", random_cli->options.attacks,
+                "Attack samples (authors) or distinct attacks (paper) (default 400)");
     random->callback([random_cli, &ctx] { ctx.exit_code = run_study_command(*random_cli, ctx); });
 
     auto culture_cli = std::make_shared<StudyCli>();

@@ -1,8 +1,8 @@
 #pragma once
 // Every subcommand of the `culture` driver registers itself through one function here. A
-// subcommand's callback stores its exit status in Context::exit_code:
-//   0 success, 1 the input is wrong (diagnostics printed), 2 bad usage (unknown agent, strategy,
-//   option value...), 3 internal error.
+// subcommand's callback stores its exit status in Context::exit_code, or throws base::Error,
+// which main() prints and maps: the one contract is culture/base/error.h (0 success, 1 the input
+// is wrong, 2 bad usage or an I/O failure, every "cannot write" included, 3 internal error).
 
 #include "culture/model/culture.h"
 
@@ -25,6 +25,11 @@ struct Context {
 // the source text of each chunk's verifier if the culture was compiled (a .cbin has none).
 std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx,
                                            std::vector<std::string>* verifier_sources = nullptr);
+
+// `culture` is linked without libmpi and `culture-mpi` with it (compiler/driver/CMakeLists.txt):
+// `study --mpi` and `sim --trials --mpi` exec culture-mpi with the same arguments. Returns only
+// by throwing base::Error (cmd_study.cpp).
+int exec_culture_mpi(const Context& ctx);
 
 void register_check(CLI::App& app, Context& ctx);          // culture check
 void register_build(CLI::App& app, Context& ctx);          // culture build

@@ -2,6 +2,7 @@
 
 #include "commands.h"
 #include "compile_support.h"
+#include "culture/base/error.h"
 #include "culture/version.h"
 
 #include <cerrno>
@@ -13,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 namespace {
 
@@ -69,6 +71,8 @@ bool standard_output_failed() {
 
 } // namespace
 
+namespace base = culture::base;
+
 int main(int argc, char** argv) {
     // CLI11 answers --version by throwing, and the first exception of a fully static binary
     // sorts every unwind table entry (about 10 ms, see compiler/driver/CMakeLists.txt); version
@@ -103,13 +107,19 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int status = app.exit(e);
         return status == 0 ? 0 : 2;
+    } catch (const base::Error& e) {
+        // The one error contract (culture/base/error.h): the fault decides the exit status.
+        const std::vector<CLI::App*> ran = app.get_subcommands();
+        fmt::print(stderr, "culture{}{}: error: {}\n", ran.empty() ? "" : " ",
+                   ran.empty() ? "" : ran.front()->get_name(), e.what());
+        return e.exit_status();
     } catch (const std::system_error& e) {
         // fmt::print throws this when a write to standard output fails.
         fmt::print(stderr, "culture: error: cannot write: {}\n", e.what());
-        return 2;
+        return base::exit_status(base::Fault::Io);
     } catch (const std::exception& e) {
         fmt::print(stderr, "culture: internal error: {}\n", e.what());
-        return 3;
+        return base::exit_status(base::Fault::Internal);
     }
     if (standard_output_failed()) {
         fmt::print(stderr, "culture: error: cannot write standard output: {}\n",

@@ -1,5 +1,6 @@
 #include "report_kinds.h"
 
+#include "culture/sim/report.h"
 #include "culture/sim/study.h"
 #include "culture/study/study.h"
 

@@ -17,7 +17,6 @@ add_library(culture_repl
   src/session.cpp
   src/session_state.cpp
   src/tokenize.cpp
-  src/transcript.cpp
 )
 target_include_directories(culture_repl PUBLIC include PRIVATE src)
 target_link_libraries(culture_repl

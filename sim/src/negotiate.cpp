@@ -2,22 +2,15 @@
 
 #include "culture/agents/population.h"
 #include "culture/base/rng.h"
+#include "culture/base/seeds.h"
 #include "culture/dialogue/dialogue.h"
-#include "culture/repl/transcript.h"
+#include "culture/explain/of_dialogue.h"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <string>
 
 namespace culture::sim {
-
-std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream) {
-    std::uint64_t x = seed;
-    std::uint64_t h = base::splitmix64(x);
-    x = h ^ (trial * 0x9e3779b97f4a7c15ULL);
-    h = base::splitmix64(x);
-    x = h ^ (stream * 0xc2b2ae3d27d4eb4fULL);
-    return base::splitmix64(x);
-}
 
 namespace {
 
@@ -49,8 +42,7 @@ make_context(const model::Culture& culture, const std::vector<std::string>& stra
             for (const std::string& k : known) {
                 list += (list.empty() ? "" : ", ") + k;
             }
-            throw std::invalid_argument("unknown strategy '" + name + "' (strategies: " + list +
-                                        ")");
+            throw base::UsageError("unknown strategy '" + name + "' (strategies: " + list + ")");
         }
     }
     return std::make_shared<const experiment::Context>(usable(culture), std::nullopt, strategies);
@@ -60,25 +52,27 @@ Negotiator::Negotiator(std::shared_ptr<const experiment::Context> context,
                        const std::string& strategy, std::int32_t budget)
     : context_(std::move(context)), strategy_name_(strategy),
       strategy_(&context_->strategy(strategy)), budget_(budget) {
-    if (budget <= 0 || budget == dialogue::kUnlimitedBudget) {
-        throw std::invalid_argument("the per-boat budget g must be a positive integer (the "
-                                    "activation radius divides by 2g)");
+    if (budget <= 0 || budget > kMaxBudget) {
+        throw base::UsageError(fmt::format("budget g = {}: the per-boat budget must be 1..{} (the "
+                                           "activation radius divides by 2g)",
+                                           budget, kMaxBudget));
     }
     // A population that cannot be drawn is refused now, not in the middle of a study.
-    (void)draw_boats(0, 0, 1);
+    (void)draw_boats(0, 1);
 }
 
 Negotiator::Negotiator(const model::Culture& culture, const std::string& strategy,
                        std::int32_t budget)
     : Negotiator(make_context(culture, {strategy}), strategy, budget) {}
 
-std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64_t trial,
+std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t trial_seed,
                                                  std::uint32_t count) const {
     std::vector<model::Agent> boats;
     boats.reserve(count);
     for (std::uint32_t i = 0; i < count; ++i) {
         // The project's seeding rule: boat i is agent i of the trial (agents::agent_seed).
-        auto drawn = agents::draw_agent(culture(), "boat" + std::to_string(i), seed, trial, i);
+        base::Rng rng(base::stream_seed(trial_seed, base::TrialStream::Agent, i));
+        auto drawn = agents::draw_agent(culture(), "boat" + std::to_string(i), rng);
         if (auto* error = std::get_if<agents::SpecError>(&drawn)) {
             throw CultureError("culture '" + culture().name +
                                "': its population cannot be drawn: " + error->message);
@@ -88,9 +82,9 @@ std::vector<model::Agent> Negotiator::draw_boats(std::uint64_t seed, std::uint64
     return boats;
 }
 
-std::uint64_t Negotiator::dialogue_seed(std::uint64_t seed, std::uint64_t trial, std::uint32_t a,
-                                        std::uint32_t b, std::uint32_t boats) const {
-    return trial_seed(seed, trial, 1'000'000 + pair_index(a, b, boats));
+std::uint64_t Negotiator::dialogue_seed(std::uint64_t trial_seed, std::uint32_t a, std::uint32_t b,
+                                        std::uint32_t boats) {
+    return base::stream_seed(trial_seed, base::TrialStream::BoatDialogue, pair_index(a, b, boats));
 }
 
 PairVerdict Negotiator::play(const model::Agent& pro, const model::Agent& opp, std::int32_t budget,
@@ -115,29 +109,28 @@ PairVerdict Negotiator::play(const model::Agent& pro, const model::Agent& opp, s
     return v;
 }
 
-Verdicts Negotiator::negotiate(const std::vector<model::Agent>& boats, std::uint64_t seed,
-                               std::uint64_t trial, Worker& w) const {
+Verdicts Negotiator::negotiate(const std::vector<model::Agent>& boats, std::uint64_t trial_seed,
+                               Worker& w) const {
     const auto n = static_cast<std::uint32_t>(boats.size());
     Verdicts verdicts(pair_count(n));
     for (std::uint32_t a = 0; a < n; ++a) {
         for (std::uint32_t b = a + 1; b < n; ++b) {
             verdicts[pair_index(a, b, n)] =
-                play(boats[a], boats[b], budget_, dialogue_seed(seed, trial, a, b, n), w);
+                play(boats[a], boats[b], budget_, dialogue_seed(trial_seed, a, b, n), w);
         }
     }
     return verdicts;
 }
 
 explain::Transcript Negotiator::transcript(const std::vector<model::Agent>& boats, std::uint32_t a,
-                                           std::uint32_t b, std::uint64_t seed,
-                                           std::uint64_t trial) const {
+                                           std::uint32_t b, std::uint64_t trial_seed) const {
     dialogue::DialogueConfig config;
-    config.seed = dialogue_seed(seed, trial, a, b, static_cast<std::uint32_t>(boats.size()));
+    config.seed = dialogue_seed(trial_seed, a, b, static_cast<std::uint32_t>(boats.size()));
     dialogue::Dialogue d(context_->tables(), dialogue::make_player(boats[a], budget_, strategy_),
                          dialogue::make_player(boats[b], budget_, strategy_), config);
     d.run();
-    return repl::transcript_of(d, repl::explain_player(boats[a], budget_, strategy_name_),
-                               repl::explain_player(boats[b], budget_, strategy_name_));
+    return explain::transcript_of(d, explain::explain_player(boats[a], budget_, strategy_name_),
+                                  explain::explain_player(boats[b], budget_, strategy_name_));
 }
 
 } // namespace culture::sim

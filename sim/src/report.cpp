@@ -1,6 +1,8 @@
 // `culture report` for the boat study: tables under data/, figures by
 // runtime/results/plots/kinds/sim.py, summary.md with means, 99% confidence intervals and Welch's
 // t-tests.
+#include "culture/sim/report.h"
+
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"
@@ -91,7 +93,7 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
-        store.require("culture").value, store.require("trials").value,
+        store.fact("culture").value_or("the culture"), store.require("trials").value,
         store.require("budget").value, two_g, store.require("seed").value,
         results::join(strategies, " | "), [&] {
             std::string line;

@@ -1,63 +1,33 @@
+// The boat study's units on the one runner (study.h). Seeds follow the one rule
+// (culture/base/seeds.h): trial t's scenario, boats and dialogues come from base::trial_seed(run
+// seed, t), the same for every strategy, so that strategies are compared on the same trials; the
+// privacy experiment draws from the run's Privacy stream.
+
 #include "culture/sim/study.h"
 
+#include "culture/base/error.h"
 #include "culture/base/rng.h"
+#include "culture/base/seeds.h"
 #include "culture/dialogue/tables.h"
 #include "culture/model/serialize.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
 #include "culture/sim/trial.h"
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <ctime>
 #include <fmt/format.h>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <set>
-#include <thread>
 
 namespace culture::sim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// Unit numbers: trial t of strategy s is s * trials + t; the privacy experiment of strategy s
-// is kPrivacyUnit + s.
-constexpr std::int64_t kPrivacyUnit = 1'000'000'000;
-// The "trial" whose seeds draw the privacy experiment's population and pairs.
-constexpr std::uint64_t kPrivacyTrial = 0xFFFF'FFFF;
-
 std::int64_t fixed(double value, double unit) {
     return std::isfinite(value) ? std::llround(value / unit) : -1;
-}
-
-// The compiled culture's identity (model::content_hash: without the path it was loaded from).
-std::string culture_digest(const model::Culture& culture) {
-    return fmt::format("{:016x}", model::content_hash(culture));
-}
-
-struct Shared {
-    const model::Culture& culture;
-    const StudyOptions& options;
-    const results::RunInfo& info; // the tables rows are built through
-    SimParams params;
-    std::shared_ptr<const experiment::Context> context;   // every strategy of the study
-    std::vector<std::unique_ptr<Negotiator>> negotiators; // by strategy, on `context`
-};
-
-// Everything one thread needs.
-struct Worker {
-    std::unique_ptr<experiment::Worker> dialogue; // on Shared::context, for every strategy
-    std::unique_ptr<TrialWorkspace> trial = std::make_unique<TrialWorkspace>();
-    double dialogue_seconds = 0, privacy_seconds = 0;
-};
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 double thread_seconds() {
@@ -66,110 +36,215 @@ double thread_seconds() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-results::UnitRows run_trial_unit(const Shared& shared, Worker& worker, std::int64_t unit) {
-    const StudyOptions& o = shared.options;
-    const auto s = static_cast<std::size_t>(unit / o.trials);
-    const auto trial = static_cast<std::uint64_t>(unit % o.trials);
-    const Negotiator& negotiator = *shared.negotiators[s];
-    const Scenario scenario = head_on_parade(shared.params.scenario, trial_seed(o.seed, trial, 0));
-    const auto n = static_cast<std::uint32_t>(scenario.boats.size());
-    const double start = thread_seconds();
-    const std::vector<model::Agent> boats = negotiator.draw_boats(o.seed, trial, n);
-    const Verdicts verdicts = negotiator.negotiate(boats, o.seed, trial, *worker.dialogue);
-    worker.dialogue_seconds += thread_seconds() - start;
-    const TrialResult r = evaluate_trial(scenario, verdicts, shared.params, *worker.trial);
+// Everything one thread needs.
+struct Worker {
+    std::unique_ptr<experiment::Worker> dialogue; // on the study's context, every strategy
+    std::unique_ptr<TrialWorkspace> trial = std::make_unique<TrialWorkspace>();
+    double dialogue_seconds = 0, privacy_seconds = 0;
+};
 
-    results::UnitRows rows(shared.info, unit);
-    auto t = rows.row("trial");
-    t.set("unit", unit).set("strategy", static_cast<std::int64_t>(s));
-    t.set("trial", static_cast<std::int64_t>(trial));
-    static constexpr const char* kRuns[] = {"nominal", "subjective", "objective"};
-    for (std::size_t k = 0; k < r.runs.size(); ++k) {
-        const RunSummary& run = r.runs[k];
-        const std::string name = kRuns[k];
-        t.set(name + "_steps", run.steps)
-            .set(name + "_step_limit", run.hit_step_limit ? 1 : 0)
-            .set(name + "_arrived", run.arrived)
-            .set(name + "_collisions", run.collisions)
-            .set(name + "_min_separation", fixed(run.min_separation, 1e-3));
+class BoatWork final : public study::UnitWork {
+  public:
+    BoatWork(const model::Culture& culture, const StudyOptions& o, const results::RunInfo& info)
+        : o_(o), info_(info), context_(make_context(culture, o.strategies)) {
+        params_.run.max_steps = o.step_limit;
+        for (const std::string& s : o.strategies) {
+            negotiators_.push_back(std::make_unique<Negotiator>(context_, s, o.budget));
+        }
     }
-    t.set("dialogues", r.dialogues).set("conceded", r.conceded);
-    t.set("unfair_winner", r.unfair_winner);
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const BoatMetrics& m = r.boats[i];
-        rows.row("boat")
-            .set("unit", unit)
-            .set("boat", i)
-            .set("strategy", static_cast<std::int64_t>(s))
-            .set("trial", static_cast<std::int64_t>(trial))
-            .set("lat_accel_area", fixed(m.lat_accel_area, 1e-6))
-            .set("yaw_rate_area", fixed(m.yaw_rate_area, 1e-6))
-            .set("lat_jerk_area", fixed(m.lat_jerk_area, 1e-6))
-            .set("objective_unfairness", fixed(m.objective_unfairness, 1e-3))
-            .set("subjective_unfairness", fixed(m.subjective_unfairness, 1e-3))
-            .set("subjectivity_gap", fixed(m.subjectivity_gap, 1e-3))
-            .set("min_separation", fixed(m.min_separation, 1e-3));
+
+    std::vector<std::int64_t> units() const override {
+        std::vector<std::int64_t> out;
+        const auto strategies = static_cast<std::int64_t>(o_.strategies.size());
+        for (std::int64_t u = 0; u < strategies * o_.trials; ++u) {
+            out.push_back(u);
+        }
+        for (std::int64_t s = 0; o_.privacy_dialogues > 0 && s < strategies; ++s) {
+            out.push_back(kPrivacyUnit + s);
+        }
+        return out;
     }
-    if (trial < o.path_trials) {
-        for (std::size_t k = 0; k < 3; ++k) {
-            for (std::uint32_t i = 0; i < n; ++i) {
-                const BoatTrack& track = worker.trial->runs[k].boats[i];
-                const std::uint32_t every = shared.params.run.frechet_every;
-                std::int64_t sample = 0;
-                for (std::size_t j = 0; j < track.path.size(); j += every, ++sample) {
-                    rows.row("path")
-                        .set("unit", unit)
-                        .set("run", static_cast<std::int64_t>(k))
-                        .set("boat", i)
-                        .set("sample", sample)
-                        .set("x", fixed(track.path[j].x, 0.1))
-                        .set("y", fixed(track.path[j].y, 0.1));
+
+    void start(unsigned threads) override {
+        workers_.resize(threads);
+        for (Worker& w : workers_) {
+            w.dialogue = std::make_unique<experiment::Worker>(*context_);
+        }
+    }
+
+    results::UnitRows compute(unsigned thread, std::int64_t unit) override {
+        Worker& w = workers_[thread];
+        if (unit >= kPrivacyUnit) {
+            const std::lock_guard lock(privacy_mutex_);
+            if (privacy_agents_.empty()) { // drawn once, by whichever thread needs them first
+                privacy_agents_ = negotiators_[0]->draw_boats(privacy_seed(), o_.privacy_agents);
+            }
+        }
+        return unit >= kPrivacyUnit ? privacy_unit(w, unit) : trial_unit(w, unit);
+    }
+
+    std::string phases() const override {
+        double dialogues = 0, physics = 0, frechet = 0, privacy = 0;
+        for (const Worker& w : workers_) {
+            dialogues += w.dialogue_seconds;
+            privacy += w.privacy_seconds;
+            physics += w.trial->physics_seconds;
+            frechet += w.trial->frechet_seconds;
+        }
+        return fmt::format("CPU: dialogues {:.2f} s, physics {:.2f} s, Frechet {:.2f} s, privacy "
+                           "experiment {:.2f} s",
+                           dialogues, physics, frechet, privacy);
+    }
+
+  private:
+    std::uint64_t privacy_seed() const {
+        return base::stream_seed(o_.seed, base::RunStream::Privacy, 0);
+    }
+
+    results::UnitRows trial_unit(Worker& w, std::int64_t unit) {
+        const auto s = static_cast<std::size_t>(unit / o_.trials);
+        const auto trial = static_cast<std::uint64_t>(unit % o_.trials);
+        const Negotiator& negotiator = *negotiators_[s];
+        const std::uint64_t seed = base::trial_seed(o_.seed, trial);
+        const Scenario scenario =
+            head_on_parade(params_.scenario, base::stream_seed(seed, base::TrialStream::Scenario));
+        const auto n = static_cast<std::uint32_t>(scenario.boats.size());
+        const double start = thread_seconds();
+        const std::vector<model::Agent> boats = negotiator.draw_boats(seed, n);
+        const Verdicts verdicts = negotiator.negotiate(boats, seed, *w.dialogue);
+        w.dialogue_seconds += thread_seconds() - start;
+        const TrialResult r = evaluate_trial(scenario, verdicts, params_, *w.trial);
+
+        results::UnitRows rows(info_, unit);
+        auto t = rows.row("trial");
+        t.set("unit", unit).set("strategy", static_cast<std::int64_t>(s));
+        t.set("trial", static_cast<std::int64_t>(trial));
+        for (RunKind kind : kRunKinds) {
+            const RunSummary& run = r.runs[static_cast<std::size_t>(kind)];
+            const std::string name(run_kind_name(kind));
+            t.set(name + "_steps", run.steps)
+                .set(name + "_step_limit", run.hit_step_limit ? 1 : 0)
+                .set(name + "_arrived", run.arrived)
+                .set(name + "_collisions", run.collisions)
+                .set(name + "_min_separation", fixed(run.min_separation, 1e-3));
+        }
+        t.set("dialogues", r.dialogues).set("conceded", r.conceded);
+        t.set("unfair_winner", r.unfair_winner);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const BoatMetrics& m = r.boats[i];
+            rows.row("boat")
+                .set("unit", unit)
+                .set("boat", i)
+                .set("strategy", static_cast<std::int64_t>(s))
+                .set("trial", static_cast<std::int64_t>(trial))
+                .set("lat_accel_area", fixed(m.lat_accel_area, 1e-6))
+                .set("yaw_rate_area", fixed(m.yaw_rate_area, 1e-6))
+                .set("lat_jerk_area", fixed(m.lat_jerk_area, 1e-6))
+                .set("objective_unfairness", fixed(m.objective_unfairness, 1e-3))
+                .set("subjective_unfairness", fixed(m.subjective_unfairness, 1e-3))
+                .set("subjectivity_gap", fixed(m.subjectivity_gap, 1e-3))
+                .set("min_separation", fixed(m.min_separation, 1e-3));
+        }
+        if (trial < o_.path_trials) {
+            const std::uint32_t every = params_.run.frechet_every;
+            for (std::size_t k = 0; k < kRunKinds.size(); ++k) {
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    const BoatTrack& track = w.trial->runs[k].boats[i];
+                    std::int64_t sample = 0;
+                    for (std::size_t j = 0; j < track.path.size(); j += every, ++sample) {
+                        rows.row("path")
+                            .set("unit", unit)
+                            .set("run", static_cast<std::int64_t>(k))
+                            .set("boat", i)
+                            .set("sample", sample)
+                            .set("x", fixed(track.path[j].x, 0.1))
+                            .set("y", fixed(track.path[j].y, 0.1));
+                    }
                 }
             }
         }
+        rows.finish();
+        return rows;
     }
-    rows.finish();
-    return rows;
-}
 
-// Unrestricted dialogues between random pairs of the privacy population: how much privacy each
-// needed, as a histogram of z.
-results::UnitRows run_privacy_unit(const Shared& shared, Worker& worker, std::int64_t unit,
-                                   const std::vector<model::Agent>& agents) {
-    const StudyOptions& o = shared.options;
-    const auto s = static_cast<std::size_t>(unit - kPrivacyUnit);
-    const double start = thread_seconds();
-    base::Rng rng(trial_seed(o.seed, kPrivacyTrial, 0));
-    std::vector<std::int64_t> histogram;
-    for (std::uint32_t k = 0; k < o.privacy_dialogues; ++k) {
-        const auto a = static_cast<std::size_t>(rng.below(agents.size()));
-        auto b = static_cast<std::size_t>(rng.below(agents.size() - 1));
-        b += b >= a ? 1 : 0;
-        std::int32_t z = 0;
-        shared.negotiators[s]->play(agents[a], agents[b], dialogue::kUnlimitedBudget,
-                                    trial_seed(o.seed, kPrivacyTrial, 1'000'000 + k),
-                                    *worker.dialogue, &z, false);
-        if (histogram.size() <= static_cast<std::size_t>(z)) {
-            histogram.resize(static_cast<std::size_t>(z) + 1, 0);
+    // Unrestricted dialogues between random pairs of the privacy population: how much privacy
+    // each needed, as a histogram of z. The pairs and seeds are the same for every strategy.
+    results::UnitRows privacy_unit(Worker& w, std::int64_t unit) {
+        const auto s = static_cast<std::size_t>(unit - kPrivacyUnit);
+        const double start = thread_seconds();
+        const std::uint64_t seed = privacy_seed();
+        base::Rng rng(base::stream_seed(seed, base::TrialStream::PrivacyPairs));
+        std::vector<std::int64_t> histogram;
+        const std::vector<model::Agent>& agents = privacy_agents_;
+        for (std::uint32_t k = 0; k < o_.privacy_dialogues; ++k) {
+            const auto a = static_cast<std::size_t>(rng.below(agents.size()));
+            auto b = static_cast<std::size_t>(rng.below(agents.size() - 1));
+            b += b >= a ? 1 : 0;
+            std::int32_t z = 0;
+            negotiators_[s]->play(agents[a], agents[b], dialogue::kUnlimitedBudget,
+                                  base::stream_seed(seed, base::TrialStream::Dialogue, k),
+                                  *w.dialogue, &z, false);
+            if (histogram.size() <= static_cast<std::size_t>(z)) {
+                histogram.resize(static_cast<std::size_t>(z) + 1, 0);
+            }
+            ++histogram[static_cast<std::size_t>(z)];
         }
-        ++histogram[static_cast<std::size_t>(z)];
-    }
-    results::UnitRows rows(shared.info, unit);
-    for (std::size_t z = 0; z < histogram.size(); ++z) {
-        if (histogram[z] > 0) {
-            rows.row("privacy")
-                .set("unit", unit)
-                .set("cost", static_cast<std::int64_t>(z))
-                .set("strategy", static_cast<std::int64_t>(s))
-                .set("dialogues", histogram[z]);
+        results::UnitRows rows(info_, unit);
+        for (std::size_t z = 0; z < histogram.size(); ++z) {
+            if (histogram[z] > 0) {
+                rows.row("privacy")
+                    .set("unit", unit)
+                    .set("cost", static_cast<std::int64_t>(z))
+                    .set("strategy", static_cast<std::int64_t>(s))
+                    .set("dialogues", histogram[z]);
+            }
         }
+        rows.finish();
+        w.privacy_seconds += thread_seconds() - start;
+        return rows;
     }
-    rows.finish();
-    worker.privacy_seconds += thread_seconds() - start;
-    return rows;
-}
+
+    const StudyOptions& o_;
+    const results::RunInfo& info_; // the tables rows are built through
+    SimParams params_;
+    std::shared_ptr<const experiment::Context> context_;   // every strategy of the study
+    std::vector<std::unique_ptr<Negotiator>> negotiators_; // by strategy, on context_
+    std::vector<Worker> workers_;                          // by thread
+    std::mutex privacy_mutex_;
+    std::vector<model::Agent> privacy_agents_;
+};
 
 } // namespace
+
+void validate(const StudyOptions& o) {
+    if (o.trials == 0 || o.trials > kMaxTrials) {
+        throw base::UsageError(
+            fmt::format("--trials {}: give 1..{} (per strategy)", o.trials, kMaxTrials));
+    }
+    if (o.strategies.empty()) {
+        throw base::UsageError("--strategies names no strategy");
+    }
+    if (std::set<std::string>(o.strategies.begin(), o.strategies.end()).size() !=
+        o.strategies.size()) {
+        throw base::UsageError("--strategies names a strategy twice");
+    }
+    if (o.privacy_dialogues > kMaxPrivacyDialogues) {
+        throw base::UsageError(fmt::format("--privacy-dialogues {}: at most {} per strategy",
+                                           o.privacy_dialogues, kMaxPrivacyDialogues));
+    }
+    if (o.privacy_agents > kMaxPrivacyAgents) {
+        throw base::UsageError(fmt::format("--privacy-agents {}: at most {} (each is held in "
+                                           "memory)",
+                                           o.privacy_agents, kMaxPrivacyAgents));
+    }
+    if (o.privacy_dialogues > 0 && o.privacy_agents < 2) {
+        throw base::UsageError("--privacy-agents: the privacy experiment needs at least 2 agents");
+    }
+    if (o.step_limit == 0 || o.step_limit > kMaxStepLimit) {
+        throw base::UsageError(
+            fmt::format("--step-limit {}: give 1..{}", o.step_limit, kMaxStepLimit));
+    }
+}
 
 std::vector<results::TableSchema> study_tables() {
     using results::count;
@@ -180,8 +255,8 @@ std::vector<results::TableSchema> study_tables() {
     };
     const results::Column strategy = results::index("strategy", "strategies");
     results::TableSchema trial{"trial", {count("unit")}, {strategy, count("trial")}};
-    for (const char* run : {"nominal", "subjective", "objective"}) {
-        const std::string r = run;
+    for (RunKind kind : kRunKinds) {
+        const std::string r(run_kind_name(kind));
         trial.values.insert(trial.values.end(),
                             {count(r + "_steps"), results::integer(r + "_step_limit", 0, 1),
                              count(r + "_arrived"), count(r + "_collisions"),
@@ -208,182 +283,34 @@ std::vector<results::TableSchema> study_tables() {
 }
 
 results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o) {
+    SimParams params;
+    params.run.max_steps = o.step_limit;
     results::RunInfo info;
     info.kind = kStudyKind;
-    std::string strategies;
-    for (const std::string& s : o.strategies) {
-        strategies += (strategies.empty() ? "" : ",") + s;
-    }
     info.params = {
-        {"culture", o.culture_label},
-        {"culture_digest", culture_digest(culture)},
+        // The culture's identity is its content (model::content_hash): a renamed file or its
+        // .cbin resumes and merges; its file name is a fact.
+        {"culture_digest", fmt::format("{:016x}", model::content_hash(culture))},
         {"seed", std::to_string(o.seed)},
         {"trials", std::to_string(o.trials)},
-        {"strategies", strategies},
+        {"strategies", results::join(o.strategies, ",")},
         {"budget", std::to_string(o.budget)},
         {"privacy_agents", std::to_string(o.privacy_agents)},
         {"privacy_dialogues", std::to_string(o.privacy_dialogues)},
         {"path_trials", std::to_string(o.path_trials)},
         {"step_limit", std::to_string(o.step_limit)},
-        {"model", "boat-1"}, // bump when the model's constants or rules change
+        {"model", model_identity(params)},
     };
     info.tables = study_tables();
     return info;
 }
 
-StudyTimings run_study(const model::Culture& culture, const StudyOptions& o,
-                       const std::filesystem::path& out,
-                       const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
-    if (o.trials == 0 || o.trials > 1'000'000) {
-        throw std::invalid_argument("--trials must be between 1 and 1000000");
-    }
-    if (o.strategies.empty()) {
-        throw std::invalid_argument("--strategies names no strategy");
-    }
-    if (std::set<std::string>(o.strategies.begin(), o.strategies.end()).size() !=
-        o.strategies.size()) {
-        throw std::invalid_argument("--strategies names a strategy twice");
-    }
-    if (o.privacy_dialogues > 0 && o.privacy_agents < 2) {
-        throw std::invalid_argument("the privacy experiment needs at least 2 agents");
-    }
-    if (o.step_limit == 0 || o.step_limit > kMaxStepLimit) {
-        throw std::invalid_argument(
-            fmt::format("--step-limit must be between 1 and {}", kMaxStepLimit));
-    }
+study::RunSummary run_study(const model::Culture& culture, const StudyOptions& o,
+                            const study::RunControl& control) {
+    validate(o);
     const results::RunInfo info = study_info(culture, o);
-    Shared shared{culture, o, info, SimParams{}, make_context(culture, o.strategies), {}};
-    shared.params.run.max_steps = o.step_limit;
-    for (const std::string& s : o.strategies) {
-        shared.negotiators.push_back(std::make_unique<Negotiator>(shared.context, s, o.budget));
-    }
-    results::Store store =
-        o.resume ? results::Store::resume(out, info) : results::Store::create(out, info);
-
-    // The units still to do.
-    const std::vector<std::int64_t> done_list = store.done_units();
-    const std::set<std::int64_t> done(done_list.begin(), done_list.end());
-    std::vector<std::int64_t> todo;
-    const auto strategies = static_cast<std::int64_t>(o.strategies.size());
-    if (o.privacy_dialogues > 0) {
-        for (std::int64_t s = 0; s < strategies; ++s) {
-            if (!done.count(kPrivacyUnit + s)) {
-                todo.push_back(kPrivacyUnit + s);
-            }
-        }
-    }
-    for (std::int64_t u = 0; u < strategies * o.trials; ++u) {
-        if (!done.count(u)) {
-            todo.push_back(u);
-        }
-    }
-    StudyTimings timings;
-    timings.units_skipped = done.size();
-    const std::uint64_t total = done.size() + todo.size();
-    std::vector<model::Agent> privacy_agents;
-    if (o.privacy_dialogues > 0) {
-        privacy_agents = shared.negotiators[0]->draw_boats(o.seed, kPrivacyTrial, o.privacy_agents);
-    }
-
-    const Clock::time_point wall_start = Clock::now();
-    std::mutex mutex;
-    std::condition_variable ready;
-    std::vector<results::UnitRows> finished;
-    std::exception_ptr failure;
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    const unsigned threads =
-        std::max(1U, std::min<unsigned>(o.threads, static_cast<unsigned>(todo.size())));
-    std::vector<Worker> workers(threads);
-    for (Worker& w : workers) {
-        w.dialogue = std::make_unique<experiment::Worker>(*shared.context);
-    }
-    auto work = [&](Worker& w) {
-        try {
-            for (std::size_t k = next++; k < todo.size() && !stop; k = next++) {
-                results::UnitRows rows = todo[k] >= kPrivacyUnit
-                                             ? run_privacy_unit(shared, w, todo[k], privacy_agents)
-                                             : run_trial_unit(shared, w, todo[k]);
-                const std::lock_guard lock(mutex);
-                finished.push_back(std::move(rows));
-                ready.notify_one();
-            }
-        } catch (...) {
-            const std::lock_guard lock(mutex);
-            if (!failure) {
-                failure = std::current_exception();
-            }
-            stop = true;
-            ready.notify_one();
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) {
-        pool.emplace_back(work, std::ref(workers[t]));
-    }
-    // `threads` threads work; the calling thread commits what they finished (every 8 units or
-    // half a second).
-    std::thread own(work, std::ref(workers[0]));
-    std::uint64_t committed = done.size();
-    if (progress) {
-        progress(committed, total);
-    }
-    try {
-        while (committed < total) {
-            std::vector<results::UnitRows> batch;
-            {
-                std::unique_lock lock(mutex);
-                ready.wait_for(lock, std::chrono::milliseconds(500),
-                               [&] { return failure || finished.size() >= 8; });
-                if (failure) {
-                    break;
-                }
-                batch.swap(finished);
-            }
-            if (batch.empty()) {
-                continue;
-            }
-            const Clock::time_point store_start = Clock::now();
-            for (results::UnitRows& rows : batch) {
-                store.add(std::move(rows));
-            }
-            store.commit();
-            timings.storage += seconds_since(store_start);
-            committed += batch.size();
-            timings.units_run += batch.size();
-            if (progress) {
-                progress(committed, total);
-            }
-        }
-    } catch (...) {
-        stop = true;
-        own.join();
-        for (std::thread& t : pool) {
-            t.join();
-        }
-        throw;
-    }
-    own.join();
-    for (std::thread& t : pool) {
-        t.join();
-    }
-    if (failure) {
-        std::rethrow_exception(failure);
-    }
-    timings.wall = seconds_since(wall_start);
-    for (const Worker& w : workers) {
-        timings.dialogues += w.dialogue_seconds;
-        timings.privacy += w.privacy_seconds;
-        timings.physics += w.trial->physics_seconds;
-        timings.frechet += w.trial->frechet_seconds;
-    }
-    store.set_fact("seconds_wall", fmt::format("{:.3f}", timings.wall));
-    store.set_fact("seconds_physics", fmt::format("{:.3f}", timings.physics));
-    store.set_fact("seconds_dialogues", fmt::format("{:.3f}", timings.dialogues));
-    store.set_fact("seconds_frechet", fmt::format("{:.3f}", timings.frechet));
-    store.set_fact("seconds_privacy", fmt::format("{:.3f}", timings.privacy));
-    store.set_fact("threads", std::to_string(threads));
-    return timings;
+    BoatWork work(culture, o, info); // checks the culture, the strategies and the budget first
+    return study::run_units(info, {{"culture", o.culture_label}}, control, work);
 }
 
 } // namespace culture::sim

@@ -1,6 +1,7 @@
 // bench_sim: one 16-boat trial of the boat simulator with its three runs, timed by phase
 // (dialogues of all pairs, physics of the three runs, metrics with Frechet distances), on one
 // core, in CPU time; medians over trials. Usage: bench_sim [CULTURE] [--trials N]
+#include "culture/base/seeds.h"
 #include "culture/compiler/compile.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
@@ -56,9 +57,11 @@ int main(int argc, char** argv) {
         const auto trial = static_cast<std::uint64_t>(t);
         const double start = cpu_ms();
         const sim::Scenario scenario =
-            sim::head_on_parade(params.scenario, sim::trial_seed(1, trial, 0));
-        const auto boats = negotiator.draw_boats(1, trial, 16);
-        const sim::Verdicts verdicts = negotiator.negotiate(boats, 1, trial, worker);
+            sim::head_on_parade(params.scenario, base::stream_seed(base::trial_seed(1, trial),
+                                                                   base::TrialStream::Scenario));
+        const auto boats = negotiator.draw_boats(base::trial_seed(1, trial), 16);
+        const sim::Verdicts verdicts =
+            negotiator.negotiate(boats, base::trial_seed(1, trial), worker);
         const double dialogues = cpu_ms() - start;
         const double physics_before = ws->physics_seconds, frechet_before = ws->frechet_seconds;
         const sim::TrialResult r = sim::evaluate_trial(scenario, verdicts, params, *ws);

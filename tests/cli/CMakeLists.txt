@@ -10,3 +10,7 @@ add_test(NAME cli_cbin_property
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cbin_property.py
           $<TARGET_FILE:culture> --count 200)
 set_tests_properties(cli_cbin_property PROPERTIES LABELS slow)
+# The one error contract: the exact exit status of each kind of error, in study, sim and the
+# store commands (runtime/base/include/culture/base/error.h).
+add_test(NAME cli_exit_codes
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})

@@ -36,11 +36,14 @@ kill_resume 4 "$units_total" units "$culture" sim "$boat" $args --threads 2 --ou
 got=$("$culture" export-results "$work/killed" --digest)
 [ "$got" = "$want" ] || fail "resumed store $got differs from the uninterrupted $want"
 
-# Resuming a finished study runs nothing and changes nothing, whatever the path of the culture.
+# Resuming a finished study runs nothing and changes nothing, whatever the name of the culture's
+# file (the store keys on its content): here a renamed copy.
+cp "$boat" "$work/renamed.culture"
 # shellcheck disable=SC2086
-"$culture" sim "$2/examples/../examples/boat.culture" $args --resume --out "$work/killed" \
-  > "$work/again.txt"
-grep -q "^0 units run (22 already done)" "$work/again.txt" || fail "resume of a finished study"
+"$culture" sim "$work/renamed.culture" $args --resume --out "$work/killed" \
+  > /dev/null 2> "$work/again.txt"
+grep -q "^sim: 0 units computed (22 of 22 in the store)" "$work/again.txt" ||
+  fail "resume of a finished study"
 [ "$("$culture" export-results "$work/killed" --digest)" = "$want" ] || fail "digest after resume"
 
 # Other parameters are refused (exit 1), each one named with its stored and new value.

@@ -1,5 +1,6 @@
 #include "culture/agents/population.h"
 
+#include "culture/base/seeds.h"
 #include "culture/vm/machine.h"
 
 #include <fmt/format.h>
@@ -92,7 +93,7 @@ model::Value draw_value(const model::Feature& feature, const model::Distribution
 }
 
 std::uint64_t agent_seed(std::uint64_t run_seed, std::uint64_t trial, std::uint64_t agent) {
-    return base::derive_seed(base::derive_seed(run_seed, trial), agent);
+    return base::stream_seed(base::trial_seed(run_seed, trial), base::TrialStream::Agent, agent);
 }
 
 model::Distribution feature_distribution(const model::Culture& culture, model::FeatureId f) {

@@ -2,8 +2,8 @@
 
 #include "commands.h"
 #include "culture/explain/explain.h"
+#include "culture/explain/of_dialogue.h"
 #include "culture/explain/values.h"
-#include "culture/repl/transcript.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -23,7 +23,7 @@ std::string spent_text(const dialogue::Dialogue& d, model::Role r) {
 }
 
 explain::Transcript transcript(const Game& g) {
-    return transcript_of(*g.dialogue, g.pro, g.opp);
+    return explain::transcript_of(*g.dialogue, g.pro, g.opp);
 }
 
 // Prints the explanation lines of the moves not shown yet, and the end once reached.
@@ -119,8 +119,8 @@ void run_start(SessionState& s, const Words& words, std::ostream& out) {
     const dialogue::Strategy& pro_strategy = s.strategy(strategies[0]);
     const dialogue::Strategy& opp_strategy = s.strategy(strategies[1]);
     Game g;
-    g.pro = explain_player(pro, budgets[0], strategies[0]);
-    g.opp = explain_player(opp, budgets[1], strategies[1]);
+    g.pro = explain::explain_player(pro, budgets[0], strategies[0]);
+    g.opp = explain::explain_player(opp, budgets[1], strategies[1]);
     g.config = config;
     try {
         g.dialogue = std::make_unique<dialogue::Dialogue>(

@@ -19,7 +19,7 @@ class Output {
     std::string& text() { return text_; }
     void commit() {
         if (auto error = io::write_file(path_, text_)) {
-            throw StoreError(error->message + "; nothing was written");
+            throw StoreError(error->message + "; nothing was written", base::Fault::Io);
         }
     }
 

@@ -60,6 +60,20 @@ std::optional<ColumnType> type_of(const std::string& name) {
     return std::nullopt;
 }
 
+// Whose fault an SQLite failure is (culture/base/error.h): the system's when it would not let
+// the store be written (exit 2, like every "cannot write"), else the store's content (exit 1).
+base::Fault fault_of(int code) {
+    switch (code & 0xFF) {
+    case SQLITE_FULL:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_IOERR:
+        return base::Fault::Io;
+    default:
+        return base::Fault::Input;
+    }
+}
+
 // What to tell the user for an SQLite failure.
 std::string advice(int code) {
     switch (code & 0xFF) {
@@ -108,7 +122,8 @@ class Statement {
     Statement(sqlite3* db, const std::string& sql, const fs::path& path) : path_(&path) {
         int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr);
         if (rc != SQLITE_OK) {
-            throw StoreError(failure(path, sqlite3_errmsg(db), sqlite3_extended_errcode(db)));
+            throw StoreError(failure(path, sqlite3_errmsg(db), sqlite3_extended_errcode(db)),
+                             fault_of(sqlite3_extended_errcode(db)));
         }
     }
     Statement(const Statement&) = delete;
@@ -129,10 +144,10 @@ class Statement {
         }
         if (rc != SQLITE_DONE) {
             sqlite3* db = sqlite3_db_handle(stmt_);
-            const std::string message =
-                failure(*path_, sqlite3_errmsg(db), sqlite3_extended_errcode(db));
+            const int code = sqlite3_extended_errcode(db);
+            const std::string message = failure(*path_, sqlite3_errmsg(db), code);
             sqlite3_reset(stmt_);
-            throw StoreError(message);
+            throw StoreError(message, fault_of(code));
         }
         return false;
     }
@@ -236,7 +251,8 @@ struct Store::Impl {
         if (rc != SQLITE_OK) {
             std::string message = error != nullptr ? error : sqlite3_errstr(rc);
             sqlite3_free(error);
-            throw StoreError(failure(path, message, sqlite3_extended_errcode(db)));
+            throw StoreError(failure(path, message, sqlite3_extended_errcode(db)),
+                             fault_of(sqlite3_extended_errcode(db)));
         }
     }
     Statement prepare(const std::string& sql) { return Statement(db, sql, path); }
@@ -259,7 +275,7 @@ struct Store::Impl {
             const std::string message =
                 fmt::format("cannot open the results store: {}",
                             db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
-            throw StoreError(failure(path, message, rc));
+            throw StoreError(failure(path, message, rc), fault_of(rc));
         }
         sqlite3_extended_result_codes(db, 1);
         sqlite3_busy_timeout(db, 5000);
@@ -270,7 +286,8 @@ struct Store::Impl {
         lock_fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
         if (lock_fd < 0) {
             throw StoreError(fmt::format("{}: cannot open the store for writing: {}", path.string(),
-                                         std::strerror(errno)));
+                                         std::strerror(errno)),
+                             base::Fault::Io);
         }
         struct flock lock {};
         lock.l_type = F_WRLCK;
@@ -285,7 +302,8 @@ struct Store::Impl {
                                              path.string()));
             }
             throw StoreError(
-                fmt::format("{}: cannot lock the store: {}", path.string(), std::strerror(errno)));
+                fmt::format("{}: cannot lock the store: {}", path.string(), std::strerror(errno)),
+                base::Fault::Io);
         }
         writable = true;
     }
@@ -552,7 +570,8 @@ void make_folder(const fs::path& dir) {
     fs::create_directories(dir, ec);
     if (ec) {
         throw StoreError(
-            fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
+            fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()),
+            base::Fault::Io);
     }
 }
 
@@ -696,14 +715,16 @@ Store Store::create(const fs::path& dir, const RunInfo& info, const StoreOptions
             }
             write_schema(*building, info);
             if (sqlite3_close(building->db) != SQLITE_OK) {
-                throw StoreError(fmt::format("{}: cannot close the new store", temporary.string()));
+                throw StoreError(fmt::format("{}: cannot close the new store", temporary.string()),
+                                 base::Fault::Io);
             }
             building->db = nullptr;
         } catch (const StoreError& e) {
             building.reset();
             remove_with_journals(temporary);
             throw StoreError(fmt::format("{}: cannot create the results store: {}",
-                                         final_path.string(), e.what()));
+                                         final_path.string(), e.what()),
+                             e.fault());
         }
     }
     if (::link(temporary.c_str(), final_path.c_str()) != 0) {
@@ -715,7 +736,8 @@ Store Store::create(const fs::path& dir, const RunInfo& info, const StoreOptions
                                          dir.string()));
         }
         throw StoreError(fmt::format("{}: cannot create the results store: {}", final_path.string(),
-                                     std::strerror(error)));
+                                     std::strerror(error)),
+                         base::Fault::Io);
     }
     remove_with_journals(temporary);
     auto impl = std::make_unique<Impl>();
@@ -1095,7 +1117,7 @@ void Store::check_mergeable(const Store& other) const {
         try {
             other.expect_tables(mine.tables);
         } catch (const StoreError& e) {
-            throw StoreError(fmt::format("cannot merge: {}", e.what()));
+            throw StoreError(fmt::format("cannot merge: {}", e.what()), e.fault());
         }
         throw StoreError(fmt::format("{}: cannot merge, its tables differ", where));
     }

@@ -9,14 +9,17 @@
 //                omega), the precedence-graph comparison c1/c2/c3 against GT, flips, the
 //                privacy cost of the unrestricted dialogue; tournaments play every strategy
 //                pair instead.
-// Seeds: the culture of trial t and every dialogue's random-strategy seed are pure functions of
-// (run seed, trial, pair, strategy), never of the thread that computes them; per-thread counts
+// Seeds (the one rule, culture/base/seeds.h): the culture of trial t and every dialogue's
+// random-strategy seed are pure functions of (run seed, trial, pair, strategy), never of the
+// thread that computes them; per-thread counts
 // are integer sums, added in thread order. So any thread count gives the same rows.
 
 #include "engine.h"
 
 #include "culture/agents/population.h"
+#include "culture/base/error.h"
 #include "culture/base/rng.h"
+#include "culture/base/seeds.h"
 #include "culture/experiment/experiment.h"
 #include "culture/model/serialize.h"
 #include "culture/random/random_culture.h"
@@ -40,11 +43,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// Tags that keep the derived seed streams of a trial apart from agent_seed's (agent indices
-// are small).
-constexpr std::uint64_t kCultureStream = ~std::uint64_t{0};
-constexpr std::uint64_t kDialogueStream = std::uint64_t{1} << 62;
 
 std::uint64_t name_hash(const std::string& name) {
     return XXH3_64bits(name.data(), name.size());
@@ -148,9 +146,11 @@ struct Engine::Impl {
         }
     }
 
-    std::uint64_t dialogue_seed(std::uint64_t trial_seed, std::size_t pro, std::size_t opp,
-                                std::uint64_t strategy) const {
-        std::uint64_t s = base::derive_seed(trial_seed, kDialogueStream | pro);
+    // The seeding rule (culture/base/seeds.h): Dialogue stream of the trial, proponent, then
+    // opponent, then the strategy's name hash (tournaments: the opponent's strategy after it).
+    static std::uint64_t dialogue_seed(std::uint64_t trial_seed, std::size_t pro, std::size_t opp,
+                                       std::uint64_t strategy) {
+        const std::uint64_t s = base::stream_seed(trial_seed, base::TrialStream::Dialogue, pro);
         return base::derive_seed(base::derive_seed(s, opp), strategy);
     }
 
@@ -171,7 +171,7 @@ struct Engine::Impl {
             ro.arguments = static_cast<std::uint32_t>(o.arguments);
             ro.attack_samples = static_cast<std::uint32_t>(o.attacks);
             generated.emplace(random::random_culture(
-                base::derive_seed(base::derive_seed(o.seed, t), kCultureStream), ro));
+                base::stream_seed(base::trial_seed(o.seed, t), base::TrialStream::Culture), ro));
             culture = &*generated;
         }
         if (!context || fixed == nullptr) { // a random study has a new culture every trial
@@ -184,7 +184,7 @@ struct Engine::Impl {
         auto drawn =
             agents::draw_population(*culture, static_cast<std::size_t>(o.agents), o.seed, t);
         if (auto* e = std::get_if<agents::SpecError>(&drawn)) {
-            throw std::runtime_error("drawing the agents: " + e->message);
+            throw base::InputError("drawing the agents: " + e->message);
         }
         agents = std::get<std::vector<model::Agent>>(std::move(drawn));
         words = context->words();
@@ -366,8 +366,8 @@ struct Engine::Impl {
                 const dialogue::Strategy& pro = context->strategy(o.strategies[sp]);
                 for (std::size_t so = 0; so < strategies; ++so) {
                     const dialogue::Strategy& opp = context->strategy(o.strategies[so]);
-                    const std::uint64_t seed = dialogue_seed(
-                        trial_seed, j, k, strategy_hash[sp] ^ (strategy_hash[so] * 31));
+                    const std::uint64_t seed = base::derive_seed(
+                        dialogue_seed(trial_seed, j, k, strategy_hash[sp]), strategy_hash[so]);
                     const FastResult r =
                         w.play(bits, {o.pro_budget, o.opp_budget}, pro, opp, seed, d);
                     std::int64_t* c = &tally.matches[(sp * strategies + so) * kMatchCounts];
@@ -382,7 +382,7 @@ struct Engine::Impl {
 
     void compute_dialogues(std::int64_t trial) {
         const std::uint64_t trial_seed =
-            base::derive_seed(o.seed, static_cast<std::uint64_t>(trial));
+            base::trial_seed(o.seed, static_cast<std::uint64_t>(trial));
         const auto n = static_cast<std::int64_t>(agents.size());
         if (tournament) {
             pool.run(n, [&](unsigned th, std::int64_t j) {

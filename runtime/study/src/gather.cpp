@@ -1,5 +1,7 @@
 #include "gather.h"
 
+#include "culture/base/error.h"
+#include "culture/study/options.h"
 #include "culture/study/study.h"
 
 #include <stdexcept>
@@ -55,7 +57,7 @@ bool mpi_linked() {
 #endif
 }
 
-Gather::Gather(const StudyOptions& options) : options_(options), mpi_(options.mpi) {
+Gather::Gather(const RunControl& control) : control_(control), mpi_(control.mpi) {
     if (!mpi_) {
         return;
     }
@@ -65,8 +67,8 @@ Gather::Gather(const StudyOptions& options) : options_(options), mpi_(options.mp
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
 #else
-    throw std::runtime_error("--mpi: this executable sends no units over MPI (run culture-mpi, "
-                             "which `culture study --mpi` execs)");
+    throw base::UsageError("--mpi: this executable sends no units over MPI (run culture-mpi, "
+                           "which `culture study --mpi` execs)");
 #endif
 }
 
@@ -98,11 +100,11 @@ std::vector<std::int64_t> Gather::share_done(std::vector<std::int64_t> done) {
     return done;
 }
 
-std::pair<std::int64_t, std::int64_t> Gather::range(std::int64_t trials) const {
+std::pair<std::int64_t, std::int64_t> Gather::range(std::int64_t units) const {
     if (mpi_) {
-        return shard_range(trials, rank_, size_);
+        return shard_range(units, rank_, size_);
     }
-    return shard_range(trials, options_.shard_index, options_.shard_count);
+    return shard_range(units, control_.shard_index, control_.shard_count);
 }
 
 std::int64_t Gather::total_todo(std::int64_t here) {

@@ -1,12 +1,12 @@
 #pragma once
 // Where a study's units go. Without --mpi: this process computes its shard and writes the store.
 // With --mpi (OpenMPI, an optional build feature): rank r of R computes shard r+1 of R of the
-// trials, ranks other than 0 send each finished unit's rows to rank 0, and rank 0 alone opens
+// units, ranks other than 0 send each finished unit's rows to rank 0, and rank 0 alone opens
 // the store, writes what it and the others computed, and tells the others which units a
 // --resume already has. Only the main thread of each rank calls MPI.
 
 #include "culture/results/store.h"
-#include "culture/study/options.h"
+#include "culture/study/runner.h"
 
 #include <functional>
 #include <vector>
@@ -16,7 +16,7 @@ namespace culture::study {
 class Gather {
   public:
     // Throws std::runtime_error if --mpi is asked of a build without MPI.
-    explicit Gather(const StudyOptions& options);
+    explicit Gather(const RunControl& control);
     ~Gather();
     Gather(const Gather&) = delete;
     Gather& operator=(const Gather&) = delete;
@@ -25,8 +25,8 @@ class Gather {
     int ranks() const { return size_; }
     // The units already done (rank 0's store), known to every rank.
     std::vector<std::int64_t> share_done(std::vector<std::int64_t> done);
-    // This process's trials [begin, end).
-    std::pair<std::int64_t, std::int64_t> range(std::int64_t trials) const;
+    // This process's share [begin, end) of a list of `units`.
+    std::pair<std::int64_t, std::int64_t> range(std::int64_t units) const;
     // Units to compute over all ranks (for the progress bar of rank 0).
     std::int64_t total_todo(std::int64_t here);
 
@@ -41,7 +41,7 @@ class Gather {
     void abort();
 
   private:
-    const StudyOptions& options_;
+    const RunControl& control_;
     bool mpi_ = false;
     int rank_ = 0, size_ = 1;
     [[maybe_unused]] int finished_ = 0; // rank 0: ranks that said they are done (MPI only)

@@ -2,12 +2,15 @@
 
 #include "culture/study/options.h"
 
+#include "culture/base/error.h"
 #include "culture/dialogue/strategy.h"
 #include "culture/dialogue/tables.h"
+#include "culture/study/runner.h"
 
 #include <charconv>
 #include <fmt/format.h>
 #include <limits>
+#include <tuple>
 
 namespace culture::study {
 
@@ -47,12 +50,18 @@ std::optional<std::string> parse_budget(const std::string& text, const char* opt
 
 constexpr std::int64_t kMaxBudget = 100000; // a sweep is one result per budget: keep it bounded
 constexpr std::int64_t kMaxAgents = 100000;
+constexpr std::int64_t kMaxTrials = 1'000'000; // the unit list is held in memory
 
 } // namespace
 
 std::optional<std::string> validate(StudyOptions& o) {
     if (o.trials < 1) {
         return fmt::format("--trials {}: a study needs at least one trial", o.trials);
+    }
+    if (o.trials > kMaxTrials) {
+        return fmt::format("--trials {}: at most {} (split a larger study into runs with other "
+                           "seeds)",
+                           o.trials, kMaxTrials);
     }
     if (o.agents < 2) {
         return fmt::format("--agents {}: a study needs at least two agents (one pair)", o.agents);
@@ -140,15 +149,11 @@ std::optional<std::string> validate(StudyOptions& o) {
             return e;
         }
     }
-    // --shard k/N
-    const std::size_t slash = o.shard.find('/');
-    if (slash == std::string::npos ||
-        !parse_int(std::string_view(o.shard).substr(0, slash), o.shard_index) ||
-        !parse_int(std::string_view(o.shard).substr(slash + 1), o.shard_count) ||
-        o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count) {
-        return fmt::format("--shard '{}': give k/N with 1 <= k <= N (e.g. 2/8)", o.shard);
+    try { // --shard k/N: the runner's one grammar
+        std::tie(o.shard_index, o.shard_count) = parse_shard(o.shard);
+    } catch (const base::UsageError& e) {
+        return std::string(e.what());
     }
-    o.shard_index -= 1; // 0-based from here on
     if (o.out.empty()) {
         return std::string("--out: give the output folder");
     }

@@ -1,16 +1,31 @@
 #include "pool.h"
 
+#include "culture/base/error.h"
+
 #include <algorithm>
+#include <fmt/format.h>
+#include <system_error>
 
 namespace culture::study {
 
 Pool::Pool(unsigned threads) {
+    workers_.reserve(threads);
     for (unsigned t = 1; t < std::max(threads, 1u); ++t) {
-        workers_.emplace_back([this, t] { work(t); });
+        try {
+            workers_.emplace_back([this, t] { work(t); });
+        } catch (const std::system_error& e) {
+            // A destructor does not run for a half-built object: stop what started, or the
+            // joinable threads would terminate the process.
+            stop();
+            throw base::IoError(fmt::format(
+                "cannot start {} threads: the system refused the thread {} ({}); give --threads "
+                "{} or fewer, or raise the limits (ulimit -u, ulimit -v)",
+                threads, t + 1, e.what(), t));
+        }
     }
 }
 
-Pool::~Pool() {
+void Pool::stop() {
     {
         std::lock_guard lock(mutex_);
         stop_ = true;
@@ -19,6 +34,11 @@ Pool::~Pool() {
     for (std::thread& t : workers_) {
         t.join();
     }
+    workers_.clear();
+}
+
+Pool::~Pool() {
+    stop();
 }
 
 void Pool::drain(unsigned thread) {
@@ -64,14 +84,15 @@ void Pool::work(unsigned thread) {
     }
 }
 
-void Pool::run(std::int64_t n, const std::function<void(unsigned, std::int64_t)>& body) {
+void Pool::run(std::int64_t n, const std::function<void(unsigned, std::int64_t)>& body,
+               std::int64_t block) {
     if (n <= 0) {
         return;
     }
     body_ = &body;
     n_ = n;
     // Blocks small enough to balance uneven indices, large enough to keep the counter cool.
-    block_ = std::max<std::int64_t>(1, n / (std::int64_t{size()} * 16));
+    block_ = block > 0 ? block : std::max<std::int64_t>(1, n / (std::int64_t{size()} * 16));
     next_.store(0);
     error_ = nullptr;
     if (!workers_.empty()) {

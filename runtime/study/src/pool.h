@@ -18,17 +18,22 @@ namespace culture::study {
 
 class Pool {
   public:
+    // Starts threads - 1 threads. If the system refuses one (ulimit -u, -v), the started ones are
+    // stopped and joined and base::IoError says how many could start.
     explicit Pool(unsigned threads);
     ~Pool();
     Pool(const Pool&) = delete;
     Pool& operator=(const Pool&) = delete;
 
     unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
-    // Rethrows the first exception a body threw.
-    void run(std::int64_t n, const std::function<void(unsigned, std::int64_t)>& body);
+    // Rethrows the first exception a body threw. `block`: indices handed out at a time (0: small
+    // blocks sized to n and the threads).
+    void run(std::int64_t n, const std::function<void(unsigned, std::int64_t)>& body,
+             std::int64_t block = 0);
 
   private:
     void work(unsigned thread);
+    void stop();
     void drain(unsigned thread);
 
     std::vector<std::thread> workers_;

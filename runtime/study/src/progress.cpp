@@ -6,9 +6,9 @@
 
 namespace culture::study {
 
-Progress::Progress(std::int64_t total, bool enabled)
+Progress::Progress(std::int64_t total, bool enabled, std::string noun)
     : total_(total), enabled_(enabled && isatty(fileno(stderr)) != 0),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+      start_(std::chrono::steady_clock::now()), last_draw_(start_), noun_(std::move(noun)) {}
 
 void Progress::advance(std::int64_t done) {
     done_ = done;
@@ -29,8 +29,8 @@ void Progress::draw() {
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
     constexpr int kWidth = 30;
     const auto filled = static_cast<int>(total_ > 0 ? kWidth * done_ / total_ : kWidth);
-    fmt::print(stderr, "\r[{:=<{}}{:<{}}] {}/{} trials  {:.1f} trials/s  ETA {:.0f} s  ", "",
-               filled, filled < kWidth ? ">" : "", kWidth - filled, done_, total_, rate, eta);
+    fmt::print(stderr, "\r[{:=<{}}{:<{}}] {}/{} {}  {:.1f}/s  ETA {:.0f} s  ", "", filled,
+               filled < kWidth ? ">" : "", kWidth - filled, done_, total_, noun_, rate, eta);
     std::fflush(stderr);
 }
 

@@ -1,6 +1,12 @@
-// run_study: the store (created or resumed), the shard's trials not yet done, the engine on a
-// thread pool, batched commits, progress, timings. See study.h.
+// The one study runner (culture/study/runner.h): the store (created or resumed), the shard's units
+// not yet done, the work on a thread pool, batched commits, progress, timings. Two shapes of work
+// run on it: a fairness study's trial uses the whole pool (Engine: every pair of agents), and
+// the boat study's units run one per thread (UnitWork).
 
+#include "culture/study/runner.h"
+
+#include "culture/agents/population.h"
+#include "culture/base/error.h"
 #include "culture/model/serialize.h"
 #include "culture/study/study.h"
 #include "engine.h"
@@ -8,9 +14,13 @@
 #include "progress.h"
 
 #include <algorithm>
-#include <chrono>
+#include <charconv>
+#include <cmath>
 #include <ctime>
 #include <fmt/format.h>
+#include <functional>
+#include <mutex>
+#include <span>
 #include <sys/resource.h>
 #include <thread>
 
@@ -36,11 +46,224 @@ double peak_rss_mb() {
     return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-// Commit at least this often, or every this many units: a kill loses at most this much work.
-constexpr auto kCommitInterval = std::chrono::milliseconds(500);
-constexpr std::size_t kCommitUnits = 32;
+using Deliver = std::function<void(results::UnitRows)>;
+
+// How the units of a kind are computed on the pool. `deliver` must be called on the calling
+// thread (it writes the store and, under MPI, talks to the other ranks).
+class Work {
+  public:
+    virtual ~Work() = default;
+    virtual void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver) = 0;
+    virtual std::string phases(double storage) const = 0;
+};
+
+// A fairness study: one trial at a time, each on the whole pool.
+class EngineWork final : public Work {
+  public:
+    EngineWork(const StudyOptions& o, const model::Culture* culture, Pool& pool)
+        : engine_(o, culture, pool) {}
+    void run(Pool&, std::span<const std::int64_t> todo, const Deliver& deliver) override {
+        for (std::int64_t trial : todo) {
+            deliver(engine_.run(trial));
+        }
+    }
+    std::string phases(double storage) const override {
+        const PhaseTimes& p = engine_.times();
+        return fmt::format("setup {:.2f} s, verifier bits {:.2f} s, ground truth {:.2f} s, "
+                           "dialogues {:.2f} s, storage {:.2f} s",
+                           p.setup, p.verdicts, p.ground_truth, p.dialogues, storage);
+    }
+
+  private:
+    Engine engine_;
+};
+
+// Units one per thread, handed out one at a time (they differ in cost: the boat study's privacy
+// units are many trials long). Finished units queue under a lock; the calling thread (thread 0)
+// delivers the queue whenever it finishes one of its own, and the rest at the end.
+class ParallelWork final : public Work {
+  public:
+    explicit ParallelWork(UnitWork& work) : work_(work) {}
+    void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver) override {
+        std::mutex mutex;
+        std::vector<results::UnitRows> finished;
+        auto flush = [&] {
+            std::vector<results::UnitRows> batch;
+            {
+                const std::lock_guard lock(mutex);
+                batch.swap(finished);
+            }
+            for (results::UnitRows& rows : batch) {
+                deliver(std::move(rows));
+            }
+        };
+        pool.run(
+            static_cast<std::int64_t>(todo.size()),
+            [&](unsigned thread, std::int64_t i) {
+                results::UnitRows rows = work_.compute(thread, todo[static_cast<std::size_t>(i)]);
+                {
+                    const std::lock_guard lock(mutex);
+                    finished.push_back(std::move(rows));
+                }
+                if (thread == 0) {
+                    flush();
+                }
+            },
+            1);
+        flush();
+    }
+    std::string phases(double storage) const override {
+        return fmt::format("{}, storage {:.2f} s", work_.phases(), storage);
+    }
+
+  private:
+    UnitWork& work_;
+};
+
+bool parse_count(std::string_view text, std::int64_t& out) {
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc{} && ptr == text.data() + text.size();
+}
+
+// The run itself, for both shapes of work. `make_work` is called once the pool exists.
+RunSummary execute(const results::RunInfo& info,
+                   const std::vector<std::pair<std::string, std::string>>& facts,
+                   const RunControl& control, const std::vector<std::int64_t>& units,
+                   std::int64_t parallelism, bool units_in_parallel,
+                   const std::function<std::unique_ptr<Work>(Pool&, unsigned)>& make_work) {
+    const auto wall_start = Clock::now();
+    const double cpu_start = cpu_seconds();
+    std::optional<Gather> gather_slot;
+    try {
+        Gather& gather = gather_slot.emplace(control);
+        std::optional<results::Store> store;
+        std::vector<std::int64_t> done;
+        if (gather.writes()) {
+            store.emplace(control.resume ? results::Store::resume(control.out, info)
+                                         : results::Store::create(control.out, info));
+            done = store->done_units();
+            for (const auto& [key, value] : facts) {
+                store->set_fact(key, value);
+            }
+        }
+        done = gather.share_done(done);
+
+        const auto [first, last] = gather.range(static_cast<std::int64_t>(units.size()));
+        std::vector<std::int64_t> todo;
+        for (std::int64_t i = first; i < last; ++i) {
+            const std::int64_t unit = units[static_cast<std::size_t>(i)];
+            if (!std::binary_search(done.begin(), done.end(), unit)) {
+                todo.push_back(unit);
+            }
+        }
+        // More threads than there is parallel work would only cost their stacks.
+        const unsigned threads =
+            thread_count(control.threads,
+                         units_in_parallel ? static_cast<std::int64_t>(todo.size()) : parallelism);
+        Pool pool(threads);
+        std::unique_ptr<Work> work = make_work(pool, threads);
+        // A collective call under MPI: every rank makes it, once.
+        const std::int64_t total_todo = gather.total_todo(static_cast<std::int64_t>(todo.size()));
+        Progress progress(total_todo, !control.quiet, control.unit_noun);
+        double storage = 0;
+        auto last_commit = Clock::now();
+        std::int64_t finished = 0;
+        auto commit = [&] {
+            const auto s = Clock::now();
+            store->commit();
+            storage += seconds(Clock::now() - s);
+            last_commit = Clock::now();
+        };
+        auto accept = [&](results::UnitRows rows) {
+            store->add(std::move(rows));
+            progress.advance(++finished);
+            if (store->pending() >= kCommitUnits || Clock::now() - last_commit >= kCommitInterval) {
+                commit();
+            }
+        };
+        work->run(pool, todo, [&](results::UnitRows rows) {
+            if (gather.writes()) {
+                accept(std::move(rows));
+                gather.poll(accept);
+            } else {
+                gather.send(rows);
+            }
+        });
+        if (gather.writes()) {
+            gather.drain(accept);
+            commit();
+        } else {
+            gather.finish();
+        }
+        progress.finish();
+
+        RunSummary summary;
+        summary.computed = total_todo;
+        summary.threads = threads;
+        summary.wall = seconds(Clock::now() - wall_start);
+        summary.cpu = cpu_seconds() - cpu_start;
+        if (gather.writes()) {
+            summary.in_store = static_cast<std::int64_t>(store->done_units().size());
+            const std::string phases = work->phases(storage);
+            store->set_fact("last_run",
+                            fmt::format("wall {:.3f} s, cpu {:.3f} s, threads {}, ranks {}, "
+                                        "units computed here {}",
+                                        summary.wall, summary.cpu, threads, gather.ranks(),
+                                        todo.size()));
+            store->set_fact("last_run_phases",
+                            fmt::format("{}, peak RSS {:.1f} MB", phases, peak_rss_mb()));
+            fmt::print(stderr,
+                       "{}: {} {} computed ({} of {} in the store) in {:.2f} s wall, {:.2f} s "
+                       "cpu, {} thread(s){}\n  {}, peak RSS {:.0f} MB\n  -> {}\n",
+                       control.label, total_todo, control.unit_noun, summary.in_store, units.size(),
+                       summary.wall, summary.cpu, threads,
+                       gather.ranks() > 1 ? fmt::format(" x {} ranks", gather.ranks()) : "", phases,
+                       peak_rss_mb(), store->path().string());
+        }
+        return summary;
+    } catch (...) {
+        // The driver prints the error (culture/base/error.h); under MPI no rank may wait for
+        // this one.
+        if (gather_slot) {
+            gather_slot->abort();
+        }
+        throw;
+    }
+}
 
 } // namespace
+
+std::pair<std::int64_t, std::int64_t> parse_shard(const std::string& text) {
+    const std::size_t slash = text.find('/');
+    std::int64_t index = 0, count = 0;
+    if (slash == std::string::npos ||
+        !parse_count(std::string_view(text).substr(0, slash), index) ||
+        !parse_count(std::string_view(text).substr(slash + 1), count) || count < 1 || index < 1 ||
+        index > count) {
+        throw base::UsageError(
+            fmt::format("--shard '{}': give k/N with 1 <= k <= N (e.g. 2/8)", text));
+    }
+    return {index - 1, count};
+}
+
+unsigned thread_count(unsigned asked, std::int64_t work) {
+    if (asked > kMaxThreads) {
+        throw base::UsageError(fmt::format("--threads {}: at most {}", asked, kMaxThreads));
+    }
+    const unsigned wanted = asked != 0 ? asked : std::max(1U, std::thread::hardware_concurrency());
+    return static_cast<unsigned>(std::clamp<std::int64_t>(work, 1, wanted));
+}
+
+RunSummary run_units(const results::RunInfo& info,
+                     const std::vector<std::pair<std::string, std::string>>& facts,
+                     const RunControl& control, UnitWork& work) {
+    const std::vector<std::int64_t> units = work.units();
+    return execute(info, facts, control, units, 0, true,
+                   [&](Pool&, unsigned threads) -> std::unique_ptr<Work> {
+                       work.start(threads);
+                       return std::make_unique<ParallelWork>(work);
+                   });
+}
 
 std::string argument_table(const model::Culture& culture) {
     std::string out;
@@ -69,119 +292,65 @@ std::optional<std::string> check_culture(const model::Culture& culture, const st
     return std::nullopt;
 }
 
-int run_study(const StudyOptions& o, const model::Culture* culture) {
-    const auto wall_start = Clock::now();
-    const double cpu_start = cpu_seconds();
-    std::optional<Gather> gather_slot;
-    try {
-        const std::uint64_t hash = culture != nullptr ? model::content_hash(*culture) : 0;
-        const results::RunInfo info = run_info(o, hash);
-        Gather& gather = gather_slot.emplace(o);
-        std::optional<results::Store> store;
-        std::vector<std::int64_t> done;
-        if (gather.writes()) {
-            store.emplace(o.resume ? results::Store::resume(o.out, info)
-                                   : results::Store::create(o.out, info));
-            done = store->done_units();
-            if (culture != nullptr) {
-                store->set_fact("arguments", argument_table(*culture));
-                store->set_fact("culture", o.culture_file);
-            }
-        }
-        done = gather.share_done(done);
+namespace {
 
-        const auto [first, last] = gather.range(o.trials);
-        std::vector<std::int64_t> todo;
-        for (std::int64_t t = first; t < last; ++t) {
-            if (!std::binary_search(done.begin(), done.end(), t)) {
-                todo.push_back(t);
-            }
-        }
-        const unsigned threads =
-            o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-        Pool pool(threads);
-        Engine engine(o, culture, pool);
-        // A collective call under MPI: every rank makes it, once.
-        const std::int64_t total_todo = gather.total_todo(static_cast<std::int64_t>(todo.size()));
-        Progress progress(total_todo, !o.quiet);
-        double storage = 0;
-        auto last_commit = Clock::now();
-        std::int64_t finished = 0;
-        auto commit = [&] {
-            const auto s = Clock::now();
-            store->commit();
-            storage += seconds(Clock::now() - s);
-            last_commit = Clock::now();
-        };
-        auto accept = [&](results::UnitRows rows) {
-            store->add(std::move(rows));
-            progress.advance(++finished);
-            if (store->pending() >= kCommitUnits || Clock::now() - last_commit >= kCommitInterval) {
-                commit();
-            }
-        };
-        for (std::int64_t trial : todo) {
-            results::UnitRows rows = engine.run(trial);
-            if (gather.writes()) {
-                accept(std::move(rows));
-                gather.poll(accept);
-            } else {
-                gather.send(rows);
-            }
-        }
-        if (gather.writes()) {
-            gather.drain(accept);
-            commit();
-        } else {
-            gather.finish();
-        }
-        progress.finish();
+// What one trial holds at once: every ordered pair's verdict bits and omega (engine.cpp), so
+// memory grows with agents^2. The limit is refused up front, with the figure.
+constexpr double kMaxTrialBytes = 4.0 * (1 << 30);
 
-        const double wall = seconds(Clock::now() - wall_start);
-        const double cpu = cpu_seconds() - cpu_start;
-        const PhaseTimes& p = engine.times();
-        if (gather.writes()) {
-            const std::size_t units = store->done_units().size();
-            store->set_fact("last_run",
-                            fmt::format("wall {:.3f} s, cpu {:.3f} s, threads {}, "
-                                        "ranks {}, trials computed here {}",
-                                        wall, cpu, threads, gather.ranks(), todo.size()));
-            store->set_fact("last_run_phases",
-                            fmt::format("setup {:.3f} s, verifier bits {:.3f} s, ground truth "
-                                        "{:.3f} s, dialogues {:.3f} s, storage {:.3f} s, peak "
-                                        "RSS {:.1f} MB",
-                                        p.setup, p.verdicts, p.ground_truth, p.dialogues, storage,
-                                        peak_rss_mb()));
-            fmt::print(stderr,
-                       "study {}: {} trials computed ({} of {} in the store) in {:.2f} s wall, "
-                       "{:.2f} s cpu, {} thread(s){}\n  setup {:.2f} s, verifier bits {:.2f} s, "
-                       "ground truth {:.2f} s, dialogues {:.2f} s, storage {:.2f} s, peak RSS "
-                       "{:.0f} MB\n  -> {}\n",
-                       kind_name(o.kind), total_todo, units, o.trials, wall, cpu, threads,
-                       gather.ranks() > 1 ? fmt::format(" x {} ranks", gather.ranks()) : "",
-                       p.setup, p.verdicts, p.ground_truth, p.dialogues, storage, peak_rss_mb(),
-                       store->path().string());
-        }
-        return 0;
-    } catch (const results::StoreError& e) {
-        fmt::print(stderr, "\nculture study: error: {}\n", e.what());
-        if (gather_slot) {
-            gather_slot->abort();
-        }
-        return 1;
-    } catch (const std::invalid_argument& e) {
-        fmt::print(stderr, "\nculture study: error: {}\n", e.what());
-        if (gather_slot) {
-            gather_slot->abort();
-        }
-        return 1;
-    } catch (const std::runtime_error& e) {
-        fmt::print(stderr, "\nculture study: error: {}\n", e.what());
-        if (gather_slot) {
-            gather_slot->abort();
-        }
-        return 1;
+void check_memory(const StudyOptions& o, const model::Culture* culture) {
+    // Random cultures have 4 nodes per argument but the motion (random_culture.h).
+    const double nodes = culture != nullptr ? static_cast<double>(culture->nodes.size())
+                                            : 4.0 * static_cast<double>(o.arguments);
+    const double words = std::ceil(nodes / 64.0);
+    const double n = static_cast<double>(o.agents);
+    const double bytes = n * n * (8.0 * words + 1.0);
+    if (bytes > kMaxTrialBytes) {
+        throw base::UsageError(fmt::format(
+            "--agents {}: a trial holds the verdicts of every ordered pair, about {:.1f} GiB here "
+            "({} nodes); at most {:.0f} GiB: give fewer agents",
+            o.agents, bytes / (1 << 30), static_cast<std::int64_t>(nodes),
+            kMaxTrialBytes / (1 << 30)));
     }
+}
+
+} // namespace
+
+int run_study(const StudyOptions& o, const model::Culture* culture) {
+    check_memory(o, culture);
+    if (culture != nullptr) {
+        // An undrawable population is refused before the store exists (trial 0's agents).
+        auto drawn =
+            agents::draw_population(*culture, static_cast<std::size_t>(o.agents), o.seed, 0);
+        if (auto* e = std::get_if<agents::SpecError>(&drawn)) {
+            throw base::InputError(
+                fmt::format("{}: the population cannot be drawn: {}", o.culture_file, e->message));
+        }
+    }
+    const std::uint64_t hash = culture != nullptr ? model::content_hash(*culture) : 0;
+    std::vector<std::pair<std::string, std::string>> facts;
+    if (culture != nullptr) {
+        facts = {{"arguments", argument_table(*culture)}, {"culture", o.culture_file}};
+    }
+    RunControl control;
+    control.out = o.out;
+    control.resume = o.resume;
+    control.quiet = o.quiet;
+    control.mpi = o.mpi;
+    control.threads = o.threads;
+    control.shard_index = o.shard_index;
+    control.shard_count = o.shard_count;
+    control.label = fmt::format("study {}", kind_name(o.kind));
+    std::vector<std::int64_t> trials(static_cast<std::size_t>(o.trials));
+    for (std::size_t t = 0; t < trials.size(); ++t) {
+        trials[t] = static_cast<std::int64_t>(t);
+    }
+    // A trial's parallel work is its agents' rows.
+    execute(run_info(o, hash), facts, control, trials, o.agents, false,
+            [&](Pool& pool, unsigned) -> std::unique_ptr<Work> {
+                return std::make_unique<EngineWork>(o, culture, pool);
+            });
+    return 0;
 }
 
 } // namespace culture::study

@@ -1,7 +1,7 @@
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
-#include "culture/repl/transcript.h"
+#include "culture/explain/of_dialogue.h"
 #include "test_cultures.h"
 
 #include <doctest/doctest.h>
@@ -21,8 +21,8 @@ explain::Transcript seat_dialogue(const model::Culture& c, std::size_t pro, std:
         REQUIRE(!d.play(*c.find_node(m)));
     }
     d.run();
-    return repl::transcript_of(d, repl::explain_player(c.agents[pro], budget, "defensive"),
-                               repl::explain_player(c.agents[opp], budget, "defensive"));
+    return explain::transcript_of(d, explain::explain_player(c.agents[pro], budget, "defensive"),
+                                  explain::explain_player(c.agents[opp], budget, "defensive"));
 }
 
 } // namespace

@@ -9,6 +9,7 @@ add_executable(runtime_core_tests
   fast_path_test.cpp
   tables_test.cpp
   text_test.cpp
+  seeds_test.cpp
 )
 target_link_libraries(runtime_core_tests PRIVATE culture_agents culture_dialogue culture_vm culture_model
   culture_random doctest::doctest culture_warnings)

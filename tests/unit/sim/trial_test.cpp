@@ -1,3 +1,5 @@
+#include "culture/base/error.h"
+#include "culture/base/seeds.h"
 #include "culture/compiler/compile.h"
 #include "culture/results/store.h"
 #include "culture/sim/negotiate.h"
@@ -32,10 +34,12 @@ struct Trial {
 Trial run_trial(const sim::Negotiator& negotiator, std::uint64_t seed, std::uint64_t trial,
                 sim::TrialWorkspace& ws, const sim::SimParams& params = {}) {
     Trial t;
-    t.scenario = sim::head_on_parade(params.scenario, sim::trial_seed(seed, trial, 0));
-    t.boats = negotiator.draw_boats(seed, trial, 16);
+    const std::uint64_t trial_seed = base::trial_seed(seed, trial);
+    t.scenario = sim::head_on_parade(params.scenario,
+                                     base::stream_seed(trial_seed, base::TrialStream::Scenario));
+    t.boats = negotiator.draw_boats(trial_seed, 16);
     sim::Negotiator::Worker worker(negotiator.context());
-    t.verdicts = negotiator.negotiate(t.boats, seed, trial, worker);
+    t.verdicts = negotiator.negotiate(t.boats, trial_seed, worker);
     t.result = sim::evaluate_trial(t.scenario, t.verdicts, params, ws);
     return t;
 }
@@ -157,8 +161,11 @@ TEST_CASE("cultures the simulator cannot use are refused, saying what is missing
     CHECK_THROWS_WITH_AS(sim::Negotiator(no_motion, "defensive", 30),
                          doctest::Contains("has no motion"), sim::CultureError);
     CHECK_THROWS_WITH_AS(sim::Negotiator(boat, "sneaky", 30), doctest::Contains("strategies:"),
-                         std::invalid_argument);
-    CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", 0), std::invalid_argument);
+                         base::UsageError);
+    CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", 0), base::UsageError);
+    // 2g stays an int32: the largest budget is refused one above it, not overflowed.
+    CHECK_NOTHROW(sim::Negotiator(boat, "defensive", sim::kMaxBudget));
+    CHECK_THROWS_AS(sim::Negotiator(boat, "defensive", sim::kMaxBudget + 1), base::UsageError);
 }
 
 TEST_CASE("negotiators sharing one experiment context play as those with their own") {
@@ -168,10 +175,11 @@ TEST_CASE("negotiators sharing one experiment context play as those with their o
     const sim::Negotiator own_def(boat, "defensive", 30);
     // One worker on the shared context serves both strategies; pairs played in any order.
     sim::Negotiator::Worker worker(*context), own_worker(own_def.context());
-    const auto boats = own_def.draw_boats(4, 2, 16);
-    (void)shared_min.negotiate(boats, 4, 2, worker);
-    const sim::Verdicts a = shared_def.negotiate(boats, 4, 2, worker);
-    const sim::Verdicts b = own_def.negotiate(boats, 4, 2, own_worker);
+    const std::uint64_t seed = base::trial_seed(4, 2);
+    const auto boats = own_def.draw_boats(seed, 16);
+    (void)shared_min.negotiate(boats, seed, worker);
+    const sim::Verdicts a = shared_def.negotiate(boats, seed, worker);
+    const sim::Verdicts b = own_def.negotiate(boats, seed, own_worker);
     REQUIRE(a.size() == b.size());
     for (std::size_t p = 0; p < a.size(); ++p) {
         CHECK(a[p].winner == b[p].winner);
@@ -183,7 +191,7 @@ TEST_CASE("negotiators sharing one experiment context play as those with their o
                          doctest::Contains("was not built"), std::invalid_argument);
     CHECK_THROWS_WITH_AS(sim::make_context(boat, {"defensive", "sneaky"}),
                          doctest::Contains("unknown strategy 'sneaky' (strategies:"),
-                         std::invalid_argument);
+                         base::UsageError);
 }
 
 TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishes the work") {
@@ -197,29 +205,47 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     const std::filesystem::path root = std::filesystem::temp_directory_path() /
                                        ("culture-sim-study-" + std::to_string(::getpid()));
     std::filesystem::remove_all(root);
-    o.threads = 1;
-    const sim::StudyTimings one = sim::run_study(boat, o, root / "one");
-    CHECK(one.units_run == 2 * 1 + 2);
-    o.threads = 2;
-    sim::run_study(boat, o, root / "two");
+    study::RunControl control;
+    control.quiet = true;
+    control.threads = 1;
+    control.out = root / "one";
+    const study::RunSummary one = sim::run_study(boat, o, control);
+    CHECK(one.computed == 2 * 1 + 2);
+    CHECK(one.threads == 1);
+    control.threads = 2;
+    control.out = root / "two";
+    CHECK(sim::run_study(boat, o, control).threads == 2);
     const auto digest = [](const std::filesystem::path& dir) {
         return results::Store::open(dir).content_digest();
     };
     CHECK(digest(root / "one") == digest(root / "two"));
+    // Threads are capped to the work: 4 units never get 64 threads.
+    control.threads = 64;
+    control.out = root / "capped";
+    CHECK(sim::run_study(boat, o, control).threads == 4);
     // A store of the first trials only, resumed with more trials, is refused (other parameters);
     // resumed with the same ones it has nothing left to do and keeps its content.
-    o.resume = true;
-    const sim::StudyTimings again = sim::run_study(boat, o, root / "two");
-    CHECK(again.units_run == 0);
-    CHECK(again.units_skipped == 4);
+    control.resume = true;
+    control.out = root / "two";
+    const study::RunSummary again = sim::run_study(boat, o, control);
+    CHECK(again.computed == 0);
+    CHECK(again.in_store == 4);
     CHECK(digest(root / "two") == digest(root / "one"));
     o.trials = 2;
-    CHECK_THROWS_WITH_AS(sim::run_study(boat, o, root / "two"), doctest::Contains("trials"),
+    CHECK_THROWS_WITH_AS(sim::run_study(boat, o, control), doctest::Contains("trials"),
                          results::StoreError);
     // A new run refuses to overwrite a store.
-    o.resume = false;
+    control.resume = false;
     o.trials = 1;
-    CHECK_THROWS_AS(sim::run_study(boat, o, root / "one"), results::StoreError);
+    control.out = root / "one";
+    CHECK_THROWS_AS(sim::run_study(boat, o, control), results::StoreError);
+    // Shards 1/2 and 2/2 hold the units of the whole run between them.
+    control.shard_count = 2;
+    for (std::int64_t k = 0; k < 2; ++k) {
+        control.shard_index = k;
+        control.out = root / ("shard" + std::to_string(k));
+        CHECK(sim::run_study(boat, o, control).computed == 2);
+    }
     // The privacy experiment's histogram holds every dialogue.
     const results::Store store = results::Store::open(root / "one");
     std::int64_t dialogues = 0;

@@ -12,6 +12,7 @@
 // Negotiator is a strategy and a budget on a shared, read-only experiment::Context, and each
 // thread plays with its own experiment::Worker made from that context.
 
+#include "culture/base/error.h"
 #include "culture/experiment/experiment.h"
 #include "culture/explain/transcript.h"
 #include "culture/model/culture.h"
@@ -24,25 +25,25 @@
 
 namespace culture::sim {
 
-struct CultureError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+// A culture the simulator cannot drive (no motion, no population): bad input, exit 1.
+struct CultureError : base::InputError {
+    using base::InputError::InputError;
 };
 
-// The seed of everything random in trial `trial` of a run seeded `seed`, for purpose `stream`
-// (scenario, dialogue of pair p): never depends on thread order. Boats come from
-// agents::draw_agent, which has the project's seeding rule for agents.
-std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream);
-
 // The simulator's experiment context: checks that the culture has what the simulator needs
-// (CultureError otherwise) and that every strategy is known (std::invalid_argument listing the
+// (CultureError otherwise) and that every strategy is known (base::UsageError listing the
 // known ones), then builds the context with those strategies.
 std::shared_ptr<const experiment::Context> make_context(const model::Culture& culture,
                                                         const std::vector<std::string>& strategies);
 
+// The largest per-boat budget g: 2g (the rings of the activation radius, printed and stored)
+// stays an int32.
+inline constexpr std::int32_t kMaxBudget = 1'000'000'000;
+
 class Negotiator {
   public:
-    // `budget` is g, per boat (> 0); `strategy` must be one of the context's strategies. Throws
-    // std::invalid_argument (strategy not in the context, budget <= 0).
+    // `budget` is g, per boat (1..kMaxBudget); `strategy` must be one of the context's strategies.
+    // Throws base::UsageError (strategy not in the context, budget <= 0).
     Negotiator(std::shared_ptr<const experiment::Context> context, const std::string& strategy,
                std::int32_t budget);
     // The same on a context of its own: make_context(culture, {strategy}).
@@ -63,21 +64,22 @@ class Negotiator {
                      std::uint64_t dialogue_seed, Worker& worker, std::int32_t* cost = nullptr,
                      bool with_objective = true) const;
 
-    // The trial's boats: boat i is agent i of trial `trial` (agents::draw_agent,
-    // agents::agent_seed).
-    std::vector<model::Agent> draw_boats(std::uint64_t seed, std::uint64_t trial,
-                                         std::uint32_t count) const;
-    // One verdict per pair of `boats`.
-    Verdicts negotiate(const std::vector<model::Agent>& boats, std::uint64_t seed,
-                       std::uint64_t trial, Worker& worker) const;
+    // Seeds follow the one rule (culture/base/seeds.h); `trial_seed` is base::trial_seed(run
+    // seed, trial), or the privacy experiment's seed.
+    // The trial's boats: boat i is agent i of the trial (its Agent stream).
+    std::vector<model::Agent> draw_boats(std::uint64_t trial_seed, std::uint32_t count) const;
+    // One verdict per pair of `boats`: pair p's dialogue is seeded by the trial's BoatDialogue
+    // stream, index p.
+    Verdicts negotiate(const std::vector<model::Agent>& boats, std::uint64_t trial_seed,
+                       Worker& worker) const;
     // The same dialogue as negotiate() for the pair (a, b), played move by move for its
     // explanation (slow path, for the replay).
     explain::Transcript transcript(const std::vector<model::Agent>& boats, std::uint32_t a,
-                                   std::uint32_t b, std::uint64_t seed, std::uint64_t trial) const;
+                                   std::uint32_t b, std::uint64_t trial_seed) const;
 
   private:
-    std::uint64_t dialogue_seed(std::uint64_t seed, std::uint64_t trial, std::uint32_t a,
-                                std::uint32_t b, std::uint32_t boats) const;
+    static std::uint64_t dialogue_seed(std::uint64_t trial_seed, std::uint32_t a, std::uint32_t b,
+                                       std::uint32_t boats);
     std::shared_ptr<const experiment::Context> context_;
     std::string strategy_name_;
     const dialogue::Strategy* strategy_;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <numbers>
+#include <string>
 
 namespace culture::sim {
 
@@ -83,5 +84,13 @@ struct SimParams {
     ScenarioParams scenario;
     RunParams run;
 };
+
+// The model's identity, pinned like Box2D pins its world: the version of the rules (bump it when
+// the code of the physics, the controller, the field or the metrics changes what a trial gives)
+// and a hash of every value above but run.max_steps (the study's step_limit parameter). A study
+// records it; --resume and merge refuse a store of another model, naming both.
+inline constexpr int kModelVersion = 2;
+std::uint64_t params_hash(const SimParams& params);
+std::string model_identity(const SimParams& params); // "boat-2/<16 hex digits>"
 
 } // namespace culture::sim

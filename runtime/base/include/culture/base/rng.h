@@ -9,7 +9,7 @@ namespace culture::base {
 
 // The splitmix64 step: advances `x` and returns the next output. Also the project's way to
 // derive independent seeds (see derive_seed).
-inline std::uint64_t splitmix64(std::uint64_t& x) {
+constexpr std::uint64_t splitmix64(std::uint64_t& x) {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -17,9 +17,9 @@ inline std::uint64_t splitmix64(std::uint64_t& x) {
 }
 
 // A seed for sub-stream `index` of `seed`: a pure function of both, so that work split over
-// threads or shards draws the same numbers whatever the order. Chain it for nested indices
-// (derive_seed(derive_seed(run, trial), agent)).
-inline std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index) {
+// threads or shards draws the same numbers whatever the order. The project's streams and their
+// indices are named in seeds.h (stream_seed): use those, not raw indices.
+constexpr std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index) {
     std::uint64_t x = seed;
     const std::uint64_t mixed = splitmix64(x); // decorrelates neighbouring seeds
     x = mixed ^ (index * 0xd1b54a32d192ed03ULL);

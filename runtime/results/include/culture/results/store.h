@@ -24,6 +24,8 @@
 // StoreError with a message that names the file and says what to do; whatever was committed
 // before stays committed.
 
+#include "culture/base/error.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
@@ -46,9 +48,12 @@ inline constexpr std::int32_t kApplicationId = 0x43754C74;
 inline constexpr std::int32_t kFormatVersion = 2;
 inline constexpr const char* kStoreFile = "results.sqlite";
 
-class StoreError : public std::runtime_error {
+// A bad, foreign or mismatched store is bad input (exit 1); a store the system would not let us
+// write (cannot create, read-only, disk full) is an I/O fault (exit 2): culture/base/error.h.
+class StoreError : public base::Error {
   public:
-    using std::runtime_error::runtime_error;
+    explicit StoreError(const std::string& message, base::Fault fault = base::Fault::Input)
+        : base::Error(fault, message) {}
 };
 
 struct Param {

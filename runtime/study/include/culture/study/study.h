@@ -13,7 +13,7 @@ namespace culture::study {
 
 // Runs the study into options.out (validated options; `culture` for the culture and tournament
 // kinds, null for random). Prints progress (stderr, a terminal, not --quiet) and a last line
-// with the timings; returns the exit status (0 done, 1 a store or input error, printed).
+// with the timings. Throws base::Error (a store or input error) for the driver to print.
 int run_study(const StudyOptions& options, const model::Culture* culture);
 
 // Whether this executable sends units over MPI: true in `culture-mpi` only (see

@@ -1,6 +1,6 @@
-#include "culture/repl/transcript.h"
+#include "culture/explain/of_dialogue.h"
 
-namespace culture::repl {
+namespace culture::explain {
 
 explain::Player explain_player(const model::Agent& agent, std::int32_t budget,
                                std::string strategy) {
@@ -67,4 +67,4 @@ explain::Transcript transcript_of(const dialogue::Dialogue& d, explain::Player p
     return t;
 }
 
-} // namespace culture::repl
+} // namespace culture::explain
