@@ -388,8 +388,8 @@ void expect_matches(Expected& e, const study::StudyOptions& o, const TrialSetup&
     const std::size_t n = t.agents.size();
     for (std::size_t sp = 0; sp < o.strategies.size(); ++sp) {
         for (std::size_t so = 0; so < o.strategies.size(); ++so) {
-            const std::uint64_t tag =
-                strategy_name_hash(o.strategies[sp]) ^ (strategy_name_hash(o.strategies[so]) * 31);
+            const std::uint64_t pro_tag = strategy_name_hash(o.strategies[sp]);
+            const std::uint64_t opp_tag = strategy_name_hash(o.strategies[so]);
             auto& counts =
                 e.matches[{trial, static_cast<std::int64_t>(sp), static_cast<std::int64_t>(so)}];
             for (std::size_t p = 0; p < n; ++p) {
@@ -398,8 +398,10 @@ void expect_matches(Expected& e, const study::StudyOptions& o, const TrialSetup&
                         continue;
                     }
                     const dialogue::Outcome out =
-                        play(t, p, q, o.pro_budget, o.opp_budget, *t.strategies[sp],
-                             *t.strategies[so], dialogue_seed(o.seed, trial, p, q, tag))
+                        play(
+                            t, p, q, o.pro_budget, o.opp_budget, *t.strategies[sp],
+                            *t.strategies[so],
+                            base::derive_seed(dialogue_seed(o.seed, trial, p, q, pro_tag), opp_tag))
                             .outcome;
                     counts["dialogues"] += 1;
                     counts["pro_wins"] += out.winner == Role::Pro;
