@@ -16,6 +16,6 @@ if(CULTURE_HAVE_MPI AND CULTURE_MPIRUN)
   endif()
 endif()
 add_test(NAME study_store_damage
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store_damage.sh $<TARGET_FILE:culture>)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store_damage.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
 # About 200 commands on damaged copies of a store: a minute on a loaded machine.
 set_tests_properties(study_store_damage PROPERTIES LABELS slow)

@@ -8,9 +8,10 @@
 #     merge leaves no output store;
 #   recovery: an empty store file is resumed, a folder named results.sqlite is named, a second
 #     writer is refused at once, a store on a read-only file system can be read.
-# Usage: store_damage.sh CULTURE_BINARY
+# Usage: store_damage.sh CULTURE_BINARY SOURCE_DIR
 set -eu
 culture=$1
+src=$2
 . "$(dirname "$0")/../support/testlib.sh"
 
 small="--trials 6 --agents 6 --budgets 0..4 --seed 3 --quiet"
@@ -71,6 +72,14 @@ damaged y1 "UPDATE params SET value = 'abc' WHERE name = 'y1'"
 expect 1 "parameter \`y1\` = 'abc' is not a number" "$culture" report "$work/y1"
 damaged no_y1 "DELETE FROM params WHERE name = 'y1'"
 expect 1 "the store records no parameter \`y1\`" "$culture" report "$work/no_y1"
+# The culture report's own inputs: the arguments fact and the audit's argument index.
+"$culture" study culture "$src/examples/seat.culture" --trials 2 --agents 6 --budgets 0..4 \
+    --quiet --out "$work/audit" 2>/dev/null
+cp -r "$work/audit" "$work/audit_fact"
+sql "$work/audit_fact/results.sqlite" "UPDATE run SET value = 'garbage' WHERE key = 'arguments'"
+expect 1 "the fact \`arguments\`, line 1, is not" "$culture" report "$work/audit_fact"
+sql "$work/audit/results.sqlite" "UPDATE audit SET argument = argument + 1000 WHERE trial = 1"
+expect 1 "table \`audit\`, unit 1: argument 100" "$culture" report "$work/audit"
 printf 'not a store, just text' >"$work/notdb.sqlite"
 expect 1 "not a culture results store" "$culture" export-results "$work/notdb.sqlite" --digest
 

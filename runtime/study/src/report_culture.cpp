@@ -29,7 +29,13 @@ std::vector<ArgumentInfo> arguments_of(const results::Store& store) {
     while (start < table.size()) {
         std::size_t end = table.find('\n', start);
         const std::string line = table.substr(start, end - start);
-        const std::size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+        const std::size_t t1 = line.find('\t');
+        const std::size_t t2 = t1 == std::string::npos ? t1 : line.find('\t', t1 + 1);
+        if (t2 == std::string::npos) {
+            throw results::StoreError(fmt::format("{}: the fact `arguments`, line {}, is not "
+                                                  "\"name<TAB>cost<TAB>cost\" (a damaged store)",
+                                                  store.path().string(), out.size() + 1));
+        }
         out.push_back({line.substr(0, t1), line.substr(t1 + 1, t2 - t1 - 1), line.substr(t2 + 1)});
         if (end == std::string::npos) {
             break;
@@ -56,6 +62,12 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
              std::pair<std::int64_t, std::int64_t>>
         audit;
     store.for_each_row("audit", [&](const results::RowView& r) {
+        if (static_cast<std::size_t>(r["argument"]) >= args.size()) {
+            throw results::StoreError(fmt::format("{}: table `audit`, unit {}: argument {}, but "
+                                                  "the culture has {} (a damaged store)",
+                                                  store.path().string(), r["trial"], r["argument"],
+                                                  args.size()));
+        }
         auto& a = audit[{r["strategy"], r["budget"], r["argument"]}];
         a.first += r["unaffordable"];
         a.second += r["decided"];
