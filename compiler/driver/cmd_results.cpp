@@ -7,6 +7,7 @@
 // file that cannot be written (the one contract: culture/base/error.h).
 
 #include "commands.h"
+#include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/results/export.h"
 #include "culture/results/store.h"
@@ -64,19 +65,20 @@ int run_export(const ExportOptions& opt) {
                 fmt::print(stderr,
                            "culture export-results: error: --csv {} is the results store or one "
                            "of its journal files; give another file\n",
-                           opt.csv);
+                           base::printable(opt.csv));
                 return 2;
             }
             const std::string table =
                 opt.table.empty() ? store.info().tables.at(0).name : opt.table;
             results::export_csv(store, table, opt.csv);
             if (opt.csv != "-") {
-                fmt::print(stderr, "wrote table {} of {} to {}\n", table, opt.dir, opt.csv);
+                fmt::print(stderr, "wrote table {} of {} to {}\n", table, base::printable(opt.dir),
+                           base::printable(opt.csv));
             }
         }
         return 0;
     } catch (const results::StoreError& e) {
-        fmt::print(stderr, "culture export-results: error: {}\n", e.what());
+        fmt::print(stderr, "culture export-results: error: {}\n", base::printable(e.what()));
         return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     }
 }
@@ -99,7 +101,8 @@ int run_merge(const MergeOptions& opt) {
         for (const std::string& in : opt.inputs) {
             inputs.push_back(results::Store::open(in));
             if (fs::exists(out_store, ec) && io::same_file(inputs.back().path(), out_store)) {
-                fmt::print(stderr, "culture merge: error: {} is the output store itself\n", in);
+                fmt::print(stderr, "culture merge: error: {} is the output store itself\n",
+                           base::printable(in));
                 return 2;
             }
         }
@@ -119,8 +122,8 @@ int run_merge(const MergeOptions& opt) {
                 units += out.merge_from(in);
             }
             out.commit();
-            fmt::print(stderr, "merged {} units into {} ({} in all)\n", units, opt.out,
-                       out.done_units().size());
+            fmt::print(stderr, "merged {} units into {} ({} in all)\n", units,
+                       base::printable(opt.out), out.done_units().size());
         } catch (...) {
             if (!existed) { // no partial output store
                 for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
@@ -134,7 +137,7 @@ int run_merge(const MergeOptions& opt) {
         }
         return 0;
     } catch (const results::StoreError& e) {
-        fmt::print(stderr, "culture merge: error: {}\n", e.what());
+        fmt::print(stderr, "culture merge: error: {}\n", base::printable(e.what()));
         return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     }
 }
@@ -241,11 +244,12 @@ int run_report(const ReportOptions& opt) {
             fmt::print(stderr,
                        "culture report: error: {} holds a `{}` study, which has no report "
                        "(known kinds: {})\n",
-                       opt.dir, store.info().kind, report_kind_names());
+                       base::printable(opt.dir), base::printable(store.info().kind),
+                       report_kind_names());
             return 1;
         }
         if (auto refusal = check_report_folder(out, store.path())) {
-            fmt::print(stderr, "culture report: error: {}\n", *refusal);
+            fmt::print(stderr, "culture report: error: {}\n", base::printable(*refusal));
             return 2;
         }
         building = out.parent_path() / building_name(out, ::getpid());
@@ -254,7 +258,7 @@ int run_report(const ReportOptions& opt) {
         fs::create_directories(*building / "data", ec);
         if (ec) {
             fmt::print(stderr, "culture report: error: {}: cannot create the folder: {}\n",
-                       building->string(), ec.message());
+                       base::printable(building->string()), ec.message());
             return 2;
         }
         if (store.done_units().empty()) {
@@ -263,22 +267,22 @@ int run_report(const ReportOptions& opt) {
                                             "finished unit yet: nothing to report.\n",
                                             store.info().kind));
             fmt::print(stderr, "culture report: {} holds no finished unit: the report says so\n",
-                       opt.dir);
+                       base::printable(opt.dir));
         } else {
             kind->render(store, *building);
         }
         if (auto error = replace_folder(*building, out)) {
-            fmt::print(stderr, "culture report: error: {}\n", *error);
+            fmt::print(stderr, "culture report: error: {}\n", base::printable(*error));
             clean();
             return 2;
         }
         building.reset();
-        fmt::print(stderr, "report of the `{}` study in {}: {}\n", store.info().kind, opt.dir,
-                   (out / "summary.md").string());
+        fmt::print(stderr, "report of the `{}` study in {}: {}\n", store.info().kind,
+                   base::printable(opt.dir), base::printable((out / "summary.md").string()));
         return 0;
     } catch (const results::StoreError& e) {
         clean();
-        fmt::print(stderr, "culture report: error: {}\n", e.what());
+        fmt::print(stderr, "culture report: error: {}\n", base::printable(e.what()));
         return e.exit_status(); // 1 a bad store, 2 one that cannot be written
     } catch (...) {
         clean();

@@ -11,6 +11,7 @@
 #include "compile_support.h"
 #include "culture/base/error.h"
 #include "culture/base/seeds.h"
+#include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
@@ -211,7 +212,7 @@ int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_
         return exec_culture_mpi(ctx);
     }
     sim::run_study(culture, study, control);
-    fmt::print("figures: culture report {}\n", opt.out);
+    fmt::print("figures: culture report {}\n", base::printable(opt.out));
     return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "compile_support.h"
 #include "culture/base/error.h"
+#include "culture/base/text.h"
 #include "culture/version.h"
 
 #include <cerrno>
@@ -111,14 +112,14 @@ int main(int argc, char** argv) {
         // The one error contract (culture/base/error.h): the fault decides the exit status.
         const std::vector<CLI::App*> ran = app.get_subcommands();
         fmt::print(stderr, "culture{}{}: error: {}\n", ran.empty() ? "" : " ",
-                   ran.empty() ? "" : ran.front()->get_name(), e.what());
+                   ran.empty() ? "" : ran.front()->get_name(), base::printable(e.what()));
         return e.exit_status();
     } catch (const std::system_error& e) {
         // fmt::print throws this when a write to standard output fails.
-        fmt::print(stderr, "culture: error: cannot write: {}\n", e.what());
+        fmt::print(stderr, "culture: error: cannot write: {}\n", base::printable(e.what()));
         return base::exit_status(base::Fault::Io);
     } catch (const std::exception& e) {
-        fmt::print(stderr, "culture: internal error: {}\n", e.what());
+        fmt::print(stderr, "culture: internal error: {}\n", base::printable(e.what()));
         return base::exit_status(base::Fault::Internal);
     }
     if (standard_output_failed()) {

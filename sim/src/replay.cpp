@@ -1,5 +1,6 @@
 #include "culture/sim/replay.h"
 
+#include "culture/base/text.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/values.h"
 
@@ -102,11 +103,8 @@ std::string replay_html(const ReplayInput& in) {
     }
     data["dialogues"] = std::move(dialogues);
 
-    std::string json = data.dump();
-    // Inside <script>, "</" could end the element early.
-    for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at)) {
-        json.replace(at, 2, "<\\/");
-    }
+    // Sentences, labels and names are user text: escaped for <script> (base::script_json).
+    const std::string json = base::script_json(data.dump());
     std::string page = kReplayTemplate;
     const std::string marker = "/*REPLAY_DATA*/null";
     const std::size_t at = page.find(marker);

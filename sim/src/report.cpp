@@ -3,6 +3,7 @@
 // t-tests.
 #include "culture/sim/report.h"
 
+#include "culture/base/text.h"
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"
@@ -93,9 +94,9 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
-        store.fact("culture").value_or("the culture"), store.require("trials").value,
-        store.require("budget").value, two_g, store.require("seed").value,
-        results::join(strategies, " | "), [&] {
+        base::markdown_text(store.fact("culture").value_or("the culture")),
+        store.require("trials").value, store.require("budget").value, two_g,
+        store.require("seed").value, results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
                 line += "---|";

@@ -1,6 +1,7 @@
 // Browser test of the `culture sim --html` replay, in headless Chromium driven by playwright-core:
 // the page loads without console errors, shows 16 boats, scrubbing moves them, the run toggles
-// change the drawn paths, and a click on a dialogue shows its explanation.
+// change the drawn paths, and a click on a dialogue shows its explanation. With HOSTILE_TEXT set
+// (a culture whose sentences carry `<!--<script>` and the like), the explanation shows it as text.
 //
 //   node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]
 import { chromium } from "playwright-core";
@@ -74,6 +75,12 @@ try {
   check(/right of way/i.test(text) && /r_act/.test(text),
         "a click on a dialogue shows its explanation");
   check(await page.locator("#dialogues div.selected").count() === 1, "the dialogue is selected");
+  // A hostile culture (run.sh): its sentences show as written, not as markup.
+  const hostile = process.env.HOSTILE_TEXT;
+  if (hostile) {
+    check(text.includes(hostile), `the explanation shows the hostile sentence as text`);
+    check(await page.locator("script").count() === 1, "the page has its one script element");
+  }
 
   // A click on a boat on the water shows its description and dialogues.
   const [bx, by] = (await page.evaluate(() => window.replay.positions()))[0];

@@ -1,7 +1,8 @@
 #!/bin/sh
 # The replay's browser test (ctest browser/replay): writes a trial's replay with `culture sim`,
 # installs playwright-core from package-lock.json (npm ci) into a work folder of the build tree,
-# and drives Debian's Chromium (.ci/install-deps installs it) through tests/browser/replay_test.mjs.
+# and drives Debian's Chromium (.ci/install-deps installs it) through tests/browser/replay_test.mjs:
+# on the boat culture, then on a hostile copy whose sentences and labels carry HTML.
 #   run.sh CULTURE_BINARY SOURCE_DIR WORK_DIR
 set -eu
 culture=$1
@@ -23,3 +24,19 @@ fi
 "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
   --html trial.html
 node replay_test.mjs trial.html shots
+# A hostile culture: the boat culture whose motion's sentence, a feature's label and its title
+# carry `<!--<script>`, `</script>`, `&` and U+2028. The replay must load and show them as text.
+payload='<!--<script> </script> &amp;   end'
+python3 - "$src/examples/boat.culture" hostile.culture "$payload" <<'PY'
+import sys
+text = open(sys.argv[1], encoding="utf-8").read()
+payload = sys.argv[3].replace("\\u2028", "\u2028")
+for old, new in (('"I should have right of way."', f'"I should have right of way {payload}."'),
+                 ('label "vessel age"', f'label "vessel {payload} age"'),
+                 ('"Right of way between speedboats', f'"Right of way {payload} between speedboats')):
+    assert old in text, old
+    text = text.replace(old, new, 1)
+open(sys.argv[2], "w", encoding="utf-8").write(text)
+PY
+"$culture" sim hostile.culture --seed 7 --strategy defensive --budget 30 --html hostile.html
+HOSTILE_TEXT="right of way <!--<script> </script> &amp;" node replay_test.mjs hostile.html

@@ -19,3 +19,6 @@ add_test(NAME study_store_damage
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store_damage.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
 # About 200 commands on damaged copies of a store: a minute on a loaded machine.
 set_tests_properties(study_store_damage PROPERTIES LABELS slow)
+# Hostile file names (newline, HTML, Markdown) in the terminal lines and summary.md.
+add_test(NAME study_escaping
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/escaping.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})

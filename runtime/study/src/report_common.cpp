@@ -1,5 +1,6 @@
 #include "report_common.h"
 
+#include "culture/base/text.h"
 #include "culture/results/export.h"
 #include "culture/results/stats.h"
 
@@ -209,12 +210,12 @@ std::string welch_table(const BudgetSamples& s, const std::string& metric,
 std::string run_section(const results::Store& store) {
     std::string out = "## Run\n\n";
     for (const results::Param& p : store.info().params) {
-        out += fmt::format("- `{}` = {}\n", p.name, p.value);
+        out += fmt::format("- `{}` = {}\n", p.name, base::markdown_text(p.value));
     }
     out += fmt::format("- units in the store: {}\n", store.done_units().size());
     for (const char* fact : {"culture", "last_run", "last_run_phases"}) {
         if (auto v = store.fact(fact)) {
-            out += fmt::format("- {}: {}\n", fact, *v);
+            out += fmt::format("- {}: {}\n", fact, base::markdown_text(*v)); // a path: user text
         }
     }
     out += fmt::format("- content digest: `{:016x}`\n", store.content_digest());

@@ -4,6 +4,7 @@
 // move); per budget, the share of dialogues whose winner flips with one more unit of budget.
 // summary.md says in words which costs make the culture unfair at which budgets.
 
+#include "culture/base/text.h"
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/study/study.h"
@@ -96,8 +97,9 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
                         "decided_share"},
                        rows);
 
-    std::string md = fmt::format("# Fairness audit of {}\n\n",
-                                 store.fact("culture").value_or("(unrecorded culture)"));
+    std::string md =
+        fmt::format("# Fairness audit of {}\n\n",
+                    base::markdown_text(store.fact("culture").value_or("(unrecorded culture)")));
     md += report_budgets(store, out, "culture",
                          {"local_global", "local_objective", "audit", "flips"});
     // In words: per strategy, the arguments that are the unaffordable reason of at least a

@@ -2,6 +2,7 @@
 // proponent's win rate, l_OL (winner differs from omega) and l_SL (conceded), means over trials
 // with 99% intervals; heat maps and summary.md.
 
+#include "culture/base/text.h"
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"
@@ -35,11 +36,12 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         }
     });
     std::vector<std::vector<std::string>> rows;
-    std::string md = fmt::format(
-        "# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
-        "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
-        store.fact("culture").value_or("(unrecorded culture)"), store.require("budget_pro").value,
-        store.require("budget_opp").value, interval_caption(n > 0 ? samples[0][0][0].size() : 0));
+    std::string md =
+        fmt::format("# Strategy tournament on {}\n\nBudgets: proponent {}, opponent "
+                    "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
+                    base::markdown_text(store.fact("culture").value_or("(unrecorded culture)")),
+                    store.require("budget_pro").value, store.require("budget_opp").value,
+                    interval_caption(n > 0 ? samples[0][0][0].size() : 0));
     md += "![tournament](tournament.png)\n\n";
     const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
                             "Subjective local loss l_SL"};

@@ -7,6 +7,7 @@
 
 #include "culture/agents/population.h"
 #include "culture/base/error.h"
+#include "culture/base/text.h"
 #include "culture/model/serialize.h"
 #include "culture/study/study.h"
 #include "engine.h"
@@ -218,7 +219,7 @@ RunSummary execute(const results::RunInfo& info,
                        control.label, total_todo, control.unit_noun, summary.in_store, units.size(),
                        summary.wall, summary.cpu, threads,
                        gather.ranks() > 1 ? fmt::format(" x {} ranks", gather.ranks()) : "", phases,
-                       peak_rss_mb(), store->path().string());
+                       peak_rss_mb(), base::printable(store->path().string()));
         }
         return summary;
     } catch (...) {

@@ -48,3 +48,24 @@ TEST_CASE("printable keeps UTF-8 and replaces what could drive a terminal") {
     CHECK(base::printable("a\nb") == "a?b");
     CHECK(base::printable("a\nb", /*allow_newline=*/true) == "a\nb");
 }
+
+TEST_CASE("markdown_text: user text shows as written in summary.md") {
+    // The issue's payloads: inline HTML and a comment that would swallow the page, a newline
+    // that would end the title line, Markdown syntax in a file name.
+    CHECK(base::markdown_text("examples/boat.culture") == "examples/boat.culture");
+    CHECK(base::markdown_text("<!--<script>") == "\\<\\!--\\<script\\>");
+    CHECK(base::markdown_text("a\nb.culture") == "a?b.culture");
+    CHECK(base::markdown_text("*x* | [a](b) `c` #d _e_ &amp;") ==
+          "\\*x\\* \\| \\[a\\]\\(b\\) \\`c\\` \\#d \\_e\\_ \\&amp;");
+    CHECK(base::markdown_text("back\\slash") == "back\\\\slash");
+    CHECK(base::markdown_text("caf\xc3\xa9 \x1b[31m") == "caf\xc3\xa9 ?\\[31m");
+}
+
+TEST_CASE("script_json: JSON that cannot end or comment out a <script> element") {
+    CHECK(base::script_json(R"({"a":"</script><!--<script>&"})") ==
+          R"({"a":"\u003c/script\u003e\u003c!--\u003cscript\u003e\u0026"})");
+    // U+2028 and U+2029 (E2 80 A8 / A9) become escapes; other characters from E2 80 stay.
+    CHECK(base::script_json("\"\xe2\x80\xa8|\xe2\x80\xa9|\xe2\x80\x94\"") ==
+          "\"\\u2028|\\u2029|\xe2\x80\x94\"");
+    CHECK(base::script_json("[1,2,{\"k\":true}]") == "[1,2,{\"k\":true}]");
+}

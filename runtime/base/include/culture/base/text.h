@@ -130,4 +130,77 @@ inline std::string printable(std::string_view text, bool allow_newline = false) 
     return out;
 }
 
+// The escaping of user text (culture names, sentences, labels, file names) per target, each
+// the one definition its writers use:
+//   terminal   printable() above;
+//   Markdown   markdown_text(): summary.md files;
+//   <script>   script_json(): JSON embedded in an HTML page's <script> element (the replay).
+
+// `text` as literal Markdown text inline (a table cell, a title, a list item): control
+// characters and invalid UTF-8 become `?` (a newline would end the line, and the table or list
+// with it), and every character that Markdown or the HTML it allows would read as syntax is
+// backslash-escaped (CommonMark lets any ASCII punctuation be escaped), so `<!--`, `<script>`,
+// `*`, `|` or `[x](y)` in a file name show as written.
+inline std::string markdown_text(std::string_view text) {
+    const std::string plain = printable(text);
+    std::string out;
+    out.reserve(plain.size());
+    for (const char c : plain) {
+        switch (c) {
+        case '\\':
+        case '`':
+        case '*':
+        case '_':
+        case '{':
+        case '}':
+        case '[':
+        case ']':
+        case '(':
+        case ')':
+        case '<':
+        case '>':
+        case '#':
+        case '|':
+        case '!':
+        case '&':
+        case '~':
+        case '"':
+        case '\'':
+            out.push_back('\\');
+            break;
+        default:
+            break;
+        }
+        out.push_back(c);
+    }
+    return out;
+}
+
+// JSON text made safe to embed in an HTML <script> element: `<`, `>` and `&` are written as
+// \u003c, \u003e, \u0026 (so neither `</script>` nor `<!--` followed by `<script>`, which puts
+// the HTML parser in the "script data double escaped" state and swallows the rest of the page,
+// can appear), and U+2028 / U+2029 as \u2028 / \u2029 (line terminators in older JavaScript).
+// Outside strings JSON has none of these characters, so the result is the same JSON value.
+inline std::string script_json(std::string_view json) {
+    std::string out;
+    out.reserve(json.size() + json.size() / 8);
+    for (std::size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (c == '<') {
+            out += "\\u003c";
+        } else if (c == '>') {
+            out += "\\u003e";
+        } else if (c == '&') {
+            out += "\\u0026";
+        } else if (c == '\xe2' && i + 2 < json.size() && json[i + 1] == '\x80' &&
+                   (json[i + 2] == '\xa8' || json[i + 2] == '\xa9')) {
+            out += json[i + 2] == '\xa8' ? "\\u2028" : "\\u2029";
+            i += 2;
+        } else {
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
 } // namespace culture::base
