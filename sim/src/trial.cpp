@@ -57,7 +57,7 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
     const double physics_start = thread_seconds();
     for (RunKind kind : kRunKinds) {
         const auto k = static_cast<std::size_t>(kind);
-        run_world(scenario, verdicts, kind, params, ws.runs[k]);
+        run_world(scenario, verdicts, kind, params, ws.world, ws.runs[k]);
         const RunRecord& r = ws.runs[k];
         result.runs[k] = {r.steps, r.hit_step_limit, r.arrived, r.collisions, r.min_separation};
     }

@@ -111,7 +111,7 @@ TEST_CASE("the loser gives way from the activation radius of the paper's definit
         v[0].winner = 0;
         v[0].objective = 1;
         v[0].spent_share = share;
-        sim::run_world(s, v, sim::RunKind::Nominal, params, ws->runs[0]);
+        sim::run_world(s, v, sim::RunKind::Nominal, params, ws->world, ws->runs[0]);
         const sim::RunRecord& r = ws->runs[0];
         REQUIRE(r.pairs[0].activated != sim::kNever);
         // Closing at about 60 m/s: the path sample at or before the activation step (at most
@@ -130,11 +130,11 @@ TEST_CASE("the loser gives way from the activation radius of the paper's definit
     // The Objective run follows omega (boat 1 wins): boat 0 gives way from r_max.
     sim::Verdicts v(1);
     v[0].objective = 1;
-    sim::run_world(s, v, sim::RunKind::Objective, params, ws->runs[2]);
+    sim::run_world(s, v, sim::RunKind::Objective, params, ws->world, ws->runs[2]);
     CHECK(ws->runs[2].pairs[0].activated == ws->runs[2].pairs[0].met);
     // In the Subjective run a conceded loser does not give way at all.
     v[0].conceded = true;
-    sim::run_world(s, v, sim::RunKind::Subjective, params, ws->runs[1]);
+    sim::run_world(s, v, sim::RunKind::Subjective, params, ws->world, ws->runs[1]);
     CHECK(ws->runs[1].pairs[0].activated == sim::kNever);
 }
 

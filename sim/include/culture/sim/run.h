@@ -11,7 +11,10 @@
 // until the pair is out of r_max; a boat is pushed only while the pair closes in, or inside
 // r_crit, so that it returns to its course once the other boat is passed.
 //
-// RunRecord holds all buffers: reuse one per thread and the run allocates nothing.
+// A run is split in three: make_world (the boats at their starts, each pair's rule), step_world
+// (one 20 Hz step: encounters, fields, boats moved, recorded), finish_world (the last positions).
+// World and RunRecord hold all buffers, in the caller's workspace (no hidden thread-local state):
+// reuse one of each per thread and a run allocates nothing.
 
 #include "culture/sim/boat.h"
 #include "culture/sim/params.h"
@@ -63,8 +66,36 @@ struct RunRecord {
     std::vector<PairEvents> pairs; // by pair_index
 };
 
-// Runs `kind` on the scenario with the pairs' verdicts. Reuses `record`'s buffers.
+// Who gives way to whom in a pair in a run, and from how far.
+struct PairRule {
+    std::uint32_t winner = 0, loser = 0;
+    bool loser_yields = true;
+    double r_act = 0.0; // m, the loser's activation radius
+};
+
+// The state of one run under way.
+struct World {
+    const Scenario* scenario = nullptr;
+    const SimParams* params = nullptr;
+    std::vector<BoatState> state;
+    std::vector<Eigen::Vector2d> field; // this step's repulsion, by boat
+    std::vector<std::uint8_t> active;   // under way
+    std::vector<PairRule> rules;        // by pair_index
+    std::vector<std::uint8_t> in_collision;
+    std::uint32_t step = 0, remaining = 0;
+};
+
+// The world of run `kind` at step 0, and `record` emptied for it. Throws std::invalid_argument
+// unless there is one verdict per pair of boats.
+void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind,
+                const SimParams& params, World& world, RunRecord& record);
+// One step; false (and nothing done) once every boat is done or the step limit is reached.
+bool step_world(World& world, RunRecord& record);
+// Records the end of the run: steps, whether the limit was reached, the last positions.
+void finish_world(const World& world, RunRecord& record);
+
+// The whole run: make_world, step_world until it stops, finish_world.
 void run_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind,
-               const SimParams& params, RunRecord& record);
+               const SimParams& params, World& world, RunRecord& record);
 
 } // namespace culture::sim

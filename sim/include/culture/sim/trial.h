@@ -52,9 +52,11 @@ ComfortAreas comfort_areas(const BoatTrack& track, std::uint32_t under_way,
                            const RunParams& params);
 
 // Buffers of a trial: the three run records (readable after evaluate_trial, for the SVG and the
-// replay) and the Frechet scratch. Use one per thread; a trial then allocates nothing once warm.
+// replay), the world's state and the Frechet scratch. Use one per thread; a trial then allocates
+// nothing once warm.
 struct TrialWorkspace {
     std::array<RunRecord, 3> runs; // by RunKind
+    World world;                   // the run under way
     FrechetSolver frechet;
     std::array<std::vector<Eigen::Vector2d>, 2> resampled;
     // CPU seconds of the thread, accumulated over trials (not part of any result).
