@@ -25,6 +25,13 @@ add_subdirectory(cli)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.py
   ${CMAKE_SOURCE_DIR})
+# ...and it fails on a back-edge into sim/ (the study runner linking the simulator) or the
+# simulator's library linking the REPL.
+add_test(NAME layering_catches_sim_back_edge COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.py ${CMAKE_SOURCE_DIR} --inject culture_study culture_sim)
+add_test(NAME layering_catches_sim_repl COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.py ${CMAKE_SOURCE_DIR} --inject culture_sim culture_repl)
+set_tests_properties(layering_catches_sim_back_edge layering_catches_sim_repl PROPERTIES WILL_FAIL TRUE)
 
 # `culture export --format svg|png` through Graphviz (installed by .ci/install-deps).
 add_test(NAME export/graphviz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/graphviz.sh

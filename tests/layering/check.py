@@ -9,7 +9,13 @@ publishes, and target_link_libraries(NAME ...). Then:
   2. every `#include "culture/<sub>/..."` in a library's sources names a header of the library
      itself or of a library it links (directly or transitively): a header reached without a link
      is a hidden dependency the graph does not show.
+  3. README.md's architecture diagram names every library and no other, and each arrow `A ─> B`
+     on a line of it is a link of A (direct or transitive): the diagram is checked against the
+     CMake targets.
 Programs (add_executable) are not checked: the driver is allowed to link both sides.
+
+  python3 tests/layering/check.py REPO --inject A B    the same with a link A -> B added (the
+                                                        test that a back-edge is caught)
 """
 
 import pathlib
@@ -17,7 +23,8 @@ import re
 import sys
 
 # (library, forbidden library or group, why). Groups: "compiler" is every library under compiler/
-# and grammar/.
+# and grammar/, "runtime" every one under runtime/, "sim" every one under sim/, "above_results"
+# every runtime library but culture_base, culture_io and culture_results itself.
 RULES = [
     ("runtime", "compiler", "the runtime loads compiled cultures; it never links the compiler"),
     ("culture_base", "*", "culture_base is the bottom layer: it depends on nothing"),
@@ -30,7 +37,21 @@ RULES = [
      "mapping a culture pair to a framework lives with the dialogue's objective"),
     ("culture_agents", "culture_repl", "agents sit below the REPL (and need no terminal)"),
     ("culture_experiment", "culture_repl", "experiments need no terminal"),
+    ("runtime", "sim", "the runtime sits below the simulator: no runtime library links sim/"),
+    ("compiler", "sim", "the compiler knows nothing of the simulator"),
+    ("culture_sim", "culture_repl", "the simulator's library needs no terminal (libedit)"),
+    ("culture_sim", "culture_study", "the simulator's library is apart from its study (runner)"),
+    ("culture_sim", "culture_results", "the simulator's library is apart from the store"),
+    ("culture_sim", "culture_sim_views", "the library is apart from its views (SVG, replay)"),
+    ("culture_sim", "culture_sim_study", "the library is apart from its study and report"),
+    ("culture_sim_views", "culture_study", "one trial's views need no study"),
+    ("culture_sim_views", "culture_results", "one trial's views need no store"),
+    ("culture_results", "above_results", "the store links no culture library but base and io"),
 ]
+
+# Libraries the README diagram need not show: build helpers and the MPI transport's objects.
+NOT_DRAWN = {"culture_fmt", "culture_warnings", "culture_version", "culture_driver",
+             "culture_study_gather", "culture_study_gather_mpi", "culture_grammar"}
 
 # Exceptions that are known and scheduled to go (library, forbidden, why it is still there).
 ALLOWED: list[tuple[str, str, str]] = []
@@ -100,9 +121,39 @@ def top_folder(repo, folder):
 def group(repo, libs, which):
     if which == "runtime":
         return {n for n, d in libs.items() if top_folder(repo, d) == "runtime"}
-    if which == "compiler":
-        return {n for n, d in libs.items() if top_folder(repo, d) in ("compiler", "grammar")}
+    if which == "sim":
+        return {n for n, d in libs.items() if top_folder(repo, d) == "sim"}
+    if which == "above_results":
+        return {n for n, d in libs.items() if top_folder(repo, d) == "runtime"} - {
+            "culture_base", "culture_io", "culture_results"}
+    if which == "compiler": # the driver's objects (compiler/driver) link every side
+        return {n for n, d in libs.items()
+                if top_folder(repo, d) in ("compiler", "grammar") and n != "culture_driver"}
     return {which}
+
+
+def check_diagram(repo, libs, links):
+    """README.md's architecture diagram against the targets (rule 3)."""
+    text = (repo / "README.md").read_text()
+    match = re.search(r"## Architecture\n.*?```\n(.*?)```", text, re.S)
+    if not match:
+        return ["README.md: no diagram under ## Architecture"]
+    diagram = match.group(1)
+    drawn = set(re.findall(r"\b(culture_[a-z_]+)\b", diagram))
+    errors = []
+    for name in sorted(drawn - set(libs) - NOT_DRAWN):
+        errors.append(f"README.md diagram: {name} is not a library of the CMake files")
+    for name in sorted(set(libs) - drawn - NOT_DRAWN):
+        errors.append(f"README.md diagram: library {name} is missing")
+    for line in diagram.splitlines():
+        names = re.findall(r"(culture_[a-z_]+)|(─>)", line)
+        tokens = [n or "->" for n, arrow in names]
+        for i in range(len(tokens) - 2):
+            a, arrow, b = tokens[i], tokens[i + 1], tokens[i + 2]
+            if a != "->" and arrow == "->" and b != "->" and a in libs and b in libs:
+                if b not in closure(links, a):
+                    errors.append(f"README.md diagram: {a} ─> {b}, but {a} does not link {b}")
+    return errors
 
 
 def main():
@@ -111,8 +162,12 @@ def main():
     if "culture_model" not in libs:
         print(f"{repo}: no culture_model library found: not the culture repository?")
         return 1
+    if "--inject" in sys.argv:
+        at = sys.argv.index("--inject")
+        links.setdefault(sys.argv[at + 1], set()).add(sys.argv[at + 2])
+        print(f"injected: {sys.argv[at + 1]} -> {sys.argv[at + 2]}")
     allowed = {(a, b) for a, b, _ in ALLOWED}
-    errors = []
+    errors = check_diagram(repo, libs, links)
     for who, forbidden, why in RULES:
         for lib in sorted(group(repo, libs, who)):
             deps = closure(links, lib)
