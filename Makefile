@@ -3,12 +3,13 @@
 #   make test   all tests, then all tests again under AddressSanitizer + UBSan, then the tests
 #               labelled `threaded` under ThreadSanitizer
 #   make bench  benchmarks (Release build), figures for the README
+#   make figures  rebuild every figure of the README from full runs (tests/bench/figures.sh)
 JOBS ?= $(shell nproc)
 BUILD ?= build
 SAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
 
-.PHONY: deps build demo test test-release test-sanitize test-tsan bench fuzz format golden-update
+.PHONY: deps build demo test test-release test-sanitize test-tsan bench figures fuzz format golden-update
 
 deps:
 	@./.ci/install-deps
@@ -38,6 +39,10 @@ test-tsan: deps
 
 bench: build
 	@./tests/bench/run.sh $(BUILD)
+
+# Every figure the README shows, from full runs (about 5 CPU minutes); see the script's header.
+figures: build
+	@./tests/bench/figures.sh $(BUILD)
 
 # Every fuzz target (tests/fuzz) for FUZZ_SECONDS each, with clang's libFuzzer, ASan and UBSan.
 fuzz: deps
