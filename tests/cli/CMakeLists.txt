@@ -14,3 +14,9 @@ set_tests_properties(cli_cbin_property PROPERTIES LABELS slow)
 # store commands (runtime/base/include/culture/base/error.h).
 add_test(NAME cli_exit_codes
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+# Thread creation refused by the system: an error, never a hang or an abort (not under the
+# sanitizers: their shadow memory does not fit the address-space limit).
+if(NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN)
+  add_test(NAME cli_thread_limits
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/threads.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+endif()

@@ -73,5 +73,46 @@ if ! touch "$work/ro/probe" 2>/dev/null; then # not root
 fi
 chmod u+w "$work/ro"
 
+# Options read strictly (issue 21): never saturated, no empty list items, nothing ignored. These
+# also run under UBSan in CI (the 2g of the largest budget is computed without overflow).
+expect seed-negative 2 "--seed" -- study culture "$SEAT" $SMALL --seed -1 --out "$work/o1"
+expect seed-2-64 2 "out of range" -- study culture "$SEAT" $SMALL --seed 18446744073709551616 --out "$work/o2"
+expect seed-huge 2 "out of range" -- sim "$BOAT" --budget 30 --seed 99999999999999999999999
+expect trials-2-63 2 "out of range" -- study culture "$SEAT" --trials 9223372036854775808 --out "$work/o3"
+expect study-trials-limit 2 "--trials 2000000: at most 1000000" -- study culture "$SEAT" --trials 2000000 --out "$work/o4"
+expect sim-trials-2-63 2 "out of range" -- sim "$BOAT" --budget 30 --trials 9223372036854775808 --out "$work/o5"
+expect study-empty-item 2 "empty item" -- study culture "$SEAT" $SMALL --strategies defensive, --out "$work/o6"
+expect sim-empty-item 2 "empty item" -- sim "$BOAT" $SIM --trials 1 --strategies defensive, --out "$work/o7"
+expect sim-out-without-trials 2 "--out is an option of the study" -- sim "$BOAT" --budget 30 --out "$work/o8"
+expect sim-resume-without-trials 2 "--resume is an option of the study" -- sim "$BOAT" --budget 30 --resume
+expect sim-strategies-without-trials 2 "--strategies is an option of the study" -- sim "$BOAT" --budget 30 --strategies bogus
+expect sim-privacy-without-trials 2 "--privacy-agents is an option of the study" -- sim "$BOAT" --budget 30 --privacy-agents 5
+expect sim-html-with-trials 2 "--html shows one trial" -- sim "$BOAT" $SIM --trials 1 --html "$work/x.html" --out "$work/o9"
+expect sim-budget-zero 2 "--budget" -- sim "$BOAT" --budget 0
+expect sim-budget-int-max 2 "out of range" -- sim "$BOAT" --budget 2147483646
+expect sim-budget-largest 0 "" -- sim "$BOAT" --budget 1000000000
+grep -q "2g = 2000000000" "$work/out" || { echo "FAIL: 2g of the largest budget"; failures=$((failures + 1)); }
+
+# Limits up front, with the figure named, before any store exists.
+expect study-threads 2 "--threads" -- study culture "$SEAT" $SMALL --threads 5000 --out "$work/l1"
+expect sim-threads 2 "--threads" -- sim "$BOAT" $SIM --trials 1 --threads 5000 --out "$work/l2"
+expect study-agents-memory 2 "GiB" -- study culture "$SEAT" --agents 100000 --out "$work/l3"
+expect sim-privacy-dialogues 2 "--privacy-dialogues" -- sim "$BOAT" --budget 30 --trials 1 --privacy-dialogues 4000000000 --out "$work/l4"
+expect sim-privacy-agents 2 "--privacy-agents" -- sim "$BOAT" --budget 30 --trials 1 --privacy-agents 4000000000 --out "$work/l5"
+for d in l1 l2 l3 l4 l5; do
+  [ ! -e "$work/$d" ] || { echo "FAIL: a refused run created $d"; failures=$((failures + 1)); }
+done
+
+# No output over the input, nor over another output; both outputs or neither.
+cp "$SRC/examples/corridor.culture" "$work/corridor.culture"
+expect sim-html-over-input 2 "is the input culture" -- sim "$work/corridor.culture" --budget 6 --html "$work/corridor.culture"
+expect sim-svg-over-input 2 "is the input culture" -- sim "$work/corridor.culture" --budget 6 --svg "$work/corridor.culture"
+cmp -s "$work/corridor.culture" "$SRC/examples/corridor.culture" || { echo "FAIL: the input was written"; failures=$((failures + 1)); }
+expect sim-html-is-svg 2 "the same file" -- sim "$BOAT" --budget 30 --html "$work/same" --svg "$work/same"
+if [ -w /dev/full ]; then
+  expect sim-svg-ok-html-full 2 "No space left" -- sim "$BOAT" --budget 30 --svg "$work/kept.svg" --html /dev/full
+  [ ! -e "$work/kept.svg" ] || { echo "FAIL: --svg written though --html failed"; failures=$((failures + 1)); }
+fi
+
 [ "$failures" -eq 0 ] || fail "$failures case(s) of the error contract"
 echo "exit codes: all cases as documented"

@@ -137,6 +137,12 @@ RunSummary execute(const results::RunInfo& info,
     std::optional<Gather> gather_slot;
     try {
         Gather& gather = gather_slot.emplace(control);
+        const auto [first, last] = gather.range(static_cast<std::int64_t>(units.size()));
+        // The threads first: a system that refuses them (ulimit -u, -v) leaves no store behind.
+        // More threads than there is parallel work would only cost their stacks.
+        const unsigned threads =
+            thread_count(control.threads, units_in_parallel ? last - first : parallelism);
+        Pool pool(threads);
         std::optional<results::Store> store;
         std::vector<std::int64_t> done;
         if (gather.writes()) {
@@ -149,7 +155,6 @@ RunSummary execute(const results::RunInfo& info,
         }
         done = gather.share_done(done);
 
-        const auto [first, last] = gather.range(static_cast<std::int64_t>(units.size()));
         std::vector<std::int64_t> todo;
         for (std::int64_t i = first; i < last; ++i) {
             const std::int64_t unit = units[static_cast<std::size_t>(i)];
@@ -157,11 +162,6 @@ RunSummary execute(const results::RunInfo& info,
                 todo.push_back(unit);
             }
         }
-        // More threads than there is parallel work would only cost their stacks.
-        const unsigned threads =
-            thread_count(control.threads,
-                         units_in_parallel ? static_cast<std::int64_t>(todo.size()) : parallelism);
-        Pool pool(threads);
         std::unique_ptr<Work> work = make_work(pool, threads);
         // A collective call under MPI: every rank makes it, once.
         const std::int64_t total_todo = gather.total_todo(static_cast<std::int64_t>(todo.size()));
