@@ -231,14 +231,30 @@ struct Store::Impl {
             if (in_transaction) {
                 sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
             }
+            bool switched = false;
             if (writable) {
                 // Leave the store in rollback-journal mode: readers then open it read-only
                 // without creating -wal/-shm files (it fails harmlessly while a reader has it
                 // open).
                 sqlite3_busy_timeout(db, 200);
-                sqlite3_exec(db, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+                sqlite3_exec(
+                    db, "PRAGMA journal_mode = DELETE",
+                    [](void* out, int, char** values, char**) {
+                        *static_cast<bool*>(out) =
+                            values[0] != nullptr && std::string(values[0]) == "delete";
+                        return 0;
+                    },
+                    &switched, nullptr);
             }
             sqlite3_close(db);
+            if (switched) {
+                // The switch checkpointed the log under an exclusive lock, so no connection
+                // uses it; SQLite leaves the files behind when a read-only connection had
+                // mapped them (a report during the run).
+                std::error_code ec;
+                fs::remove(path.string() + "-wal", ec);
+                fs::remove(path.string() + "-shm", ec);
+            }
         }
         if (lock_fd >= 0) {
             ::close(lock_fd); // after sqlite3_close

@@ -264,3 +264,31 @@ TEST_CASE("CSV export writes names, SI values and labels") {
           "trial,strategy,budget,x (m),id\n0,defensive,7,0.005,ffffffffffffffff\n"
           "0,random,unlimited,-1.234,00000000000000ff\n");
 }
+
+TEST_CASE("a full disk at creation leaves no store, and the folder can be used again") {
+    TempDir dir("full_create");
+    StoreOptions tiny;
+    tiny.max_pages = 3; // the schema needs more
+    CHECK_THROWS_WITH_AS(Store::create(dir.path, info(), tiny),
+                         doctest::Contains("cannot create the results store"), StoreError);
+    CHECK(!fs::exists(dir.path / kStoreFile));
+    CHECK(fs::is_empty(dir.path)); // no temporary left either
+    Store again = Store::create(dir.path, info());
+    again.add(unit(0));
+    again.commit();
+    CHECK(again.done_units() == std::vector<std::int64_t>{0});
+}
+
+TEST_CASE("one writer at a time; a finished writer leaves one file") {
+    TempDir dir("lock");
+    {
+        Store writer = Store::create(dir.path, info());
+        CHECK_THROWS_WITH_AS(Store::resume(dir.path, info()),
+                             doctest::Contains("another process is writing this store"),
+                             StoreError);
+        const Store reader = Store::open(dir.path); // readers are welcome meanwhile
+        CHECK(reader.done_units().empty());
+    }
+    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}) == 1);
+    CHECK_NOTHROW(Store::resume(dir.path, info()));
+}
