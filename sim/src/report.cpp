@@ -1,6 +1,7 @@
 // `culture report` for the boat study: tables under data/, figures by
-// runtime/results/plots/kinds/sim.py, summary.md with means, 99% confidence intervals and Welch's
-// t-tests.
+// runtime/results/plots/kinds/sim.py, summary.md with means, 99% confidence intervals and paired
+// tests (every strategy runs on the same trials: the same boats, starts and goals, so a boat of
+// a trial under one strategy is paired with itself under another: paired t and Wilcoxon).
 #include "culture/sim/report.h"
 
 #include "culture/base/text.h"
@@ -60,9 +61,13 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     const std::filesystem::path data = out / "data";
     std::filesystem::create_directories(data);
 
-    // values[metric][strategy]: one value per boat and trial.
+    // values[metric][strategy]: one value per boat and trial; paired[metric][strategy] the same
+    // by (trial, boat), for the paired tests.
     std::vector<std::vector<std::vector<double>>> values(
         kMetrics.size(), std::vector<std::vector<double>>(strategies.size()));
+    using TrialBoat = std::pair<std::int64_t, std::int64_t>;
+    std::vector<std::vector<std::map<TrialBoat, double>>> paired(
+        kMetrics.size(), std::vector<std::map<TrialBoat, double>>(strategies.size()));
     std::vector<std::vector<std::string>> long_rows;
     // Trial 0: per strategy and boat, N-O + N-S, to pick the boat of the trajectory figure.
     std::map<std::pair<std::int64_t, std::int64_t>, double> trial0;
@@ -79,6 +84,7 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         for (std::size_t m = 0; m < kMetrics.size(); ++m) {
             const double v = si(row, boat, metric_columns[m]);
             values[m][s].push_back(v);
+            paired[m][s][{row["trial"], row["boat"]}] = v;
             long_rows.push_back({strategies[s], kMetrics[m].name, number(v)});
         }
         if (row["trial"] == 0) {
@@ -89,7 +95,7 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     });
     results::write_csv(data / "boat_metrics.csv", {"strategy", "metric", "value"}, long_rows);
 
-    std::vector<std::vector<std::string>> summary_rows, welch_rows;
+    std::vector<std::vector<std::string>> summary_rows, test_rows;
     std::string md = fmt::format(
         "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
@@ -113,26 +119,39 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         }
         md += "\n";
     }
-    md += "\nWelch's t-tests (two-sided; the lower mean named): \n\n| metric | pair | lower | "
-          "p | |\n|---|---|---|---|---|\n";
+    md += "\nPaired tests, two-sided, per boat and trial (the trials are paired: every strategy "
+          "sails the same boats, starts and goals): the paired t-test and Wilcoxon's signed-rank "
+          "test; the lower mean named, stars by the t-test.\n\n| metric | pair | lower | pairs | "
+          "p (paired t) | p (Wilcoxon) | |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t m = 0; m < kMetrics.size(); ++m) {
         for (std::size_t a = 0; a < strategies.size(); ++a) {
             for (std::size_t b = a + 1; b < strategies.size(); ++b) {
-                const results::Welch w = results::welch_test(values[m][a], values[m][b]);
+                std::vector<double> xa, xb; // the (trial, boat) units both strategies have
+                for (const auto& [unit, v] : paired[m][a]) {
+                    if (auto other = paired[m][b].find(unit); other != paired[m][b].end()) {
+                        xa.push_back(v);
+                        xb.push_back(other->second);
+                    }
+                }
+                const results::Paired t = results::paired_test(xa, xb);
                 const double ma = results::summarize(values[m][a]).mean;
                 const double mb = results::summarize(values[m][b]).mean;
-                welch_rows.push_back({kMetrics[m].name, strategies[a], strategies[b], number(ma),
-                                      number(mb), number(w.t), number(w.p)});
-                md += fmt::format("| {} | {} vs {} | {} | {:.2g} | {} |\n", kMetrics[m].name,
-                                  strategies[a], strategies[b],
-                                  ma <= mb ? strategies[a] : strategies[b], w.p, stars(w.p));
+                test_rows.push_back({kMetrics[m].name, strategies[a], strategies[b], number(ma),
+                                     number(mb), std::to_string(t.n), number(t.t), number(t.p_t),
+                                     number(t.w_plus), number(t.p_wilcoxon)});
+                md += fmt::format("| {} | {} vs {} | {} | {} | {:.2g} | {:.2g} | {} |\n",
+                                  kMetrics[m].name, strategies[a], strategies[b],
+                                  ma <= mb ? strategies[a] : strategies[b], t.n, t.p_t,
+                                  t.p_wilcoxon, stars(t.p_t));
             }
         }
     }
     results::write_csv(data / "summary.csv", {"metric", "strategy", "n", "mean", "low", "high"},
                        summary_rows);
-    results::write_csv(data / "welch.csv", {"metric", "a", "b", "mean_a", "mean_b", "t", "p"},
-                       welch_rows);
+    results::write_csv(
+        data / "paired_tests.csv",
+        {"metric", "a", "b", "mean_a", "mean_b", "pairs", "t", "p", "w_plus", "p_wilcoxon"},
+        test_rows);
 
     // Trial outcomes: step limits, collisions, dialogues, per run (Nominal, Subjective,
     // Objective).
@@ -316,7 +335,8 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         figures.push_back("privacy-efficiency");
     }
     results::run_plots(kStudyKind, data, out, figures);
-    md += "\nFigures: `global-results` (per-boat metrics, Welch stars), `compare-trajec` (one "
+    md += "\nFigures: `global-results` (per-boat metrics, paired t-test stars), `compare-trajec` "
+          "(one "
           "boat's Nominal, Subjective and Objective paths)";
     md += privacy_rows.empty() ? ".\n"
                                : ", `privacy-efficiency` (privacy cost of unrestricted "

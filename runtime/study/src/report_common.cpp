@@ -5,6 +5,7 @@
 #include "culture/results/stats.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 
@@ -94,7 +95,9 @@ void write_curves(const BudgetSamples& s, const std::filesystem::path& path) {
     for (std::size_t m = 0; m < s.metrics.size(); ++m) {
         for (std::size_t st = 0; st < s.strategies.size(); ++st) {
             for (std::size_t b = 0; b < s.budgets.size(); ++b) {
-                const results::Summary sum = results::summarize(s.samples[m][st][b], 0.99);
+                // Every metric here is a share in [0, 1] (K / pairs too: each pair adds at
+                // most 1), so its interval is clipped to [0, 1].
+                const results::Summary sum = results::summarize_share(s.samples[m][st][b], 0.99);
                 rows.push_back({s.strategies[st], std::to_string(s.budgets[b]), s.metrics[m],
                                 std::to_string(sum.n), fmt::format("{:.6g}", sum.mean),
                                 fmt::format("{:.6g}", sum.low), fmt::format("{:.6g}", sum.high)});
@@ -134,8 +137,14 @@ bool write_privacy(const results::Store& store, const std::filesystem::path& pat
 }
 
 std::string mean_cell(const results::Summary& sum) {
-    return sum.n < 2 ? fmt::format("{:.4f}", sum.mean)
-                     : fmt::format("{:.4f} ± {:.4f}", sum.mean, sum.half_width());
+    if (sum.n < 2) {
+        return fmt::format("{:.4f}", sum.mean);
+    }
+    // An interval clipped at 0 or 1 (results::summarize_share) is no longer symmetric: give it.
+    if (std::abs((sum.mean - sum.low) - (sum.high - sum.mean)) > 1e-12) {
+        return fmt::format("{:.4f} [{:.4f}, {:.4f}]", sum.mean, sum.low, sum.high);
+    }
+    return fmt::format("{:.4f} ± {:.4f}", sum.mean, sum.half_width());
 }
 
 std::string interval_caption(std::size_t trials) {
@@ -160,7 +169,7 @@ std::string budget_table(const BudgetSamples& s, const std::string& metric,
     for (std::size_t st = 0; st < s.strategies.size(); ++st) {
         out += "| " + s.strategies[st] + " |";
         for (std::size_t i : cols) {
-            const results::Summary sum = results::summarize(s.at(metric, st, i), 0.99);
+            const results::Summary sum = results::summarize_share(s.at(metric, st, i), 0.99);
             out += fmt::format(" {} |", mean_cell(sum));
         }
         out += "\n";

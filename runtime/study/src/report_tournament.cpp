@@ -58,7 +58,8 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         for (std::size_t p = 0; p < n; ++p) {
             md += "| " + strategies[p] + " |";
             for (std::size_t o = 0; o < n; ++o) {
-                const results::Summary sum = results::summarize(samples[m][p][o], 0.99);
+                // Win rates, l_OL and l_SL are shares: intervals clipped to [0, 1].
+                const results::Summary sum = results::summarize_share(samples[m][p][o], 0.99);
                 md += fmt::format(" {} |", mean_cell(sum));
                 rows.push_back({metrics[m], strategies[p], strategies[o], std::to_string(sum.n),
                                 fmt::format("{:.6g}", sum.mean), fmt::format("{:.6g}", sum.low),

@@ -1,5 +1,5 @@
 """Figures of the boat study (`culture sim --trials`), after the paper's section 6:
-global-results      per-boat metrics per strategy (box plots) with Welch t-test stars;
+global-results      per-boat metrics per strategy (box plots) with paired t-test stars;
 compare-trajec      one boat's Nominal, Subjective and Objective paths in one trial;
 privacy-efficiency  the ECDF of the privacy cost of unrestricted dialogues, per strategy.
 """
@@ -25,7 +25,7 @@ def stars(p):
 
 def global_results(data_dir, out_dir):
     rows = read_csv(os.path.join(data_dir, "boat_metrics.csv"))
-    welch = read_csv(os.path.join(data_dir, "welch.csv"))
+    welch = read_csv(os.path.join(data_dir, "paired_tests.csv"))
     strategies = list(by(rows, "strategy").keys())
     values = {}
     for r in rows:
@@ -41,7 +41,7 @@ def global_results(data_dir, out_dir):
         ax.set_xticks(range(1, len(strategies) + 1))
         ax.set_xticklabels(strategies, fontsize=8)
         ax.set_title(label, fontsize=10)
-        # Welch stars between significantly different pairs, as brackets above the boxes.
+        # Paired t-test stars between significantly different pairs, as brackets above the boxes.
         top = max(max(d) for d in data)
         span = top - min(min(d) for d in data) or 1.0
         level = 0
@@ -59,7 +59,7 @@ def global_results(data_dir, out_dir):
             level += 1
         ax.set_ylim(top=top + span * (0.12 + 0.08 * level))
     fig.suptitle("Boat study: per-boat ride quality (top) and trajectory disagreement (bottom); "
-                 "Welch's t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
+                 "paired t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
     save(fig, out_dir, "global-results")
 
 
