@@ -13,6 +13,20 @@ b=$("$culture" export-results "$work/mpi" --digest)
 [ "$a" = "$b" ] || { echo "FAIL: MPI store $b differs from single-process $a" >&2; exit 1; }
 echo "study under MPI: same store as one process"
 
+# The boat study on the same runner: 2 ranks give the store of one process.
+boat=$(dirname "$0")/../../examples/boat.culture
+sim_args="--trials 2 --strategies min_cost,defensive --budget 30 --privacy-agents 40
+  --privacy-dialogues 200 --threads 1 --quiet"
+# shellcheck disable=SC2086
+"$culture" sim "$boat" $sim_args --out "$work/sim_single" > /dev/null 2>&1
+# shellcheck disable=SC2086
+mpirun -n 2 --allow-run-as-root --oversubscribe "$culture" sim "$boat" $sim_args --mpi \
+    --out "$work/sim_mpi" > /dev/null
+a=$("$culture" export-results "$work/sim_single" --digest)
+b=$("$culture" export-results "$work/sim_mpi" --digest)
+[ "$a" = "$b" ] || { echo "FAIL: sim under MPI $b differs from single-process $a" >&2; exit 1; }
+echo "sim --trials under MPI: same store as one process"
+
 # `culture` runs MPI through culture-mpi beside it; without that file, --mpi is a clear error.
 mkdir "$work/alone"
 cp "$culture" "$work/alone/culture"
