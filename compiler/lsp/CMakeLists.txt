@@ -3,6 +3,7 @@
 add_library(culture_lsp
   src/server.cpp
   src/transport.cpp
+  src/skim.cpp
   src/text.cpp
   src/workspace.cpp
   src/index.cpp

@@ -4,11 +4,13 @@
 #include "culture/lsp/server.h"
 
 #include "language_features.h"
+#include "skim.h"
 #include "transport.h"
 #include "workspace.h"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 namespace culture::lsp {
@@ -268,11 +270,27 @@ void Server::publish(const std::vector<std::string>& uris) {
 int serve(std::istream& in, std::ostream& out, std::ostream& log, const ServerOptions& options) {
     Transport transport(in, out, log, options.max_message_bytes);
     Server server(transport, log, options);
+    std::optional<Incoming> ahead; // read to look at, not yet handled
     for (;;) {
-        if (!transport.input_waiting()) {
+        if (!ahead && !transport.input_waiting()) {
             server.flush(); // idle: the last change of a burst gets its diagnostics now
         }
-        Incoming incoming = transport.read();
+        Incoming incoming = ahead ? std::move(*ahead) : transport.read();
+        ahead.reset();
+        // A didChange that the waiting message replaces with a whole text is dropped unparsed:
+        // its diagnostics would have been deferred and superseded anyway (skim.h).
+        // Only a didChange looks ahead, so that messages are otherwise read (and their framing
+        // errors logged) in turn.
+        while (incoming.kind == Incoming::Kind::Message && transport.input_waiting() &&
+               skim_change(incoming.body).has_value()) {
+            Incoming next = transport.read();
+            if (next.kind == Incoming::Kind::Message && supersedes(next.body, incoming.body)) {
+                incoming = std::move(next);
+                continue;
+            }
+            ahead = std::move(next);
+            break;
+        }
         if (incoming.kind == Incoming::Kind::End || incoming.kind == Incoming::Kind::Broken) {
             if (!server.shut_down()) {
                 log << "culture lsp: the input ended without shutdown and exit\n";
