@@ -103,6 +103,16 @@ for d in l1 l2 l3 l4 l5; do
   [ ! -e "$work/$d" ] || { echo "FAIL: a refused run created $d"; failures=$((failures + 1)); }
 done
 
+# A population that cannot be drawn (a constraint almost never met) is refused before a store
+# exists, by the study and by the simulator.
+sed -e 's/^feature age: int 0..120 cost 2 unit "year", "years"$/&\nfeature code: int 0..2000000000 cost 1/' \
+  -e 's/^    health ~ { healthy: 6, minor: 3, chronic: 2, serious: 1 }$/&\n    require self.code == 7/' \
+  -e 's/^agent belle   { age = 60, health = minor }$/agent belle { age = 60, health = minor, code = 7 }/' \
+  -e 's/^agent cadence { age = 45, health = serious }$/agent cadence { age = 45, health = serious, code = 7 }/' \
+  "$SEAT" > "$work/rare.culture"
+expect study-undrawable 1 "the population cannot be drawn" -- study culture "$work/rare.culture" $SMALL --out "$work/u1"
+[ ! -e "$work/u1" ] || { echo "FAIL: an undrawable study created its store"; failures=$((failures + 1)); }
+
 # No output over the input, nor over another output; both outputs or neither.
 cp "$SRC/examples/corridor.culture" "$work/corridor.culture"
 expect sim-html-over-input 2 "is the input culture" -- sim "$work/corridor.culture" --budget 6 --html "$work/corridor.culture"
