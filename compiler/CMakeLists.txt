@@ -7,7 +7,8 @@
 #     │     └─> culture_ir    the culture IR and its dump
 #     └─> culture_syntax      text -> AST (sees culture_grammar, i.e. ANTLR, privately)
 #           └─> culture_diagnostics
-#   culture_lsp (the language server) ─> culture_compiler, culture_sema, culture_syntax
+#   culture_expect (evaluates `expect`: culture test) ─> culture_compiler, runtime dialogues
+#   culture_lsp (the language server) ─> culture_compiler, culture_expect, culture_sema, ...
 add_subdirectory(diagnostics)
 add_subdirectory(syntax)
 add_subdirectory(ir)
@@ -20,10 +21,12 @@ add_library(culture_compiler
   src/population_check.cpp
 )
 target_include_directories(culture_compiler PUBLIC include)
-target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model
-  PRIVATE culture_syntax culture_sema culture_codegen culture_agents culture_vm culture_base
+target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model culture_ir
+  PRIVATE culture_syntax culture_sema culture_codegen culture_agents culture_vm culture_dialogue
+  culture_base
   culture_io culture_fmt culture_warnings)
 target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
 
+add_subdirectory(expect)
 add_subdirectory(lsp)
 add_subdirectory(driver)

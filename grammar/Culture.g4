@@ -49,6 +49,7 @@ declaration
     | defDecl
     | agentDecl
     | populationDecl
+    | expectDecl
     ;
 
 cultureDecl    : CULTURE name STRING? ;
@@ -126,6 +127,25 @@ distribution
 weight : literal ':' number ;
 number : INT | FLOAT ;
 
+// An expectation (grammar/README.md, "Expectations"): who must win a dispute between two agents,
+// under full information (omega) or in a dialogue `under` a strategy, optionally by which
+// argument and how the loser ends. `culture test` checks them.
+//   expect cadence vs belle: cadence wins by WorseHealth
+//   expect cadence vs { age = 70, health = minor } under defensive budget 3: opp wins, conceded
+expectDecl    : EXPECT STRING? expectAgent VS expectAgent expectMotion? expectPlay? ':'
+                name WINS expectBy? expectEnd? ;
+// A sample agent's name, or an agent described inline (features left out take their defaults).
+expectAgent   : name                                               # namedAgent
+              | '{' (assignment (',' assignment)* ','?)? '}'       # inlineAgent
+              ;
+expectMotion  : MOTION name ;
+// One strategy for both players or the proponent's then the opponent's; budgets likewise
+// (an integer or `unlimited`).
+expectPlay    : UNDER name name? (BUDGET expectBudget expectBudget?)? ;
+expectBudget  : signedInt | name ;
+expectBy      : BY name ;
+expectEnd     : ',' (CONVINCED | CONCEDED) ;
+
 literal   : signedInt | TRUE | FALSE | name ;
 signedInt : '-'? INT ;
 
@@ -140,12 +160,12 @@ signedInt : '-'? INT ;
 name
     : IDENT | FEATURE | CULTURE | MODULE | IMPORT | ACCOUNTING | BUDGET | TYPE | COST | DEFAULT
     | MOTION | ARGUMENT | HYPOTHESIS | FACT | ATTACKS | EXCEPT | TEMPLATE | DEF | AGENT
-    | POPULATION | UNIFORM | REQUIRE
+    | POPULATION | UNIFORM | REQUIRE | EXPECT | VS | UNDER | WINS | BY | CONVINCED | CONCEDED
     ;
 typeName
     : IDENT | CULTURE | MODULE | IMPORT | ACCOUNTING | BUDGET | TYPE | COST | DEFAULT
     | MOTION | ARGUMENT | HYPOTHESIS | FACT | ATTACKS | EXCEPT | TEMPLATE | DEF | AGENT
-    | POPULATION | UNIFORM | REQUIRE
+    | POPULATION | UNIFORM | REQUIRE | EXPECT | VS | UNDER | WINS | BY | CONVINCED | CONCEDED
     ;
 
 // Expressions: one left-recursive rule, alternatives from the tightest binding to the loosest
@@ -203,6 +223,13 @@ AGENT      : 'agent' ;
 POPULATION : 'population' ;
 UNIFORM    : 'uniform' ;
 REQUIRE    : 'require' ;
+EXPECT     : 'expect' ;
+VS         : 'vs' ;
+UNDER      : 'under' ;
+WINS       : 'wins' ;
+BY         : 'by' ;
+CONVINCED  : 'convinced' ;
+CONCEDED   : 'conceded' ;
 IF         : 'if' ;
 THEN       : 'then' ;
 ELSE       : 'else' ;

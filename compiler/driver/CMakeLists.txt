@@ -29,6 +29,9 @@ target_link_libraries(culture_driver PUBLIC culture_sim culture_sim_views cultur
 # Fairness studies: culture study (random, culture, tournament) and their report kinds.
 target_sources(culture_driver PRIVATE cmd_study.cpp)
 target_link_libraries(culture_driver PUBLIC culture_study)
+# `culture test`: a culture's expectations evaluated.
+target_sources(culture_driver PRIVATE cmd_test.cpp)
+target_link_libraries(culture_driver PUBLIC culture_expect)
 # `culture lsp`: the language server for editors.
 target_sources(culture_driver PRIVATE cmd_lsp.cpp)
 target_link_libraries(culture_driver PUBLIC culture_lsp)

@@ -14,5 +14,5 @@ add_library(culture_lsp
   src/completion.cpp
 )
 target_include_directories(culture_lsp PUBLIC include PRIVATE src)
-target_link_libraries(culture_lsp PRIVATE culture_compiler culture_sema culture_syntax
+target_link_libraries(culture_lsp PRIVATE culture_compiler culture_expect culture_sema culture_syntax
   culture_diagnostics culture_model nlohmann_json::nlohmann_json culture_fmt culture_warnings)

@@ -8,6 +8,7 @@ add_library(culture_sema
   src/check_attacks.cpp
   src/check_agents.cpp
   src/check_declarations.cpp
+  src/check_expectations.cpp
   src/evaluate.cpp
   src/warnings.cpp
   src/stdlib_hint.cpp

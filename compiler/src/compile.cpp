@@ -4,6 +4,7 @@
 #include "culture/compiler/compile.h"
 
 #include "culture/codegen/generate.h"
+#include "culture/dialogue/strategy.h"
 #include "culture/io/file.h"
 #include "culture/model/serialize.h"
 #include "culture/sema/check.h"
@@ -113,6 +114,7 @@ void run(CompileOutput& out, const CompileOptions& options) {
         check_options.warnings = options.warnings;
         check_options.read_source = options.read_module;
         check_options.allow_module = options.allow_module;
+        check_options.strategies = dialogue::strategy_names();
         std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
         timer.lap("check");
         if (options.allow_module && module.kind == syntax::Module::Kind::Module &&
@@ -131,6 +133,10 @@ void run(CompileOutput& out, const CompileOptions& options) {
                 out.verifier_sources.push_back(r.end > r.begin && r.end <= text.size()
                                                    ? text.substr(r.begin, r.end - r.begin)
                                                    : std::string());
+            }
+            out.expectations = std::move(checked->expectations);
+            for (const ir::Argument& a : checked->arguments) {
+                out.argument_ranges.push_back(a.range);
             }
             timer.lap("codegen");
             check_population(*checked, *out.culture, diags, options.warnings);

@@ -20,3 +20,6 @@ if(NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN)
   add_test(NAME cli_thread_limits
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/threads.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
 endif()
+# `culture test`: the examples' expectations hold, and a broken rule fails them with its reason.
+add_test(NAME cli_expectations
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expectations.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})

@@ -151,6 +151,10 @@ DECLARATIONS = {"culture", "module", "import", "accounting", "type", "feature", 
                 "argument", "template", "def", "agent"}
 # What may come after these, when they act as keywords, is a name (or an expression).
 NAME_AFTER_KEYWORD = DECLARATIONS | {"default", "attacks", "except", "require", "uniform"}
+# The words of an expectation (`expect a vs b under s budget 3: a wins by X, convinced`), keywords
+# only inside one (expect_spans) and outside its name slots.
+EXPECT_WORDS = {"vs", "under", "wins", "by", "convinced", "conceded"}
+NAME_AFTER_EXPECT_WORD = {"expect", "vs", "under", "by", "motion"}
 NAME_AFTER_PUNCTUATION = {".", ",", "(", "=", ":", "~", "..", "==", "!=", "<", "<=", ">", ">=",
                           "+", "-", "*", "/", "%"}
 
@@ -165,8 +169,22 @@ def role(tokens, i, reserved, contextual, memo):
     is_num = lambda t: t[:1].isdigit()
     is_word = lambda t: (t[:1].isalpha() or t[:1] == "_") and t not in OPERATOR_WORDS
     p, n, n2 = get(i - 1), get(i + 1), get(i + 2)
+    in_expect = i in memo.get("in_expect", ())
     if w in reserved:
         out = True
+    elif in_expect and w in EXPECT_WORDS | {"motion", "budget"} and w in contextual:
+        prev_is_slot = p in NAME_AFTER_EXPECT_WORD and role(tokens, i - 1, reserved, contextual, memo)
+        after_under = get(i - 2) == "under" and role(tokens, i - 2, reserved, contextual, memo)
+        if w in ("convinced", "conceded"):
+            out = p == "," and n != "="
+        elif p == "." or p in NAME_AFTER_PUNCTUATION or prev_is_slot or n == "=":
+            out = False
+        elif w == "budget":
+            out = is_num(n) or n == "-" or is_word(n)
+        elif w in ("motion", "by"):
+            out = is_word(n)
+        else:
+            out = not (after_under and w != "wins" and n not in (":",))
     elif w not in contextual:
         out = False
     elif p == ".":
@@ -182,6 +200,8 @@ def role(tokens, i, reserved, contextual, memo):
     elif p in NAME_AFTER_PUNCTUATION or p in OPERATOR_WORDS or \
             (p in NAME_AFTER_KEYWORD and role(tokens, i - 1, reserved, contextual, memo)):
         out = False
+    elif w == "expect":
+        out = first and (is_word(n) or n.startswith('"') or n == "{")
     elif w in DECLARATIONS:
         out = first and is_word(n)
     elif w == "population":
@@ -199,6 +219,22 @@ def role(tokens, i, reserved, contextual, memo):
     else:
         out = False
     memo[i] = out
+    return out
+
+
+def expect_spans(tokens):
+    """The indexes of the tokens of expectations: from an `expect` that begins a line (before a
+    name, a string or `{`) to the next declaration's first word at the start of a line."""
+    inside, out = False, set()
+    starts = DECLARATIONS | {"population", "budget", "expect"}
+    for i, (kind, w, first) in enumerate(tokens):
+        n = tokens[i + 1][1] if i + 1 < len(tokens) else ""
+        if first and w in starts:
+            inside = w == "expect" and (n[:1].isalpha() or n[:1] in ('"', "{", "_"))
+            if inside:
+                continue
+        if inside:
+            out.add(i)
     return out
 
 
@@ -223,7 +259,7 @@ def check_file(grammar, path, keywords, failures, seen):
                 continue
             index[m.start()] = len(tokens)
             tokens.append((m.lastgroup, word, text[line_start:m.start()].strip() == ""))
-    memo = {}
+    memo = {"in_expect": expect_spans(tokens)}
     for m in matches:
         kind, start, end = m.lastgroup, m.start(), m.end()
         word = m.group()

@@ -1,5 +1,6 @@
 #include "workspace.h"
 
+#include "culture/expect/expect.h"
 #include "culture/sema/module_path.h"
 #include "culture/syntax/parse.h"
 
@@ -138,6 +139,15 @@ std::shared_ptr<const Analysis> Workspace::analyse(const Document& doc) const {
     options.allow_module = true; // a module is checked alone, as by `culture check`
     out->output = compiler::compile_source(doc.text, name, options);
     options.read_module = nullptr;
+    // Failed expectations (`expect ...`) are shown as `culture test` reports them, with the
+    // explanation of what happened in the message.
+    for (const expect::Result& r : expect::run(out->output).results) {
+        if (!r.passed) {
+            diagnostics::Diagnostic d = expect::diagnostic(out->output, r);
+            d.message += "\n" + r.why;
+            out->output.diagnostics.push_back(std::move(d));
+        }
+    }
 
     out->units.push_back(make_unit(doc.path, doc.uri, doc.text, 0));
     out->is_module = out->units[0].ast.kind == syntax::Module::Kind::Module;

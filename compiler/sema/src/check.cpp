@@ -45,6 +45,7 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
         checker.check_attacks(main);
         checker.check_agents(main);
         checker.check_population(main);
+        checker.check_expectations(main, options.strategies);
     }
     checker.check_declarations(files);
     if (checker.has_errors() || module_alone) {

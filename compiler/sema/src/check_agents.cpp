@@ -34,42 +34,50 @@ void Checker::check_agents(const syntax::Module& main) {
                 agent.budget = static_cast<std::int32_t>(*a.budget);
             }
         }
-        agent.values.assign(nf, 0);
-        std::vector<const syntax::Ident*> given(nf, nullptr);
-        for (const syntax::AgentDecl::Assignment& v : a.values) {
-            auto f = features.find(v.feature.text);
-            if (f == features.end()) {
-                report(Code::E022, v.feature.range,
-                       fmt::format("unknown feature `{}`", v.feature.text));
-                continue;
-            }
-            if (given[f->second] != nullptr) {
-                report(Code::E043, v.feature.range,
-                       fmt::format("agent `{}` gives `{}` twice", a.name.text, v.feature.text));
-                note("first given here", given[f->second]->range);
-                continue;
-            }
-            given[f->second] = &v.feature;
-            if (auto value = literal_value(v.value, f->second, "the value")) {
-                agent.values[f->second] = *value;
-            }
+        agent.values = agent_values(a.values, fmt::format("agent `{}`", a.name.text), a.name.range);
+    }
+}
+
+// The values of an agent's description: each feature given, the others their defaults (E042
+// when a feature has none). Sample agents and the agents of expectations share it.
+std::vector<std::int32_t> Checker::agent_values(const std::vector<AgentAssignment>& given_values,
+                                                const std::string& who, SourceRange where) {
+    const std::size_t nf = out.features.size();
+    std::vector<std::int32_t> values(nf, 0);
+    std::vector<const syntax::Ident*> given(nf, nullptr);
+    for (const AgentAssignment& v : given_values) {
+        auto f = features.find(v.feature.text);
+        if (f == features.end()) {
+            report(Code::E022, v.feature.range,
+                   fmt::format("unknown feature `{}`", v.feature.text));
+            continue;
         }
-        for (FeatureId f = 0; f < nf; ++f) {
-            if (given[f] != nullptr) {
-                continue;
-            }
-            if (out.features[f].default_value) {
-                agent.values[f] = *out.features[f].default_value;
-            } else if (out.features[f].type.kind != Type::Kind::Error && !default_written[f]) {
-                // (a wrong type or default is reported at the feature, once)
-                report(Code::E042, a.name.range,
-                       fmt::format("agent `{}` does not give `{}`, which has no default",
-                                   a.name.text, out.features[f].name));
-                note(fmt::format("`{}` is declared here", out.features[f].name),
-                     out.features[f].range);
-            }
+        if (given[f->second] != nullptr) {
+            report(Code::E043, v.feature.range,
+                   fmt::format("{} gives `{}` twice", who, v.feature.text));
+            note("first given here", given[f->second]->range);
+            continue;
+        }
+        given[f->second] = &v.feature;
+        if (auto value = literal_value(v.value, f->second, "the value")) {
+            values[f->second] = *value;
         }
     }
+    for (FeatureId f = 0; f < nf; ++f) {
+        if (given[f] != nullptr) {
+            continue;
+        }
+        if (out.features[f].default_value) {
+            values[f] = *out.features[f].default_value;
+        } else if (out.features[f].type.kind != Type::Kind::Error && !default_written[f]) {
+            // (a wrong type or default is reported at the feature, once)
+            report(Code::E042, where,
+                   fmt::format("{} does not give `{}`, which has no default", who,
+                               out.features[f].name));
+            note(fmt::format("`{}` is declared here", out.features[f].name), out.features[f].range);
+        }
+    }
+    return values;
 }
 
 namespace {

@@ -92,6 +92,9 @@ class Checker {
     void check_attacks(const syntax::Module& main);
     void check_agents(const syntax::Module& main);
     void check_population(const syntax::Module& main);
+    // After the agents and arguments (check_expectations.cpp); `strategies` are the names the
+    // runtime knows (CheckOptions::strategies).
+    void check_expectations(const syntax::Module& main, const std::vector<std::string>& strategies);
     // Last: the declarations of each file (imported modules, then the main file) on their own.
     // `notes` (where a module is imported) go with each error found in them.
     struct DeclarationFile {
@@ -125,6 +128,12 @@ class Checker {
     std::optional<Type> param_type(const syntax::Param& p);
     // A template must have a `fact:` verifier (E039 otherwise).
     bool template_has_fact(const syntax::TemplateDecl& t);
+
+    // An agent's values from its assignments, defaults filled in (check_agents.cpp); `who`
+    // ("agent `belle`") names it in messages, `where` takes E042.
+    using AgentAssignment = syntax::AgentDecl::Assignment;
+    std::vector<std::int32_t> agent_values(const std::vector<AgentAssignment>& given,
+                                           const std::string& who, SourceRange where);
 
     // Types and values (check_types.cpp).
     std::optional<Type> resolve_type(const syntax::TypeExpr& t, const std::string& owner);

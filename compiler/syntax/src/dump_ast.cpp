@@ -286,10 +286,57 @@ class AstPrinter {
                 out += fmt::format("  require {} {}\n", expr(*c), pos(c->range));
             }
         }
+        for (const ExpectDecl& e : m.expectations) {
+            out += expectation(e);
+        }
         return out;
     }
 
   private:
+    std::string expect_agent(const ExpectAgent& a) const {
+        if (!a.inline_description) {
+            return a.name.text;
+        }
+        std::string out = "{";
+        for (std::size_t i = 0; i < a.values.size(); ++i) {
+            out += fmt::format("{}{} = {}", i ? ", " : " ", a.values[i].feature.text,
+                               literal(a.values[i].value));
+        }
+        out += " }";
+        return out;
+    }
+
+    std::string expectation(const ExpectDecl& e) const {
+        std::string out = "expect";
+        if (!e.description.empty()) {
+            out += fmt::format(" {}", quote(e.description));
+        }
+        out += fmt::format(" {} vs {}", expect_agent(e.pro), expect_agent(e.opp));
+        if (e.motion) {
+            out += fmt::format(" motion {}", e.motion->text);
+        }
+        if (e.dialogue) {
+            out += " under";
+            for (const Ident& s : e.strategies) {
+                out += fmt::format(" {}", s.text);
+            }
+            if (!e.budgets.empty()) {
+                out += " budget";
+                for (const Literal& b : e.budgets) {
+                    out += fmt::format(" {}", literal(b));
+                }
+            }
+        }
+        out += fmt::format(": {} wins", e.winner.text);
+        if (e.deciding) {
+            out += fmt::format(" by {}", e.deciding->text);
+        }
+        if (e.end) {
+            out += fmt::format(", {}", e.end->text);
+        }
+        return out + fmt::format(" {}\n", pos(e.range));
+    }
+
     const diagnostics::SourceFile& file_;
 };
 

@@ -139,6 +139,10 @@ void Transformer::transformDeclaration(P::DeclarationContext& ctx, Module& out, 
         if (only_in_culture(p, "a population")) {
             out.populations.push_back(transformPopulation(*p));
         }
+    } else if (auto* e = ctx.expectDecl()) {
+        if (only_in_culture(e, "expectations")) {
+            out.expectations.push_back(transformExpect(*e));
+        }
     }
 }
 
@@ -448,6 +452,72 @@ AgentDecl Transformer::transformAgent(P::AgentDeclContext& ctx) {
     for (P::AssignmentContext* a : ctx.assignment()) {
         if (a != nullptr) {
             out.values.push_back({ident(a->name()), transformLiteral(a->literal())});
+        }
+    }
+    return out;
+}
+
+ExpectAgent Transformer::transformExpectAgent(P::ExpectAgentContext* ctx) {
+    ExpectAgent out;
+    if (ctx == nullptr) {
+        return out;
+    }
+    out.range = range(ctx);
+    if (auto* named = dynamic_cast<P::NamedAgentContext*>(ctx)) {
+        out.name = ident(named->name());
+    } else if (auto* described = dynamic_cast<P::InlineAgentContext*>(ctx)) {
+        out.inline_description = true;
+        for (P::AssignmentContext* a : described->assignment()) {
+            if (a != nullptr) {
+                out.values.push_back({ident(a->name()), transformLiteral(a->literal())});
+            }
+        }
+    }
+    return out;
+}
+
+ExpectDecl Transformer::transformExpect(P::ExpectDeclContext& ctx) {
+    ExpectDecl out;
+    out.range = range(&ctx);
+    if (ctx.STRING() != nullptr) {
+        out.description = transformString(ctx.STRING());
+    }
+    out.pro = transformExpectAgent(ctx.expectAgent(0));
+    out.opp = transformExpectAgent(ctx.expectAgent(1));
+    if (P::ExpectMotionContext* m = ctx.expectMotion()) {
+        out.motion = ident(m->name());
+    }
+    if (P::ExpectPlayContext* play = ctx.expectPlay()) {
+        out.dialogue = true;
+        out.play_range = range(play);
+        for (P::NameContext* n : play->name()) {
+            out.strategies.push_back(ident(n));
+        }
+        for (P::ExpectBudgetContext* b : play->expectBudget()) {
+            if (b == nullptr) {
+                continue;
+            }
+            Literal budget;
+            budget.range = range(b);
+            if (b->signedInt() != nullptr) {
+                budget.kind = Literal::Kind::Int;
+                budget.int_value = transformSignedInt(b->signedInt());
+            } else {
+                budget.kind = Literal::Kind::Name;
+                budget.name = ident(b->name());
+            }
+            out.budgets.push_back(std::move(budget));
+        }
+    }
+    out.winner = ident(ctx.name());
+    if (P::ExpectByContext* by = ctx.expectBy()) {
+        out.deciding = ident(by->name());
+    }
+    if (P::ExpectEndContext* end = ctx.expectEnd()) {
+        antlr4::tree::TerminalNode* word =
+            end->CONVINCED() != nullptr ? end->CONVINCED() : end->CONCEDED();
+        if (word != nullptr) {
+            out.end = ident(word);
         }
     }
     return out;

@@ -43,6 +43,8 @@ class Transformer {
     AgentDecl transformAgent(P::AgentDeclContext& ctx);
     PopulationDecl transformPopulation(P::PopulationDeclContext& ctx);
     Distribution transformDistribution(P::DistributionContext& ctx);
+    ExpectDecl transformExpect(P::ExpectDeclContext& ctx);
+    ExpectAgent transformExpectAgent(P::ExpectAgentContext* ctx);
 
     // Types and constants.
     TypeExpr transformTypeExpr(P::TypeExprContext* ctx);

@@ -9,6 +9,7 @@
 
 #include "culture/diagnostics/diagnostic.h"
 #include "culture/diagnostics/source.h"
+#include "culture/ir/culture_ir.h"
 #include "culture/model/culture.h"
 
 #include <filesystem>
@@ -60,6 +61,10 @@ struct CompileOutput {
         std::size_t types = 0, helpers = 0, templates = 0;
     };
     std::optional<Module> module;
+    // The culture's `expect` declarations, checked, when `culture` is set (compiler/expect
+    // evaluates them), and the range of each argument's name (ArgumentId order), for notes.
+    std::vector<ir::Expectation> expectations;
+    std::vector<SourceRange> argument_ranges;
 
     bool ok() const { return culture.has_value(); }
     std::size_t error_count() const;

@@ -132,6 +132,30 @@ struct Population {
     std::vector<SourceRange> constraint_ranges;
 };
 
+// An expectation, checked (grammar/README.md, "Expectations"). The agents are resolved to
+// values; a budget left out is nullopt (then `culture play`'s rule: the agent's, the culture's,
+// unlimited).
+struct ExpectAgent {
+    std::string name;                   // the sample agent's, or "" for one described inline
+    std::string display_name;           // the sample agent's display name, if any
+    std::optional<std::int32_t> budget; // the sample agent's own budget
+    std::vector<std::int32_t> values;   // one per feature
+};
+
+struct Expectation {
+    std::string description;
+    std::string text; // the declaration as written, for reports
+    ExpectAgent pro, opp;
+    std::optional<ArgumentId> motion; // nullopt: the first motion
+    bool dialogue = false;
+    std::array<std::string, 2> strategies;              // pro, opp (dialogue only)
+    std::array<std::optional<std::int32_t>, 2> budgets; // pro, opp; INT32_MAX = unlimited
+    bool pro_wins = true;
+    std::optional<ArgumentId> deciding;
+    std::optional<bool> conceded; // the loser's end: conceded (true) or convinced (false)
+    SourceRange range;
+};
+
 enum class Accounting : std::uint8_t { PerArgument, PerFeature };
 
 struct Culture {
@@ -146,6 +170,7 @@ struct Culture {
     std::vector<Attack> attacks;     // sorted, unique
     std::vector<Agent> agents;
     Population population;
+    std::vector<Expectation> expectations;
     std::vector<Expr> exprs; // the expression pool
 };
 

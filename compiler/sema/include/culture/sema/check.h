@@ -26,6 +26,8 @@ struct CheckOptions {
     // A module file (`module a.b`) is checked alone: its declarations and its imports; no IR is
     // returned. Otherwise a module is E010 (it cannot be built).
     bool allow_module = false;
+    // The strategies the runtime knows (dialogue::strategy_names()), for `expect ... under S`.
+    std::vector<std::string> strategies;
 };
 
 std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::SourceManager& sources,

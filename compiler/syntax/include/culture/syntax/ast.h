@@ -197,6 +197,29 @@ struct PopulationDecl {
     SourceRange range;
 };
 
+// `expect ["..."] PRO vs OPP [motion M] [under S [S_OPP] [budget B [B_OPP]]]: WINNER wins
+// [by ARGUMENT] [, convinced | conceded]` (grammar/README.md, "Expectations").
+struct ExpectAgent {
+    bool inline_description = false; // `{ f = v, ... }`; else a sample agent's `name`
+    Ident name;
+    std::vector<AgentDecl::Assignment> values;
+    SourceRange range;
+};
+
+struct ExpectDecl {
+    std::string description; // optional, what the author means ("health outranks age")
+    ExpectAgent pro, opp;
+    std::optional<Ident> motion;
+    bool dialogue = false;         // `under ...`: a dialogue, else omega (full information)
+    std::vector<Ident> strategies; // 1 or 2 (proponent's, opponent's)
+    std::vector<Literal> budgets;  // 0..2: an Int, or the Name `unlimited`
+    SourceRange play_range;
+    Ident winner; // `pro`, `opp`, or the name of one of the two sample agents
+    std::optional<Ident> deciding;
+    std::optional<Ident> end; // `convinced` / `conceded`
+    SourceRange range;
+};
+
 struct ImportDecl {
     std::string module; // "std.compare"
     SourceRange range;
@@ -221,6 +244,7 @@ struct Module {
     std::vector<DefDecl> defs;
     std::vector<AgentDecl> agents;
     std::vector<PopulationDecl> populations;
+    std::vector<ExpectDecl> expectations;
 };
 
 } // namespace culture::syntax

@@ -1,0 +1,38 @@
+#!/bin/sh
+# `culture test`: every example culture's expectations hold (exit 0 with a summary line), and a
+# deliberately broken rule in a copy of an example fails them (exit 1), naming the expected and
+# the actual winner and the argument that decided it.
+#   expectations.sh CULTURE REPO
+set -eu
+culture=$1
+repo=$2
+. "$repo/tests/support/testlib.sh"
+
+for f in "$repo"/examples/*.culture "$repo"/sim/cultures/*.culture; do
+    "$culture" test "$f" > "$work/out.txt" 2>&1 || { cat "$work/out.txt"; fail "culture test $f"; }
+    grep -q "expectations, \([0-9]*\) passed, 0 failed" "$work/out.txt" ||
+        fail "$f: no summary line, or no expectations: $(cat "$work/out.txt")"
+done
+
+# Seat with its health rule inverted: WorseHealth now verifies for the healthier speaker, so
+# Belle (older, and now "worse" in health) should win, and the expectations of Cadence fail.
+sed 's/fact: higher(health)/fact: lower(health)/' "$repo/examples/seat.culture" > "$work/broken.culture"
+! cmp -s "$repo/examples/seat.culture" "$work/broken.culture" || fail "the rule to break was not found"
+status=0
+"$culture" test "$work/broken.culture" > "$work/broken.txt" 2>&1 || status=$?
+[ "$status" -eq 1 ] || { cat "$work/broken.txt"; fail "a broken rule: exit $status, expected 1"; }
+grep -q "error\[E074\]: expectation fails: expected Cadence (opp) wins by WorseHealth; Belle (opp) wins\|error\[E074\]: expectation fails: expected Cadence (pro) wins by WorseHealth; Belle (opp) wins by " "$work/broken.txt" ||
+    { cat "$work/broken.txt"; fail "the failure does not say what was expected and what happened"; }
+grep -q "note: \`[A-Za-z]*\` decided it" "$work/broken.txt" ||
+    { cat "$work/broken.txt"; fail "the deciding argument is not named"; }
+grep -q "why, under full information:" "$work/broken.txt" || fail "no explanation of why"
+grep -q "expectations, [0-9]* passed, [1-9][0-9]* failed" "$work/broken.txt" || fail "no summary of the failures"
+
+# A culture without expectations passes and says so; one that does not compile exits 1.
+printf 'culture bare\nmotion M "I go."\n' > "$work/bare.culture"
+"$culture" test "$work/bare.culture" | grep -q "no expectations" || fail "a culture without expectations"
+printf 'culture bad\nmotion M "I go."\nexpect nobody vs nobody: pro wins\n' > "$work/bad.culture"
+status=0
+"$culture" test "$work/bad.culture" > "$work/bad.txt" 2>&1 || status=$?
+[ "$status" -eq 1 ] && grep -q "error\[E070\]" "$work/bad.txt" || fail "an unknown agent: exit $status"
+echo "ok"
