@@ -31,6 +31,9 @@ target_sources(culture_driver PRIVATE cmd_study.cpp)
 target_link_libraries(culture_driver PUBLIC culture_study)
 # `culture test`: a culture's expectations evaluated.
 target_sources(culture_driver PRIVATE cmd_test.cpp)
+# `culture table`: omega of every ordered pair, with its witness.
+target_sources(culture_driver PRIVATE cmd_table.cpp)
+target_link_libraries(culture_driver PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(culture_driver PUBLIC culture_expect)
 # `culture lsp`: the language server for editors.
 target_sources(culture_driver PRIVATE cmd_lsp.cpp)

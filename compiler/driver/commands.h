@@ -33,6 +33,7 @@ int exec_culture_mpi(const Context& ctx);
 
 void register_check(CLI::App& app, Context& ctx);          // culture check
 void register_test(CLI::App& app, Context& ctx);           // culture test (expectations)
+void register_table(CLI::App& app, Context& ctx);          // culture table (omega of pairs)
 void register_build(CLI::App& app, Context& ctx);          // culture build
 void register_dump(CLI::App& app, Context& ctx);           // culture dump
 void register_export(CLI::App& app, Context& ctx);         // culture export

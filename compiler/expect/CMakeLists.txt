@@ -6,5 +6,5 @@ add_library(culture_expect
 )
 target_include_directories(culture_expect PUBLIC include PRIVATE src)
 target_link_libraries(culture_expect PUBLIC culture_compiler culture_diagnostics culture_ir
-  culture_model PRIVATE culture_dialogue culture_explain culture_repl culture_argu culture_vm
+  culture_model PRIVATE culture_dialogue culture_explain culture_argu culture_vm
   culture_base culture_fmt culture_warnings)

@@ -35,4 +35,19 @@ printf 'culture bad\nmotion M "I go."\nexpect nobody vs nobody: pro wins\n' > "$
 status=0
 "$culture" test "$work/bad.culture" > "$work/bad.txt" 2>&1 || status=$?
 [ "$status" -eq 1 ] && grep -q "error\[E070\]" "$work/bad.txt" || fail "an unknown agent: exit $status"
+# `culture table`: omega of every ordered pair with the same witness as `by`.
+"$culture" table "$repo/examples/seat.culture" > "$work/table.txt"
+grep -q "^belle  *cadence  *cadence (opp)  *WorseHealth (WorseHealth.H.opp)" "$work/table.txt" ||
+    { cat "$work/table.txt"; fail "table: belle vs cadence"; }
+"$culture" table "$repo/examples/four_way_stop.culture" --csv > "$work/table.csv"
+[ "$(head -1 "$work/table.csv")" = "pro,opp,winner,winner_role,by,by_node" ] || fail "table --csv header"
+[ "$(wc -l < "$work/table.csv")" -eq 13 ] || fail "table --csv: 4 agents make 12 ordered pairs"
+grep -q "^ambulance,robotaxi,ambulance,pro,Emergency,Emergency" "$work/table.csv" || fail "table --csv row"
+"$culture" table "$repo/examples/seat.culture" --draw 5 --seed 3 --json > "$work/table.json"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['agents']) == 5 and len(d['pairs']) == 20, d" "$work/table.json" ||
+    fail "table --draw 5 --json"
+"$culture" table "$repo/examples/seat.culture" --draw 5 --seed 3 --json | cmp -s - "$work/table.json" || fail "table --draw is not deterministic"
+status=0
+"$culture" table "$repo/examples/seat.culture" --motion Older > /dev/null 2>&1 || status=$?
+[ "$status" -eq 2 ] || fail "table --motion of a non-motion: exit $status, expected 2"
 echo "ok"

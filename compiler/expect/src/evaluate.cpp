@@ -2,7 +2,7 @@
 #include "culture/dialogue/objective.h"
 #include "culture/expect/expect.h"
 #include "culture/explain/explain.h"
-#include "culture/repl/transcript.h"
+#include "culture/explain/of_dialogue.h"
 #include "why.h"
 
 #include <fmt/format.h>
@@ -94,8 +94,8 @@ Result evaluate(const model::Culture& culture, const ir::Expectation& e) {
             }
         }
         const explain::Transcript transcript =
-            repl::transcript_of(d, repl::explain_player(pro, budgets[0], e.strategies[0]),
-                                repl::explain_player(opp, budgets[1], e.strategies[1]));
+            explain::transcript_of(d, explain::explain_player(pro, budgets[0], e.strategies[0]),
+                                   explain::explain_player(opp, budgets[1], e.strategies[1]));
         r.why = "  the dialogue:\n";
         const std::string text = explain::explain(culture, transcript);
         std::size_t begin = 0;

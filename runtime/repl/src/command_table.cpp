@@ -96,15 +96,18 @@ const std::vector<Command>& command_table() {
          "accept NODE [grounded|credulous|sceptical] [PRO OPP]",
          "is NODE accepted in the expanded framework?",
          "Grounded, credulous preferred or sceptical preferred acceptance (all three without a\n"
-         "semantics). With PRO OPP, the verified facts that fail for that pair are removed first\n"
-         "(the framework the objective outcome is computed on).",
+         "semantics). With PRO OPP, the facts and hypotheses whose verifiers fail for that pair\n"
+         "are removed first (the framework the objective outcome is computed on).",
          {C::Node, C::Semantics, C::Agent, C::Agent},
          run_accept},
         {"objective",
          "objective PRO OPP",
          "who should win under full information",
-         "Removes the facts that fail for the pair, then asks whether the motion's H.pro is\n"
-         "sceptically accepted under preferred semantics (runtime/SEMANTICS.md).",
+         "Removes the facts and the hypotheses whose verifiers fail for the pair, then asks\n"
+         "whether the motion's H.pro is sceptically accepted under preferred semantics\n"
+         "(runtime/SEMANTICS.md). The witness is the argument that decides: the attacker that\n"
+         "defeats the motion, or the argument that defends it (as `culture table` and the `by`\n"
+         "of an expectation).",
          {C::Agent, C::Agent},
          run_objective},
         {"start",

@@ -51,7 +51,7 @@ void run_accept(SessionState& s, const Words& words, std::ostream& out) {
         const model::Agent& pro = s.agent(words[next]);
         const model::Agent& opp = s.agent(words[next + 1]);
         active = active_for_pair(s, pro, opp);
-        where = fmt::format("the framework of {} (pro) vs {} (opp), failing facts removed",
+        where = fmt::format("the framework of {} (pro) vs {} (opp), failing verifiers removed",
                             pro.name, opp.name);
         if (!active.test(node)) {
             out << fmt::format("{}: removed (its verifier fails for this pair), so accepted under "
@@ -86,13 +86,32 @@ void run_objective(SessionState& s, const Words& words, std::ostream& out) {
         throw CommandError("the culture has no motion");
     }
     dialogue::ObjectiveOracle oracle(s.tables);
-    const model::Role winner = oracle.outcome(pro.values, opp.values, *opening);
+    const dialogue::Decision d = oracle.decide(pro.values, opp.values, *opening);
+    const model::Role winner = d.winner;
     const model::Agent& w = winner == model::Role::Pro ? pro : opp;
     out << fmt::format("objective outcome of {} (pro) vs {} (opp): {} ({}) should win\n", pro.name,
                        opp.name, w.name, model::role_name(winner));
-    out << fmt::format("  ({} is {}sceptically accepted once the facts failing for the pair are "
-                       "removed)\n",
+    out << fmt::format("  ({} is {}sceptically accepted once the facts and hypotheses failing for "
+                       "the pair are removed)\n",
                        s.culture.node_name(*opening), winner == model::Role::Pro ? "" : "not ");
+    if (!d.witness) {
+        out << "  witness: none (nothing attacks the motion for this pair, or no single argument "
+               "decides)\n";
+        return;
+    }
+    // The witness: what defeats the motion, or what defends it (dialogue::Decision).
+    std::string defeated;
+    if (winner == model::Role::Pro) {
+        for (const model::NodeId a : s.framework.attackers(*opening)) {
+            if (oracle.active().test(a) && s.framework.attacks(*d.witness, a)) {
+                defeated += (defeated.empty() ? "" : ", ") + s.culture.node_name(a);
+            }
+        }
+    }
+    out << (winner == model::Role::Opp
+                ? fmt::format("  witness: {} defeats the motion\n", s.culture.node_name(*d.witness))
+                : fmt::format("  witness: {} defends the motion (it defeats {})\n",
+                              s.culture.node_name(*d.witness), defeated));
 }
 
 } // namespace culture::repl
