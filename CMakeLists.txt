@@ -56,6 +56,36 @@ if(CULTURE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (python/, `import culture`) is a shared object, so every library it links is
+# compiled as position-independent code: -fPIC, with -fno-semantic-interposition so that calls
+# within a library still inline and bind locally as under Debian's default -fPIE (the driver's
+# speed is unchanged; python/README.md has the figures). Off under the sanitizers: a module
+# built with them cannot load in a plain interpreter.
+# Built for Debian's interpreter by default, the one python3-numpy and the other python3-*
+# packages install into (a pyenv or venv python3 may come first on PATH); -DPython_EXECUTABLE=...
+# builds for another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is for")
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND AND NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN AND NOT CULTURE_FUZZ)
+  set(culture_python_default ON)
+else()
+  set(culture_python_default OFF)
+endif()
+option(CULTURE_PYTHON "Build the Python module (python/; needs pybind11-dev and python3-dev)"
+  ${culture_python_default})
+if(CULTURE_PYTHON AND (CULTURE_SANITIZE OR CULTURE_TSAN OR CULTURE_FUZZ))
+  message(FATAL_ERROR "CULTURE_PYTHON cannot be combined with the sanitizer builds")
+endif()
+if(CULTURE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 find_package(fmt REQUIRED) # linked statically as culture_fmt: see cmake/archives.cmake
 include(cmake/archives.cmake)
 find_package(CLI11 REQUIRED)
@@ -79,3 +109,6 @@ add_subdirectory(sim)
 add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(tests)
+if(CULTURE_PYTHON)
+  add_subdirectory(python)
+endif()

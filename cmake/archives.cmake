@@ -5,9 +5,16 @@
 # (cmake/fmt_compiled.cpp; Debian ships no libfmt.a), which every target links instead of
 # fmt::fmt, and the small C libraries are linked from the static archives Debian ships.
 #
+# A shared object cannot take them: Debian builds several (libsqlite3.a, libedit.a, libtinfo.a,
+# the ANTLR runtime) without -fPIC. A target that is one (the Python module, python/) sets its
+# property CULTURE_LINK_SHARED, and every library it links then brings in the shared libraries
+# instead: the choice is a generator expression evaluated for the target being linked.
+set(culture_link_shared "$<BOOL:$<TARGET_PROPERTY:CULTURE_LINK_SHARED>>")
+
 # culture_prefer_archives(OUT FALLBACK name...): OUT is the list of lib<name>.a archives when all
-# are found, else FALLBACK (the shared imported target), and the global property
-# CULTURE_SHARED_ONLY names it (the driver is then not linked fully static).
+# are found (FALLBACK, the shared imported target, for a CULTURE_LINK_SHARED target), else
+# FALLBACK, and the global property CULTURE_SHARED_ONLY names it (the driver is then not linked
+# fully static).
 function(culture_prefer_archives out fallback)
   set(paths "")
   foreach(name IN LISTS ARGN)
@@ -18,8 +25,9 @@ function(culture_prefer_archives out fallback)
       set(${out} ${fallback} PARENT_SCOPE)
       return()
     endif()
-    list(APPEND paths ${CULTURE_ARCHIVE_${name}})
+    list(APPEND paths "$<$<NOT:${culture_link_shared}>:${CULTURE_ARCHIVE_${name}}>")
   endforeach()
+  list(APPEND paths "$<${culture_link_shared}:${fallback}>")
   set(${out} ${paths} PARENT_SCOPE)
 endfunction()
 

@@ -70,5 +70,6 @@ target_include_directories(culture_grammar SYSTEM BEFORE PUBLIC ${CULTURE_GRAMMA
 target_compile_options(culture_grammar PRIVATE -w -fno-char8_t)
 # The static runtime: a shared one costs every process of the driver (`culture solve` included)
 # thousands of symbol relocations at start-up.
-target_link_libraries(culture_grammar PUBLIC antlr4_static)
+# The static runtime for the driver, the shared one for a shared object (cmake/archives.cmake).
+target_link_libraries(culture_grammar PUBLIC "$<IF:${culture_link_shared},antlr4_shared,antlr4_static>")
 set_target_properties(culture_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)

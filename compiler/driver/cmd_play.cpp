@@ -156,13 +156,7 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
         if (opt.json) {
             fmt::print("{}\n", explain::to_json(culture, transcript).dump());
         } else {
-            auto budget_text = [](std::int32_t b) {
-                return b == dialogue::kUnlimitedBudget ? std::string("unlimited")
-                                                       : std::to_string(b);
-            };
-            fmt::print("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
-                       explain::display_name(pro), budget_text(pro_budget), pro_name,
-                       explain::display_name(opp), budget_text(opp_budget), opp_name);
+            fmt::print("{}", explain::explain_players(transcript));
             for (const auto& [spec, agent] :
                  {std::pair{&opt.pro, &pro}, std::pair{&opt.opp, &opp}}) {
                 if (spec->empty() || *spec == "draw") {

@@ -190,6 +190,16 @@ std::string explain_end(const model::Culture& culture, const Transcript& transcr
     return out;
 }
 
+std::string explain_players(const Transcript& transcript) {
+    auto budget_text = [](const std::optional<std::int32_t>& b) {
+        return b ? std::to_string(*b) : std::string("unlimited");
+    };
+    return fmt::format("{} (proponent, budget {}, {}) vs {} (opponent, budget {}, {}):\n",
+                       display_name(transcript.pro.agent), budget_text(transcript.pro.budget),
+                       transcript.pro.strategy, display_name(transcript.opp.agent),
+                       budget_text(transcript.opp.budget), transcript.opp.strategy);
+}
+
 std::string explain(const model::Culture& culture, const Transcript& transcript) {
     std::string out;
     std::int32_t spent[2] = {0, 0};

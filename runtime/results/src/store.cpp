@@ -214,6 +214,10 @@ constexpr off_t kWriterLockByte = off_t{1} << 40;
 
 } // namespace
 
+const char* column_type_name(ColumnType type) {
+    return type_name(type);
+}
+
 struct Store::Impl {
     fs::path path;
     sqlite3* db = nullptr;

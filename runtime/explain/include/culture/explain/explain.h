@@ -20,6 +20,10 @@ namespace culture::explain {
 // The whole explanation, one line per move plus the closing lines, each ending in '\n'.
 std::string explain(const model::Culture& culture, const Transcript& transcript);
 
+// The line `culture play` opens with: "Belle (proponent, budget 10, defensive) vs Cadence
+// (opponent, budget unlimited, defensive):\n".
+std::string explain_players(const Transcript& transcript);
+
 // One move's line (without '\n'); `spent_after` is the player's total after the move.
 std::string explain_move(const model::Culture& culture, const Transcript& transcript,
                          const Move& move, std::int32_t spent_after);

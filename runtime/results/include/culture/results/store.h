@@ -83,6 +83,9 @@ struct Column {
     friend bool operator==(const Column&, const Column&) = default;
 };
 
+// "integer", "fixed", "index", "hash": how the store's `columns` table names a type.
+const char* column_type_name(ColumnType type);
+
 // Column declarations.
 Column count(std::string name); // an integer >= 0
 Column integer(std::string name, std::int64_t min, std::int64_t max);
