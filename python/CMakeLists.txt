@@ -12,7 +12,7 @@ pybind11_add_module(_culture MODULE NO_EXTRAS
 )
 target_include_directories(_culture PRIVATE src)
 target_link_libraries(_culture PRIVATE culture_compiler culture_export culture_model culture_agents
-  culture_dialogue culture_experiment culture_explain culture_repl culture_argu culture_vm
+  culture_dialogue culture_experiment culture_explain culture_argu culture_vm
   culture_random culture_results culture_study culture_study_gather culture_base culture_fmt culture_version nlohmann_json::nlohmann_json culture_warnings)
 # A shared object: its libraries bring in the shared builds of the C libraries (archives.cmake).
 set_target_properties(_culture PROPERTIES CULTURE_LINK_SHARED ON

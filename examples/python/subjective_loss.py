@@ -35,10 +35,14 @@ def study(cultures: int, agents: int, threads: int):
         opps = numpy.repeat(rows[opp], len(BUDGETS), axis=0)
         budget = numpy.tile(BUDGETS, len(pro))
         seeds = numpy.repeat(pro * agents + opp, len(BUDGETS))
+        # omega depends on the pair only: computed once per pair, not once per budget.
+        omega = numpy.repeat(c.play_many(rows[pro], rows[opp], threads=threads)["omega"],
+                             len(BUDGETS))
         for s in STRATEGIES:
-            r = c.play_many(pros, opps, strategy=s, budget=budget, seed=seeds, threads=threads)
+            r = c.play_many(pros, opps, strategy=s, budget=budget, seed=seeds, omega=False,
+                            threads=threads)
             conceded[s] += numpy.bincount(budget, weights=r["end"], minlength=len(BUDGETS))
-            wrong[s] += numpy.bincount(budget, weights=r["winner"] != r["omega"],
+            wrong[s] += numpy.bincount(budget, weights=r["winner"] != omega,
                                        minlength=len(BUDGETS))
             dialogues += len(budget)
     per_budget = cultures * agents * (agents - 1)
@@ -48,7 +52,7 @@ def study(cultures: int, agents: int, threads: int):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--cultures", type=int, default=8)
+    parser.add_argument("--cultures", type=int, default=12)
     parser.add_argument("--agents", type=int, default=50)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--out", default="subjective_loss.png")

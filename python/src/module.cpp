@@ -2,7 +2,9 @@
 // bound in its own file (bindings.h lists them); culture/__init__.py is the documented front.
 
 #include "bindings.h"
+#include "culture/base/error.h"
 #include "culture/dialogue/strategy.h"
+#include "culture/results/store.h"
 #include "culture/version.h"
 
 #include <pybind11/stl.h>
@@ -19,6 +21,30 @@ PYBIND11_MODULE(_culture, m) {
     bind_solve(m);
     bind_results(m);
     bind_study(m);
+    // The library's errors by fault (results::StoreError has its own class, bind_results):
+    // a usage error is a ValueError, an I/O fault an OSError, bad input a ValueError.
+    py::register_exception_translator([](std::exception_ptr failure) {
+        try {
+            if (failure) {
+                std::rethrow_exception(failure);
+            }
+        } catch (const culture::results::StoreError&) {
+            throw;
+        } catch (const culture::base::Error& e) {
+            switch (e.fault()) {
+            case culture::base::Fault::Io:
+                PyErr_SetString(PyExc_OSError, e.what());
+                return;
+            case culture::base::Fault::Internal:
+                PyErr_SetString(PyExc_RuntimeError, e.what());
+                return;
+            case culture::base::Fault::Input:
+            case culture::base::Fault::Usage:
+                PyErr_SetString(PyExc_ValueError, e.what());
+                return;
+            }
+        }
+    });
     m.def("strategies", &culture::dialogue::strategy_names,
           "The strategy names, built-ins first (as `culture play --strategy` takes them).");
     m.def("strategy_description", &culture::dialogue::strategy_description, py::arg("name"),

@@ -11,7 +11,7 @@
 #include "culture/dialogue/dialogue.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
-#include "culture/repl/transcript.h"
+#include "culture/explain/of_dialogue.h"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
@@ -78,10 +78,12 @@ class DialogueObject {
             throw std::logic_error("internal error: the knowledge-based dialogue differs from "
                                    "the fast path's (please report it with the culture)");
         }
-        transcript_ = repl::transcript_of(
-            d,
-            repl::explain_player(players_.pro->agent, players_.budgets[0], players_.strategies[0]),
-            repl::explain_player(players_.opp->agent, players_.budgets[1], players_.strategies[1]));
+        transcript_ =
+            explain::transcript_of(d,
+                                   explain::explain_player(players_.pro->agent, players_.budgets[0],
+                                                           players_.strategies[0]),
+                                   explain::explain_player(players_.opp->agent, players_.budgets[1],
+                                                           players_.strategies[1]));
         records_ = d.moves();
         (void)c;
     }

@@ -110,19 +110,20 @@ run(const std::string& kind_name, const std::optional<CulturePtr>& culture, cons
         }
     }
     int status = 0;
-    std::string failure;
+    std::exception_ptr failure;
     {
         py::gil_scoped_release unlocked;
         try {
             status = study::run_study(o, model);
-        } catch (const std::exception& e) {
-            failure = e.what();
-            status = 1;
+        } catch (...) {
+            failure = std::current_exception(); // raised with the GIL held: StoreError etc.
         }
     }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
     if (status != 0) {
-        throw std::runtime_error(failure.empty() ? "the study failed (its error is on stderr)"
-                                                 : failure);
+        throw std::runtime_error("the study failed (its error is on stderr)");
     }
     const auto [begin, end] = study::shard_range(o.trials, o.shard_index, o.shard_count);
     return {begin, end};
