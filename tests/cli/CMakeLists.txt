@@ -12,8 +12,15 @@ add_test(NAME cli_cbin_property
 set_tests_properties(cli_cbin_property PROPERTIES LABELS slow)
 # The one error contract: the exact exit status of each kind of error, in study, sim and the
 # store commands (runtime/base/include/culture/base/error.h).
+# The whole table runs a few boat trials and small studies: about 12 s in Release, slow under
+# ASan, so labelled slow; its strict-option and limit cases (the inputs that overflowed or
+# saturated before) run on their own under the sanitizers too.
 add_test(NAME cli_exit_codes
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_exit_codes PROPERTIES LABELS slow)
+add_test(NAME cli_exit_codes_strict
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR}
+          strict)
 # Thread creation refused by the system: an error, never a hang or an abort (not under the
 # sanitizers: their shadow memory does not fit the address-space limit).
 if(NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN)

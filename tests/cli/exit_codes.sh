@@ -3,10 +3,12 @@
 # same for every study, store and simulator command: 1 the input is wrong (a culture that cannot
 # be studied, a foreign or mismatched store), 2 usage or I/O (a bad option value, a file that
 # cannot be written), 3 internal. Each case asserts the exact status and the message.
-# Usage: exit_codes.sh path/to/culture SOURCE_DIR
+# Usage: exit_codes.sh path/to/culture SOURCE_DIR [strict]: `strict` runs only the options read
+# strictly and the limits (seconds even under ASan and UBSan, which CI runs them under).
 set -u
 CULTURE="$1"
 SRC="$2"
+MODE="${3:-all}"
 . "$(dirname "$0")/../support/testlib.sh"
 failures=0
 
@@ -29,6 +31,7 @@ NO_MOTION="$SRC/tests/study/no_motion.culture"
 SMALL="--trials 1 --agents 4 --budgets 0..3 --quiet"
 SIM="--budget 30 --privacy-agents 20 --privacy-dialogues 20 --quiet"
 
+if [ "$MODE" = all ]; then
 # 2: usage. The same kind of mistake gives the same status in study and sim.
 expect study-unknown-strategy 2 "culture study: error: --strategies: unknown strategy 'sneaky'" -- \
   study culture "$SEAT" $SMALL --strategies sneaky --out "$work/s0"
@@ -72,6 +75,7 @@ if ! touch "$work/ro/probe" 2>/dev/null; then # not root
   expect report-out-readonly 2 "" -- report "$work/seat" --out "$work/ro/report"
 fi
 chmod u+w "$work/ro"
+fi
 
 # Options read strictly (issue 21): never saturated, no empty list items, nothing ignored. These
 # also run under UBSan in CI (the 2g of the largest budget is computed without overflow).
@@ -103,6 +107,7 @@ for d in l1 l2 l3 l4 l5; do
   [ ! -e "$work/$d" ] || { echo "FAIL: a refused run created $d"; failures=$((failures + 1)); }
 done
 
+if [ "$MODE" = all ]; then
 # A population that cannot be drawn (a constraint almost never met) is refused before a store
 # exists, by the study and by the simulator.
 sed -e 's/^feature age: int 0..120 cost 2 unit "year", "years"$/&\nfeature code: int 0..2000000000 cost 1/' \
@@ -122,6 +127,8 @@ expect sim-html-is-svg 2 "the same file" -- sim "$BOAT" --budget 30 --html "$wor
 if [ -w /dev/full ]; then
   expect sim-svg-ok-html-full 2 "No space left" -- sim "$BOAT" --budget 30 --svg "$work/kept.svg" --html /dev/full
   [ ! -e "$work/kept.svg" ] || { echo "FAIL: --svg written though --html failed"; failures=$((failures + 1)); }
+fi
+
 fi
 
 [ "$failures" -eq 0 ] || fail "$failures case(s) of the error contract"
