@@ -99,8 +99,6 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/culture/version.
 add_library(culture_version INTERFACE)
 target_include_directories(culture_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
-# The source tree's stdlib is compiled in as the default import path.
-set(CULTURE_STDLIB_DIR "${CMAKE_SOURCE_DIR}/stdlib")
 
 enable_testing()
 
@@ -112,3 +110,8 @@ add_subdirectory(tests)
 if(CULTURE_PYTHON)
   add_subdirectory(python)
 endif()
+
+# Data (stdlib, plotting scripts, examples) is found beside the executable at run time
+# (runtime/base/include/culture/base/resources.h): cmake/install.cmake lays build/share/culture
+# out like an installed tree and holds the install rules and the Debian package (CPack).
+include(cmake/install.cmake)

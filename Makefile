@@ -4,12 +4,13 @@
 #               labelled `threaded` under ThreadSanitizer
 #   make bench  benchmarks (Release build), figures for the README
 #   make figures  rebuild every figure of the README from full runs (tests/bench/figures.sh)
+#   make package  the Debian package build/culture_VERSION_ARCH.deb, VS Code extension included
 JOBS ?= $(shell nproc)
 BUILD ?= build
 SAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
 
-.PHONY: deps build demo test test-release test-sanitize test-tsan bench figures fuzz format golden-update
+.PHONY: deps build demo package test test-release test-sanitize test-tsan bench figures fuzz format golden-update
 
 deps:
 	@./.ci/install-deps
@@ -20,6 +21,12 @@ build: deps
 
 demo: build
 	@./tests/demo.sh $(BUILD)/culture
+
+# The VS Code extension (target vsix) needs npm and the npm registry: only the package builds it.
+package: build
+	@command -v npm >/dev/null || { echo "make package: npm is needed for the VS Code extension (apt-get install npm)"; exit 1; }
+	cmake --build $(BUILD) --target vsix
+	cd $(BUILD) && cpack -G DEB
 
 test: test-release test-sanitize test-tsan
 

@@ -25,7 +25,6 @@ target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model 
   PRIVATE culture_syntax culture_sema culture_codegen culture_agents culture_vm culture_dialogue
   culture_base
   culture_io culture_fmt culture_warnings)
-target_compile_definitions(culture_compiler PRIVATE CULTURE_STDLIB_DIR="${CULTURE_STDLIB_DIR}")
 
 add_subdirectory(expect)
 add_subdirectory(lsp)

@@ -39,3 +39,12 @@ add_test(NAME export/graphviz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/grap
 # `culture export --format json`: the verifiers' source text when compiled from source only.
 add_test(NAME export/json_source COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export/json_source.sh
   $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export-json-work)
+
+# The installed toolchain, moved and with the source and build trees hidden (tests/install).
+add_test(NAME install/relocate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/relocate.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+# The exports read by the neighbours' tools (clingo with ASPARTIX-style encodings, networkx)
+# agree with `culture solve` on every example (tests/export/interchange.py).
+add_test(NAME export/interchange COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/export/interchange.py $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR}/examples
+  ${CMAKE_CURRENT_BINARY_DIR}/interchange-work)

@@ -4,7 +4,6 @@ add_library(culture_diagnostics
   src/source.cpp
   src/diagnostic.cpp
   src/render.cpp
-  src/suggest.cpp
 )
 target_include_directories(culture_diagnostics PUBLIC include ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(culture_diagnostics PUBLIC culture_fmt PRIVATE culture_base culture_warnings)

@@ -38,6 +38,12 @@ target_link_libraries(culture_driver PUBLIC culture_expect)
 # `culture lsp`: the language server for editors.
 target_sources(culture_driver PRIVATE cmd_lsp.cpp)
 target_link_libraries(culture_driver PUBLIC culture_lsp)
+# `culture completion`: bash completion and man pages from the options above; "did you mean".
+target_sources(culture_driver PRIVATE cmd_completion.cpp)
+target_link_libraries(culture_driver PUBLIC culture_base)
+# `culture serve`: JSON requests and answers, one per line, the culture kept loaded (SERVE.md).
+target_sources(culture_driver PRIVATE cmd_serve.cpp)
+target_link_libraries(culture_driver PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(culture)
 target_link_libraries(culture PRIVATE culture_driver culture_study_gather)

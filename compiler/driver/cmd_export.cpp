@@ -26,6 +26,7 @@ struct ExportOptions {
     std::string file;
     std::string format = "i23";
     std::string output = "-"; // - is standard output
+    std::string names;        // i23 without comment lines, the ids' names in this side file
     std::string pro, opp;     // agent specs, as for `culture play`; "draw": from the population
     std::uint64_t seed = 1;
 };
@@ -46,9 +47,10 @@ std::optional<model::Agent> pair_agent(const model::Culture& culture, const std:
 }
 
 // The pair's framework: the nodes whose verifiers hold for (pro, opp), renumbered from 1 in
-// canonical order, and the attacks between them.
+// canonical order, and the attacks between them. With names_file, the i23 text has no comment
+// lines and the ids' names ("ID NAME" lines) go to *names_file.
 std::string write_pair(const model::Culture& c, const model::Agent& pro, const model::Agent& opp,
-                       const std::string& format) {
+                       const std::string& format, std::string* names_file) {
     vm::VerdictEvaluator evaluator(c);
     const std::vector<base::Word> bits = evaluator.evaluate(pro.values, opp.values);
     base::Bitset active(c.nodes.size(), true);
@@ -68,7 +70,14 @@ std::string write_pair(const model::Culture& c, const model::Agent& pro, const m
     }
     std::string out;
     const std::string pair = fmt::format("{} (pro) vs {} (opp)", pro.name, opp.name);
-    if (format == "i23") {
+    if (format == "i23" && names_file != nullptr) {
+        out += fmt::format("p af {}\n", kept);
+        for (model::NodeId n = 0; n < c.nodes.size(); ++n) {
+            if (id[n] != 0) {
+                *names_file += fmt::format("{} {}\n", id[n], c.node_name(n));
+            }
+        }
+    } else if (format == "i23") {
         out += fmt::format("p af {}\n", kept);
         out += fmt::format("# culture {}: the ground truth of {}; {} of {} nodes hold, "
                            "renumbered in canonical order\n",
@@ -82,11 +91,7 @@ std::string write_pair(const model::Culture& c, const model::Agent& pro, const m
             }
         }
     } else {
-        out += fmt::format("% culture {}: the ground truth of {}; {} of {} nodes hold\n", c.name,
-                           pair, kept, c.nodes.size());
-        if (motion) {
-            out += fmt::format("% motion: {}\n", exporter::apx_name(c.node_name(*motion)));
-        }
+        // No `%` comment lines: TweetyProject's apx reader refuses them. The names say it all.
         for (model::NodeId n = 0; n < c.nodes.size(); ++n) {
             if (id[n] != 0) {
                 out += fmt::format("arg({}).\n", exporter::apx_name(c.node_name(n)));
@@ -167,9 +172,22 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
                    opt.format);
         return 2;
     }
+    if (!opt.names.empty() && opt.format != "i23") {
+        fmt::print(stderr,
+                   "culture export: error: --names writes the ids' names of an i23 "
+                   "export, not of {}\n",
+                   opt.format);
+        return 2;
+    }
     if (opt.output.empty()) {
         fmt::print(stderr, "culture export: error: -o '': an empty file name (use - for standard "
                            "output)\n");
+        return 2;
+    }
+    if (!opt.names.empty() &&
+        (io::same_file(opt.file, opt.names) || (opt.output != "-" && opt.names == opt.output))) {
+        fmt::print(stderr, "culture export: error: --names {} is the input or the output file\n",
+                   opt.names);
         return 2;
     }
     if (opt.output != "-" && io::same_file(opt.file, opt.output)) {
@@ -201,13 +219,17 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
         return render_graphviz(exporter::write_dot(*culture), opt.format, opt.output);
     }
     std::string text;
+    std::string names; // the side file of --names
     if (pair) {
         const std::optional<model::Agent> pro = pair_agent(*culture, opt.pro, "pro", opt.seed);
         const std::optional<model::Agent> opp = pair_agent(*culture, opt.opp, "opp", opt.seed);
         if (!pro || !opp) {
             return 2;
         }
-        text = write_pair(*culture, *pro, *opp, opt.format);
+        text = write_pair(*culture, *pro, *opp, opt.format, opt.names.empty() ? nullptr : &names);
+    } else if (!opt.names.empty()) {
+        text = exporter::write_i23_plain(*culture);
+        names = exporter::write_i23_names(*culture);
     } else if (opt.format == "json") {
         text =
             exporter::write_json(*culture, verifier_sources.empty() ? nullptr : &verifier_sources);
@@ -221,6 +243,12 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
         fmt::print(stderr, "culture export: error: {}\n", error->message);
         return 2;
     }
+    if (!opt.names.empty()) {
+        if (const std::optional<io::Error> e = io::write_file(opt.names, names)) {
+            fmt::print(stderr, "culture export: error: --names: {}\n", e->message);
+            return 2;
+        }
+    }
     return 0;
 }
 
@@ -228,17 +256,24 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
 
 void register_export(CLI::App& app, Context& ctx) {
     auto* cmd = app.add_subcommand("export", "Write the expanded framework (canonical order) as "
-                                             "ICCMA i23, apx, Graphviz dot or JSON");
+                                             "ICCMA i23, apx, Graphviz dot, JSON, TGF, GraphML "
+                                             "or networkx node-link JSON");
     auto opt = std::make_shared<ExportOptions>();
     cmd->add_option("file", opt->file, "The .culture (or .cbin) file")->required();
     cmd->add_option("-f,--format", opt->format,
                     "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
                     "json (names, ids, costs, sentences, verifiers), svg or png (the dot "
-                    "drawing rendered by Graphviz)")
-        ->check(CLI::IsMember({"i23", "apx", "dot", "json", "svg", "png"}))
+                    "drawing rendered by Graphviz), tgf, graphml (Gephi, networkx), node-link "
+                    "(networkx.node_link_graph)")
+        ->check(CLI::IsMember(
+            {"i23", "apx", "dot", "json", "svg", "png", "tgf", "graphml", "node-link"}))
         ->capture_default_str();
     cmd->add_option("-o,--output", opt->output,
                     "Output file, or - for standard output (the default)");
+    cmd->add_option("--names", opt->names,
+                    "i23 only: write no `#` comment lines (strict ICCMA 2023 readers such as "
+                    "PyArg take them for attacks) and the ids' names, `ID NAME` per line, to "
+                    "this file");
     cmd->add_option("--pro", opt->pro,
                     "With --opp: the ground-truth framework of this pair (nodes whose verifiers "
                     "fail removed), i23 or apx. An agent's name, NAME:feature=value,..., or "

@@ -49,15 +49,6 @@ std::int32_t parse_budget(const std::string& text, std::string_view option) {
     return std::get<std::int32_t>(parsed);
 }
 
-std::string strategy_list() {
-    std::string out;
-    for (const std::string& name : dialogue::strategy_names()) {
-        out += out.empty() ? "" : ", ";
-        out += name;
-    }
-    return out;
-}
-
 model::Agent resolve_agent(const model::Culture& culture, const std::string& spec,
                            std::string_view role, const std::vector<model::Agent>& pool,
                            std::uint64_t seed) {
@@ -122,8 +113,7 @@ int run_play(const PlayOptions& opt, const Context& ctx) {
         for (const auto& [strategy, name] :
              {std::pair{pro_strategy.get(), pro_name}, std::pair{opp_strategy.get(), opp_name}}) {
             if (strategy == nullptr) {
-                throw UsageError{
-                    fmt::format("unknown strategy '{}' (strategies: {})", name, strategy_list())};
+                throw UsageError{dialogue::unknown_strategy_message(name)};
             }
         }
 

@@ -46,5 +46,7 @@ void register_report(CLI::App& app, Context& ctx);         // culture report
 void register_sim(CLI::App& app, Context& ctx);            // culture sim (the boat simulator)
 void register_study(CLI::App& app, Context& ctx);          // culture study
 void register_lsp(CLI::App& app, Context& ctx);            // culture lsp (editors)
+void register_completion(CLI::App& app, Context& ctx);     // culture completion (bash, man)
+void register_serve(CLI::App& app, Context& ctx);          // culture serve (JSON lines)
 
 } // namespace culture::driver

@@ -4,6 +4,7 @@
 #include "compile_support.h"
 #include "culture/base/error.h"
 #include "culture/base/text.h"
+#include "culture/base/suggest.h"
 #include "culture/version.h"
 
 #include <cerrno>
@@ -52,11 +53,13 @@ bool names_unknown_command(CLI::App& app, int argc, char** argv) {
         if (app.get_subcommands([&](CLI::App* sub) { return sub->check_name(std::string(arg)); })
                 .empty()) {
             std::string commands;
+            std::vector<std::string> names;
             for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
                 commands += (commands.empty() ? "" : ", ") + sub->get_name();
+                names.push_back(sub->get_name());
             }
-            fmt::print(stderr, "culture: error: unknown command '{}' (commands: {})\n", arg,
-                       commands);
+            fmt::print(stderr, "culture: error: unknown command '{}' (commands: {}){}\n", arg,
+                       commands, culture::base::did_you_mean(arg, names));
             return true;
         }
         return false;

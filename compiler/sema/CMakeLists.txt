@@ -16,4 +16,4 @@ add_library(culture_sema
 target_include_directories(culture_sema PUBLIC include PRIVATE src)
 # culture_model for culture/model/arith.h: the integer meaning of the verifier operations.
 target_link_libraries(culture_sema PUBLIC culture_ir culture_syntax PRIVATE culture_model
-  culture_io culture_fmt culture_warnings)
+  culture_base culture_io culture_fmt culture_warnings)

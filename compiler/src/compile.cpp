@@ -3,6 +3,7 @@
 // one mistake is reported once rather than as a cascade.
 #include "culture/compiler/compile.h"
 
+#include "culture/base/resources.h"
 #include "culture/codegen/generate.h"
 #include "culture/dialogue/strategy.h"
 #include "culture/io/file.h"
@@ -55,7 +56,7 @@ std::vector<std::filesystem::path> import_search_path(const CompileOptions& opti
         }
     }
     if (options.use_stdlib) {
-        path.emplace_back(CULTURE_STDLIB_DIR);
+        path.push_back(base::resource_dir("stdlib"));
     }
     return path;
 }

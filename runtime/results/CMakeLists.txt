@@ -17,6 +17,4 @@ add_library(culture_results
 target_include_directories(culture_results PUBLIC include)
 target_link_libraries(culture_results PUBLIC culture_base)
 target_link_libraries(culture_results PRIVATE ${CULTURE_SQLITE3} ${CULTURE_XXHASH} Boost::headers
-  culture_io culture_fmt culture_warnings)
-target_compile_definitions(culture_results PRIVATE
-  CULTURE_REPORT_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+  culture_base culture_io culture_fmt culture_warnings)

@@ -38,11 +38,7 @@ make_context(const model::Culture& culture, const std::vector<std::string>& stra
     const std::vector<std::string> known = dialogue::strategy_names();
     for (const std::string& name : strategies) {
         if (std::find(known.begin(), known.end(), name) == known.end()) {
-            std::string list;
-            for (const std::string& k : known) {
-                list += (list.empty() ? "" : ", ") + k;
-            }
-            throw base::UsageError("unknown strategy '" + name + "' (strategies: " + list + ")");
+            throw base::UsageError(dialogue::unknown_strategy_message(name));
         }
     }
     return std::make_shared<const experiment::Context>(usable(culture), std::nullopt, strategies);

@@ -30,3 +30,12 @@ endif()
 # `culture test`: the examples' expectations hold, and a broken rule fails them with its reason.
 add_test(NAME cli_expectations
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expectations.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+# `culture serve`: a scripted JSON-lines exchange against the one-shot commands, then hostile
+# lines (not JSON, wrong types, over the bounds, random bytes), each answered by an error.
+add_test(NAME cli_serve
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve.py $<TARGET_FILE:culture>
+          ${CMAKE_SOURCE_DIR}/examples)
+# `culture completion bash` driven as bash drives it, and `culture completion man`.
+add_test(NAME cli_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion.sh $<TARGET_FILE:culture>
+          ${CMAKE_CURRENT_BINARY_DIR}/completion-work)

@@ -18,6 +18,15 @@ std::optional<Format> parse_format(std::string_view name) {
     if (name == "json") {
         return Format::Json;
     }
+    if (name == "tgf") {
+        return Format::Tgf;
+    }
+    if (name == "graphml") {
+        return Format::GraphML;
+    }
+    if (name == "node-link") {
+        return Format::NodeLink;
+    }
     return std::nullopt;
 }
 
@@ -31,6 +40,12 @@ std::string write(const model::Culture& culture, Format format) {
         return write_dot(culture);
     case Format::Json:
         return write_json(culture);
+    case Format::Tgf:
+        return write_tgf(culture);
+    case Format::GraphML:
+        return write_graphml(culture);
+    case Format::NodeLink:
+        return write_node_link(culture);
     }
     return {};
 }
@@ -52,11 +67,11 @@ std::string write_i23(const model::Culture& culture) {
 }
 
 std::string apx_name(std::string_view name) {
-    bool plain = !name.empty() && ((name[0] >= 'a' && name[0] <= 'z') || name[0] == '_' ||
-                                   (name[0] >= 'A' && name[0] <= 'Z'));
+    // An ASP constant; an upper-case start would be a variable, a `.` the end of the fact.
+    bool plain = !name.empty() && name[0] >= 'a' && name[0] <= 'z';
     for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                        (c >= '0' && c <= '9') || c == '_' || c == '.';
+        const bool ok =
+            (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
         plain = plain && ok;
     }
     if (plain) {

@@ -208,7 +208,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                 }
                 report(Code::E023, e.range,
                        fmt::format("unknown name `{}`: not a parameter nor a value of any enum{}",
-                                   e.name.text, diagnostics::did_you_mean(e.name.text, known)));
+                                   e.name.text, base::did_you_mean(e.name.text, known)));
             }
             return ir::kNoExpr;
         }
@@ -223,9 +223,8 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                 }
             }
             report(Code::E023, e.range,
-                   fmt::format(
-                       "`{}` is not a value of {}{}", e.name.text, type_name(*hint),
-                       diagnostics::did_you_mean(e.name.text, out.enums[hint->enum_id].values)));
+                   fmt::format("`{}` is not a value of {}{}", e.name.text, type_name(*hint),
+                               base::did_you_mean(e.name.text, out.enums[hint->enum_id].values)));
             note(fmt::format("{} is declared here", type_name(*hint)),
                  out.enums[hint->enum_id].range);
             return ir::kNoExpr;
@@ -334,7 +333,7 @@ ExprId Checker::check_expr(const syntax::Expr& e, const Env& env, ExprContext& c
                 }
                 std::string hint_text = stdlib_hint(name);
                 if (hint_text.empty()) {
-                    hint_text = diagnostics::did_you_mean(name, known);
+                    hint_text = base::did_you_mean(name, known);
                 }
                 report(Code::E021, e.name.range,
                        fmt::format("unknown helper `{}`{}", name, hint_text));

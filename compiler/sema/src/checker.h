@@ -9,8 +9,8 @@
 //   check_agents.cpp     agents and the population
 //   check_declarations.cpp  every type, helper and template on its own, used or not
 
+#include "culture/base/suggest.h"
 #include "culture/diagnostics/diagnostic.h"
-#include "culture/diagnostics/suggest.h"
 #include "culture/ir/culture_ir.h"
 #include "culture/syntax/ast.h"
 
@@ -161,7 +161,7 @@ class Checker {
     std::vector<SourceRange> argument_names; // the name of each argument, for notes
     std::vector<bool> default_written;       // per feature: the author wrote a `default`
 
-    // The keys of a symbol table, for "did you mean" (diagnostics/suggest.h).
+    // The keys of a symbol table, for "did you mean" (culture/base/suggest.h).
     template <typename Map> static std::vector<std::string> names_of(const Map& map) {
         std::vector<std::string> out;
         out.reserve(map.size());
@@ -173,7 +173,7 @@ class Checker {
     }
     // "; did you mean `x`?" over the names of a table (empty when nothing is close).
     template <typename Map> static std::string suggest(std::string_view wanted, const Map& map) {
-        return diagnostics::did_you_mean(wanted, names_of(map));
+        return base::did_you_mean(wanted, names_of(map));
     }
     // A hint for a helper or template that a standard module declares but the culture does
     // not import: "; `higher` is in std.compare: add `import std.compare`".

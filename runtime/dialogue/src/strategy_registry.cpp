@@ -1,5 +1,6 @@
 // The strategy registry: built-ins first, then whatever users register (before starting threads).
 
+#include "culture/base/suggest.h"
 #include "culture/dialogue/builtin_strategies.h"
 #include "culture/dialogue/strategy.h"
 
@@ -40,6 +41,16 @@ std::vector<std::string> strategy_names() {
         names.push_back(e.name);
     }
     return names;
+}
+
+std::string unknown_strategy_message(std::string_view name) {
+    const std::vector<std::string> names = strategy_names();
+    std::string list;
+    for (const std::string& n : names) {
+        list += (list.empty() ? "" : ", ") + n;
+    }
+    return "unknown strategy '" + std::string(name) + "' (strategies: " + list + ")" +
+           base::did_you_mean(name, names);
 }
 
 std::string strategy_description(std::string_view name) {

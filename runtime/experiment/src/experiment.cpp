@@ -17,7 +17,7 @@ Context::Context(const model::Culture& culture, std::optional<model::ArgumentId>
     for (const std::string& name : names_) {
         std::unique_ptr<Strategy> s = dialogue::make_strategy(name, *tables_);
         if (!s) {
-            throw std::invalid_argument("unknown strategy '" + name + "'");
+            throw std::invalid_argument(dialogue::unknown_strategy_message(name));
         }
         strategies_.push_back(std::move(s));
     }

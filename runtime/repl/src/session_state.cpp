@@ -71,9 +71,7 @@ const dialogue::Strategy& SessionState::strategy(std::string_view name) {
     }
     std::unique_ptr<dialogue::Strategy> made = dialogue::make_strategy(name, tables);
     if (!made) {
-        throw CommandError(fmt::format(
-            "unknown strategy '{}' (strategies: {})", name,
-            list_names(dialogue::strategy_names(), [](const std::string& s) { return s; })));
+        throw CommandError(dialogue::unknown_strategy_message(name));
     }
     const dialogue::Strategy& out = *made;
     strategies.emplace(std::string(name), std::move(made));

@@ -1,15 +1,12 @@
 #include "culture/results/plot.h"
 
+#include "culture/base/resources.h"
 #include "culture/results/store.h"
 
 #include <cstdlib>
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#ifndef CULTURE_REPORT_SCRIPTS_DIR
-#error "CULTURE_REPORT_SCRIPTS_DIR must be defined by the build"
-#endif
 
 namespace culture::results {
 
@@ -31,7 +28,7 @@ fs::path script_dir() {
     if (const char* env = std::getenv("CULTURE_REPORT_SCRIPTS"); env != nullptr && *env != '\0') {
         return env;
     }
-    return CULTURE_REPORT_SCRIPTS_DIR;
+    return base::resource_dir("plots");
 }
 
 // Runs argv without a shell; returns the exit status (or -1 if it could not start).
@@ -63,8 +60,9 @@ void run_plots(const std::string& kind, const fs::path& data_dir, const fs::path
     const fs::path script = script_dir() / "plot.py";
     if (!fs::exists(script)) {
         throw StoreError(
-            fmt::format("the plotting script {} is missing (set CULTURE_REPORT_SCRIPTS "
-                        "to the repo's runtime/results/plots/ folder)",
+            fmt::format("the plotting script {} is missing (reinstall culture, or set "
+                        "CULTURE_REPORT_SCRIPTS to a folder holding plot.py, such as the "
+                        "repo's runtime/results/plots/)",
                         script.string()));
     }
     const std::string python = python_interpreter();

@@ -76,8 +76,7 @@ std::optional<std::string> validate(StudyOptions& o) {
     for (std::size_t i = 0; i < o.strategies.size(); ++i) {
         const std::string& s = o.strategies[i];
         if (std::find(known.begin(), known.end(), s) == known.end()) {
-            return fmt::format("--strategies: unknown strategy '{}' (strategies: {})", s,
-                               results::join(known));
+            return "--strategies: " + dialogue::unknown_strategy_message(s);
         }
         for (std::size_t j = 0; j < i; ++j) {
             if (o.strategies[j] == s) {

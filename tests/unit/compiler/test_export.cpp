@@ -18,14 +18,29 @@ TEST_CASE("i23, apx and dot write the seat expansion") {
     CHECK(i23.find("# 10 WorseHealth.F.opp\n3 2\n3 4\n4 1\n") != std::string::npos);
     CHECK(std::count(i23.begin(), i23.end(), '\n') == 1 + 1 + 10 + 20);
     const std::string apx = exporter::write_apx(*out.culture);
-    CHECK(apx.rfind("arg(Seat.H.pro).\narg(Seat.H.opp).\n", 0) == 0);
-    CHECK(apx.find("att(WorseHealth.H.opp,Older.F.pro).") != std::string::npos);
+    // ASP terms: an upper-case start or a `.` would not be one, so such names are quoted.
+    CHECK(apx.rfind("arg(\"Seat.H.pro\").\narg(\"Seat.H.opp\").\n", 0) == 0);
+    CHECK(apx.find("att(\"WorseHealth.H.opp\",\"Older.F.pro\").") != std::string::npos);
     CHECK(exporter::write_dot(*out.culture).find("\"Older.F.pro\" -> \"Older.H.opp\"") !=
           std::string::npos);
     const std::string json = exporter::write_json(*out.culture);
     CHECK(json.find("\"sentence\": \"I am older than you.\"") != std::string::npos);
     CHECK(json.find("\"label\": \"Older.fact\"") != std::string::npos);
     CHECK(exporter::apx_name("a b") == "\"a b\"");
+    CHECK(exporter::apx_name("seat_h_pro2") == "seat_h_pro2");
+    CHECK(exporter::apx_name("Seat") == "\"Seat\"");
+    CHECK(exporter::apx_name("_x") == "\"_x\"");
+    CHECK(exporter::apx_name("a\"b\\") == "\"a\\\"b\\\\\"");
+    // The interchange formats: the same nodes and attacks, in canonical order.
+    CHECK(exporter::write_i23_plain(*out.culture).rfind("p af 10\n3 2\n", 0) == 0);
+    CHECK(exporter::write_i23_plain(*out.culture).find('#') == std::string::npos);
+    CHECK(exporter::write_i23_names(*out.culture).rfind("1 Seat.H.pro\n2 Seat.H.opp\n", 0) == 0);
+    const std::string tgf = exporter::write_tgf(*out.culture);
+    CHECK(tgf.find("WorseHealth.F.opp\n#\nOlder.H.pro Seat.H.opp\n") != std::string::npos);
+    const std::string graphml = exporter::write_graphml(*out.culture);
+    CHECK(graphml.find("<edge source=\"Older.H.pro\" target=\"Seat.H.opp\"/>") !=
+          std::string::npos);
+    CHECK(exporter::write_node_link(*out.culture).find("\"links\"") != std::string::npos);
 }
 
 TEST_CASE("compiling from source gives each verifier's text, which the JSON export writes") {

@@ -28,10 +28,11 @@ using diagnostics::SourceRange;
 
 struct CompileOptions {
     // Folders searched for `import a.b` (as a/b.culture), in order. The compiler then searches
-    // $CULTURE_PATH (colon-separated) and last the stdlib folder (CULTURE_STDLIB_DIR).
+    // $CULTURE_PATH (colon-separated) and last the stdlib folder
+    // (share/culture/stdlib beside the executable: culture/base/resources.h).
     std::vector<std::filesystem::path> import_paths;
     bool use_environment_path = true; // read $CULTURE_PATH
-    bool use_stdlib = true;           // append CULTURE_STDLIB_DIR
+    bool use_stdlib = true;           // append the stdlib folder
     // The text of an imported module's file when the caller holds a newer one (the editor's
     // unsaved buffers); unset or nullopt: the file on disk.
     std::function<std::optional<std::string>(const std::filesystem::path&)> read_module;

@@ -1,8 +1,11 @@
 #pragma once
 // Writers for the expanded argumentation framework of a compiled culture, always in canonical
 // order (ids follow Culture::nodes):
-//   i23  ICCMA 2023: `p af N`, then `i j` attack lines, 1-based ids;
-//   apx  `arg(name).` / `att(a,b).` with node names (quoted when not plain);
+//   i23  ICCMA 2023: `p af N`, then `i j` attack lines, 1-based ids (with `#` lines naming the
+//        ids; write_i23_plain leaves them out and write_i23_names writes them as a side file);
+//   apx  `arg(name).` / `att(a,b).` with node names, ASP terms (clingo, ASPARTIX, Tweety);
+//   tgf  node names, `#`, `a b` attack lines;
+//   graphml, node-link  GraphML and networkx's node-link JSON, with each node's facts;
 //   dot  Graphviz, hypotheses dashed, facts solid, pro blue, opp orange;
 //   json names, ids, costs, sentences, attacks and verifiers (chunk labels and disassembly);
 //   af   the human-readable text of `culture dump --af`.
@@ -16,7 +19,7 @@
 
 namespace culture::exporter {
 
-enum class Format : std::uint8_t { I23, Apx, Dot, Json };
+enum class Format : std::uint8_t { I23, Apx, Dot, Json, Tgf, GraphML, NodeLink };
 
 std::optional<Format> parse_format(std::string_view name);
 
@@ -27,14 +30,20 @@ std::string write_dot(const model::Culture& culture);
 // source text, written as the chunk's "source" (absent for a missing hypothesis).
 std::string write_json(const model::Culture& culture,
                        const std::vector<std::string>* verifier_sources = nullptr);
+std::string write_i23_plain(const model::Culture& culture); // no comment lines
+std::string write_i23_names(const model::Culture& culture); // "ID NAME" per line
+std::string write_tgf(const model::Culture& culture);
+std::string write_graphml(const model::Culture& culture);
+std::string write_node_link(const model::Culture& culture);
 std::string write(const model::Culture& culture, Format format);
 
 // `culture dump --af`: base culture, then every expanded node with id, cost, verifier and
 // attacks, then the attack list.
 std::string write_af(const model::Culture& culture);
 
-// An apx identifier: the name itself when it is a plain identifier (letters, digits, `_`, `.`),
-// otherwise quoted with `"` and `\` escaped.
+// An apx identifier that is also an ASP term, so that clingo with the ASPARTIX encodings reads
+// the file: the name itself when it is an ASP constant (a lower-case letter, then letters,
+// digits, `_`), otherwise an ASP string, quoted with `"` and `\` escaped (`"Seat.H.pro"`).
 std::string apx_name(std::string_view name);
 
 } // namespace culture::exporter

@@ -132,6 +132,9 @@ std::unique_ptr<Strategy> make_strategy(std::string_view name, const DialogueTab
 // Every registered name, built-ins first ("random", "min_cost", "offensive", "defensive",
 // "cornering", "prudent", "assured"), then user registrations in order.
 std::vector<std::string> strategy_names();
+// "unknown strategy 'mincost' (strategies: random, min_cost, ...); did you mean `min_cost`?":
+// the one wording of a name that make_strategy refused, for every command that takes one.
+std::string unknown_strategy_message(std::string_view name);
 // One-line description of a registered strategy ("" if unknown).
 std::string strategy_description(std::string_view name);
 // Adds a strategy; returns false (and changes nothing) if the name is taken.

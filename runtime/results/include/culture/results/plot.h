@@ -1,7 +1,9 @@
 #pragma once
-// The bridge from `culture report` to its plotting scripts: plots/plot.py of this library in
-// the source tree (or $CULTURE_REPORT_SCRIPTS) draws the figures of one study kind with
-// matplotlib, from the CSV tables the report wrote, as PNG and SVG. One Python module per kind
+// The bridge from `culture report` to its plotting scripts: plots/plot.py of this library,
+// found in $CULTURE_REPORT_SCRIPTS when set, else in share/culture/plots beside the executable
+// (installed, or the build tree's link to this folder: culture/base/resources.h), draws the
+// figures of one study kind with matplotlib, from the CSV tables the report wrote, as PNG and
+// SVG. One Python module per kind
 // (plots/kinds/<kind>.py), so a new study kind adds its figures in one file.
 
 #include <filesystem>

@@ -1,19 +1,25 @@
-#include "culture/diagnostics/suggest.h"
+#pragma once
+// "did you mean `left_turn`?": the closest known name to a misspelt one, as rustc suggests.
+// One definition for every place that names things: the compiler's diagnostics (unknown
+// feature, argument, template), the driver (a mistyped subcommand), the strategy registry.
 
 #include <algorithm>
 #include <cctype>
-#include <fmt/format.h>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
-namespace culture::diagnostics {
+namespace culture::base {
 
-namespace {
+namespace suggest_detail {
 
-char fold(char c) {
+inline char fold(char c) {
     return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
 }
 
 // Optimal string alignment distance (Damerau-Levenshtein without repeated edits of a span).
-std::size_t edit_distance(std::string_view a, std::string_view b) {
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
     const std::size_t n = a.size(), m = b.size();
     std::vector<std::size_t> before(m + 1), previous(m + 1), current(m + 1);
     for (std::size_t j = 0; j <= m; ++j) {
@@ -35,7 +41,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return previous[m];
 }
 
-bool is_prefix(std::string_view prefix, std::string_view of) {
+inline bool is_prefix(std::string_view prefix, std::string_view of) {
     if (prefix.size() > of.size()) {
         return false;
     }
@@ -47,10 +53,15 @@ bool is_prefix(std::string_view prefix, std::string_view of) {
     return true;
 }
 
-} // namespace
+} // namespace suggest_detail
 
-std::optional<std::string> closest_name(std::string_view wanted,
-                                        const std::vector<std::string>& candidates) {
+// The candidate nearest to `wanted` by edit distance (insertions, deletions, substitutions and
+// swaps of neighbours, case-insensitive), when it is near enough to be a likely typo: at most a
+// third of the longer name's length, or a prefix of at least three characters ("left" for
+// "left_turn"). Ties go to the earliest candidate, so the answer is deterministic.
+inline std::optional<std::string> closest_name(std::string_view wanted,
+                                               const std::vector<std::string>& candidates) {
+    using namespace suggest_detail;
     // Very long names cost quadratic time to compare and are never typos of each other.
     constexpr std::size_t kLongest = 64;
     if (wanted.empty() || wanted.size() > kLongest) {
@@ -80,9 +91,11 @@ std::optional<std::string> closest_name(std::string_view wanted,
     return best;
 }
 
-std::string did_you_mean(std::string_view wanted, const std::vector<std::string>& candidates) {
+// "; did you mean `X`?" or an empty string: ready to append to a message.
+inline std::string did_you_mean(std::string_view wanted,
+                                const std::vector<std::string>& candidates) {
     const std::optional<std::string> best = closest_name(wanted, candidates);
-    return best ? fmt::format("; did you mean `{}`?", *best) : std::string{};
+    return best ? "; did you mean `" + *best + "`?" : std::string{};
 }
 
-} // namespace culture::diagnostics
+} // namespace culture::base
