@@ -305,10 +305,11 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             store.require("privacy_dialogues").value, store.require("privacy_agents").value, two_g);
         for (std::size_t s = 0; s < strategies.size(); ++s) {
             const auto& h = histograms[s];
-            std::int64_t n = 0, sum = 0, above = 0;
+            std::int64_t n = 0, above = 0;
+            double sum = 0; // z x count may pass 2^63 in a crafted store: in floating point
             for (const auto& [z, count] : h) {
                 n += count;
-                sum += z * count;
+                sum += static_cast<double>(z) * static_cast<double>(count);
                 above += z > two_g ? count : 0;
             }
             // The smallest z with at least share q of the dialogues at or below it.
@@ -323,10 +324,9 @@ void render_report(const results::Store& store, const std::filesystem::path& out
                 return std::int64_t{0};
             };
             const auto zero = h.count(0) != 0 ? h.at(0) : 0;
-            md += fmt::format(
-                "| {} | {} | {:.1f} | {} | {} | {:.1f}% | {:.2f}% |\n", strategies[s], n,
-                static_cast<double>(sum) / static_cast<double>(std::max<std::int64_t>(n, 1)),
-                quantile(0.5), quantile(0.9), percent(zero, n), percent(above, n));
+            md += fmt::format("| {} | {} | {:.1f} | {} | {} | {:.1f}% | {:.2f}% |\n", strategies[s],
+                              n, sum / static_cast<double>(std::max<std::int64_t>(n, 1)),
+                              quantile(0.5), quantile(0.9), percent(zero, n), percent(above, n));
         }
     }
 

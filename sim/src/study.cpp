@@ -278,7 +278,9 @@ std::vector<results::TableSchema> study_tables() {
         {"path",
          {count("unit"), count("run"), count("boat"), count("sample")},
          {fixed("x", 1, "m", lowest), fixed("y", 1, "m", lowest)}},
-        {"privacy", {count("unit"), count("cost")}, {strategy, count("dialogues")}},
+        {"privacy",
+         {count("unit"), results::integer("cost", 0, std::numeric_limits<std::int32_t>::max())},
+         {strategy, count("dialogues")}},
     };
 }
 

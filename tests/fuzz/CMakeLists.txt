@@ -28,3 +28,10 @@ endforeach()
 foreach(target fuzz_agents fuzz_iccma fuzz_repl)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# fuzz_store: the results store's reader on mutated stores (bytes and values), built from a
+# culture study's store written at start.
+add_executable(fuzz_store fuzz_store.cpp)
+target_link_libraries(fuzz_store PRIVATE culture_results culture_study culture_study_gather
+  culture_warnings)
+target_link_options(fuzz_store PRIVATE -fsanitize=fuzzer)

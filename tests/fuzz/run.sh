@@ -40,11 +40,18 @@ for f in "$root"/examples/*.culture; do
     fi
 done
 
+# fuzz_store damages a store it writes at start: byte patches (first byte 0) or SQL value
+# updates (first byte 1) of it (fuzz_store.cpp).
+mkdir -p "$corpus/store"
+printf '\000\000\020\001' >"$corpus/store/header"
+printf '\001\000\000\002abc' >"$corpus/store/text_strategy"
+printf '\001\014\000\000\011' >"$corpus/store/column_type"
+
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The timeout is 30 s because the compiler's work limits admit a culture that takes about a
 # second in Release (E060_culture_operations, at 2^21 verifier operations) and 8-15 s in this
 # ASan + coverage build on a loaded machine; a hang still shows as one.
-for target in compile load agents iccma repl; do
+for target in compile load agents iccma repl store; do
     dict=""
     [ "$target" = compile ] && dict="-dict=$root/tests/fuzz/culture.dict"
     mkdir -p "$build/artifacts/$target"

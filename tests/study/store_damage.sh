@@ -64,6 +64,8 @@ damaged index "UPDATE budgets SET strategy = 9 WHERE trial = 1 AND strategy = 0 
 refused_everywhere index "column \`strategy\`, unit 1: index 9, but parameter \`strategies\` names 4"
 damaged range "UPDATE budgets SET budget = -7 WHERE trial = 1 AND strategy = 0 AND budget = 2"
 refused_everywhere range "column \`budget\`, unit 1: -7 is outside 0..2147483647"
+damaged huge "UPDATE budgets SET dialogues = 2199023255552 WHERE trial = 1 AND strategy = 0 AND budget = 2"
+refused_everywhere huge "column \`dialogues\`, unit 1: 2199023255552 is outside 0..1099511627776"
 damaged no_strategies "DELETE FROM params WHERE name = 'strategies'"
 refused_everywhere no_strategies "indexes the parameter \`strategies\`, which the store does not record"
 damaged no_tables "DELETE FROM tables"

@@ -11,18 +11,21 @@ namespace culture::results {
 Column count(std::string name) {
     Column c;
     c.name = std::move(name);
+    c.max = kMaxCount;
     return c;
 }
 
 Column integer(std::string name, std::int64_t min, std::int64_t max) {
-    Column c = count(std::move(name));
+    Column c;
+    c.name = std::move(name);
     c.min = min;
     c.max = max;
     return c;
 }
 
 Column fixed(std::string name, int decimals, std::string unit, std::int64_t min) {
-    Column c = count(std::move(name));
+    Column c;
+    c.name = std::move(name);
     c.type = ColumnType::Fixed;
     c.decimals = decimals;
     c.unit = std::move(unit);

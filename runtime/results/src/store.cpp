@@ -1045,6 +1045,8 @@ void Store::scan(const std::string& table, void (*visit)(void*, const RowView&),
     const TableSchema& schema = m.info.tables[t];
     Statement s = impl_->prepare(m.select_rows(schema));
     std::vector<std::int64_t> row(schema.width());
+    // Magnitudes summed per column: a reader's sums cannot overflow (kMaxColumnSum).
+    std::vector<std::uint64_t> sums(schema.width(), 0);
     while (s.step()) {
         for (std::size_t c = 0; c < row.size(); ++c) {
             const int col = static_cast<int>(c);
@@ -1054,6 +1056,16 @@ void Store::scan(const std::string& table, void (*visit)(void*, const RowView&),
             }
             row[c] = s.raw_integer(col);
             m.check_value(t, c, row[c], row[0]);
+            if (schema.at(c).type != ColumnType::Hash) {
+                const std::uint64_t magnitude =
+                    row[c] < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(row[c])
+                               : static_cast<std::uint64_t>(row[c]);
+                sums[c] += std::min<std::uint64_t>(magnitude, std::uint64_t{1} << 63);
+                if (sums[c] >= static_cast<std::uint64_t>(kMaxColumnSum)) {
+                    m.bad_value(schema, c, row[0],
+                                "the column's values add up to more than 2^62 over the rows");
+                }
+            }
         }
         visit(state, RowView(schema, row));
     }

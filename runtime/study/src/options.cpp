@@ -190,7 +190,8 @@ std::vector<results::TableSchema> study_tables(Kind kind) {
          {count("dialogues"), count("conceded"), count("wrong"), count("pro_wins"), count("c1"),
           count("c2"), count("c3"), count("re_arcs"), count("flips"), count("differs_unlimited")}});
     tables.push_back({"privacy",
-                      {count("trial"), results::index("strategy", "strategies"), count("cost")},
+                      {count("trial"), results::index("strategy", "strategies"),
+                       results::integer("cost", 0, std::numeric_limits<std::int32_t>::max())},
                       {count("dialogues")}});
     if (kind == Kind::Culture) {
         tables.push_back(

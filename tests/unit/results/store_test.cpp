@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <unistd.h>
 
@@ -291,4 +292,25 @@ TEST_CASE("one writer at a time; a finished writer leaves one file") {
     }
     CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}) == 1);
     CHECK_NOTHROW(Store::resume(dir.path, info()));
+}
+
+TEST_CASE("a column whose values add up past 2^62 is refused, so readers' sums cannot overflow") {
+    RunInfo i;
+    i.kind = "demo";
+    i.tables = {
+        {"big", {count("trial")}, {integer("v", 0, std::numeric_limits<std::int64_t>::max())}}};
+    TempDir dir("sum");
+    {
+        Store s = Store::create(dir.path, i);
+        for (std::int64_t t = 0; t < 2; ++t) {
+            UnitRows rows(i, t);
+            rows.row("big").set("trial", t).set("v", std::int64_t{1} << 62);
+            s.add(std::move(rows));
+        }
+        s.commit();
+    }
+    CHECK_THROWS_WITH_AS(Store::open(dir.path).content_digest(),
+                         doctest::Contains("column `v`, unit 0: the column's values add up to "
+                                           "more than 2^62"),
+                         StoreError);
 }

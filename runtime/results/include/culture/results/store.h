@@ -86,8 +86,14 @@ struct Column {
 // "integer", "fixed", "index", "hash": how the store's `columns` table names a type.
 const char* column_type_name(ColumnType type);
 
+// The largest count (2^40, about 10^12: a study's counts per unit stay far below), and the
+// largest sum of a column over a store's rows that readers accept (2^62): a reader may add up a
+// column, or two, without overflow.
+inline constexpr std::int64_t kMaxCount = std::int64_t{1} << 40;
+inline constexpr std::int64_t kMaxColumnSum = std::int64_t{1} << 62;
+
 // Column declarations.
-Column count(std::string name); // an integer >= 0
+Column count(std::string name); // an integer in 0..kMaxCount
 Column integer(std::string name, std::int64_t min, std::int64_t max);
 Column fixed(std::string name, int decimals, std::string unit, std::int64_t min = 0);
 Column index(std::string name, std::string list);
@@ -232,7 +238,8 @@ class Store {
     std::vector<std::int64_t> rows(const std::string& table) const;
     // Runs `visit(const RowView&)` for each row of `table` of a unit marked done, ordered by
     // key, without loading them all. Every value is checked against its column (an integer, in
-    // range, a valid index): StoreError names the table, column and unit otherwise.
+    // range, a valid index, and the column's sum over the rows within kMaxColumnSum):
+    // StoreError names the table, column and unit otherwise.
     template <class Visit> void for_each_row(const std::string& table, Visit&& visit) const;
 
     // A digest of the content (kind, parameters that must agree, tables, units and rows in key
