@@ -34,6 +34,7 @@ struct PlayOptions {
     std::string budget, pro_budget, opp_budget; // integers >= 0 or "unlimited"
     std::string motion;
     bool json = false;
+    bool quiet = false; // no compiler warnings (`culture check` reports them)
 };
 
 // A usage error: printed, exit code 2.
@@ -69,7 +70,7 @@ model::Agent resolve_agent(const model::Culture& culture, const std::string& spe
 }
 
 int run_play(const PlayOptions& opt, const Context& ctx) {
-    std::optional<model::Culture> loaded = load_culture(opt.file, ctx);
+    std::optional<model::Culture> loaded = load_culture(opt.file, ctx, nullptr, !opt.quiet);
     if (!loaded) {
         return 1;
     }
@@ -192,6 +193,8 @@ void register_play(CLI::App& app, Context& ctx) {
     cmd->add_option("--opp-budget", opt->opp_budget, "The opponent's budget");
     cmd->add_option("--motion", opt->motion, "The motion to dispute (default: the first)");
     cmd->add_flag("--json", opt->json, "Print the dialogue as one JSON object");
+    cmd->add_flag("-q,--quiet", opt->quiet,
+                  "Do not print the culture's warnings (`culture check` reports them)");
     cmd->callback([opt, &ctx] { ctx.exit_code = run_play(*opt, ctx); });
 }
 

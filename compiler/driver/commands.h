@@ -23,8 +23,10 @@ struct Context {
 // Compiles a .culture file or loads a .cbin file (by its magic, not its name). Prints
 // diagnostics to stderr; nullopt when there were errors. verifier_sources, when given, receives
 // the source text of each chunk's verifier if the culture was compiled (a .cbin has none).
+// With warnings false, only errors are printed (`play --quiet`: `culture check` reports them).
 std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx,
-                                           std::vector<std::string>* verifier_sources = nullptr);
+                                           std::vector<std::string>* verifier_sources = nullptr,
+                                           bool warnings = true);
 
 // `culture` is linked without libmpi and `culture-mpi` with it (compiler/driver/CMakeLists.txt):
 // `study --mpi` and `sim --trials --mpi` exec culture-mpi with the same arguments. Returns only

@@ -41,7 +41,8 @@ void print_diagnostics(const compiler::CompileOutput& out) {
 }
 
 std::optional<model::Culture> load_culture(const std::filesystem::path& path, const Context& ctx,
-                                           std::vector<std::string>* verifier_sources) {
+                                           std::vector<std::string>* verifier_sources,
+                                           bool warnings) {
     if (model::looks_compiled(path)) {
         auto loaded = model::load(path);
         if (auto* error = std::get_if<model::LoadError>(&loaded)) {
@@ -50,7 +51,9 @@ std::optional<model::Culture> load_culture(const std::filesystem::path& path, co
         }
         return std::get<model::Culture>(std::move(loaded));
     }
-    compiler::CompileOutput out = compiler::compile_file(path, compile_options(ctx));
+    compiler::CompileOptions options = compile_options(ctx);
+    options.warnings = warnings;
+    compiler::CompileOutput out = compiler::compile_file(path, options);
     print_diagnostics(out);
     if (verifier_sources != nullptr) {
         *verifier_sources = std::move(out.verifier_sources);

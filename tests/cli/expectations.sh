@@ -50,4 +50,10 @@ python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['agent
 status=0
 "$culture" table "$repo/examples/seat.culture" --motion Older > /dev/null 2>&1 || status=$?
 [ "$status" -eq 2 ] || fail "table --motion of a non-motion: exit $status, expected 2"
+# `play --quiet` does not reprint the culture's warnings (here W003, an unread feature).
+printf 'culture warned\nfeature unused: int 0..3 default 0\nfeature age: int 0..9\nmotion M "I go."\nargument A "I am older." { fact: self.age > other.age attacks M }\nagent a { age = 3 }\nagent b { age = 5 }\n' > "$work/warned.culture"
+"$culture" play "$work/warned.culture" --pro a --opp b 2> "$work/warned.err" > /dev/null
+grep -q "warning\[W003\]" "$work/warned.err" || fail "play without --quiet shows the warnings"
+"$culture" play "$work/warned.culture" --pro a --opp b --quiet 2> "$work/quiet.err" > /dev/null
+[ ! -s "$work/quiet.err" ] || fail "play --quiet printed: $(cat "$work/quiet.err")"
 echo "ok"

@@ -148,6 +148,12 @@ std::string hint(antlr4::Parser& parser, antlr4::Token* offending, bool failed_p
         return " (`feature` cannot name a type: a parameter `p: feature` takes a feature; rename "
                "it, for example `feature_`)";
     }
+    if (text == "when") {
+        // `attacks B when ...`: authors reach for conditional attacks (issue 18).
+        return " (an attack holds between every pair: to make a rule apply only when the speaker "
+               "meets a condition, put the condition in the attacker's `hypothesis:` and `fact:`, "
+               "or split it into two arguments; grammar/README.md, \"Conditional rules\")";
+    }
     if (text == "=") {
         // Where `=` itself is not expected, it is a comparison written as in mathematics.
         for (ssize_t t : expected.toList()) {
