@@ -87,9 +87,17 @@ def _diagnostic(raw: dict) -> Diagnostic:
 
 
 def _packaged_stdlib() -> Optional[str]:
-    """The stdlib installed with the package (pip install), else None: the build's stdlib."""
-    folder = Path(__file__).with_name("stdlib")
-    return str(folder) if folder.is_dir() else None
+    """The stdlib beside the package: installed with it (pip install), or the build tree's
+    share/culture/stdlib (build/python/culture -> build/share/culture), found as the driver
+    finds it beside its executable (runtime/base resources.h). None when neither exists."""
+    package = Path(__file__).resolve().parent
+    if (package / "stdlib").is_dir():
+        return str(package / "stdlib")
+    for folder in list(package.parents)[:4]:
+        candidate = folder / "share" / "culture" / "stdlib"
+        if candidate.is_dir():
+            return str(candidate.resolve())
+    return None
 
 
 def _is_path(source: Union[str, os.PathLike]) -> bool:

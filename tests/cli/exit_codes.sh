@@ -114,6 +114,7 @@ sed -e 's/^feature age: int 0..120 cost 2 unit "year", "years"$/&\nfeature code:
   -e 's/^    health ~ { healthy: 6, minor: 3, chronic: 2, serious: 1 }$/&\n    require self.code == 7/' \
   -e 's/^agent belle   { age = 60, health = minor }$/agent belle { age = 60, health = minor, code = 7 }/' \
   -e 's/^agent cadence { age = 45, health = serious }$/agent cadence { age = 45, health = serious, code = 7 }/' \
+  -e 's/{ age = \([0-9]*\), health = \([a-z]*\) }/{ age = \1, health = \2, code = 7 }/g' \
   "$SEAT" > "$work/rare.culture"
 expect study-undrawable 1 "the population cannot be drawn" -- study culture "$work/rare.culture" $SMALL --out "$work/u1"
 [ ! -e "$work/u1" ] || { echo "FAIL: an undrawable study created its store"; failures=$((failures + 1)); }
