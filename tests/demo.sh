@@ -1,6 +1,7 @@
 #!/bin/sh
 # A newcomer's first look at culture: compiles the example cultures and prints each one's
-# arguments and its alteroceptive expansion, then plays a dialogue. Called by `make demo`:
+# arguments and its alteroceptive expansion, plays dialogues, checks a culture's expectations,
+# runs a small study with its figures and a boat trial with its replay. Called by `make demo`:
 #   tests/demo.sh build/culture
 set -eu
 culture=${1:-build/culture}
@@ -53,5 +54,26 @@ if "$culture" play --help >/dev/null 2>&1; then
     run play "$root/examples/boat.culture" --pro yacht --opp police_launch --strategy defensive \
         --budget 30 || true
 fi
+rule
+printf '%s\n' "${bold}Expectations: what the culture must decide, checked${off}"
+run test "$root/examples/seat.culture"
+
+# The outputs below go beside the binary (build/demo/), made afresh at each run.
+out="$(cd "$(dirname "$culture")" && pwd)/demo"
+rm -rf "$out"
+mkdir -p "$out"
+
+rule
+printf '%s\n' "${bold}A small fairness study (the paper's section 5) and its figures${off}"
+run study random --trials 40 --agents 12 --budgets 0..20 --seed 1 --quiet --out "$out/study"
+run report "$out/study"
+echo "Figures: $out/study/report/ (local_global.png, ...), summary: $out/study/report/summary.md"
+
+rule
+printf '%s\n' "${bold}A boat trial (the paper's section 6) with its replay${off}"
+run sim "$root/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
+    --html "$out/trial.html" --svg "$out/trial.svg"
+echo "Replay: open $out/trial.html in a browser; paths: $out/trial.svg"
+
 rule
 echo "Next: culture --help; the language in grammar/README.md; the examples in examples/."
