@@ -9,8 +9,8 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "language, compiler and runtime for privacy-aware argumentation dialogues")
 set(CPACK_PACKAGE_DESCRIPTION
   "culture compiles cultures (rules and norms as arguments with verifiers) and plays the \
-dialogues of the paper \"Agree to Disagree: Subjective Fairness in Privacy-Restricted \
-Decentralised Conflict Resolution\": an ICCMA 2023 solver, fairness studies with reports, \
+dialogues of the paper Agree to Disagree (Subjective Fairness in Privacy-Restricted \
+Decentralised Conflict Resolution): an ICCMA 2023 solver, fairness studies with reports, \
 a boat simulator, a REPL and a language server.")
 set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
