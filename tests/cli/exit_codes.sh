@@ -12,19 +12,6 @@ MODE="${3:-all}"
 . "$(dirname "$0")/../support/testlib.sh"
 failures=0
 
-# expect NAME EXPECTED_EXIT STDERR_SUBSTRING -- ARGS...
-expect() {
-    name=$1 code=$2 err=$3
-    shift 4
-    "$CULTURE" "$@" >"$work/out" 2>"$work/err"
-    actual=$?
-    if [ "$actual" != "$code" ] || { [ -n "$err" ] && ! grep -qF -- "$err" "$work/err"; }; then
-        echo "FAIL $name: exit $actual (want $code), stderr:"
-        sed 's/^/  /' "$work/err" | head -5
-        failures=$((failures + 1))
-    fi
-}
-
 BOAT="$SRC/examples/boat.culture"
 SEAT="$SRC/examples/seat.culture"
 NO_MOTION="$SRC/tests/study/no_motion.culture"

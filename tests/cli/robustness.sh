@@ -9,19 +9,6 @@ EXAMPLES="$2"
 . "$(dirname "$0")/../support/testlib.sh"
 failures=0
 
-# expect NAME EXPECTED_EXIT STDERR_SUBSTRING -- ARGS...
-expect() {
-    name=$1 code=$2 err=$3
-    shift 4
-    "$CULTURE" "$@" >"$work/out" 2>"$work/err"
-    actual=$?
-    if [ "$actual" != "$code" ] || { [ -n "$err" ] && ! grep -qF -- "$err" "$work/err"; }; then
-        echo "FAIL $name: exit $actual (want $code), stderr:"
-        sed 's/^/  /' "$work/err" | head -5
-        failures=$((failures + 1))
-    fi
-}
-
 cp "$EXAMPLES/seat.culture" "$work/seat.culture"
 SEAT="$work/seat.culture"
 

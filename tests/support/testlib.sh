@@ -1,5 +1,6 @@
 # Sourced by the shell tests (`. "$(dirname "$0")/../support/testlib.sh"`): one scratch folder
-# removed at exit, fail, and the kill -9 / --resume loop of the store tests.
+# removed at exit, fail, expect (a command's exact exit status and message), and the kill -9 /
+# --resume loop of the store tests.
 
 # $work: a fresh scratch folder, removed (made writable first) when the test exits; or, when the
 # test set $work before sourcing this (a folder of the build tree, kept to look at), that folder
@@ -15,6 +16,21 @@ fi
 fail() {
     echo "FAIL: $*" >&2
     exit 1
+}
+
+# expect NAME EXPECTED_EXIT STDERR_SUBSTRING -- ARGS...: runs "$CULTURE" ARGS (output in
+# $work/out, $work/err) and counts a failure in $failures unless it exits EXPECTED_EXIT with
+# STDERR_SUBSTRING (if not empty) in its standard error.
+expect() {
+    name=$1 code=$2 err=$3
+    shift 4
+    "$CULTURE" "$@" >"$work/out" 2>"$work/err"
+    actual=$?
+    if [ "$actual" != "$code" ] || { [ -n "$err" ] && ! grep -qF -- "$err" "$work/err"; }; then
+        echo "FAIL $name: exit $actual (want $code), stderr:"
+        sed 's/^/  /' "$work/err" | head -5
+        failures=$((failures + 1))
+    fi
 }
 
 # kill_resume ROUNDS TOTAL UNITS COMMAND...: runs COMMAND (its output discarded), later COMMAND
