@@ -3,8 +3,8 @@
 #include "commands.h"
 #include "compile_support.h"
 #include "culture/base/error.h"
-#include "culture/base/text.h"
 #include "culture/base/suggest.h"
+#include "culture/base/text.h"
 #include "culture/version.h"
 
 #include <cerrno>
