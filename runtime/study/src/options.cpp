@@ -3,11 +3,11 @@
 #include "culture/study/options.h"
 
 #include "culture/base/error.h"
+#include "culture/base/text.h"
 #include "culture/dialogue/strategy.h"
 #include "culture/dialogue/tables.h"
 #include "culture/study/runner.h"
 
-#include <charconv>
 #include <fmt/format.h>
 #include <limits>
 #include <tuple>
@@ -28,11 +28,6 @@ const char* kind_name(Kind kind) {
 
 namespace {
 
-bool parse_int(std::string_view text, std::int64_t& out) {
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc{} && ptr == text.data() + text.size();
-}
-
 // A single budget: an integer >= 0 or "unlimited".
 std::optional<std::string> parse_budget(const std::string& text, const char* option,
                                         std::int32_t& out) {
@@ -41,7 +36,7 @@ std::optional<std::string> parse_budget(const std::string& text, const char* opt
         return std::nullopt;
     }
     std::int64_t v = 0;
-    if (!parse_int(text, v) || v < 0 || v >= dialogue::kUnlimitedBudget) {
+    if (!base::parse_whole_integer(text, v) || v < 0 || v >= dialogue::kUnlimitedBudget) {
         return fmt::format("{} '{}': give an integer >= 0 or `unlimited`", option, text);
     }
     out = static_cast<std::int32_t>(v);
@@ -89,9 +84,9 @@ std::optional<std::string> validate(StudyOptions& o) {
     const std::size_t dots = b.find("..");
     std::int64_t lo = 0, hi = 0;
     const bool ok = dots == std::string::npos
-                        ? parse_int(b, lo) && (hi = lo, true)
-                        : parse_int(std::string_view(b).substr(0, dots), lo) &&
-                              parse_int(std::string_view(b).substr(dots + 2), hi);
+                        ? base::parse_whole_integer(b, lo) && (hi = lo, true)
+                        : base::parse_whole_integer(std::string_view(b).substr(0, dots), lo) &&
+                              base::parse_whole_integer(std::string_view(b).substr(dots + 2), hi);
     if (!ok) {
         return fmt::format("--budgets '{}': give a range LO..HI of integers (e.g. 0..59)", b);
     }

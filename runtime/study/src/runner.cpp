@@ -15,7 +15,6 @@
 #include "progress.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <ctime>
 #include <fmt/format.h>
@@ -120,11 +119,6 @@ class ParallelWork final : public Work {
   private:
     UnitWork& work_;
 };
-
-bool parse_count(std::string_view text, std::int64_t& out) {
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc{} && ptr == text.data() + text.size();
-}
 
 // The run itself, for both shapes of work. `make_work` is called once the pool exists.
 RunSummary execute(const results::RunInfo& info,
@@ -238,9 +232,9 @@ std::pair<std::int64_t, std::int64_t> parse_shard(const std::string& text) {
     const std::size_t slash = text.find('/');
     std::int64_t index = 0, count = 0;
     if (slash == std::string::npos ||
-        !parse_count(std::string_view(text).substr(0, slash), index) ||
-        !parse_count(std::string_view(text).substr(slash + 1), count) || count < 1 || index < 1 ||
-        index > count) {
+        !base::parse_whole_integer(std::string_view(text).substr(0, slash), index) ||
+        !base::parse_whole_integer(std::string_view(text).substr(slash + 1), count) || count < 1 ||
+        index < 1 || index > count) {
         throw base::UsageError(
             fmt::format("--shard '{}': give k/N with 1 <= k <= N (e.g. 2/8)", text));
     }

@@ -5,6 +5,7 @@
 // passes it through printable() so that an ESC sequence or a stray byte cannot drive the
 // terminal.
 
+#include <charconv>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -12,6 +13,19 @@
 #include <string_view>
 
 namespace culture::base {
+
+// Whether the whole of `text` is a decimal integer that fits `out` (no sign for unsigned T, no
+// spaces, no trailing characters); sets `out` only then. The one rule of the option readers
+// that split a value themselves (--budgets LO..HI, --shard K/N).
+template <class T> bool parse_whole_integer(std::string_view text, T& out) {
+    T value{};
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || ptr != text.data() + text.size() || text.empty()) {
+        return false;
+    }
+    out = value;
+    return true;
+}
 
 // The length of the well-formed UTF-8 sequence starting at text[i] (1 to 4), or 0 when the
 // bytes there are not one (stray continuation byte, overlong form, surrogate, past U+10FFFF,
