@@ -90,7 +90,23 @@ expect sim-threads 2 "--threads" -- sim "$BOAT" $SIM --trials 1 --threads 5000 -
 expect study-agents-memory 2 "GiB" -- study culture "$SEAT" --agents 100000 --out "$work/l3"
 expect sim-privacy-dialogues 2 "--privacy-dialogues" -- sim "$BOAT" --budget 30 --trials 1 --privacy-dialogues 4000000000 --out "$work/l4"
 expect sim-privacy-agents 2 "--privacy-agents" -- sim "$BOAT" --budget 30 --trials 1 --privacy-agents 4000000000 --out "$work/l5"
-for d in l1 l2 l3 l4 l5; do
+# What a study's results would hold (options.h: report cells, audit rows, store rows).
+expect study-report-cells 2 "--budgets 0..100000 --strategies random,min_cost,offensive,defensive: the report would summarise 400008 cells (4 strategies x 100002 budgets, the unlimited one included), at most 10000" -- \
+  study random --trials 1 --agents 4 --budgets 0..100000 --quiet --out "$work/l6"
+expect study-store-rows 2 "--trials 1000000: the store would hold 244000000 rows (1000000 trials x 4 strategies x 61 budgets, the unlimited one included), at most 100000000" -- \
+  study random --trials 1000000 --agents 4 --quiet --out "$work/l7"
+expect study-report-cells-edge 0 "" -- study random --trials 1 --agents 4 --budgets 0..2498 --quiet --out "$work/l8"
+# 43 arguments x 4 strategies x 2002 budgets: the audit of a culture study.
+cp "$SEAT" "$work/wide.culture"
+i=0
+while [ $i -lt 40 ]; do
+  i=$((i + 1))
+  printf 'argument Older%s "I am older than you." cost 2 {\n    fact: higher(age)\n    attacks Seat\n}\n' $i >>"$work/wide.culture"
+done
+expect study-audit-rows 2 "--budgets 0..2000: the audit would have 344344 rows (4 strategies x 2002 budgets x 43 arguments), at most 250000" -- \
+  study culture "$work/wide.culture" --trials 1 --agents 4 --budgets 0..2000 --quiet --out "$work/l9"
+rm -rf "$work/l8"
+for d in l1 l2 l3 l4 l5 l6 l7 l9; do
   [ ! -e "$work/$d" ] || { echo "FAIL: a refused run created $d"; failures=$((failures + 1)); }
 done
 

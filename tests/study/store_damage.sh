@@ -74,12 +74,34 @@ damaged y1 "UPDATE params SET value = 'abc' WHERE name = 'y1'"
 expect 1 "parameter \`y1\` = 'abc' is not a number" "$culture" report "$work/y1"
 damaged no_y1 "DELETE FROM params WHERE name = 'y1'"
 expect 1 "the store records no parameter \`y1\`" "$culture" report "$work/no_y1"
+# A grid larger than a study may make (options.h: kMaxReportCells, kMaxAuditCells), in a store
+# written otherwise: refused at once, before any output, not a runaway.
+damaged grid "WITH RECURSIVE g(n) AS (SELECT 5 UNION ALL SELECT n + 1 FROM g WHERE n < 3000)
+INSERT INTO budgets SELECT trial, strategy, g.n, dialogues, conceded, wrong, pro_wins, c1, c2, c3,
+re_arcs, flips, differs_unlimited FROM budgets, g WHERE budget = 4;
+UPDATE params SET value = '0..3000' WHERE name = 'budgets'"
+expect 1 "the report would have more than 10000 cells (4 strategies x at least 2501 budgets; recorded: budgets = 0..3000)" \
+    "$culture" report "$work/grid"
+[ ! -e "$work/grid/report" ] || fail "a refused report left $work/grid/report"
+"$culture" study tournament "$src/examples/seat.culture" --trials 2 --agents 4 --quiet \
+    --out "$work/pairs" 2>/dev/null
+sql "$work/pairs/results.sqlite" "UPDATE params SET value = (WITH RECURSIVE g(n) AS (SELECT 1
+UNION ALL SELECT n + 1 FROM g WHERE n < 101) SELECT group_concat('s' || n, ',') FROM g)
+WHERE name = 'strategies'"
+expect 1 "the report would have more than 10000 cells (101 x 101 strategy pairs)" \
+    "$culture" report "$work/pairs"
 # The culture report's own inputs: the arguments fact and the audit's argument index.
 "$culture" study culture "$src/examples/seat.culture" --trials 2 --agents 6 --budgets 0..4 \
     --quiet --out "$work/audit" 2>/dev/null
 cp -r "$work/audit" "$work/audit_fact"
 sql "$work/audit_fact/results.sqlite" "UPDATE run SET value = 'garbage' WHERE key = 'arguments'"
 expect 1 "the fact \`arguments\`, line 1, is not" "$culture" report "$work/audit_fact"
+cp -r "$work/audit" "$work/audit_wide"
+sql "$work/audit_wide/results.sqlite" "UPDATE run SET value = (WITH RECURSIVE g(n) AS (SELECT 1
+UNION ALL SELECT n + 1 FROM g WHERE n < 20000) SELECT group_concat('a' || n || char(9) || '1' ||
+char(9) || '1', char(10)) FROM g) WHERE key = 'arguments'"
+expect 1 "the report would have more than 250000 audit rows (4 strategies x 6 budgets x 20000 arguments)" \
+    "$culture" report "$work/audit_wide"
 sql "$work/audit/results.sqlite" "UPDATE audit SET argument = argument + 1000 WHERE trial = 1"
 expect 1 "table \`audit\`, unit 1: argument 100" "$culture" report "$work/audit"
 printf 'not a store, just text' >"$work/notdb.sqlite"

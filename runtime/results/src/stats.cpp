@@ -9,71 +9,65 @@
 
 namespace culture::results {
 
-namespace {
-
-struct Moments {
-    double n = 0, mean = 0, var = 0;
-};
-
-Moments moments(std::span<const double> v) {
-    Moments m;
-    m.n = static_cast<double>(v.size());
-    if (v.empty()) {
-        return m;
+Sample sample_of(std::span<const double> values) {
+    Sample s;
+    for (double x : values) {
+        s.add(x);
     }
-    // Welford: stable for long runs of nearly equal rates.
-    double mean = 0, m2 = 0, k = 0;
-    for (double x : v) {
-        k += 1;
-        const double d = x - mean;
-        mean += d / k;
-        m2 += d * (x - mean);
-    }
-    m.mean = mean;
-    m.var = v.size() > 1 ? m2 / (m.n - 1) : 0;
-    return m;
+    return s;
 }
 
-} // namespace
-
-Summary summarize(std::span<const double> values, double confidence) {
+Summary summarize(const Sample& m, double confidence) {
     Summary s;
-    const Moments m = moments(values);
-    s.n = values.size();
-    s.mean = m.mean;
-    s.sd = std::sqrt(m.var);
+    s.n = m.n();
+    s.mean = m.mean();
+    s.sd = std::sqrt(m.variance());
     s.low = s.high = s.mean;
     if (s.n > 1 && s.sd > 0) {
-        boost::math::students_t dist(m.n - 1);
+        const auto n = static_cast<double>(s.n);
+        boost::math::students_t dist(n - 1);
         const double t = boost::math::quantile(dist, 0.5 + confidence / 2);
-        const double half = t * s.sd / std::sqrt(m.n);
+        const double half = t * s.sd / std::sqrt(n);
         s.low = s.mean - half;
         s.high = s.mean + half;
     }
     return s;
 }
 
-Welch welch_test(std::span<const double> a, std::span<const double> b) {
-    const Moments x = moments(a), y = moments(b);
+Summary summarize(std::span<const double> values, double confidence) {
+    return summarize(sample_of(values), confidence);
+}
+
+Welch welch_test(const Sample& a, const Sample& b) {
+    const auto xn = static_cast<double>(a.n()), yn = static_cast<double>(b.n());
+    const double xv = a.variance(), yv = b.variance();
     Welch w;
-    const double se2 = (x.n > 0 ? x.var / x.n : 0) + (y.n > 0 ? y.var / y.n : 0);
-    if (a.size() < 2 || b.size() < 2 || se2 <= 0) {
-        w.p = x.mean == y.mean ? 1.0 : 0.0;
+    const double se2 = (xn > 0 ? xv / xn : 0) + (yn > 0 ? yv / yn : 0);
+    if (a.n() < 2 || b.n() < 2 || se2 <= 0) {
+        w.p = a.mean() == b.mean() ? 1.0 : 0.0;
         return w;
     }
-    w.t = (x.mean - y.mean) / std::sqrt(se2);
-    const double vx = x.var / x.n, vy = y.var / y.n;
-    w.df = se2 * se2 / (vx * vx / (x.n - 1) + vy * vy / (y.n - 1));
+    w.t = (a.mean() - b.mean()) / std::sqrt(se2);
+    const double vx = xv / xn, vy = yv / yn;
+    w.df = se2 * se2 / (vx * vx / (xn - 1) + vy * vy / (yn - 1));
     boost::math::students_t dist(w.df);
     w.p = 2 * boost::math::cdf(boost::math::complement(dist, std::fabs(w.t)));
     return w;
 }
 
-Summary summarize_share(std::span<const double> values, double confidence) {
-    Summary s = summarize(values, confidence);
+Welch welch_test(std::span<const double> a, std::span<const double> b) {
+    return welch_test(sample_of(a), sample_of(b));
+}
+
+Summary summarize_share(const Sample& sample, double confidence) {
+    Summary s = summarize(sample, confidence);
     s.low = std::clamp(s.low, 0.0, 1.0);
     s.high = std::clamp(s.high, 0.0, 1.0);
     return s;
+}
+
+Summary summarize_share(std::span<const double> values, double confidence) {
+    return summarize_share(sample_of(values), confidence);
 }
 
 namespace {
@@ -111,14 +105,15 @@ Paired paired_test(std::span<const double> a, std::span<const double> b) {
     for (std::size_t i = 0; i < a.size(); ++i) {
         d[i] = a[i] - b[i];
     }
-    const Moments m = moments(d);
-    out.mean_difference = m.mean;
+    const Sample m = sample_of(d);
+    out.mean_difference = m.mean();
     const bool all_zero = std::all_of(d.begin(), d.end(), [](double x) { return x == 0; });
-    if (d.size() < 2 || m.var <= 0) {
-        out.p_t = m.mean == 0 ? 1.0 : 0.0;
+    if (d.size() < 2 || m.variance() <= 0) {
+        out.p_t = m.mean() == 0 ? 1.0 : 0.0;
     } else {
-        out.df = m.n - 1;
-        out.t = m.mean / std::sqrt(m.var / m.n);
+        const auto n = static_cast<double>(m.n());
+        out.df = n - 1;
+        out.t = m.mean() / std::sqrt(m.variance() / n);
         boost::math::students_t dist(out.df);
         out.p_t = 2 * boost::math::cdf(boost::math::complement(dist, std::fabs(out.t)));
     }

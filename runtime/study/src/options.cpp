@@ -151,6 +151,58 @@ std::optional<std::string> validate(StudyOptions& o) {
     if (o.out.empty()) {
         return std::string("--out: give the output folder");
     }
+    return size_problem(o, 0); // the audit's figure needs the culture: run_study checks it
+}
+
+StudySize study_size(const StudyOptions& o, std::int64_t arguments) {
+    StudySize size;
+    const auto strategies = static_cast<std::int64_t>(o.strategies.size());
+    if (o.kind == Kind::Tournament) {
+        size.cells = strategies * strategies;
+    } else {
+        size.budget_rows =
+            o.unrestricted ? 1 : std::int64_t{o.budget_hi} - std::int64_t{o.budget_lo} + 2;
+        size.cells = strategies * size.budget_rows;
+    }
+    // Each factor is bounded by validate() (trials 10^6, budgets 10^5, a few strategies, and
+    // arguments by the compiler), so no product overflows.
+    size.audit_cells = o.kind == Kind::Culture ? size.cells * arguments : 0;
+    size.store_rows = o.trials * size.cells;
+    return size;
+}
+
+std::optional<std::string> size_problem(const StudyOptions& o, std::int64_t arguments) {
+    const StudySize size = study_size(o, arguments);
+    const std::size_t strategies = o.strategies.size();
+    const bool tournament = o.kind == Kind::Tournament;
+    const std::string grid =
+        tournament ? fmt::format("{0} x {0} strategy pairs", strategies)
+                   : fmt::format("{} strategies x {} budgets, the unlimited one included",
+                                 strategies, size.budget_rows);
+    const char* fewer = tournament ? "fewer strategies"
+                                   : "a narrower --budgets range or fewer "
+                                     "strategies";
+    if (size.cells > kMaxReportCells) {
+        return fmt::format("{}--strategies {}: the report would summarise {} cells ({}), at "
+                           "most {}: give {}",
+                           tournament ? "" : fmt::format("--budgets {} ", o.budgets),
+                           results::join(o.strategies, ","), size.cells, grid, kMaxReportCells,
+                           fewer);
+    }
+    if (size.audit_cells > kMaxAuditCells) {
+        return fmt::format("--budgets {}: the audit would have {} rows ({} strategies x {} budgets "
+                           "x {} arguments), at most {}: give a narrower --budgets range, fewer "
+                           "strategies or a smaller culture",
+                           o.budgets, size.audit_cells, strategies, size.budget_rows, arguments,
+                           kMaxAuditCells);
+    }
+    if (size.store_rows > kMaxStoreRows) {
+        return fmt::format(
+            "--trials {}: the store would hold {} rows ({} trials x {}), at most {}: "
+            "give fewer trials (split a larger study into runs with other seeds) "
+            "or {}",
+            o.trials, size.store_rows, o.trials, grid, kMaxStoreRows, fewer);
+    }
     return std::nullopt;
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <set>
 
 namespace culture::study {
 
@@ -20,13 +21,24 @@ std::size_t BudgetSamples::metric(const std::string& name) const {
                                     metrics.begin());
 }
 
-std::size_t BudgetSamples::budget_index(std::int64_t budget) const {
-    return static_cast<std::size_t>(std::find(budgets.begin(), budgets.end(), budget) -
-                                    budgets.begin());
+namespace {
+
+// Budgets ascending, the unlimited budget (-1) last.
+bool budget_before(std::int64_t a, std::int64_t b) {
+    return (a < 0 ? INT64_MAX : a) < (b < 0 ? INT64_MAX : b);
 }
 
-const std::vector<double>& BudgetSamples::at(const std::string& name, std::size_t strategy,
-                                             std::size_t budget) const {
+} // namespace
+
+std::size_t BudgetSamples::budget_index(std::int64_t budget) const {
+    // Binary search: a row is looked up once per row of the store.
+    const auto it = std::lower_bound(budgets.begin(), budgets.end(), budget, budget_before);
+    return it != budgets.end() && *it == budget ? static_cast<std::size_t>(it - budgets.begin())
+                                                : budgets.size();
+}
+
+const results::Sample& BudgetSamples::at(const std::string& name, std::size_t strategy,
+                                         std::size_t budget) const {
     return samples.at(metric(name)).at(strategy).at(budget);
 }
 
@@ -34,11 +46,22 @@ std::size_t BudgetSamples::trial_count() const {
     for (const auto& by_strategy : samples) {
         for (const auto& by_budget : by_strategy) {
             for (const auto& values : by_budget) {
-                return values.size();
+                return values.n();
             }
         }
     }
     return 0;
+}
+
+void check_report_size(const results::Store& store, const char* what, std::size_t count,
+                       std::int64_t limit, const std::string& grid) {
+    if (count > static_cast<std::size_t>(limit)) {
+        throw results::StoreError(fmt::format(
+            "{}: the report would have more than {} {} ({}); a study is refused that up front, so "
+            "this store was made otherwise (by `merge`, older code or by hand): report a study "
+            "with a narrower --budgets range or fewer strategies",
+            base::printable(store.path().string()), limit, what, grid));
+    }
 }
 
 BudgetSamples load_budget_samples(const results::Store& store) {
@@ -53,20 +76,24 @@ BudgetSamples load_budget_samples(const results::Store& store) {
                wrong = table.column("wrong"), c1 = table.column("c1"), c2 = table.column("c2"),
                c3 = table.column("c3"), pro_wins = table.column("pro_wins"),
                flips = table.column("flips"), differs = table.column("differs_unlimited");
-    // First pass: the budgets present.
-    std::vector<std::int64_t> budgets;
+    // First pass: the budgets present, refused as soon as the grid is larger than a study may
+    // make (the set stays within the limit).
+    std::set<std::int64_t, decltype(&budget_before)> present(&budget_before);
     store.for_each_row("budgets", [&](const results::RowView& r) {
-        if (std::find(budgets.begin(), budgets.end(), r[budget]) == budgets.end()) {
-            budgets.push_back(r[budget]);
+        if (present.insert(r[budget]).second) {
+            const results::Param* recorded = store.info().param("budgets");
+            check_report_size(store, "cells", s.strategies.size() * present.size(), kMaxReportCells,
+                              fmt::format("{} strategies x at least {} budgets; recorded: budgets "
+                                          "= {}",
+                                          s.strategies.size(), present.size(),
+                                          recorded != nullptr ? base::printable(recorded->value)
+                                                              : std::string("(none)")));
         }
     });
-    std::sort(budgets.begin(), budgets.end(), [](std::int64_t a, std::int64_t b) {
-        return (a < 0 ? INT64_MAX : a) < (b < 0 ? INT64_MAX : b);
-    });
-    s.budgets = budgets;
+    s.budgets.assign(present.begin(), present.end());
     s.samples.assign(s.metrics.size(),
-                     std::vector<std::vector<std::vector<double>>>(
-                         s.strategies.size(), std::vector<std::vector<double>>(budgets.size())));
+                     std::vector<std::vector<results::Sample>>(
+                         s.strategies.size(), std::vector<results::Sample>(s.budgets.size())));
     store.for_each_row("budgets", [&](const results::RowView& r) {
         const auto st = static_cast<std::size_t>(r[strategy]); // checked by the store
         const std::size_t b = s.budget_index(r[budget]);
@@ -84,7 +111,7 @@ BudgetSamples load_budget_samples(const results::Store& store) {
                                  static_cast<double>(r[flips]) / n,
                                  static_cast<double>(r[differs]) / n};
         for (std::size_t m = 0; m < s.metrics.size(); ++m) {
-            s.samples[m][st][b].push_back(values[m]);
+            s.samples[m][st][b].add(values[m]);
         }
     });
     return s;

@@ -5,6 +5,7 @@
 
 #include "culture/results/stats.h"
 #include "culture/results/store.h"
+#include "culture/study/options.h"
 
 #include <filesystem>
 #include <string>
@@ -12,24 +13,32 @@
 
 namespace culture::study {
 
-// Per-trial rates of the `budgets` table.
+// Per-trial rates of the `budgets` table, summarised as they are read (results::Sample), so a
+// report's memory grows with its cells (strategies x budgets, at most kMaxReportCells: a larger
+// grid is refused), not with the trials.
 struct BudgetSamples {
     std::vector<std::string> strategies;
     std::vector<std::int64_t> budgets; // ascending; -1 (unlimited) last
     std::vector<std::string> metrics;  // l_SL, l_OL, global, pro_wins, flips, differs_unlimited
-    // samples[metric][strategy][budget index] = one rate per trial
-    std::vector<std::vector<std::vector<std::vector<double>>>> samples;
+    // samples[metric][strategy][budget index] = the rates of the trials
+    std::vector<std::vector<std::vector<results::Sample>>> samples;
     double y1 = 2.0 / 3, y2 = 1.0 / 3;
 
     std::size_t metric(const std::string& name) const;
     std::size_t budget_index(std::int64_t budget) const; // budgets.size() if absent
-    const std::vector<double>& at(const std::string& metric, std::size_t strategy,
-                                  std::size_t budget) const;
+    const results::Sample& at(const std::string& metric, std::size_t strategy,
+                              std::size_t budget) const;
     // The number of trials behind each rate (the same for every cell of a study).
     std::size_t trial_count() const;
 };
 
+// Refuses (StoreError) a store whose grid exceeds the limits a study is given up front.
 BudgetSamples load_budget_samples(const results::Store& store);
+// Refuses (StoreError, naming the store and the figure) a report of more than `limit` `what`s
+// (kMaxReportCells cells, kMaxAuditCells audit rows): `grid` says how they are made ("4
+// strategies x at least 2501 budgets").
+void check_report_size(const results::Store& store, const char* what, std::size_t count,
+                       std::int64_t limit, const std::string& grid);
 
 // curves.csv: strategy, budget, metric, n, mean, low, high (99% t intervals).
 void write_curves(const BudgetSamples& s, const std::filesystem::path& path);

@@ -52,6 +52,10 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
     store.expect_tables(study_tables(Kind::Culture));
     const BudgetSamples s = load_budget_samples(store);
     const std::vector<ArgumentInfo> args = arguments_of(store);
+    check_report_size(store, "audit rows", s.strategies.size() * s.budgets.size() * args.size(),
+                      kMaxAuditCells,
+                      fmt::format("{} strategies x {} budgets x {} arguments", s.strategies.size(),
+                                  s.budgets.size(), args.size()));
     // Totals over trials: dialogues and conceded per (strategy, budget); the audit per argument.
     std::map<std::pair<std::int64_t, std::int64_t>, std::pair<std::int64_t, std::int64_t>> totals;
     store.for_each_row("budgets", [&](const results::RowView& r) {

@@ -17,10 +17,12 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
     store.expect_tables(study_tables(Kind::Tournament));
     const std::vector<std::string> strategies = store.require_list("strategies");
     const std::size_t n = strategies.size();
+    check_report_size(store, "cells", n * n, kMaxReportCells,
+                      fmt::format("{0} x {0} strategy pairs", n));
     const char* metrics[] = {"pro_wins", "l_OL", "l_SL"};
-    // samples[metric][pro][opp] = per-trial rates.
-    std::vector<std::vector<std::vector<std::vector<double>>>> samples(
-        3, std::vector<std::vector<std::vector<double>>>(n, std::vector<std::vector<double>>(n)));
+    // samples[metric][pro][opp] = the trials' rates, summarised as they are read.
+    std::vector<std::vector<std::vector<results::Sample>>> samples(
+        3, std::vector<std::vector<results::Sample>>(n, std::vector<results::Sample>(n)));
     const results::TableSchema& table = *store.info().table("matches");
     const auto pro = table.column("pro"), opp = table.column("opp"),
                dialogues = table.column("dialogues"), pro_wins = table.column("pro_wins"),
@@ -30,9 +32,9 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         // The store checked both indices against `strategies`.
         const auto p = static_cast<std::size_t>(r[pro]), o = static_cast<std::size_t>(r[opp]);
         if (d > 0) {
-            samples[0][p][o].push_back(static_cast<double>(r[pro_wins]) / d);
-            samples[1][p][o].push_back(static_cast<double>(r[wrong]) / d);
-            samples[2][p][o].push_back(static_cast<double>(r[conceded]) / d);
+            samples[0][p][o].add(static_cast<double>(r[pro_wins]) / d);
+            samples[1][p][o].add(static_cast<double>(r[wrong]) / d);
+            samples[2][p][o].add(static_cast<double>(r[conceded]) / d);
         }
     });
     std::vector<std::vector<std::string>> rows;
@@ -41,7 +43,7 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
                     "{}. Rows: the proponent's strategy; columns: the opponent's. {}\n\n",
                     base::markdown_text(store.fact("culture").value_or("(unrecorded culture)")),
                     store.require("budget_pro").value, store.require("budget_opp").value,
-                    interval_caption(n > 0 ? samples[0][0][0].size() : 0));
+                    interval_caption(n > 0 ? samples[0][0][0].n() : 0));
     md += "![tournament](tournament.png)\n\n";
     const char* titles[] = {"Proponent win rate", "Objective local loss l_OL",
                             "Subjective local loss l_SL"};

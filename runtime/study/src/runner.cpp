@@ -313,6 +313,10 @@ void check_memory(const StudyOptions& o, const model::Culture* culture) {
 
 int run_study(const StudyOptions& o, const model::Culture* culture) {
     check_memory(o, culture);
+    if (auto problem = size_problem(
+            o, culture != nullptr ? static_cast<std::int64_t>(culture->arguments.size()) : 0)) {
+        throw base::UsageError(*problem); // the audit's figure: validate() had no culture
+    }
     if (culture != nullptr) {
         // An undrawable population is refused before the store exists (trial 0's agents).
         auto drawn =

@@ -56,6 +56,26 @@ results::RunInfo run_info(const StudyOptions& options, std::uint64_t culture_has
 // The row tables of a study kind, declared once: what the engine writes and its report reads.
 std::vector<results::TableSchema> study_tables(Kind kind);
 
+// What a study's results hold, bounded before any work starts (validate(), run_study()) and again
+// when a store is reported (a store made by `merge`, by older code or by hand may hold more):
+//   report cells  strategies x budget rows (LO..HI and the unlimited row), strategies^2 for a
+//                 tournament: the report summarises every cell (curves.csv: a row per cell and
+//                 metric) and the engine keeps a tally of each per thread;
+//   audit cells   report cells x the culture's arguments: a culture study's audit.csv rows;
+//   store rows    trials x report cells: the rows of the `budgets` (or `matches`) table.
+inline constexpr std::int64_t kMaxReportCells = 10'000;
+inline constexpr std::int64_t kMaxAuditCells = 250'000;
+inline constexpr std::int64_t kMaxStoreRows = 100'000'000;
+
+struct StudySize {
+    std::int64_t budget_rows = 0; // LO..HI and unlimited (1 if --unrestricted; 0 for tournaments)
+    std::int64_t cells = 0, audit_cells = 0, store_rows = 0;
+};
+// The figures of a validated study; `arguments` is the culture's (0: a random study, no audit).
+StudySize study_size(const StudyOptions& options, std::int64_t arguments);
+// The first figure over its limit, as a message naming it, how it is made and what to change.
+std::optional<std::string> size_problem(const StudyOptions& options, std::int64_t arguments);
+
 // The trials [begin, end) of shard k of N: contiguous, deterministic, covering all trials.
 std::pair<std::int64_t, std::int64_t> shard_range(std::int64_t trials, std::int64_t index,
                                                   std::int64_t count);
