@@ -16,6 +16,7 @@ add_library(culture_study
   src/report_common.cpp
   src/report_random.cpp
   src/report_culture.cpp
+  src/cost_cut.cpp
   src/report_tournament.cpp
 )
 target_include_directories(culture_study PUBLIC include PRIVATE src)

@@ -22,3 +22,6 @@ set_tests_properties(study_store_damage PROPERTIES LABELS slow)
 # Hostile file names (newline, HTML, Markdown) in the terminal lines and summary.md.
 add_test(NAME study_escaping
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/escaping.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+# The reports' headlines against the store (and a study of the edited culture), seconds.
+add_test(NAME study_headline
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/headline.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})

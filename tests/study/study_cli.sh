@@ -92,7 +92,7 @@ grep -q "Welch's t-test, defensive vs each strategy" "$work/t1/report/summary.md
 for f in audit flips local_global; do
     [ -s "$work/seat/report/$f.png" ] || fail "culture report: $f.png missing"
 done
-grep -q "Which costs make the culture unfair" "$work/seat/report/summary.md" || fail "audit summary"
+grep -q "^## Arguments ranked by their share of dialogues" "$work/seat/report/summary.md" || fail "audit summary"
 # One trial has no spread: no interval of width 0, no t-test of one value.
 grep -q "One trial: its rates, without confidence intervals" "$work/seat/report/summary.md" \
     || fail "one-trial summary says so"

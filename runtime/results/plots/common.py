@@ -1,5 +1,6 @@
 """Helpers shared by the per-kind figure modules: CSV reading, the project's colours and
-line styles per strategy, and saving a figure as PNG and SVG."""
+line styles per strategy, the heat maps' colour map, legends beside their panel, and saving a
+figure as PNG and SVG."""
 import csv
 import os
 
@@ -15,6 +16,17 @@ STYLE = {
     "prudent": ("#8c564b", "P"),
     "assured": ("#e377c2", "X"),
 }
+
+
+# Every heat map: cividis (Nuñez, Anderton and Renslow 2018) is perceptually uniform and reads
+# the same with the common colour-vision deficiencies; reversed, so that low values are light.
+HEAT = "cividis_r"
+
+
+def legend_beside(ax, **kwargs):
+    """The strategies' legend just right of the panel it explains, never over its curves."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0, frameon=False,
+              **kwargs)
 
 
 def style(name, index=0):
@@ -49,13 +61,15 @@ def by(rows, key):
 def save(fig, out_dir, name):
     """Writes NAME.png and NAME.svg, each to a temporary renamed over the target once complete,
     so that a failed write (a full disk) leaves no partial figure for `culture report` to take."""
-    fig.tight_layout()
+    if not fig.get_constrained_layout():
+        fig.tight_layout()
     for ext in ("png", "svg"):
         target = os.path.join(out_dir, f"{name}.{ext}")
         temporary = f"{target}.tmp"
         try:
             with open(temporary, "wb") as out:
-                fig.savefig(out, format=ext, dpi=150)
+                # "tight": a legend or label outside the axes is kept whole, never cut at the edge.
+                fig.savefig(out, format=ext, dpi=150, bbox_inches="tight")
                 out.flush()
                 os.fsync(out.fileno())
             os.replace(temporary, target)

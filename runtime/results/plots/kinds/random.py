@@ -3,14 +3,18 @@
 local_global        l_SL (left) and the objective global loss K / pairs (right) against the
                     budget, 99% bands: the paper's figure "local_global"
 local_objective     the local objective loss l_OL against the budget
-privacy_efficiency  ECDF of the privacy cost unrestricted dialogues need: the paper's figure
-                    "privacy-efficiency-random"
+privacy_efficiency  ECDF of the privacy cost z_max an unrestricted dialogue needs, the larger
+                    of the two players' spending (so the smallest budget g, given to both, that
+                    leaves it unchanged): the paper's figure "privacy-efficiency-random". The
+                    boat simulator's figure "privacy-efficiency" draws z, the two boats'
+                    spending together (what its activation radius reads): another quantity, so
+                    another name.
 """
 import os
 
 import matplotlib.pyplot as plt
 
-from common import band, by, read_csv, save, style
+from common import band, by, legend_beside, read_csv, save, style
 
 LABELS = {
     "l_SL": "subjective local loss $l_{SL}$",
@@ -41,16 +45,16 @@ def budget_figures(data_dir, out_dir):
     rows = curves(data_dir) if os.path.exists(path) else []
     if not rows:
         return
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
     metric_panel(axes[0], rows, "l_SL")
     metric_panel(axes[1], rows, "global")
-    axes[0].legend()
+    legend_beside(axes[1])  # one legend for both panels, beside them
     axes[0].set_title("subjective local fairness loss")
     axes[1].set_title("objective global fairness loss")
     save(fig, out_dir, "local_global")
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig, ax = plt.subplots(figsize=(7, 4.2))
     metric_panel(ax, rows, "l_OL")
-    ax.legend()
+    legend_beside(ax)
     ax.set_title("objective local fairness loss")
     save(fig, out_dir, "local_objective")
 
@@ -69,12 +73,13 @@ def privacy_figure(data_dir, out_dir):
         xs = [0] + [r["cost"] for r in group]
         ys = [0] + [r["cdf"] for r in group]
         ax.step(xs, ys, where="post", color=colour, label=strategy, linewidth=1.5)
-    ax.set_xlabel("privacy cost $z$ the unrestricted dialogue needs (larger spending of the two)")
-    ax.set_ylabel("share of dialogues with cost $\\leq z$")
+    ax.set_xlabel("privacy cost $z_{\\max}$ the unrestricted dialogue needs\n"
+                  "(the larger of the two players' spending: the budget it needs)")
+    ax.set_ylabel("share of dialogues with cost $\\leq z_{\\max}$")
     ax.set_ylim(0, 1.01)
     ax.set_xlim(left=0)
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower right")
+    legend_beside(ax)
     ax.set_title("privacy efficiency (ECDF)")
     save(fig, out_dir, "privacy_efficiency")
 

@@ -30,7 +30,14 @@ std::string argument_table(const model::Culture& culture);
 
 // Reports (`culture report`): CSV tables under out/data, figures (PNG + SVG) and out/summary.md.
 void report_random(const results::Store& store, const std::filesystem::path& out);
-void report_culture(const results::Store& store, const std::filesystem::path& out);
+// The culture a culture study's report replays to measure what cutting a cost does, or why
+// there is none (the file recorded in the store is gone or has changed since the study).
+struct StudyCulture {
+    const model::Culture* culture = nullptr;
+    std::string missing;
+};
+void report_culture(const results::Store& store, const std::filesystem::path& out,
+                    const StudyCulture& culture);
 void report_tournament(const results::Store& store, const std::filesystem::path& out);
 
 } // namespace culture::study

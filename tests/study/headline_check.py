@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Checks the numbers of a report's headline against the store, computed here independently
+from `culture export-results` CSV (tests/study/headline.sh runs it).
+
+  headline_check.py culture CULTURE_BIN STUDY_DIR CULTURE_FILE [CUT_STUDY_DIR]
+      every headline of STUDY_DIR/report/summary.md: the argument named is the one with the
+      largest share of dialogues as an unaffordable reason over the finite budgets, and every
+      share and budget it quotes is the store's. With CUT_STUDY_DIR (the same study of a copy
+      of the culture whose named argument costs what the headline's cut says), the measured
+      counterfactual's numbers are that study's, and its "instead of" numbers this one's.
+      Prints the strategy and argument of the first headline (for the shell to build the copy).
+  headline_check.py tournament CULTURE_BIN STUDY_DIR
+      the takeaway line: the opponent's best reply and the l_SL ranges, from the matches table.
+"""
+import collections
+import csv
+import io
+import json
+import re
+import subprocess
+import sys
+
+
+def fail(message):
+    print(f"headline_check: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def table(culture, study, name):
+    text = subprocess.run([culture, "export-results", study, "--table", name, "--csv", "-"],
+                          check=True, capture_output=True, text=True).stdout
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def pct(part, whole):
+    return "{:.1f}%".format(100.0 * part / whole if whole > 0 else 0.0)
+
+
+class Audit:
+    """The store's budgets and audit tables summed over trials."""
+
+    def __init__(self, culture, study):
+        self.dialogues = collections.Counter()  # (strategy, budget)
+        self.conceded = collections.Counter()
+        self.unaffordable = collections.Counter()  # (strategy, budget, argument index)
+        self.decided = collections.Counter()
+        for r in table(culture, study, "budgets"):
+            key = (r["strategy"], budget(r["budget"]))
+            self.dialogues[key] += int(r["dialogues"])
+            self.conceded[key] += int(r["conceded"])
+        for r in table(culture, study, "audit"):
+            key = (r["strategy"], budget(r["budget"]), int(r["argument"]))
+            self.unaffordable[key] += int(r["unaffordable"])
+            self.decided[key] += int(r["decided"])
+        self.budgets = sorted({b for (_, b) in self.dialogues if b >= 0})
+
+    def sweep(self, strategy, argument):
+        u = sum(self.unaffordable[(strategy, b, argument)] for b in self.budgets)
+        d = sum(self.dialogues[(strategy, b)] for b in self.budgets)
+        return u, d
+
+    def peak(self, strategy, argument):
+        best, at = -1.0, None
+        for b in self.budgets:
+            d = self.dialogues[(strategy, b)]
+            v = self.unaffordable[(strategy, b, argument)] / d if d else 0.0
+            if v > best:
+                best, at = v, b
+        return at
+
+    def under_1pct_from(self, strategy):
+        start = None
+        for b in reversed(self.budgets):
+            if self.conceded[(strategy, b)] / self.dialogues[(strategy, b)] >= 0.01:
+                break
+            start = b
+        if start is None:
+            return "no budget studied"
+        return "every budget studied" if start == self.budgets[0] else f"g = {start}"
+
+
+def budget(text):
+    return -1 if text == "unlimited" else int(text)
+
+
+HEADLINE = re.compile(
+    r"^- \*\*Under (\S+) play\*\*, `(\w+)` \(cost (\d+)\) is the reason the loser could not "
+    r"afford in ([\d.]+%) of the dialogues over budgets (\d+)\.\.(\d+), more than any other "
+    r"argument, and in ([\d.]+%) at g = (\d+) \(it decides ([\d.]+%) of the dialogues at "
+    r"unlimited budget\); the loss \(l_SL\) is under 1% from ([^(]+) \(([\d.]+%) at g = (\d+)\)\."
+    r"(.*)$")
+CUT = re.compile(
+    r"^ Cutting its cost to (\d+) would make it that reason in ([\d.]+%) of the dialogues over "
+    r"budgets \d+\.\.\d+ \(instead of ([\d.]+%)\) and in ([\d.]+%) at g = (\d+) \(instead of "
+    r"([\d.]+%)\); the loss would be ([\d.]+%) at g = \d+ \(instead of ([\d.]+%)\) and under 1% "
+    r"from (.+?) \(instead of (.+?)\)\. Measured: every dialogue of the study")
+
+
+def expect(what, shown, computed):
+    if shown != computed:
+        fail(f"{what}: summary.md says {shown}, the store gives {computed}")
+
+
+def check_culture(culture, study, culture_file, cut_study):
+    names = [a["name"] for a in json.loads(subprocess.run(
+        [culture, "export", culture_file, "--format", "json"], check=True, capture_output=True,
+        text=True).stdout)["arguments"]]
+    audit = Audit(culture, study)
+    cut = Audit(culture, cut_study) if cut_study else None
+    with open(f"{study}/report/summary.md") as f:
+        lines = [line.rstrip("\n") for line in f if line.startswith("- **Under ")]
+    if not lines:
+        fail("summary.md has no headline")
+    first = None
+    for line in lines:
+        m = HEADLINE.match(line)
+        if not m:
+            fail(f"a headline not in the expected form: {line}")
+        strategy, name = m.group(1), m.group(2)
+        arg = names.index(name)
+        # The argument named has the largest sweep share of all (first in declaration order).
+        shares = [audit.sweep(strategy, a) for a in range(len(names))]
+        values = [u / d for u, d in shares]
+        expect(f"{strategy}: the top argument", name, names[values.index(max(values))])
+        expect(f"{strategy}: its sweep share", m.group(4), pct(*shares[arg]))
+        g = audit.peak(strategy, arg)
+        expect(f"{strategy}: its peak budget", int(m.group(8)), g)
+        expect(f"{strategy}: its peak share", m.group(7),
+               pct(audit.unaffordable[(strategy, g, arg)], audit.dialogues[(strategy, g)]))
+        expect(f"{strategy}: decided at unlimited", m.group(9),
+               pct(audit.decided[(strategy, -1, arg)], audit.dialogues[(strategy, -1)]))
+        expect(f"{strategy}: the loss threshold", m.group(10).strip(),
+               audit.under_1pct_from(strategy))
+        expect(f"{strategy}: the loss at the peak", m.group(11),
+               pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]))
+        c = CUT.match(m.group(13))
+        if not c:
+            fail(f"{strategy}: no measured counterfactual over the whole study: {m.group(13)}")
+        # "instead of": the study as it is, replayed whole, is the store.
+        expect(f"{strategy}: before the cut, sweep", c.group(3), pct(*shares[arg]))
+        expect(f"{strategy}: before the cut, at g", c.group(6),
+               pct(audit.unaffordable[(strategy, g, arg)], audit.dialogues[(strategy, g)]))
+        expect(f"{strategy}: before the cut, loss", c.group(8),
+               pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]))
+        expect(f"{strategy}: before the cut, threshold", c.group(10),
+               audit.under_1pct_from(strategy))
+        if first is None:
+            first = (strategy, name, c.group(1))
+            if cut is not None:  # the measured numbers are the edited culture's own study
+                expect(f"{strategy}: after the cut, sweep", c.group(2),
+                       pct(*cut.sweep(strategy, arg)))
+                expect(f"{strategy}: after the cut, at g", c.group(4),
+                       pct(cut.unaffordable[(strategy, g, arg)], cut.dialogues[(strategy, g)]))
+                expect(f"{strategy}: after the cut, loss", c.group(7),
+                       pct(cut.conceded[(strategy, g)], cut.dialogues[(strategy, g)]))
+                expect(f"{strategy}: after the cut, threshold", c.group(9),
+                       cut.under_1pct_from(strategy))
+    print(*first)
+
+
+def check_tournament(culture, study):
+    rates = collections.defaultdict(list)  # (metric, pro, opp) -> per-trial rates
+    strategies = []
+    for r in table(culture, study, "matches"):
+        d = int(r["dialogues"])
+        strategies += [s for s in (r["pro"],) if s not in strategies]
+        rates[("wins", r["pro"], r["opp"])].append(int(r["pro_wins"]) / d)
+        rates[("l_SL", r["pro"], r["opp"])].append(int(r["conceded"]) / d)
+    mean = {k: sum(v) / len(v) for k, v in rates.items()}
+    best = [min(strategies, key=lambda o, p=p: mean[("wins", p, o)]) for p in strategies]
+    with open(f"{study}/report/summary.md") as f:
+        text = f.read()
+    m = re.search(r"^\*\*(.*)\*\*$", text, re.M)
+    if not m:
+        fail("tournament summary.md has no takeaway line")
+    line = m.group(1)
+    if len(set(best)) == 1:
+        wins = [mean[("wins", p, best[0])] for p in strategies]
+        span = "{:.2f}-{:.2f}".format(min(wins), max(wins))
+        if min(wins) == max(wins):
+            span = "{:.2f}".format(min(wins))
+        want = (f"{best[0]} is the opponent's best reply to every proponent strategy (the "
+                f"proponent wins {span} against it)")
+        if not line.startswith(want):
+            fail(f"takeaway: {line!r} does not start with {want!r}")
+    else:
+        for p, b in zip(strategies, best):
+            if f"{b} to {p} (" not in line:
+                fail(f"takeaway: {line!r} does not name {b} as the best reply to {p}")
+    column = {o: sum(mean[("l_SL", p, o)] for p in strategies) for o in strategies}
+    fairest = min(strategies, key=lambda o: column[o])
+    if f"lowest facing a {fairest} opponent" not in line:
+        fail(f"takeaway: {line!r} does not name {fairest} as the fairest opponent")
+
+
+def main():
+    if len(sys.argv) >= 5 and sys.argv[1] == "culture":
+        check_culture(sys.argv[2], sys.argv[3], sys.argv[4],
+                      sys.argv[5] if len(sys.argv) > 5 else None)
+    elif len(sys.argv) == 4 and sys.argv[1] == "tournament":
+        check_tournament(sys.argv[2], sys.argv[3])
+    else:
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()
