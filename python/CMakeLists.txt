@@ -9,17 +9,21 @@ pybind11_add_module(_culture MODULE NO_EXTRAS
   src/solve.cpp
   src/results.cpp
   src/study.cpp
+  src/progress.cpp
+  src/sim.cpp
 )
 target_include_directories(_culture PRIVATE src)
 target_link_libraries(_culture PRIVATE culture_compiler culture_export culture_model culture_agents
   culture_dialogue culture_experiment culture_explain culture_argu culture_vm
-  culture_random culture_results culture_study culture_study_gather culture_base culture_fmt culture_version nlohmann_json::nlohmann_json culture_warnings)
+  culture_random culture_results culture_study culture_study_gather culture_sim
+  culture_sim_views culture_sim_study culture_base culture_fmt culture_version nlohmann_json::nlohmann_json culture_warnings)
 # A shared object: its libraries bring in the shared builds of the C libraries (archives.cmake).
 set_target_properties(_culture PROPERTIES CULTURE_LINK_SHARED ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/culture)
 
 # The pure-Python files, copied next to the extension whenever they change.
-set(culture_python_files __init__.py _solve.py _results.py _study.py py.typed _culture.pyi)
+set(culture_python_files __init__.py _solve.py _results.py _study.py _sim.py py.typed
+  _culture.pyi)
 set(culture_python_outputs "")
 foreach(file IN LISTS culture_python_files)
   set(out ${CMAKE_BINARY_DIR}/python/culture/${file})

@@ -23,15 +23,16 @@ from ._culture import (Agent, Argument, Culture, Dialogue, Feature, StoreError,
                        random_culture)
 from ._results import Results
 from ._solve import Decision, from_networkx, solve, tasks, to_networkx
+from ._sim import SimTrial, sim
 from ._study import study
 
 __version__ = _culture.__version__
 
 __all__ = [
     "Agent", "Argument", "CompileError", "Culture", "Decision", "Diagnostic", "Dialogue",
-    "Results", "StoreError",
-    "Feature", "compile", "from_networkx", "random_culture", "solve", "strategies", "study", "tasks",
-    "to_networkx",
+    "Results", "SimTrial", "StoreError",
+    "Feature", "compile", "from_networkx", "random_culture", "sim", "solve", "strategies", "study",
+    "tasks", "to_networkx",
 ]
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import threading
 from typing import Callable, Optional, Union
 
 from . import _culture
@@ -23,8 +22,14 @@ def study(kind: str, culture: Optional[_culture.Culture] = None, *, out: Union[s
         default, else 1), agents, budgets ("0..59"), strategies (a list), threads (0: all
         cores), shard ("k/N"), resume, unrestricted, convention, arguments, attacks, y1, y2,
         budget, budget_pro, budget_opp. Same options, same results (digest) as the command.
-    progress: a callable progress(done, total) called about twice a second with the trials
-        committed, or True for a tqdm bar (when tqdm is installed).
+    progress: a callable progress(done, total), called at most ten times a second (and for the
+        first and the last trial) with the trials this run has computed and those it computes
+        (a resumed run counts only the trials left), or True for a tqdm bar (when tqdm is
+        installed; nothing otherwise).
+
+    Ctrl-C (KeyboardInterrupt) stops the study once the trials under way finish: those done are
+    committed, and the same call with resume=True completes the store (the same digest as an
+    uninterrupted run). What progress raises stops it the same way and is raised again.
 
     Raises ValueError for a bad option (naming it), culture.StoreError for a store problem.
     """
@@ -35,54 +40,40 @@ def study(kind: str, culture: Optional[_culture.Culture] = None, *, out: Union[s
     for name in ("budget", "budget_pro", "budget_opp"):
         if name in options and options[name] is not None:
             options[name] = str(options[name])
-    report = _reporter(progress, _culture.study_trials(kind, dict(options)))
-    if report is None:
-        _culture.run_study(kind, culture, options)
-        return Results(out)
-    stop = threading.Event()
-    watcher = threading.Thread(target=_watch, args=(out, report, stop), daemon=True)
-    watcher.start()
-    try:
-        _culture.run_study(kind, culture, options)
-    finally:
-        stop.set()
-        watcher.join()
-    results = Results(out)
-    report(len(results.units_done))
-    return results
+    with _reporter(progress, "trial") as report:
+        _culture.run_study(kind, culture, options, report)
+    return Results(out)
 
 
-def _reporter(progress: Progress, total: int):
-    """progress(done) for the study, or None without progress."""
-    if progress is None or progress is False:
-        return None
-    if progress is True:
-        try:
-            from tqdm.auto import tqdm
-        except ImportError:
-            return None
-        bar = tqdm(total=total, unit="trial")
+class _reporter:
+    """The progress(done, total) callback a run calls (about ten times a second at most): the
+    user's callable, a tqdm bar (progress=True, when tqdm is installed) or None. A context
+    manager: the bar is closed however the run ends (Ctrl-C included)."""
 
-        def advance(done: int) -> None:
-            bar.update(done - bar.n)
-            if done >= total:
-                bar.close()
-        return advance
-    return lambda done: progress(done, total)
+    def __init__(self, progress: Progress, unit: str):
+        self._bar = None
+        self._call = None
+        if progress is True:
+            try:
+                from tqdm.auto import tqdm
+            except ImportError:
+                return
+            self._bar = tqdm(unit=unit)
+        elif callable(progress):
+            self._call = progress
+        elif progress not in (None, False):
+            raise TypeError(f"progress: a callable(done, total), True or None, not {progress!r}")
 
+    def __enter__(self):
+        if self._bar is not None:
+            return self._advance
+        return self._call
 
-def _watch(out, report, stop: threading.Event) -> None:
-    """Counts the committed units while the study runs (the store admits readers: WAL)."""
-    import time
-    last, pause = -1, 0.5
-    while not stop.wait(pause):
-        start = time.perf_counter()
-        try:
-            done = len(Results(out).units_done)
-        except (OSError, RuntimeError):
-            continue  # not created yet
-        # Opening checks the store (quick_check): keep that a small share of the run.
-        pause = max(0.5, 10 * (time.perf_counter() - start))
-        if done != last:
-            report(done)
-            last = done
+    def _advance(self, done: int, total: int) -> None:
+        if self._bar.total != total:
+            self._bar.total = total
+        self._bar.update(done - self._bar.n)
+
+    def __exit__(self, *exc) -> None:
+        if self._bar is not None:
+            self._bar.close()

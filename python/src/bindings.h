@@ -62,6 +62,8 @@ using AgentPtr = std::shared_ptr<AgentObject>;
 // An agent argument: an Agent, a name or spec as `culture play --pro` takes it ("belle",
 // "belle:age=61"), or a dict of feature values ({"age": 60, "health": "minor"}).
 AgentPtr to_agent(const CulturePtr& culture, py::handle value, const char* role);
+// Agent objects of `culture`, one per agent.
+py::list agent_list(const CulturePtr& culture, std::vector<model::Agent> agents);
 // The descriptions of agents as an (n, features) int32 array (rows in feature order).
 pybind11::array_t<std::int32_t> agent_array(const CulturePtr& culture, const py::sequence& agents);
 // A feature value as Python shows it: an int, a bool, or an enum value's name.
@@ -85,5 +87,6 @@ void bind_play_methods(py::class_<CultureHandle, CulturePtr>& culture);
 void bind_solve(py::module_& m);
 void bind_results(py::module_& m);
 void bind_study(py::module_& m);
+void bind_sim(py::module_& m);
 
 } // namespace culture::python

@@ -115,6 +115,8 @@ AgentPtr make_agent_object(const CulturePtr& culture, model::Agent agent) {
     return std::make_shared<AgentObject>(AgentObject{culture, std::move(agent)});
 }
 
+} // namespace
+
 py::list agent_list(const CulturePtr& culture, std::vector<model::Agent> agents) {
     py::list out;
     for (model::Agent& a : agents) {
@@ -122,6 +124,8 @@ py::list agent_list(const CulturePtr& culture, std::vector<model::Agent> agents)
     }
     return out;
 }
+
+namespace {
 
 py::dict agent_values(const AgentObject& a) {
     const model::Culture& c = a.culture->model();

@@ -21,6 +21,7 @@ PYBIND11_MODULE(_culture, m) {
     bind_solve(m);
     bind_results(m);
     bind_study(m);
+    bind_sim(m);
     // The library's errors by fault (results::StoreError has its own class, bind_results):
     // a usage error is a ValueError, an I/O fault an OSError, bad input a ValueError.
     py::register_exception_translator([](std::exception_ptr failure) {

@@ -1,10 +1,12 @@
 // culture._culture.run_study: `culture study random|culture|tournament` from Python, on the same
 // engine (study::run_study), its options read from keyword arguments and checked by the same
-// study::validate. The GIL is released while it runs; culture/_study.py adds the progress.
+// study::validate. The GIL is released while it runs; progress and Ctrl-C come through the
+// runner's progress hook (progress.h).
 
 #include "culture/study/study.h"
 
 #include "bindings.h"
+#include "progress.h"
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -90,8 +92,9 @@ study::StudyOptions options_of(study::Kind kind, const py::dict& given) {
     return o;
 }
 
-std::pair<std::int64_t, std::int64_t>
-run(const std::string& kind_name, const std::optional<CulturePtr>& culture, const py::dict& given) {
+std::pair<std::int64_t, std::int64_t> run(const std::string& kind_name,
+                                          const std::optional<CulturePtr>& culture,
+                                          const py::dict& given, const py::object& progress) {
     study::StudyOptions o = options_of(kind_of(kind_name), given);
     const model::Culture* model = nullptr;
     if (o.kind != study::Kind::Random) {
@@ -109,6 +112,8 @@ run(const std::string& kind_name, const std::optional<CulturePtr>& culture, cons
             throw py::value_error(*problem);
         }
     }
+    PythonProgress reporter(progress);
+    o.progress = reporter.hook();
     int status = 0;
     std::exception_ptr failure;
     {
@@ -122,6 +127,7 @@ run(const std::string& kind_name, const std::optional<CulturePtr>& culture, cons
     if (failure) {
         std::rethrow_exception(failure);
     }
+    reporter.rethrow_if_raised(); // KeyboardInterrupt: the store is whole and resumable
     if (status != 0) {
         throw std::runtime_error("the study failed (its error is on stderr)");
     }
@@ -133,20 +139,11 @@ run(const std::string& kind_name, const std::optional<CulturePtr>& culture, cons
 
 void bind_study(py::module_& m) {
     m.def("run_study", &run, py::arg("kind"), py::arg("culture"), py::arg("options"),
+          py::arg("progress") = py::none(),
           "Runs `culture study KIND` with these options into options['out']; returns the "
-          "shard's trials (begin, end).");
-    m.def(
-        "study_trials",
-        [](const std::string& kind_name, const py::dict& given) {
-            study::StudyOptions o = options_of(kind_of(kind_name), given);
-            o.culture_file = "<culture>"; // only the count is wanted
-            if (auto problem = study::validate(o)) {
-                throw py::value_error(*problem);
-            }
-            const auto [begin, end] = study::shard_range(o.trials, o.shard_index, o.shard_count);
-            return end - begin;
-        },
-        py::arg("kind"), py::arg("options"), "The number of trials a study's shard runs.");
+          "shard's trials (begin, end). progress(done, total): the trials this run computes, "
+          "at most ten times a second; what it raises (and Ctrl-C) stops the run, the trials "
+          "done committed.");
 }
 
 } // namespace culture::python

@@ -67,3 +67,66 @@ def test_bad_options_are_named(tmp_path, seat):
         culture.study("fancy", out=tmp_path / "d")
     with pytest.raises(culture.StoreError):
         culture.Results(tmp_path / "nothing-here")
+
+
+class Stop(Exception):
+    pass
+
+
+def test_progress_comes_from_the_runner_at_a_bounded_rate(tmp_path):
+    calls = []
+    culture.study("random", out=tmp_path / "s", trials=30, agents=8, budgets="0..4", seed=2,
+                  progress=lambda done, total: calls.append((done, total)))
+    assert calls[0] == (0, 30) and calls[-1] == (30, 30)
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and len(set(done)) == len(done)
+    # resumed: only the trials left are counted
+    calls.clear()
+    culture.study("random", out=tmp_path / "s", trials=30, agents=8, budgets="0..4", seed=2,
+                  resume=True, progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(0, 0)]
+
+
+@pytest.mark.parametrize("how", ["callback", "ctrl-c"])
+def test_an_interrupted_study_stops_cleanly_and_resumes(cli, tmp_path, how):
+    """An exception raised by progress, or Ctrl-C (a real SIGINT while the study runs, with no
+    callback: the runner's hook runs Python's signal handlers) stops the run between trials; the
+    trials done are committed and resume=True completes the store to the uninterrupted digest."""
+    import os
+    import signal
+    import threading
+    import time
+    options = dict(trials=200, agents=12, budgets="0..6", seed=4, threads=1)
+    out = tmp_path / "s"
+
+    def stop(done, total):
+        if done > 0:
+            raise Stop
+    if how == "callback":
+        with pytest.raises(Stop):
+            culture.study("random", out=out, progress=stop, **options)
+    else:
+        def ctrl_c():  # once the store exists and the first trials run
+            while not (out / "results.sqlite").exists():
+                time.sleep(0.005)
+            time.sleep(0.05)
+            os.kill(os.getpid(), signal.SIGINT)
+        sender = threading.Thread(target=ctrl_c)
+        sender.start()
+        with pytest.raises(KeyboardInterrupt):
+            culture.study("random", out=out, **options)
+        sender.join()
+    done = culture.Results(out).units_done
+    assert 1 <= len(done) < 200 and done == list(range(len(done)))
+    r = culture.study("random", out=out, resume=True, **options)
+    assert r.units_done == list(range(200))
+    cli("study", "random", "--out", tmp_path / "cli", "--trials", 200, "--agents", 12,
+        "--budgets", "0..6", "--seed", 4, "--quiet")
+    assert r.digest == cli("export-results", tmp_path / "cli", "--digest").stdout.strip()
+
+
+def test_tqdm_bar_when_installed(tmp_path, capsys):
+    pytest.importorskip("tqdm")
+    culture.study("random", out=tmp_path / "s", trials=4, agents=6, budgets="0..3",
+                  progress=True)
+    assert "4/4" in capsys.readouterr().err

@@ -15,6 +15,7 @@
 #include "progress.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <ctime>
 #include <fmt/format.h>
@@ -49,11 +50,13 @@ double peak_rss_mb() {
 using Deliver = std::function<void(results::UnitRows)>;
 
 // How the units of a kind are computed on the pool. `deliver` must be called on the calling
-// thread (it writes the store and, under MPI, talks to the other ranks).
+// thread (it writes the store and, under MPI, talks to the other ranks). Once `stop` is set
+// (by deliver, on the calling thread) no unit may start.
 class Work {
   public:
     virtual ~Work() = default;
-    virtual void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver) = 0;
+    virtual void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver,
+                     const std::atomic<bool>& stop) = 0;
     virtual std::string phases(double storage) const = 0;
 };
 
@@ -62,8 +65,12 @@ class EngineWork final : public Work {
   public:
     EngineWork(const StudyOptions& o, const model::Culture* culture, Pool& pool)
         : engine_(o, culture, pool) {}
-    void run(Pool&, std::span<const std::int64_t> todo, const Deliver& deliver) override {
+    void run(Pool&, std::span<const std::int64_t> todo, const Deliver& deliver,
+             const std::atomic<bool>& stop) override {
         for (std::int64_t trial : todo) {
+            if (stop.load(std::memory_order_relaxed)) {
+                break;
+            }
             deliver(engine_.run(trial));
         }
     }
@@ -84,7 +91,8 @@ class EngineWork final : public Work {
 class ParallelWork final : public Work {
   public:
     explicit ParallelWork(UnitWork& work) : work_(work) {}
-    void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver) override {
+    void run(Pool& pool, std::span<const std::int64_t> todo, const Deliver& deliver,
+             const std::atomic<bool>& stop) override {
         std::mutex mutex;
         std::vector<results::UnitRows> finished;
         auto flush = [&] {
@@ -100,6 +108,9 @@ class ParallelWork final : public Work {
         pool.run(
             static_cast<std::int64_t>(todo.size()),
             [&](unsigned thread, std::int64_t i) {
+                if (stop.load(std::memory_order_relaxed)) {
+                    return; // the units not started stay to do (--resume)
+                }
                 results::UnitRows rows = work_.compute(thread, todo[static_cast<std::size_t>(i)]);
                 {
                     const std::lock_guard lock(mutex);
@@ -128,6 +139,9 @@ RunSummary execute(const results::RunInfo& info,
                    const std::function<std::unique_ptr<Work>(Pool&, unsigned)>& make_work) {
     const auto wall_start = Clock::now();
     const double cpu_start = cpu_seconds();
+    if (control.progress && control.mpi) {
+        throw base::UsageError("a progress hook cannot stop the ranks of an MPI run");
+    }
     std::optional<Gather> gather_slot;
     try {
         Gather& gather = gather_slot.emplace(control);
@@ -160,6 +174,7 @@ RunSummary execute(const results::RunInfo& info,
         // A collective call under MPI: every rank makes it, once.
         const std::int64_t total_todo = gather.total_todo(static_cast<std::int64_t>(todo.size()));
         Progress progress(total_todo, !control.quiet, control.unit_noun);
+        std::atomic<bool> stop{control.progress && !control.progress(0, total_todo)};
         double storage = 0;
         auto last_commit = Clock::now();
         std::int64_t finished = 0;
@@ -175,15 +190,21 @@ RunSummary execute(const results::RunInfo& info,
             if (store->pending() >= kCommitUnits || Clock::now() - last_commit >= kCommitInterval) {
                 commit();
             }
-        };
-        work->run(pool, todo, [&](results::UnitRows rows) {
-            if (gather.writes()) {
-                accept(std::move(rows));
-                gather.poll(accept);
-            } else {
-                gather.send(rows);
+            if (control.progress && !control.progress(finished, total_todo)) {
+                stop.store(true, std::memory_order_relaxed);
             }
-        });
+        };
+        work->run(
+            pool, todo,
+            [&](results::UnitRows rows) {
+                if (gather.writes()) {
+                    accept(std::move(rows));
+                    gather.poll(accept);
+                } else {
+                    gather.send(rows);
+                }
+            },
+            stop);
         if (gather.writes()) {
             gather.drain(accept);
             commit();
@@ -193,25 +214,28 @@ RunSummary execute(const results::RunInfo& info,
         progress.finish();
 
         RunSummary summary;
-        summary.computed = total_todo;
+        summary.stopped = finished < total_todo && gather.writes();
+        summary.computed = gather.writes() ? finished : total_todo;
         summary.threads = threads;
         summary.wall = seconds(Clock::now() - wall_start);
         summary.cpu = cpu_seconds() - cpu_start;
         if (gather.writes()) {
             summary.in_store = static_cast<std::int64_t>(store->done_units().size());
             const std::string phases = work->phases(storage);
-            store->set_fact("last_run",
-                            fmt::format("wall {:.3f} s, cpu {:.3f} s, threads {}, ranks {}, "
-                                        "units computed here {}",
-                                        summary.wall, summary.cpu, threads, gather.ranks(),
-                                        todo.size()));
+            store->set_fact(
+                "last_run",
+                fmt::format("wall {:.3f} s, cpu {:.3f} s, threads {}, ranks {}, "
+                            "units computed here {}",
+                            summary.wall, summary.cpu, threads, gather.ranks(),
+                            summary.stopped ? static_cast<std::size_t>(finished) : todo.size()));
             store->set_fact("last_run_phases",
                             fmt::format("{}, peak RSS {:.1f} MB", phases, peak_rss_mb()));
             fmt::print(stderr,
-                       "{}: {} {} computed ({} of {} in the store) in {:.2f} s wall, {:.2f} s "
+                       "{}: {} {} computed{} ({} of {} in the store) in {:.2f} s wall, {:.2f} s "
                        "cpu, {} thread(s){}\n  {}, peak RSS {:.0f} MB\n  -> {}\n",
-                       control.label, total_todo, control.unit_noun, summary.in_store, units.size(),
-                       summary.wall, summary.cpu, threads,
+                       control.label, summary.computed, control.unit_noun,
+                       summary.stopped ? ", then stopped (--resume completes it)" : "",
+                       summary.in_store, units.size(), summary.wall, summary.cpu, threads,
                        gather.ranks() > 1 ? fmt::format(" x {} ranks", gather.ranks()) : "", phases,
                        peak_rss_mb(), base::printable(store->path().string()));
         }
@@ -340,6 +364,7 @@ int run_study(const StudyOptions& o, const model::Culture* culture) {
     control.shard_index = o.shard_index;
     control.shard_count = o.shard_count;
     control.label = fmt::format("study {}", kind_name(o.kind));
+    control.progress = o.progress;
     std::vector<std::int64_t> trials(static_cast<std::size_t>(o.trials));
     for (std::size_t t = 0; t < trials.size(); ++t) {
         trials[t] = static_cast<std::int64_t>(t);

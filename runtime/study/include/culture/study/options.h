@@ -5,6 +5,7 @@
 
 #include "culture/random/random_culture.h"
 #include "culture/results/store.h"
+#include "culture/study/runner.h"
 
 #include <cstdint>
 #include <optional>
@@ -37,6 +38,7 @@ struct StudyOptions {
     bool quiet = false;
     bool mpi = false;
     std::string out;
+    ProgressHook progress; // optional (runner.h): the Python module's progress and Ctrl-C
     // Derived by validate().
     std::int32_t budget_lo = 0, budget_hi = 59;
     std::int32_t pro_budget = 0, opp_budget = 0; // tournament

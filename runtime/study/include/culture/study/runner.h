@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,15 @@ inline constexpr std::size_t kCommitUnits = 32;
 // parallel work per unit than a few hundred agents' rows.
 inline constexpr unsigned kMaxThreads = 1024;
 
+// A run's progress for a caller that shows it (the Python module: a callback, tqdm). Called on
+// the calling thread, once with (0, total) before any unit and then after each unit finished,
+// with the units this run has finished and the units it computes (units already in the store
+// count in neither). Returning false stops the run: no unit starts after it, those finished are
+// committed, and the run returns normally (RunSummary::stopped); `--resume` completes the store.
+// Units are the runner's: a fairness study's trial, a boat study's unit; a stop waits for the
+// units under way. Not under MPI (the ranks would wait for each other).
+using ProgressHook = std::function<bool(std::int64_t done, std::int64_t total)>;
+
 // How a run executes; none of it changes the results.
 struct RunControl {
     std::filesystem::path out;
@@ -36,6 +46,7 @@ struct RunControl {
     std::int64_t shard_index = 0, shard_count = 1; // 0-based shard of the unit list
     std::string label = "study";                   // "study culture", "sim": the summary line
     std::string unit_noun = "trials";              // what a unit is, for the summary line
+    ProgressHook progress;                         // optional; see ProgressHook
 };
 
 // A study kind whose units run in parallel, one per thread (the boat study): the runner calls
@@ -55,6 +66,7 @@ class UnitWork {
 struct RunSummary {
     std::int64_t computed = 0; // units computed by this run (all ranks)
     std::int64_t in_store = 0; // units done in the store afterwards
+    bool stopped = false;      // the progress hook stopped the run before its last unit
     unsigned threads = 0;
     double wall = 0, cpu = 0;
 };
