@@ -53,12 +53,43 @@ nlohmann::json run_json(const RunRecord& run) {
     return r;
 }
 
+// The culture as the page shows it: every name, sentence and label clipped to
+// base::kMaxShownChars characters, so that a page, which repeats sentences in every dialogue's
+// explanation, grows with the moves it shows, not with the sentences' length (three 1 MB
+// sentences made a 118 MB page).
+model::Culture shown_culture(const model::Culture& culture) {
+    model::Culture c = culture;
+    auto clip = [](std::string& text) { text = base::clip_text(text); };
+    clip(c.name);
+    clip(c.description);
+    for (model::Feature& f : c.features) {
+        clip(f.name);
+        clip(f.label);
+        clip(f.unit);
+        clip(f.unit_plural);
+        for (std::string& v : f.values) {
+            clip(v);
+        }
+    }
+    for (model::Argument& a : c.arguments) {
+        clip(a.name);
+        clip(a.sentence);
+        clip(a.hypothesis_sentence);
+    }
+    for (model::Agent& a : c.agents) {
+        clip(a.name);
+        clip(a.display_name);
+    }
+    return c;
+}
+
 } // namespace
 
 std::string replay_html(const ReplayInput& in) {
     const SimParams& p = in.params;
+    const model::Culture culture = shown_culture(in.culture);
     nlohmann::json data;
-    data["culture"] = in.culture.name;
+    data["culture"] = culture.name;
     data["strategy"] = in.strategy;
     data["budget"] = in.budget;
     data["seed"] = in.seed;
@@ -75,7 +106,7 @@ std::string replay_html(const ReplayInput& in) {
         boats.push_back({{"west", plan.from_west},
                          {"start", {plan.start.x(), plan.start.y()}},
                          {"goal", {plan.goal.x(), plan.goal.y()}},
-                         {"description", explain::format_values(in.culture, in.boats[i].values)}});
+                         {"description", explain::format_values(culture, in.boats[i].values)}});
     }
     data["boats"] = std::move(boats);
     nlohmann::json runs = nlohmann::json::array();
@@ -99,7 +130,7 @@ std::string replay_html(const ReplayInput& in) {
              {"conceded", v.conceded},
              {"z", transcript.spent(model::Role::Pro) + transcript.spent(model::Role::Opp)},
              {"r_act", r_act},
-             {"text", explain::explain(in.culture, transcript)}});
+             {"text", explain::explain(culture, transcript)}});
     }
     data["dialogues"] = std::move(dialogues);
 

@@ -1,5 +1,7 @@
 #include "culture/sim/svg.h"
 
+#include "culture/base/text.h"
+
 #include <fmt/format.h>
 
 namespace culture::sim {
@@ -34,7 +36,8 @@ std::string trajectories_svg(const ReplayInput& in) {
     out += fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">culture sim {}: trial {} (seed "
                        "{}), strategy {}, budget {} per boat. Solid Nominal, dashed Subjective, "
                        "dotted Objective. Lateral scale x{:.1f}.</text>\n",
-                       in.culture.name, in.trial, in.seed, in.strategy, in.budget, sy / sx);
+                       base::clip_text(in.culture.name), in.trial, in.seed, in.strategy, in.budget,
+                       sy / sx);
     // The midline and a 1 km grid.
     out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.0f}\" y2=\"{0:.1f}\" "
                        "stroke=\"#9ab\" stroke-dasharray=\"2,4\"/>\n",

@@ -15,6 +15,26 @@ grep -q "window.replay" "$work/trial.html" || fail "the replay page"
 # Another culture with a motion and a population drives the boats just as well.
 "$culture" sim "$src/examples/corridor.culture" --seed 2 --budget 6 > "$work/corridor.txt"
 grep -q "nominal .* 16/16 arrived" "$work/corridor.txt" || fail "the corridor culture's trial"
+# Sentences and labels in the replay are clipped (base::kMaxShownChars, 200 characters, the last
+# an ellipsis): three 1 MB sentences and a 1 MB label gave a 118 MB page, now about the size of
+# boat.culture's (2.6 MB).
+python3 - "$src/examples/boat.culture" "$work/long.culture" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+for old, c in (('"My cargo is more vital than yours."', 'b'), ('"I should have right of way."', 'c'),
+               ('"My vessel is older than yours."', 'a'), ('label "vessel age"', 'v')):
+    assert old in s, old
+    s = s.replace(old, old.split('"')[0] + '"' + c * (1 << 20) + '"')
+open(sys.argv[2], 'w').write(s)
+PY
+"$culture" sim "$work/long.culture" --budget 30 --html "$work/long.html" > /dev/null
+[ "$(wc -c < "$work/long.html")" -lt 4000000 ] || fail "the replay of long sentences is not bounded"
+python3 - "$work/long.html" <<'PY' || fail "the replay's clipped sentences"
+import re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+runs = re.findall("(c{150,})(.)", page)
+assert runs and all(len(r) == 199 and e == "\u2026" for r, e in runs), runs[:1]
+PY
 
 "$culture" sim "$src/examples/boat.culture" --trials 1 --strategies min_cost,defensive \
   --budget 30 --privacy-agents 50 --privacy-dialogues 200 --threads 2 --quiet \

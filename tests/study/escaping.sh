@@ -46,6 +46,17 @@ if "$culture" study culture "$work/seat $hostile.culture" --agents 6 --budgets 0
 fi
 [ "$(grep -c . "$work/again.err")" -eq 1 ] || fail "the error is not one line: $(cat "$work/again.err")"
 
+# A long name is clipped where a report repeats it (base::kMaxShownChars, 200 characters): an
+# argument named with 100,000 letters was on 244 of audit.csv's rows (24 MB from a 600 KB
+# culture) and made the audit figure fail (matplotlib: "raster overflow", exit 1).
+long=$(python3 -c 'print("Older" + "x" * 100000)')
+sed "s/Older/$long/g" "$src/examples/seat.culture" >"$work/long.culture"
+"$culture" study culture "$work/long.culture" --agents 6 --budgets 0..59 --quiet \
+  --out "$work/long" 2>/dev/null || fail "study of a long name"
+"$culture" report "$work/long" 2>/dev/null || fail "report of a long name"
+[ "$(wc -c <"$work/long/report/data/audit.csv")" -lt 300000 ] || fail "audit.csv repeats the long name"
+grep -q "Olderxxx*…" "$work/long/report/data/audit.csv" || fail "audit.csv: the clipped name"
+
 # A boat study (culture sim ... --trials) of a hostile file name, and its report.
 cp "$src/examples/boat.culture" "$work/boat $hostile.culture"
 "$culture" sim "$work/boat $hostile.culture" --trials 1 --strategies defensive --budget 30 \

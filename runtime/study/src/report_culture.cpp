@@ -42,7 +42,9 @@ std::vector<ArgumentInfo> arguments_of(const results::Store& store) {
                                                   "\"name<TAB>cost<TAB>cost\" (a damaged store)",
                                                   store.path().string(), out.size() + 1));
         }
-        out.push_back({line.substr(0, t1), line.substr(t1 + 1, t2 - t1 - 1), line.substr(t2 + 1)});
+        // A name is repeated on every audit.csv row of its argument: clipped (base::clip_text).
+        out.push_back({base::clip_text(line.substr(0, t1)), line.substr(t1 + 1, t2 - t1 - 1),
+                       line.substr(t2 + 1)});
         if (end == std::string::npos) {
             break;
         }

@@ -69,3 +69,15 @@ TEST_CASE("script_json: JSON that cannot end or comment out a <script> element")
           "\"\\u2028|\\u2029|\xe2\x80\x94\"");
     CHECK(base::script_json("[1,2,{\"k\":true}]") == "[1,2,{\"k\":true}]");
 }
+
+TEST_CASE("clip_text: at most N characters, the last an ellipsis, cut between characters") {
+    CHECK(base::clip_text("short", 5) == "short");
+    CHECK(base::clip_text("longer", 5) == "long\xe2\x80\xa6");
+    CHECK(base::clip_text("", 3).empty());
+    // é is two bytes, one character: the cut never splits it.
+    CHECK(base::clip_text("\xc3\xa9\xc3\xa9\xc3\xa9", 3) == "\xc3\xa9\xc3\xa9\xc3\xa9");
+    CHECK(base::clip_text("\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9", 3) == "\xc3\xa9\xc3\xa9\xe2\x80\xa6");
+    const std::string million(1 << 20, 'a');
+    const std::string clipped = base::clip_text(million);
+    CHECK(clipped == std::string(base::kMaxShownChars - 1, 'a') + "\xe2\x80\xa6");
+}

@@ -144,6 +144,28 @@ inline std::string printable(std::string_view text, bool allow_newline = false) 
     return out;
 }
 
+// How long a name, sentence or label may be where an output repeats it (the replay's
+// explanations, figure titles): longer ones are clipped to this many characters, the last an
+// ellipsis (clip_text), so an output grows with the number of texts it shows, not their length.
+inline constexpr std::size_t kMaxShownChars = 200;
+
+// `text` if it has at most `max_chars` characters (code points; a byte of invalid UTF-8 counts
+// as one), else its first max_chars - 1 characters and "…", cut at a character boundary.
+inline std::string clip_text(std::string_view text, std::size_t max_chars = kMaxShownChars) {
+    std::size_t i = 0, chars = 0, cut = 0;
+    while (i < text.size()) {
+        if (chars + 1 == max_chars) {
+            cut = i; // where the ellipsis goes, if more than one character follows
+        }
+        const std::size_t length = utf8_sequence_length(text, i);
+        i += length == 0 ? 1 : length;
+        if (++chars > max_chars) {
+            return std::string(text.substr(0, cut)) + "\xe2\x80\xa6"; // U+2026
+        }
+    }
+    return std::string(text);
+}
+
 // The escaping of user text (culture names, sentences, labels, file names) per target, each
 // the one definition its writers use:
 //   terminal   printable() above;
