@@ -9,14 +9,18 @@ the last version), not once per edit.
 
 The session is fed from a file, so that every message is waiting from the start and the result
 does not depend on timing. `--measure` instead writes the same session through a pipe, as an
-editor does, and prints how long the server took from the last edit to the hover's answer (a
-measurement, not a check).
+editor does, `--repeats` times, and prints from the burst's first byte to the hover's answer the
+wall time, the server's own CPU time and the time it was runnable but waiting for a CPU (the
+machine's load), each run and their medians (a measurement, not a check). The CPU and waiting
+times are the kernel's per-thread counters (/proc/PID/task/*/schedstat, nanoseconds).
 
-  coalesce.py --culture build/culture [--measure]
+  coalesce.py --culture build/culture [--measure [--repeats N]]
 """
 import argparse
 import json
+import os
 import pathlib
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -116,9 +120,21 @@ def check(binary):
     return 1 if failures else 0
 
 
-def measure(binary):
-    versions, seat = texts()
-    head, edits, hover, tail = session(versions, seat)
+def schedstat(pid):
+    """(seconds on a CPU, seconds runnable but waiting) of every thread of process `pid`."""
+    run = wait = 0
+    for task in os.listdir(f"/proc/{pid}/task"):
+        try:
+            with open(f"/proc/{pid}/task/{task}/schedstat") as f:
+                fields = f.read().split()
+        except FileNotFoundError:  # a thread that ended meanwhile
+            continue
+        run += int(fields[0])
+        wait += int(fields[1])
+    return run / 1e9, wait / 1e9
+
+
+def measure_once(binary, head, edits, hover, tail):
     p = subprocess.Popen([binary, "lsp"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                          stderr=subprocess.DEVNULL)
     p.stdin.write(b"".join(frame(m) for m in head))
@@ -126,21 +142,37 @@ def measure(binary):
     out = b""
     while b'publishDiagnostics' not in out:  # the open is analysed
         out += p.stdout.read1(1 << 20)
-    burst = b"".join(frame(m) for m in edits)
+    burst = b"".join(frame(m) for m in edits) + frame(hover)
+    cpu0, wait0 = schedstat(p.pid)
     start = time.monotonic()
-    p.stdin.write(burst + frame(hover))
+    p.stdin.write(burst)
     p.stdin.flush()
     while b'"id":2' not in out:
         out += p.stdout.read1(1 << 20)
     elapsed = time.monotonic() - start
+    cpu1, wait1 = schedstat(p.pid)
     p.stdin.write(b"".join(frame(m) for m in tail))
     p.stdin.close()
     out += p.stdout.read()
     p.wait()
     analyses = sum(1 for m in unframe(out) if m.get("method") == "textDocument/publishDiagnostics")
+    return elapsed, cpu1 - cpu0, wait1 - wait0, analyses
+
+
+def measure(binary, repeats):
+    versions, seat = texts()
+    head, edits, hover, tail = session(versions, seat)
+    runs = []
+    for _ in range(repeats):
+        elapsed, cpu, wait, analyses = measure_once(binary, head, edits, hover, tail)
+        runs.append((elapsed, cpu, wait))
+        print(f"  wall {elapsed * 1000:.0f} ms, server CPU {cpu * 1000:.0f} ms, server waiting "
+              f"for a CPU {wait * 1000:.0f} ms; {analyses} analyses published")
+    med = [statistics.median(r[i] for r in runs) for i in range(3)]
     print(f"{EDITS} edits of {len(versions[-1].encode()) / 1e6:.2f} MB then a hover, through a "
-          f"pipe: answered {elapsed * 1000:.0f} ms after the burst was sent; {analyses} analyses "
-          f"published in all")
+          f"pipe, {repeats} runs, medians: wall {med[0] * 1000:.0f} ms from the burst to the "
+          f"answer, server CPU {med[1] * 1000:.0f} ms, server waiting for a CPU "
+          f"{med[2] * 1000:.0f} ms (load {os.getloadavg()[0]:.1f})")
     return 0
 
 
@@ -148,5 +180,6 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--culture", required=True)
     ap.add_argument("--measure", action="store_true")
+    ap.add_argument("--repeats", type=int, default=9)
     a = ap.parse_args()
-    sys.exit(measure(a.culture) if a.measure else check(a.culture))
+    sys.exit(measure(a.culture, a.repeats) if a.measure else check(a.culture))
