@@ -25,3 +25,10 @@ add_test(NAME study_escaping
 # The reports' headlines against the store (and a study of the edited culture), seconds.
 add_test(NAME study_headline
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/headline.sh $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR})
+# The runner's pool with several threads, the digest of one thread (also under ThreadSanitizer:
+# label `threaded`, built by the target threaded_tests).
+foreach(kind random boat)
+  add_test(NAME study_threaded_${kind} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/threaded.sh
+    $<TARGET_FILE:culture> ${CMAKE_SOURCE_DIR} ${kind})
+  set_tests_properties(study_threaded_${kind} PROPERTIES LABELS threaded)
+endforeach()
