@@ -7,6 +7,7 @@
 #include "culture/agents/population.h"
 #include "culture/base/bitset.h"
 #include "culture/dialogue/objective.h"
+#include "culture/explain/explain.h"
 #include "culture/export/export.h"
 #include "culture/io/file.h"
 #include "culture/vm/verdicts.h"
@@ -27,6 +28,7 @@ struct ExportOptions {
     std::string format = "i23";
     std::string output = "-"; // - is standard output
     std::string names;        // i23 without comment lines, the ids' names in this side file
+    bool expanded = false;    // dot, svg, png: the expanded framework, not the culture
     std::string pro, opp;     // agent specs, as for `culture play`; "draw": from the population
     std::uint64_t seed = 1;
 };
@@ -179,6 +181,12 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
                    opt.format);
         return 2;
     }
+    const bool drawing = opt.format == "dot" || opt.format == "svg" || opt.format == "png";
+    if (opt.expanded && (!drawing || pair)) {
+        fmt::print(stderr, "culture export: error: --expanded draws the expanded framework: give "
+                           "--format dot, svg or png (and no --pro/--opp)\n");
+        return 2;
+    }
     if (opt.output.empty()) {
         fmt::print(stderr, "culture export: error: -o '': an empty file name (use - for standard "
                            "output)\n");
@@ -205,18 +213,29 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
         // Graphviz's layered layout grows much faster than the graph: `attacks below` on 15
         // arguments (476 expanded attacks) took 14 s to draw, on 20 (836) over a minute, from a
         // source of a few hundred bytes. boat.culture, the largest example, has 350.
-        if (culture->node_attacks.size() > kMaxDrawnAttacks ||
-            culture->nodes.size() > kMaxDrawnNodes) {
+        // The limits are on what is drawn: the expansion, or the culture's own arguments.
+        const std::size_t nodes = opt.expanded ? culture->nodes.size() : culture->arguments.size();
+        const std::size_t attacks =
+            opt.expanded ? culture->node_attacks.size() : culture->attacks.size();
+        if (attacks > kMaxDrawnAttacks || nodes > kMaxDrawnNodes) {
             fmt::print(stderr,
-                       "culture export: error: {}: the expanded framework has {} nodes and {} "
-                       "attacks, more than --format {} draws (at most {} nodes and {} attacks: "
-                       "Graphviz's layout takes minutes beyond); write --format dot and draw a "
-                       "part of it, or use i23, apx or json\n",
-                       opt.file, culture->nodes.size(), culture->node_attacks.size(), opt.format,
-                       kMaxDrawnNodes, kMaxDrawnAttacks);
+                       "culture export: error: {}: the {} has {} {} and {} attacks, more than "
+                       "--format {} draws (at most {} nodes and {} attacks: Graphviz's layout "
+                       "takes minutes beyond); write --format dot and draw a part of it, or use "
+                       "i23, apx or json\n",
+                       opt.file, opt.expanded ? "expanded framework" : "culture", nodes,
+                       opt.expanded ? "nodes" : "arguments", attacks, opt.format, kMaxDrawnNodes,
+                       kMaxDrawnAttacks);
             return 1;
         }
-        return render_graphviz(exporter::write_dot(*culture), opt.format, opt.output);
+    }
+    exporter::DotOptions dot;
+    dot.expanded = opt.expanded;
+    dot.hypothesis_sentence = [](const model::Argument& a) {
+        return explain::hypothesis_sentence(a) + ".";
+    };
+    if (opt.format == "svg" || opt.format == "png") {
+        return render_graphviz(exporter::write_dot(*culture, dot), opt.format, opt.output);
     }
     std::string text;
     std::string names; // the side file of --names
@@ -230,6 +249,8 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
     } else if (!opt.names.empty()) {
         text = exporter::write_i23_plain(*culture);
         names = exporter::write_i23_names(*culture);
+    } else if (opt.format == "dot") {
+        text = exporter::write_dot(*culture, dot);
     } else if (opt.format == "json") {
         text =
             exporter::write_json(*culture, verifier_sources.empty() ? nullptr : &verifier_sources);
@@ -261,15 +282,20 @@ void register_export(CLI::App& app, Context& ctx) {
     auto opt = std::make_shared<ExportOptions>();
     cmd->add_option("file", opt->file, "The .culture (or .cbin) file")->required();
     cmd->add_option("-f,--format", opt->format,
-                    "i23 (ICCMA 2023, 1-based ids), apx (named), dot, "
-                    "json (names, ids, costs, sentences, verifiers), svg or png (the dot "
-                    "drawing rendered by Graphviz), tgf, graphml (Gephi, networkx), node-link "
+                    "i23 (ICCMA 2023, 1-based ids), apx (named), dot (a drawing of the "
+                    "culture: its arguments, costs, sentences and attacks; --expanded: of the "
+                    "expanded framework), json (names, ids, costs, sentences, verifiers), svg "
+                    "or png (the dot drawing rendered by Graphviz), tgf, graphml (Gephi, "
+                    "networkx), node-link "
                     "(networkx.node_link_graph)")
         ->check(CLI::IsMember(
             {"i23", "apx", "dot", "json", "svg", "png", "tgf", "graphml", "node-link"}))
         ->capture_default_str();
     cmd->add_option("-o,--output", opt->output,
                     "Output file, or - for standard output (the default)");
+    cmd->add_flag("--expanded", opt->expanded,
+                  "dot, svg, png: draw the expanded framework (every hypothesis and fact node of "
+                  "each side, with its id, cost and sentence) instead of the culture");
     cmd->add_option("--names", opt->names,
                     "i23 only: write no `#` comment lines (strict ICCMA 2023 readers such as "
                     "PyArg take them for attacks) and the ids' names, `ID NAME` per line, to "

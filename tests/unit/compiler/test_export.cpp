@@ -21,8 +21,15 @@ TEST_CASE("i23, apx and dot write the seat expansion") {
     // ASP terms: an upper-case start or a `.` would not be one, so such names are quoted.
     CHECK(apx.rfind("arg(\"Seat.H.pro\").\narg(\"Seat.H.opp\").\n", 0) == 0);
     CHECK(apx.find("att(\"WorseHealth.H.opp\",\"Older.F.pro\").") != std::string::npos);
-    CHECK(exporter::write_dot(*out.culture).find("\"Older.F.pro\" -> \"Older.H.opp\"") !=
+    exporter::DotOptions expanded;
+    expanded.expanded = true;
+    CHECK(exporter::write_dot(*out.culture, expanded).find("\"Older.F.pro\" -> \"Older.H.opp\"") !=
           std::string::npos);
+    // The default drawing is the culture: its arguments and base attacks, sentences whole.
+    const std::string drawing = exporter::write_dot(*out.culture);
+    CHECK(drawing.find("\"Older\" -> \"Seat\"") != std::string::npos);
+    CHECK(drawing.find("Older.H.pro") == std::string::npos);
+    CHECK(drawing.find("MOTION Seat (motion, cost 0)") != std::string::npos);
     const std::string json = exporter::write_json(*out.culture);
     CHECK(json.find("\"sentence\": \"I am older than you.\"") != std::string::npos);
     CHECK(json.find("\"label\": \"Older.fact\"") != std::string::npos);

@@ -6,12 +6,15 @@
 //   apx  `arg(name).` / `att(a,b).` with node names, ASP terms (clingo, ASPARTIX, Tweety);
 //   tgf  node names, `#`, `a b` attack lines;
 //   graphml, node-link  GraphML and networkx's node-link JSON, with each node's facts;
-//   dot  Graphviz, hypotheses dashed, facts solid, pro blue, opp orange;
+//   dot  Graphviz: the culture itself (arguments with costs and sentences, attacks, the motion
+//        marked, a legend), or with DotOptions::expanded the expanded framework (hypotheses
+//        dashed with their hypothesis sentences, facts filled, pro blue, opp orange);
 //   json names, ids, costs, sentences, attacks and verifiers (chunk labels and disassembly);
 //   af   the human-readable text of `culture dump --af`.
 
 #include "culture/model/culture.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,7 +28,14 @@ std::optional<Format> parse_format(std::string_view name);
 
 std::string write_i23(const model::Culture& culture);
 std::string write_apx(const model::Culture& culture);
-std::string write_dot(const model::Culture& culture);
+struct DotOptions {
+    bool expanded = false; // every node of the expansion instead of the culture's arguments
+    // The sentence a hypothesis node shows (the driver gives explain::hypothesis_sentence, which
+    // this library does not link). Null: the argument's own `hypothesis` sentence, else its
+    // sentence.
+    std::function<std::string(const model::Argument&)> hypothesis_sentence;
+};
+std::string write_dot(const model::Culture& culture, const DotOptions& options = {});
 // verifier_sources (CompileOutput::verifier_sources, when compiling from source): each chunk's
 // source text, written as the chunk's "source" (absent for a missing hypothesis).
 std::string write_json(const model::Culture& culture,
