@@ -18,6 +18,8 @@ add_subdirectory(export)
 
 add_library(culture_compiler
   src/compile.cpp
+  src/draw_cases.cpp
+  src/population_arguments.cpp
   src/population_check.cpp
 )
 target_include_directories(culture_compiler PUBLIC include)

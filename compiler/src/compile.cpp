@@ -1,6 +1,7 @@
-// The pipeline: parse -> check (AST -> IR) -> codegen (IR -> model::Culture). Each stage appends
-// to one Diagnostics list; a stage runs only if the previous one produced no errors, so that
-// one mistake is reported once rather than as a cascade.
+// The pipeline: parse -> check (AST -> IR) -> codegen (IR -> model::Culture) -> the population's
+// checks. Each stage appends to one Diagnostics list. A check runs when what it reads is sound
+// (sema::Soundness): independent findings are all reported in one run, and one mistake is
+// reported once rather than as a cascade.
 #include "culture/compiler/compile.h"
 
 #include "culture/base/resources.h"
@@ -116,7 +117,8 @@ void run(CompileOutput& out, const CompileOptions& options) {
         check_options.read_source = options.read_module;
         check_options.allow_module = options.allow_module;
         check_options.strategies = dialogue::strategy_names();
-        std::optional<ir::Culture> checked = sema::check(module, out.sources, diags, check_options);
+        sema::CheckResult result = sema::check_parts(module, out.sources, diags, check_options);
+        std::optional<ir::Culture>& checked = result.culture;
         timer.lap("check");
         if (options.allow_module && module.kind == syntax::Module::Kind::Module &&
             !diags.has_errors()) {
@@ -140,10 +142,17 @@ void run(CompileOutput& out, const CompileOptions& options) {
                 out.argument_ranges.push_back(a.range);
             }
             timer.lap("codegen");
-            check_population(*checked, *out.culture, diags, options.warnings);
+            check_population(*checked, *out.culture, out.sources, diags, {options.warnings});
             if (diags.has_errors()) {
                 out.culture.reset();
             }
+            timer.lap("population");
+        } else if (checked && result.sound.population && !diags.saturated()) {
+            // Errors elsewhere do not hide what the population's checks find in the sound
+            // parts (E058 beside an agent's E042); the culture itself is not kept.
+            const model::Culture partial = codegen::generate(*checked, out.sources);
+            check_population(*checked, partial, out.sources, diags,
+                             {options.warnings, result.sound.arguments, result.sound.agents});
             timer.lap("population");
         }
     }

@@ -1,12 +1,10 @@
 #include "population_check.h"
 
-#include "culture/agents/population.h"
-#include "culture/base/rng.h"
 #include "culture/vm/machine.h"
+#include "draw_cases.h"
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -15,67 +13,6 @@ namespace culture::compiler {
 namespace {
 
 using diagnostics::Code;
-
-// The self features an IR expression reads.
-void mark_reads(const ir::Culture& c, ir::ExprId root, std::vector<bool>& read) {
-    std::vector<ir::ExprId> work{root};
-    while (!work.empty()) {
-        const ir::ExprId id = work.back();
-        work.pop_back();
-        if (id == ir::kNoExpr) {
-            continue;
-        }
-        const ir::Expr& e = c.exprs[id];
-        if (e.op == ir::Op::LoadSelf || e.op == ir::Op::LoadOther) {
-            read[e.feature] = true;
-        }
-        for (int i = 0; i < ir::arity(e.op); ++i) {
-            work.push_back(e.operands[static_cast<std::size_t>(i)]);
-        }
-    }
-}
-
-// The values a distribution can draw, with their probabilities.
-struct Support {
-    model::FeatureId feature = 0;
-    std::vector<std::int32_t> values;
-    std::vector<double> probability;
-};
-
-// nullopt when the support is larger than kExactCombinations (then only sampling will do).
-std::optional<Support> support_of(const model::Culture& culture, model::FeatureId f) {
-    const model::Distribution d = agents::feature_distribution(culture, f);
-    Support s;
-    s.feature = f;
-    switch (d.kind) {
-    case model::Distribution::Kind::Fixed:
-        s.values.push_back(d.low);
-        s.probability.push_back(1.0);
-        break;
-    case model::Distribution::Kind::Uniform: {
-        const std::int64_t n = std::int64_t{d.high} - d.low + 1;
-        if (n <= 0 || static_cast<std::uint64_t>(n) > kExactCombinations) {
-            return std::nullopt;
-        }
-        for (std::int64_t v = d.low; v <= d.high; ++v) {
-            s.values.push_back(static_cast<std::int32_t>(v));
-            s.probability.push_back(1.0 / static_cast<double>(n));
-        }
-        break;
-    }
-    case model::Distribution::Kind::Weighted: {
-        const double total = std::accumulate(d.weights.begin(), d.weights.end(), 0.0);
-        for (std::size_t i = 0; i < d.weights.size(); ++i) {
-            if (d.weights[i] > 0.0 && total > 0.0) {
-                s.values.push_back(culture.features[f].min + static_cast<std::int32_t>(i));
-                s.probability.push_back(d.weights[i] / total);
-            }
-        }
-        break;
-    }
-    }
-    return s;
-}
 
 // How often draws pass: per constraint alone, and through the first k constraints in order.
 struct Rates {
@@ -116,71 +53,21 @@ class Evaluator {
     std::vector<std::int64_t> stack_;
 };
 
-// The rates through the constraints in order, or with `only` the rate of that one alone, by
-// the same enumeration or the same sampled draws.
+// The rates through the constraints in order, or with `only` the rate of that one alone, over
+// the cases of the features the constraints read.
 Rates measure(const ir::Culture& checked, const model::Culture& culture,
               std::optional<std::size_t> only = std::nullopt) {
-    const std::size_t nf = culture.features.size();
     const std::size_t nc = culture.population.constraints.size();
-    std::vector<bool> read(nf, false);
+    std::vector<bool> read(culture.features.size(), false);
     for (ir::ExprId e : checked.population.constraints) {
-        mark_reads(checked, e, read);
+        mark_reads(checked, e, read, read);
     }
-    Rates rates{std::vector<double>(nc, 0.0), std::vector<double>(nc, 0.0), true};
+    const DrawCases cases(culture, read);
+    Rates rates{std::vector<double>(nc, 0.0), std::vector<double>(nc, 0.0), cases.exact()};
     Evaluator evaluator(culture);
-    std::vector<model::Value> values(nf, 0);
-    std::vector<Support> supports;
-    std::uint64_t combinations = 1;
-    for (model::FeatureId f = 0; f < nf; ++f) {
-        values[f] = agents::feature_distribution(culture, f).low; // a value it can draw
-        if (!read[f] || combinations > kExactCombinations) {
-            continue;
-        }
-        std::optional<Support> s = support_of(culture, f);
-        if (!s) {
-            combinations = kExactCombinations + 1;
-            continue;
-        }
-        combinations *= std::max<std::uint64_t>(s->values.size(), 1);
-        supports.push_back(std::move(*s));
-    }
-    if (combinations <= kExactCombinations) {
-        // Every combination of the values read, odometer-wise, with its probability.
-        std::vector<std::size_t> at(supports.size(), 0);
-        if (std::any_of(supports.begin(), supports.end(),
-                        [](const Support& s) { return s.values.empty(); })) {
-            return rates; // a weighted feature with no weight: nothing can be drawn
-        }
-        for (std::uint64_t n = 0; n < combinations; ++n) {
-            double weight = 1.0;
-            for (std::size_t i = 0; i < supports.size(); ++i) {
-                values[supports[i].feature] = supports[i].values[at[i]];
-                weight *= supports[i].probability[at[i]];
-            }
-            evaluator.add(values, weight, rates, only);
-            for (std::size_t i = 0; i < supports.size(); ++i) {
-                if (++at[i] < supports[i].values.size()) {
-                    break;
-                }
-                at[i] = 0;
-            }
-        }
-        return rates;
-    }
-    rates.exact = false;
-    std::vector<std::pair<model::FeatureId, model::Distribution>> drawn;
-    for (model::FeatureId f = 0; f < nf; ++f) {
-        if (read[f]) {
-            drawn.emplace_back(f, agents::feature_distribution(culture, f));
-        }
-    }
-    base::Rng rng(1); // a fixed seed: the same culture always gets the same estimate
-    for (int n = 0; n < kSampledDraws; ++n) {
-        for (const auto& [f, distribution] : drawn) {
-            values[f] = agents::draw_value(culture.features[f], distribution, rng);
-        }
-        evaluator.add(values, 1.0 / kSampledDraws, rates, only);
-    }
+    cases.visit([&](const std::vector<model::Value>& values, double weight) {
+        evaluator.add(values, weight, rates, only);
+    });
     return rates;
 }
 
@@ -191,13 +78,12 @@ std::string rate_text(double p, bool exact) {
     return fmt::format("{}1 drawn agent in {:.0f}", exact ? "" : "about ", 1.0 / p);
 }
 
-} // namespace
-
-void check_population(const ir::Culture& checked, const model::Culture& culture,
-                      diagnostics::Diagnostics& diags, bool warnings) {
+// E058 and W007; false when one of them fired (drawing fails or nearly always does).
+bool check_drawable(const ir::Culture& checked, const model::Culture& culture,
+                    diagnostics::Diagnostics& diags, bool warnings) {
     const std::size_t nc = culture.population.constraints.size();
     if (nc == 0 || checked.population.constraint_ranges.size() != nc) {
-        return;
+        return true;
     }
     const Rates rates = measure(checked, culture);
     // The first constraint where the rate through it falls too low is the one to name.
@@ -207,12 +93,12 @@ void check_population(const ir::Culture& checked, const model::Culture& culture,
     }
     const double p = rates.prefix[k];
     if (p >= kNearlyImpossible) {
-        return;
+        return true;
     }
     const auto& where = checked.population.constraint_ranges;
     const bool impossible = rates.exact && p <= 0.0; // certain only when every case was seen
     if (!impossible && !warnings) {
-        return;
+        return false;
     }
     const double alone_rate = k == 0 ? p : measure(checked, culture, k).alone[k];
     const std::string alone =
@@ -235,6 +121,87 @@ void check_population(const ir::Culture& checked, const model::Culture& culture,
         for (std::size_t j = 0; j < k && j < 10; ++j) {
             diags.note("an earlier constraint", where[j]);
         }
+    }
+    return false;
+}
+
+// "accessible_needs = 50, cohort = 40": the values of the features `expr` reads.
+std::string values_read(const ir::Culture& checked, const model::Culture& culture, ir::ExprId expr,
+                        const std::vector<model::Value>& values) {
+    std::vector<bool> read(culture.features.size(), false);
+    mark_reads(checked, expr, read, read);
+    std::string out;
+    for (model::FeatureId f = 0; f < read.size(); ++f) {
+        if (!read[f]) {
+            continue;
+        }
+        const model::Feature& feature = culture.features[f];
+        const model::Value v = values.at(f);
+        const auto index = static_cast<std::size_t>(std::int64_t{v} - feature.min);
+        out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", feature.name,
+                           feature.kind != model::FeatureKind::Int && index < feature.values.size()
+                               ? feature.values[index]
+                               : std::to_string(v));
+    }
+    return out;
+}
+
+// The source of a constraint, on one line and at most 80 characters.
+std::string constraint_text(const diagnostics::SourceManager& sources, diagnostics::SourceRange r) {
+    const std::string& text = sources.file(r.file).text();
+    std::string out;
+    for (std::size_t i = r.begin; i < r.end && i < text.size(); ++i) {
+        const char c = text[i] == '\n' || text[i] == '\r' || text[i] == '\t' ? ' ' : text[i];
+        if (c != ' ' || (!out.empty() && out.back() != ' ')) {
+            out += c;
+        }
+    }
+    return out.size() > 80 ? out.substr(0, 77) + "..." : out;
+}
+
+// E063: a sample agent the population could never draw, at the first `require` it breaks.
+void check_sample_agents(const ir::Culture& checked, const model::Culture& culture,
+                         const diagnostics::SourceManager& sources,
+                         diagnostics::Diagnostics& diags) {
+    const auto& constraints = culture.population.constraints;
+    if (constraints.empty() || checked.population.constraints.size() != constraints.size() ||
+        checked.agents.size() != culture.agents.size()) {
+        return;
+    }
+    std::vector<std::int64_t> stack(vm::max_stack(culture));
+    for (std::size_t a = 0; a < culture.agents.size(); ++a) {
+        const std::vector<model::Value>& values = culture.agents[a].values;
+        for (std::size_t k = 0; k < constraints.size(); ++k) {
+            if (vm::holds(culture, constraints[k], values, values, stack)) {
+                continue;
+            }
+            const ir::ExprId expr = checked.population.constraints[k];
+            const diagnostics::SourceRange where = checked.population.constraint_ranges[k];
+            diags.report(Code::E063, checked.agents[a].range,
+                         fmt::format("sample agent `{}` breaks the population's `require {}` "
+                                     "({}): the population draws no agent like it",
+                                     checked.agents[a].name, constraint_text(sources, where),
+                                     values_read(checked, culture, expr, values)));
+            diags.note("the `require` it breaks", where);
+            break;
+        }
+    }
+}
+
+} // namespace
+
+void check_population(const ir::Culture& checked, const model::Culture& culture,
+                      const diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags,
+                      const PopulationScope& scope) {
+    const bool drawable = check_drawable(checked, culture, diags, scope.warnings);
+    if (scope.agents) {
+        check_sample_agents(checked, culture, sources, diags);
+    }
+    // Over a population that can hardly be drawn every argument would look unraisable; and
+    // without a `population` block the author has not said which agents exist (drawing then
+    // takes the defaults and uniform domains, which would make every defaulted flag "never").
+    if (drawable && scope.warnings && scope.arguments && culture.population.declared) {
+        check_population_arguments(checked, culture, diags);
     }
 }
 

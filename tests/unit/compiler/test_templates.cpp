@@ -69,7 +69,9 @@ def calls_wrong(n: int) = wrong(n) or n > 1
     // `calls_wrong`, which only calls it).
     const auto unused = test::compile(std::string(test::kPrelude) + decls);
     INFO(unused.render());
-    CHECK(codes(unused) == std::vector<std::string>{"E032", "E030"});
+    // The arguments are sound, so their warnings come in the same run: no verifier reads the
+    // prelude's two features.
+    CHECK(codes(unused) == std::vector<std::string>{"W003", "W003", "E032", "E030"});
     // Used: each error once, at the use (with its note inside), none at the declarations.
     const auto used = test::compile(std::string(test::kPrelude) + decls + R"(
 argument A "a" = claims(age) attacks Seat

@@ -97,7 +97,8 @@ population {
     health ~ { healthy: 1, sick: 2 }
     require self.age > other.age
 })");
-    CHECK(codes(out) == std::vector<std::string>{"E038", "E038", "E041"});
+    // The population's errors do not hide the arguments' warning (no verifier reads `health`).
+    CHECK(codes(out) == std::vector<std::string>{"W003", "E038", "E038", "E041"});
 }
 
 TEST_CASE("several errors are all reported in source order") {

@@ -33,4 +33,29 @@ struct CheckOptions {
 std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::SourceManager& sources,
                                  diagnostics::Diagnostics& diags, const CheckOptions& options);
 
+// Which parts of a culture that has errors are still sound. A check that reads only sound parts
+// runs in the same pass, so that one run reports every independent finding (an agent's E042
+// does not hide an attack cycle or an impossible population); a check that reads a part with
+// errors does not run, so that one mistake is not reported again as a cascade.
+struct Soundness {
+    bool features = false;   // the header, types and features (everything else reads them)
+    bool arguments = false;  // motions, arguments, their costs and attacks
+    bool agents = false;     // the sample agents
+    bool population = false; // the population block
+    bool all() const { return features && arguments && agents && population; }
+};
+
+struct CheckResult {
+    // The IR, whole when there were no errors; with errors, present when the features are
+    // sound, its unsound parts emptied (no arguments and attacks, no agents or no population
+    // as `sound` says) and never its expectations: for the checks that read the sound parts.
+    std::optional<ir::Culture> culture;
+    Soundness sound;
+};
+
+// check(), keeping what is sound when there are errors. The warnings (W001-W006) run when the
+// arguments are sound, whatever errors the agents, population or expectations have.
+CheckResult check_parts(const syntax::Module& main, diagnostics::SourceManager& sources,
+                        diagnostics::Diagnostics& diags, const CheckOptions& options);
+
 } // namespace culture::sema
