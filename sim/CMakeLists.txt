@@ -8,7 +8,8 @@
 #                      study runner; starts no thread.
 #   culture_sim_views  one trial shown: its trajectories as SVG, its HTML replay.
 #   culture_sim_study  the boat study, a kind on the one study runner (runtime/study), and its
-#                      report.
+#                      report; the dispatch of every kind's report (report_kinds.h: the one
+#                      library that links both the fairness studies and the boat study).
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(culture_sim
@@ -37,6 +38,6 @@ add_library(culture_sim_views src/svg.cpp src/replay.cpp
 target_link_libraries(culture_sim_views PUBLIC culture_sim
   PRIVATE culture_fmt nlohmann_json::nlohmann_json culture_warnings)
 
-add_library(culture_sim_study src/study.cpp src/report.cpp)
+add_library(culture_sim_study src/study.cpp src/report.cpp src/report_kinds.cpp)
 target_link_libraries(culture_sim_study PUBLIC culture_sim culture_study culture_results
   PRIVATE culture_fmt culture_warnings)

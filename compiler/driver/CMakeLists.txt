@@ -20,7 +20,8 @@ target_link_libraries(culture_driver PUBLIC culture_compiler culture_export)
 # `culture play` and `culture repl`: dialogues explained, and the REPL engine (runtime libraries).
 target_sources(culture_driver PRIVATE cmd_play.cpp cmd_repl.cpp)
 target_link_libraries(culture_driver PUBLIC culture_repl culture_agents culture_explain culture_dialogue)
-# Results stores of studies: export-results, merge, report (dispatch on the study kind).
+# Results stores of studies: export-results, merge, report (each kind's report through the
+# dispatch it shares with the Python module: culture/sim/report_kinds.h).
 target_sources(culture_driver PRIVATE cmd_results.cpp report_kinds.cpp)
 target_link_libraries(culture_driver PUBLIC culture_results)
 # `culture sim`: the boat simulator.

@@ -11,6 +11,7 @@
 #include "culture/io/file.h"
 #include "culture/results/export.h"
 #include "culture/results/store.h"
+#include "culture/sim/report_kinds.h"
 #include "report_kinds.h"
 
 #include <algorithm>
@@ -239,13 +240,13 @@ int run_report(const ReportOptions& opt) {
         const fs::path out = fs::absolute(opt.out.empty() ? store.path().parent_path() / "report"
                                                           : fs::path(opt.out))
                                  .lexically_normal();
-        const ReportKind* kind = find_report_kind(store.info().kind);
+        const sim::ReportKind* kind = sim::find_report_kind(store.info().kind);
         if (kind == nullptr) {
             fmt::print(stderr,
                        "culture report: error: {} holds a `{}` study, which has no report "
                        "(known kinds: {})\n",
                        base::printable(opt.dir), base::printable(store.info().kind),
-                       report_kind_names());
+                       sim::report_kind_names());
             return 1;
         }
         if (auto refusal = check_report_folder(out, store.path())) {
@@ -269,7 +270,12 @@ int run_report(const ReportOptions& opt) {
             fmt::print(stderr, "culture report: {} holds no finished unit: the report says so\n",
                        base::printable(opt.dir));
         } else {
-            kind->render(store, *building);
+            std::optional<model::Culture> compiled; // a culture study's, replayed
+            const study::StudyCulture culture = store.info().kind == "culture"
+                                                    ? replayable_culture(store, compiled)
+                                                    : study::StudyCulture{};
+            results::ReportOutput output = results::ReportOutput::folder(*building);
+            kind->render(store, output, culture);
         }
         if (auto error = replace_folder(*building, out)) {
             fmt::print(stderr, "culture report: error: {}\n", base::printable(*error));

@@ -1,21 +1,19 @@
 #pragma once
-// The study kinds `culture report` knows: each renders its figures and summary.md into an output
-// folder from a results store. A new kind (its library's render function) is one line in
-// report_kinds.cpp.
+// What `culture report` adds to the reports of the study kinds (culture/sim/report_kinds.h, the
+// dispatch it shares with the Python module): the culture a culture study's report replays to
+// measure what cutting a cost does, compiled again from the file the store names.
 
+#include "culture/model/culture.h"
 #include "culture/results/store.h"
+#include "culture/study/study.h"
 
-#include <filesystem>
-#include <string>
+#include <optional>
 
 namespace culture::driver {
 
-struct ReportKind {
-    const char* kind; // as recorded in the store by the study
-    void (*render)(const results::Store& store, const std::filesystem::path& out);
-};
-
-const ReportKind* find_report_kind(const std::string& kind);
-std::string report_kind_names();
+// The culture a `culture` study's report replays: the file the store names, compiled into
+// `compiled`, if it still is the culture studied (same content hash); else why there is none.
+study::StudyCulture replayable_culture(const results::Store& store,
+                                       std::optional<model::Culture>& compiled);
 
 } // namespace culture::driver

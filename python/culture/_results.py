@@ -3,6 +3,7 @@ columns' names and SI units from the store's schema."""
 
 from __future__ import annotations
 
+import io
 import os
 from typing import Union
 
@@ -98,6 +99,24 @@ class Results:
     def frames(self) -> dict:
         """Every table as a DataFrame, by name."""
         return {name: self.table(name) for name in self.tables}
+
+    def report(self) -> dict:
+        """The derived tables of `culture report` as pandas DataFrames, by name: the numbers its
+        figures are drawn from (data/NAME.csv of the report folder), computed by the same code.
+        By kind: random: curves (per strategy, budget and metric: n, mean and the 99% interval
+        low..high), privacy (the privacy-cost ECDF); culture: those and audit (per strategy,
+        budget and argument); tournament: matrix (per metric, proponent and opponent
+        strategy); sim: boat_metrics, summary, paired_tests, trials, step_limit, compare_path,
+        compare_meta, privacy. Empty for a store without a finished unit."""
+        import pandas
+        return {name: pandas.read_csv(io.StringIO(text), keep_default_na=False,
+                                      na_values=[""])
+                for name, text in self._store.report_tables()}
+
+    def report_csv(self) -> dict[str, str]:
+        """The same tables as CSV text, by name: the files `culture report` writes, byte for
+        byte."""
+        return dict(self._store.report_tables())
 
     def __repr__(self) -> str:
         return (f"<Results {self.kind}: {len(self.units_done)} units, tables "

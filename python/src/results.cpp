@@ -4,7 +4,9 @@
 // values for fixed-point columns, names for indices), as `culture export-results` writes CSV.
 
 #include "bindings.h"
+#include "culture/results/export.h"
 #include "culture/results/store.h"
+#include "culture/sim/report_kinds.h"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
@@ -106,6 +108,20 @@ void bind_results(py::module_& m) {
             py::arg("table"))
         .def("columns", &columns, py::arg("table"))
         .def("fact", &Store::fact, py::arg("key"))
+        .def(
+            "report_tables",
+            [](const Store& s) {
+                std::vector<std::pair<std::string, std::string>> out;
+                {
+                    py::gil_scoped_release unlocked;
+                    for (const results::DataTable& t : sim::report_tables(s)) {
+                        out.emplace_back(t.name, results::csv_text(t.header, t.rows));
+                    }
+                }
+                return out;
+            },
+            "The derived tables of `culture report` (its data/NAME.csv files, the same text), "
+            "as (name, CSV text) pairs, by the same code.")
         .def("done_units", &Store::done_units)
         .def(
             "digest", [](const Store& s) { return fmt::format("{:016x}", s.content_digest()); },

@@ -13,6 +13,7 @@ add_library(culture_results
   src/stats.cpp
   src/export.cpp
   src/plot.cpp
+  src/report.cpp
 )
 target_include_directories(culture_results PUBLIC include)
 target_link_libraries(culture_results PUBLIC culture_base)

@@ -49,7 +49,7 @@ std::string number(double v) {
 
 } // namespace
 
-void render_report(const results::Store& store, const std::filesystem::path& out) {
+void render_report(const results::Store& store, results::ReportOutput& out) {
     store.expect_tables(study_tables());
     const std::vector<std::string> strategies = store.require_list("strategies");
     const double budget = store.require_number("budget");
@@ -58,8 +58,6 @@ void render_report(const results::Store& store, const std::filesystem::path& out
                                               store.path().string(), budget));
     }
     const auto two_g = 2 * static_cast<std::int64_t>(budget);
-    const std::filesystem::path data = out / "data";
-    std::filesystem::create_directories(data);
 
     // values[metric][strategy]: one value per boat and trial; paired[metric][strategy] the same
     // by (trial, boat), for the paired tests.
@@ -93,7 +91,7 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             trial0_unit[{row["strategy"], row["boat"]}] = row["unit"];
         }
     });
-    results::write_csv(data / "boat_metrics.csv", {"strategy", "metric", "value"}, long_rows);
+    out.table("boat_metrics", {"strategy", "metric", "value"}, std::move(long_rows));
 
     std::vector<std::vector<std::string>> summary_rows, test_rows;
     std::string md = fmt::format(
@@ -146,12 +144,11 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             }
         }
     }
-    results::write_csv(data / "summary.csv", {"metric", "strategy", "n", "mean", "low", "high"},
-                       summary_rows);
-    results::write_csv(
-        data / "paired_tests.csv",
-        {"metric", "a", "b", "mean_a", "mean_b", "pairs", "t", "p", "w_plus", "p_wilcoxon"},
-        test_rows);
+    out.table("summary", {"metric", "strategy", "n", "mean", "low", "high"},
+              std::move(summary_rows));
+    out.table("paired_tests",
+              {"metric", "a", "b", "mean_a", "mean_b", "pairs", "t", "p", "w_plus", "p_wilcoxon"},
+              std::move(test_rows));
 
     // Trial outcomes: step limits, collisions, dialogues, per run (Nominal, Subjective,
     // Objective).
@@ -237,13 +234,12 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     md += limited.empty() ? "\nNo run reached the step limit.\n"
                           : fmt::format("\nRuns that reached the step limit ({}): {}.\n",
                                         limited_count, results::join(limited, "; "));
-    results::write_csv(data / "step_limit.csv", {"strategy", "trial", "run", "arrived"},
-                       limited_rows);
-    results::write_csv(data / "trials.csv",
-                       {"strategy", "trials", "dialogues", "conceded", "unfair_winner",
-                        "step_limit_nominal", "step_limit_subjective", "step_limit_objective",
-                        "collisions_nominal", "collisions_subjective", "collisions_objective"},
-                       trial_rows);
+    out.table("step_limit", {"strategy", "trial", "run", "arrived"}, std::move(limited_rows));
+    out.table("trials",
+              {"strategy", "trials", "dialogues", "conceded", "unfair_winner", "step_limit_nominal",
+               "step_limit_subjective", "step_limit_objective", "collisions_nominal",
+               "collisions_subjective", "collisions_objective"},
+              trial_rows);
 
     // The trajectory figure: trial 0 of min_cost (else the first strategy), the boat whose
     // Nominal path differs most from the others.
@@ -280,10 +276,9 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             }
         });
     }
-    results::write_csv(data / "compare_path.csv", {"run", "sample", "x", "y"}, path_rows);
-    results::write_csv(
-        data / "compare_meta.csv", {"strategy", "boat", "trial"},
-        {{strategies[static_cast<std::size_t>(pick_s)], std::to_string(pick_boat), "0"}});
+    out.table("compare_path", {"run", "sample", "x", "y"}, std::move(path_rows));
+    out.table("compare_meta", {"strategy", "boat", "trial"},
+              {{strategies[static_cast<std::size_t>(pick_s)], std::to_string(pick_boat), "0"}});
 
     // The privacy-efficiency ECDF: a histogram of z per strategy (columns: unit, cost,
     // strategy, dialogues), summarised in the markdown and drawn as the ECDF.
@@ -295,8 +290,9 @@ void render_report(const results::Store& store, const std::filesystem::path& out
             {strategies[s], std::to_string(row["cost"]), std::to_string(row["dialogues"])});
         histograms[s][row["cost"]] += row["dialogues"];
     });
-    results::write_csv(data / "privacy.csv", {"strategy", "cost", "dialogues"}, privacy_rows);
-    if (!privacy_rows.empty()) {
+    const bool privacy = !privacy_rows.empty();
+    out.table("privacy", {"strategy", "cost", "dialogues"}, std::move(privacy_rows));
+    if (privacy) {
         md += fmt::format(
             "\nPrivacy efficiency: {} unrestricted dialogues per strategy between random pairs of "
             "{} agents drawn from the population; z is the privacy cost both agents spent.\n\n"
@@ -331,16 +327,16 @@ void render_report(const results::Store& store, const std::filesystem::path& out
     }
 
     std::vector<std::string> figures{"global-results", "compare-trajec"};
-    if (!privacy_rows.empty()) {
+    if (privacy) {
         figures.push_back("privacy-efficiency");
     }
-    results::run_plots(kStudyKind, data, out, figures);
+    out.figures(kStudyKind, figures);
     md += "\nFigures: `global-results` (per-boat metrics, paired t-test stars), `compare-trajec` "
           "(one "
           "boat's Nominal, Subjective and Objective paths)";
-    md += privacy_rows.empty() ? ".\n"
-                               : ", `privacy-efficiency` (privacy cost of unrestricted "
-                                 "dialogues, ECDF per strategy).\n";
+    md += !privacy ? ".\n"
+                   : ", `privacy-efficiency` (privacy cost of unrestricted "
+                     "dialogues, ECDF per strategy).\n";
     for (const char* fact : {"seconds_wall", "seconds_physics", "seconds_dialogues",
                              "seconds_frechet", "seconds_privacy", "threads"}) {
         if (auto v = store.fact(fact)) {
@@ -349,7 +345,7 @@ void render_report(const results::Store& store, const std::filesystem::path& out
         }
     }
     md += "\n";
-    results::write_text(out / "summary.md", md);
+    out.summary(md);
 }
 
 } // namespace culture::sim

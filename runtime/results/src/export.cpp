@@ -127,20 +127,27 @@ std::string table_csv(const Store& store, const std::string& table) {
     return text;
 }
 
-void write_csv(const fs::path& out, const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows) {
-    Output file(out);
+std::string csv_text(const std::vector<std::string>& header,
+                     const std::vector<std::vector<std::string>>& rows) {
+    std::string text;
     auto line = [&](const std::vector<std::string>& cells) {
         for (std::size_t c = 0; c < cells.size(); ++c) {
-            file.text() += c == 0 ? "" : ",";
-            file.text() += csv_cell(cells[c]);
+            text += c == 0 ? "" : ",";
+            text += csv_cell(cells[c]);
         }
-        file.text() += '\n';
+        text += '\n';
     };
     line(header);
     for (const auto& row : rows) {
         line(row);
     }
+    return text;
+}
+
+void write_csv(const fs::path& out, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows) {
+    Output file(out);
+    file.text() = csv_text(header, rows);
     file.commit();
 }
 

@@ -117,7 +117,7 @@ BudgetSamples load_budget_samples(const results::Store& store) {
     return s;
 }
 
-void write_curves(const BudgetSamples& s, const std::filesystem::path& path) {
+void write_curves(const BudgetSamples& s, results::ReportOutput& out) {
     std::vector<std::vector<std::string>> rows;
     for (std::size_t m = 0; m < s.metrics.size(); ++m) {
         for (std::size_t st = 0; st < s.strategies.size(); ++st) {
@@ -131,10 +131,11 @@ void write_curves(const BudgetSamples& s, const std::filesystem::path& path) {
             }
         }
     }
-    results::write_csv(path, {"strategy", "budget", "metric", "n", "mean", "low", "high"}, rows);
+    out.table("curves", {"strategy", "budget", "metric", "n", "mean", "low", "high"},
+              std::move(rows));
 }
 
-bool write_privacy(const results::Store& store, const std::filesystem::path& path) {
+bool write_privacy(const results::Store& store, results::ReportOutput& out) {
     const std::vector<std::string> strategies = store.require_list("strategies");
     std::vector<std::map<std::int64_t, std::int64_t>> hist(strategies.size());
     bool any = false;
@@ -159,7 +160,7 @@ bool write_privacy(const results::Store& store, const std::filesystem::path& pat
                  fmt::format("{:.6g}", static_cast<double>(running) / static_cast<double>(total))});
         }
     }
-    results::write_csv(path, {"strategy", "cost", "dialogues", "cdf"}, rows);
+    out.table("privacy", {"strategy", "cost", "dialogues", "cdf"}, std::move(rows));
     return any;
 }
 

@@ -3,6 +3,7 @@
 // table (one sample per trial for every strategy, budget and metric), their summaries with 99%
 // intervals, Welch tests between strategies, the privacy-cost ECDF, markdown tables.
 
+#include "culture/results/report.h"
 #include "culture/results/stats.h"
 #include "culture/results/store.h"
 #include "culture/study/options.h"
@@ -41,10 +42,10 @@ void check_report_size(const results::Store& store, const char* what, std::size_
                        std::int64_t limit, const std::string& grid);
 
 // curves.csv: strategy, budget, metric, n, mean, low, high (99% t intervals).
-void write_curves(const BudgetSamples& s, const std::filesystem::path& path);
+void write_curves(const BudgetSamples& s, results::ReportOutput& out);
 // privacy.csv: strategy, cost, dialogues, cdf (share of dialogues needing at most `cost`).
 // Returns false if the store has no privacy rows.
-bool write_privacy(const results::Store& store, const std::filesystem::path& path);
+bool write_privacy(const results::Store& store, results::ReportOutput& out);
 
 // A markdown cell: "mean ± 99% half-width", or the mean alone for one trial (no spread to
 // estimate: an interval of width 0 would claim certainty).
@@ -69,6 +70,6 @@ std::string budget_label(std::int64_t budget); // "unlimited" for -1
 namespace culture::study {
 // The budget sections of the random and culture reports: curves.csv, privacy.csv, the figures
 // (`figures` plus the privacy ECDF when there is one) and their markdown.
-std::string report_budgets(const results::Store& store, const std::filesystem::path& out,
+std::string report_budgets(const results::Store& store, results::ReportOutput& out,
                            const std::string& kind, std::vector<std::string> figures);
 } // namespace culture::study

@@ -332,7 +332,7 @@ std::string ranking(const Audit& a, const std::vector<ArgumentInfo>& args,
 
 } // namespace
 
-void report_culture(const results::Store& store, const std::filesystem::path& out,
+void report_culture(const results::Store& store, results::ReportOutput& out,
                     const StudyCulture& source) {
     store.expect_tables(study_tables(Kind::Culture));
     const BudgetSamples s = load_budget_samples(store);
@@ -358,12 +358,11 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
             }
         }
     }
-    results::write_csv(out / "data" / "audit.csv",
-                       {"strategy", "budget", "argument", "hypothesis_cost", "fact_cost",
-                        "unaffordable", "decided", "conceded", "dialogues",
-                        "unaffordable_of_dialogues", "unaffordable_of_conceded",
-                        "decided_of_dialogues"},
-                       rows);
+    out.table("audit",
+              {"strategy", "budget", "argument", "hypothesis_cost", "fact_cost", "unaffordable",
+               "decided", "conceded", "dialogues", "unaffordable_of_dialogues",
+               "unaffordable_of_conceded", "decided_of_dialogues"},
+              std::move(rows));
 
     std::string md =
         fmt::format("# Fairness audit of {}\n\n",
@@ -395,7 +394,7 @@ void report_culture(const results::Store& store, const std::filesystem::path& ou
     md += budget_table(s, "flips", {1, 2, 3, 5, 10, 20, 40});
     md += "\n";
     md += run_section(store);
-    results::write_text(out / "summary.md", md);
+    out.summary(md);
 }
 
 } // namespace culture::study

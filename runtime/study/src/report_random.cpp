@@ -30,11 +30,11 @@ std::pair<double, double> ground_truth(const results::Store& store) {
 
 // Writes curves and privacy tables, draws the figures of `kind`, returns the markdown of the
 // budget sections (shared with the culture report).
-std::string report_budgets(const results::Store& store, const std::filesystem::path& out,
+std::string report_budgets(const results::Store& store, results::ReportOutput& out,
                            const std::string& kind, std::vector<std::string> figures) {
     const BudgetSamples s = load_budget_samples(store);
-    write_curves(s, out / "data" / "curves.csv");
-    const bool privacy = write_privacy(store, out / "data" / "privacy.csv");
+    write_curves(s, out);
+    const bool privacy = write_privacy(store, out);
     const bool budgets = s.budgets.size() > 1;
     if (!budgets) { // an --unrestricted study: only the unlimited-budget row
         figures.clear();
@@ -42,7 +42,7 @@ std::string report_budgets(const results::Store& store, const std::filesystem::p
     if (privacy) {
         figures.push_back("privacy_efficiency");
     }
-    results::run_plots(kind, out / "data", out, figures);
+    out.figures(kind, figures);
 
     const auto [gt_pro, gt_arcs] = ground_truth(store);
     std::string md;
@@ -70,12 +70,12 @@ std::string report_budgets(const results::Store& store, const std::filesystem::p
     return md;
 }
 
-void report_random(const results::Store& store, const std::filesystem::path& out) {
+void report_random(const results::Store& store, results::ReportOutput& out) {
     store.expect_tables(study_tables(Kind::Random));
     std::string md = "# Random-culture fairness study\n\n";
     md += report_budgets(store, out, "random", {"local_global", "local_objective"});
     md += run_section(store);
-    results::write_text(out / "summary.md", md);
+    out.summary(md);
 }
 
 } // namespace culture::study

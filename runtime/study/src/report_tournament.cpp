@@ -74,7 +74,7 @@ std::string takeaway(const std::vector<std::string>& strategies, const Means& wi
 
 } // namespace
 
-void report_tournament(const results::Store& store, const std::filesystem::path& out) {
+void report_tournament(const results::Store& store, results::ReportOutput& out) {
     store.expect_tables(study_tables(Kind::Tournament));
     const std::vector<std::string> strategies = store.require_list("strategies");
     const std::size_t n = strategies.size();
@@ -115,7 +115,7 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         }
     }
     const std::string line = n > 0 ? takeaway(strategies, means[0], means[2]) : "";
-    results::write_text(out / "data" / "takeaway.txt", line + "\n");
+    out.data_text("takeaway.txt", line + "\n");
     md += "**" + line + "**\n\n![tournament](tournament.png)\n\n";
     md += "Each panel's colours span its own values. Boxed: in each row, the opponent's best "
           "reply to that proponent strategy (the lowest proponent win rate; in the loss panels, "
@@ -146,11 +146,10 @@ void report_tournament(const results::Store& store, const std::filesystem::path&
         }
         md += "\n";
     }
-    results::write_csv(out / "data" / "matrix.csv",
-                       {"metric", "pro", "opp", "n", "mean", "low", "high"}, rows);
-    results::run_plots("tournament", out / "data", out, {"tournament"});
+    out.table("matrix", {"metric", "pro", "opp", "n", "mean", "low", "high"}, std::move(rows));
+    out.figures("tournament", {"tournament"});
     md += run_section(store);
-    results::write_text(out / "summary.md", md);
+    out.summary(md);
 }
 
 } // namespace culture::study

@@ -19,6 +19,9 @@ void export_csv(const Store& store, const std::string& table, const std::filesys
 // The CSV text of `table` (export_csv).
 std::string table_csv(const Store& store, const std::string& table);
 
+// The CSV text of a header and rows of already formatted cells (write_csv's).
+std::string csv_text(const std::vector<std::string>& header,
+                     const std::vector<std::vector<std::string>>& rows);
 // A CSV file from a header and rows of already formatted cells. Throws StoreError on failure
 // (a full disk included: the stream is checked after the close).
 void write_csv(const std::filesystem::path& out, const std::vector<std::string>& header,

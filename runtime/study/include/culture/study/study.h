@@ -4,6 +4,7 @@
 // kinds for `culture report`.
 
 #include "culture/model/culture.h"
+#include "culture/results/report.h"
 #include "culture/results/store.h"
 #include "culture/study/options.h"
 
@@ -29,15 +30,15 @@ std::optional<std::string> check_culture(const model::Culture& culture, const st
 std::string argument_table(const model::Culture& culture);
 
 // Reports (`culture report`): CSV tables under out/data, figures (PNG + SVG) and out/summary.md.
-void report_random(const results::Store& store, const std::filesystem::path& out);
+void report_random(const results::Store& store, results::ReportOutput& out);
 // The culture a culture study's report replays to measure what cutting a cost does, or why
 // there is none (the file recorded in the store is gone or has changed since the study).
 struct StudyCulture {
     const model::Culture* culture = nullptr;
     std::string missing;
 };
-void report_culture(const results::Store& store, const std::filesystem::path& out,
+void report_culture(const results::Store& store, results::ReportOutput& out,
                     const StudyCulture& culture);
-void report_tournament(const results::Store& store, const std::filesystem::path& out);
+void report_tournament(const results::Store& store, results::ReportOutput& out);
 
 } // namespace culture::study
