@@ -101,6 +101,16 @@ def expect(what, shown, computed):
         fail(f"{what}: summary.md says {shown}, the store gives {computed}")
 
 
+def expect_cut(what, shown, audit, strategy, g, arg):
+    """A counterfactual's four numbers (sweep share, share at g, loss at g, loss threshold)."""
+    computed = [pct(*audit.sweep(strategy, arg)),
+                pct(audit.unaffordable[(strategy, g, arg)], audit.dialogues[(strategy, g)]),
+                pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]),
+                audit.under_1pct_from(strategy)]
+    for label, a, b in zip(("sweep", "at g", "loss at g", "threshold"), shown, computed):
+        expect(f"{what}, {label}", a, b)
+
+
 def check_culture(culture, study, culture_file, cut_study):
     names = [a["name"] for a in json.loads(subprocess.run(
         [culture, "export", culture_file, "--format", "json"], check=True, capture_output=True,
@@ -137,24 +147,13 @@ def check_culture(culture, study, culture_file, cut_study):
         if not c:
             fail(f"{strategy}: no measured counterfactual over the whole study: {m.group(13)}")
         # "instead of": the study as it is, replayed whole, is the store.
-        expect(f"{strategy}: before the cut, sweep", c.group(3), pct(*shares[arg]))
-        expect(f"{strategy}: before the cut, at g", c.group(6),
-               pct(audit.unaffordable[(strategy, g, arg)], audit.dialogues[(strategy, g)]))
-        expect(f"{strategy}: before the cut, loss", c.group(8),
-               pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]))
-        expect(f"{strategy}: before the cut, threshold", c.group(10),
-               audit.under_1pct_from(strategy))
+        expect_cut(f"{strategy}: before the cut", [c.group(i) for i in (3, 6, 8, 10)], audit,
+                   strategy, g, arg)
         if first is None:
             first = (strategy, name, c.group(1))
             if cut is not None:  # the measured numbers are the edited culture's own study
-                expect(f"{strategy}: after the cut, sweep", c.group(2),
-                       pct(*cut.sweep(strategy, arg)))
-                expect(f"{strategy}: after the cut, at g", c.group(4),
-                       pct(cut.unaffordable[(strategy, g, arg)], cut.dialogues[(strategy, g)]))
-                expect(f"{strategy}: after the cut, loss", c.group(7),
-                       pct(cut.conceded[(strategy, g)], cut.dialogues[(strategy, g)]))
-                expect(f"{strategy}: after the cut, threshold", c.group(9),
-                       cut.under_1pct_from(strategy))
+                expect_cut(f"{strategy}: after the cut", [c.group(i) for i in (2, 4, 7, 9)],
+                           cut, strategy, g, arg)
     print(*first)
 
 

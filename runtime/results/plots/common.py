@@ -6,15 +6,17 @@ import os
 
 import matplotlib.pyplot as plt
 
-# One colour and marker per strategy, the same in every figure.
+# One colour and marker per strategy, the same in every figure: the Okabe-Ito palette, which
+# stays apart under the common colour-vision deficiencies (offensive vermillion and defensive
+# bluish green, not red and green), and a marker each, so no curve is told by colour alone.
 STYLE = {
     "random": ("#7f7f7f", "o"),
-    "min_cost": ("#1f77b4", "s"),
-    "offensive": ("#d62728", "^"),
-    "defensive": ("#2ca02c", "D"),
-    "cornering": ("#9467bd", "v"),
-    "prudent": ("#8c564b", "P"),
-    "assured": ("#e377c2", "X"),
+    "min_cost": ("#0072B2", "s"),
+    "offensive": ("#D55E00", "^"),
+    "defensive": ("#009E73", "D"),
+    "cornering": ("#CC79A7", "v"),
+    "prudent": ("#E69F00", "P"),
+    "assured": ("#56B4E9", "X"),
 }
 
 

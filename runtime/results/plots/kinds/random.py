@@ -24,6 +24,10 @@ LABELS = {
 }
 
 
+# The ECDF's steps cross: a line style per strategy besides its colour and marker.
+LINES = ["-", "--", "-.", ":"]
+
+
 def curves(data_dir):
     rows = [r for r in read_csv(os.path.join(data_dir, "curves.csv")) if r["budget"] >= 0]
     return rows
@@ -68,11 +72,13 @@ def privacy_figure(data_dir, out_dir):
         return
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for i, (strategy, group) in enumerate(by(rows, "strategy").items()):
-        colour, _ = style(strategy, i)
+        colour, marker = style(strategy, i)
         group.sort(key=lambda r: r["cost"])
         xs = [0] + [r["cost"] for r in group]
         ys = [0] + [r["cdf"] for r in group]
-        ax.step(xs, ys, where="post", color=colour, label=strategy, linewidth=1.5)
+        ax.step(xs, ys, where="post", color=colour, label=strategy, linewidth=1.5,
+                linestyle=LINES[i % len(LINES)], marker=marker, markevery=max(1, len(xs) // 8),
+                markersize=4)
     ax.set_xlabel("privacy cost $z_{\\max}$ the unrestricted dialogue needs\n"
                   "(the larger of the two players' spending: the budget it needs)")
     ax.set_ylabel("share of dialogues with cost $\\leq z_{\\max}$")

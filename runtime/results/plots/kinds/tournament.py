@@ -38,7 +38,7 @@ def plot(data_dir, out_dir):
                 ax.text(j, i, f"{grid[i][j]:.2f}", ha="center", va="center", fontsize=9,
                         color="white" if dark else "black")
             best = min(range(n), key=lambda j: grid[i][j])
-            ax.add_patch(Rectangle((best - 0.5, i - 0.5), 1, 1, fill=False, edgecolor="#d62728",
+            ax.add_patch(Rectangle((best - 0.5, i - 0.5), 1, 1, fill=False, edgecolor="#D55E00",
                                    linewidth=2.2))
         ax.set_xticks(range(n))
         ax.set_xticklabels(strategies, rotation=30, ha="right", fontsize=9)
