@@ -63,11 +63,18 @@ std::string hypothesis_text(const model::Argument& a, const DotOptions& options)
 
 // What an argument costs, as the drawing says it.
 std::string cost_text(const model::Culture& culture, const model::Argument& a) {
-    if (culture.accounting == model::Accounting::PerFeature) {
-        return "costs the features it discloses";
+    if (culture.accounting == model::Accounting::PerFeature && !a.hypothesis_discloses.empty()) {
+        // What raising it first discloses, and what that costs a speaker who disclosed nothing.
+        std::string features;
+        for (std::size_t i = 0; i < a.hypothesis_discloses.size(); ++i) {
+            features += i == 0 ? "" : ", ";
+            features += culture.features[a.hypothesis_discloses[i]].name;
+        }
+        return fmt::format("discloses {}: cost {}", features,
+                           culture.features_cost(a.hypothesis_discloses));
     }
-    if (a.motion) {
-        return "motion, cost 0";
+    if (a.motion || culture.accounting == model::Accounting::PerFeature) {
+        return a.motion ? "motion, cost 0" : "cost 0";
     }
     return a.hypothesis_cost == a.fact_cost
                ? fmt::format("cost {}", a.fact_cost)

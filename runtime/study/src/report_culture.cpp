@@ -234,6 +234,24 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
         sample);
 }
 
+// What the headline's argument costs: its own costs, or under per-feature accounting (known
+// when the culture is at hand) the features raising it discloses and what they cost.
+std::string headline_cost(const ArgumentInfo& info, const StudyCulture& source, std::size_t arg) {
+    const model::Culture* c = source.culture;
+    if (c == nullptr || c->accounting != model::Accounting::PerFeature) {
+        return cost_text(info.hypothesis_cost, info.fact_cost);
+    }
+    const model::Argument& a = c->arguments.at(arg);
+    std::string features;
+    for (std::size_t i = 0; i < a.hypothesis_discloses.size(); ++i) {
+        features += (i == 0 ? "" : (i + 1 == a.hypothesis_discloses.size() ? " and " : ", ")) +
+                    c->features[a.hypothesis_discloses[i]].name;
+    }
+    return features.empty() ? std::string("discloses nothing: cost 0")
+                            : fmt::format("discloses {}: cost {} under per-feature accounting",
+                                          features, c->features_cost(a.hypothesis_discloses));
+}
+
 // The headline of one strategy (a markdown list item).
 std::string headline(const results::Store& store, const Audit& a,
                      const std::vector<ArgumentInfo>& args, const StudyCulture& source,
@@ -261,7 +279,7 @@ std::string headline(const results::Store& store, const Audit& a,
     out += fmt::format(
         "`{}` ({}) is the reason the loser could not afford in {} of the dialogues over {}, "
         "more than any other argument, and in {} at g = {}{}; {} ({} at g = {}).",
-        args[*top].name, cost_text(args[*top].hypothesis_cost, args[*top].fact_cost),
+        args[*top].name, headline_cost(args[*top], source, *top),
         percent(best.unaffordable, best.dialogues), sweep_text(a.budgets),
         percent(best.peak_unaffordable, best.peak_dialogues), g,
         has_unlimited

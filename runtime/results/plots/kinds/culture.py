@@ -44,7 +44,7 @@ def audit_figure(data_dir, out_dir):
     names = {metric: ranked(rows, metric) for metric, _ in PANELS}
     heights = [max(1, len(names[m])) for m, _ in PANELS]
     fig, axes = plt.subplots(
-        2, len(groups), figsize=(3.4 * len(groups) + 2.4, 0.24 * sum(heights) + 2.6),
+        2, len(groups), figsize=(3.4 * len(groups) + 2.4, max(5.0, 0.24 * sum(heights) + 2.6)),
         squeeze=False, sharex=True, gridspec_kw={"height_ratios": heights}, layout="constrained")
     cmap = plt.get_cmap(HEAT).copy()
     cmap.set_bad("white")
