@@ -1,7 +1,7 @@
 # Installation in the GNU layout, and the build tree laid out the same way.
 #
 #   PREFIX/bin/culture, culture-mpi
-#   PREFIX/share/culture/{stdlib,plots,examples}       found at run time as ../share/culture
+#   PREFIX/share/culture/{stdlib,plots,examples,scenarios}  found at run time as ../share/culture
 #   PREFIX/share/man/man1/culture*.1                   made by `culture completion man`
 #   PREFIX/share/bash-completion/completions/culture   made by `culture completion bash`
 #   PREFIX/share/culture/vscode/culture-language.vsix  (cmake/vscode.cmake, `make package`)
@@ -14,7 +14,8 @@
 set(CULTURE_DATA_DIRS
   stdlib   ${CMAKE_SOURCE_DIR}/stdlib
   plots    ${CMAKE_SOURCE_DIR}/runtime/results/plots
-  examples ${CMAKE_SOURCE_DIR}/examples)
+  examples ${CMAKE_SOURCE_DIR}/examples
+  scenarios ${CMAKE_SOURCE_DIR}/sim/scenarios)
 
 # The build tree: build/share/culture/NAME links to the source folder, so build/culture (and
 # the test binaries below build/) find the data as an installed culture does, and edits to the

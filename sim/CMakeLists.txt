@@ -11,12 +11,21 @@
 #                      report; the dispatch of every kind's report (report_kinds.h: the one
 #                      library that links both the fairness studies and the boat study).
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Scenario files are TOML: Debian's libtomlplusplus-dev, used header-only (scenario_file.cpp
+# defines TOML_HEADER_ONLY) because the culture binary links statically and Debian ships toml++
+# as a shared library only.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED
+  DOC "toml++ headers (Debian: libtomlplusplus-dev; .ci/install-deps installs it)")
 
 add_library(culture_sim
   src/boat.cpp
   src/controller.cpp
   src/field.cpp
   src/scenario.cpp
+  src/scenario_file.cpp
+  src/obstacle.cpp
+  src/encounter.cpp
+  src/trajectories.cpp
   src/run.cpp
   src/frechet.cpp
   src/trial.cpp
@@ -24,9 +33,10 @@ add_library(culture_sim
   src/params.cpp
 )
 target_include_directories(culture_sim PUBLIC include)
+target_include_directories(culture_sim SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_experiment culture_model
   culture_dialogue culture_vm culture_explain culture_base
-  PRIVATE culture_agents culture_fmt culture_warnings)
+  PRIVATE culture_agents culture_io culture_fmt culture_warnings)
 
 # The replay page is written as a plain HTML file and compiled in as one string.
 set(CULTURE_REPLAY_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.html)

@@ -16,8 +16,10 @@
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
 #include "culture/sim/svg.h"
+#include "culture/sim/trajectories.h"
 #include "culture/sim/trial.h"
 #include "culture/study/study.h"
 #include "strict_options.h"
@@ -41,6 +43,8 @@ struct SimOptions {
     std::string strategy = "defensive";
     std::int32_t budget = 0; // 0: not given, the culture's `budget`
     std::string html, svg;
+    std::string scenario = sim::kDefaultScenario; // a file, or a shipped scenario's name
+    std::string trajectories;                     // CSV of every path, when given
     std::uint32_t step_limit = sim::RunParams{}.max_steps;
     // The study (--trials).
     std::uint32_t trials = 0;
@@ -95,22 +99,75 @@ void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
     }
 }
 
-// No output may replace the culture read, nor another output.
-void check_outputs(const SimOptions& opt) {
-    for (const std::string* out : {&opt.html, &opt.svg}) {
-        if (!out->empty() && io::same_file(*out, opt.file)) {
-            throw UsageError(fmt::format("{} is the input culture; give another file", *out));
+bool same_path(const std::string& a, const fs::path& b) {
+    std::error_code ec;
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) || io::same_file(a, b);
+}
+
+// No output may replace an input (the culture, the scenario, the study's store), nor another
+// output.
+void check_outputs(const SimOptions& opt, const fs::path& scenario) {
+    const std::vector<std::pair<const char*, const std::string*>> outputs{
+        {"--html", &opt.html}, {"--svg", &opt.svg}, {"--trajectories", &opt.trajectories}};
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const std::string& out = *outputs[i].second;
+        if (out.empty()) {
+            continue;
+        }
+        if (same_path(out, opt.file)) {
+            throw UsageError(fmt::format("{} is the input culture; give another file", out));
+        }
+        if (same_path(out, scenario)) {
+            throw UsageError(fmt::format("{} is the input scenario; give another file", out));
+        }
+        if (!opt.out.empty() && same_path(out, fs::path(opt.out) / "results.sqlite")) {
+            throw UsageError(fmt::format("{} is the study's store; give another file", out));
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            const std::string& other = *outputs[j].second;
+            if (!other.empty() && same_path(out, other)) {
+                throw UsageError(fmt::format("{} and {} are the same file ({}); give two",
+                                             outputs[j].first, outputs[i].first, out));
+            }
         }
     }
-    if (!opt.html.empty() && !opt.svg.empty()) {
-        std::error_code ec;
-        const fs::path a = fs::weakly_canonical(opt.html, ec),
-                       b = fs::weakly_canonical(opt.svg, ec);
-        if (a == b || io::same_file(opt.html, opt.svg)) {
-            throw UsageError(
-                fmt::format("--html and --svg are the same file ({}); give two", opt.html));
+}
+
+// The encounters of the Nominal run by type: one line of the summary.
+std::string encounter_line(const sim::TrialResult& result) {
+    std::string line = "encounters (nominal):";
+    for (sim::Encounter type : sim::kEncounters) {
+        const sim::EncounterSummary& e = result.encounters[static_cast<std::size_t>(type)];
+        line += fmt::format(" {} {}", sim::encounter_name(type), e.pairs);
+        if (e.pairs > 0) {
+            line += fmt::format(" (collisions {}, min separation {:.1f} m", e.collisions,
+                                e.min_separation);
+            if (type != sim::Encounter::HeadOn) {
+                line += fmt::format(", right of way to the COLREGs stand-on vessel {}",
+                                    e.culture_agrees);
+            }
+            line += ")";
         }
+        line += type == sim::Encounter::Overtaking ? "" : ";";
     }
+    return line;
+}
+
+// The scenario named by --scenario, read and checked (a ScenarioError names its line).
+sim::ScenarioSpec read_scenario(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec) && path.parent_path() == sim::scenarios_dir()) {
+        std::string known;
+        for (const auto& entry : fs::directory_iterator(sim::scenarios_dir(), ec)) {
+            if (entry.path().extension() == ".toml") {
+                known += (known.empty() ? "" : ", ") + entry.path().stem().string();
+            }
+        }
+        throw UsageError(fmt::format("--scenario {}: no such file, nor a scenario of {} (known: "
+                                     "{})",
+                                     path.stem().string(), sim::scenarios_dir().string(), known));
+    }
+    return sim::load_scenario(path);
 }
 
 double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics::*field) {
@@ -121,14 +178,13 @@ double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics:
     return boats.empty() ? 0.0 : sum / static_cast<double>(boats.size());
 }
 
-int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_t budget) {
-    check_outputs(opt);
+int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_t budget,
+               const sim::ScenarioSpec& spec) {
     sim::SimParams params;
     params.run.max_steps = opt.step_limit;
     sim::Negotiator negotiator(culture, opt.strategy, budget);
     const std::uint64_t seed = base::trial_seed(opt.seed, opt.trial);
-    const sim::Scenario scenario =
-        sim::head_on_parade(params.scenario, base::stream_seed(seed, base::TrialStream::Scenario));
+    const sim::Scenario scenario = sim::draw_scenario(spec, seed);
     const auto count = static_cast<std::uint32_t>(scenario.boats.size());
     const std::vector<model::Agent> boats = negotiator.draw_boats(seed, count);
     sim::Negotiator::Worker worker(negotiator.context());
@@ -155,9 +211,15 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
                mean(result.boats, &sim::BoatMetrics::objective_unfairness),
                mean(result.boats, &sim::BoatMetrics::subjective_unfairness),
                mean(result.boats, &sim::BoatMetrics::subjectivity_gap));
+    fmt::print("scenario {} ({}, rules {}): {} fleets, obstacle hits {} / {} / {}\n", spec.name,
+               spec.title, sim::road_rules_name(spec.rules), scenario.fleet_names.size(),
+               result.runs[0].obstacle_hits, result.runs[1].obstacle_hits,
+               result.runs[2].obstacle_hits);
+    fmt::print("{}\n", encounter_line(result));
 
-    sim::ReplayInput replay{culture, scenario,     boats,  verdicts, result,    *workspace,
-                            params,  opt.strategy, budget, opt.seed, opt.trial, {}};
+    sim::ReplayInput replay{culture,    scenario,  boats,        verdicts, result,
+                            *workspace, params,    opt.strategy, budget,   opt.seed,
+                            opt.trial,  spec.name, spec.title,   {}};
     if (!opt.html.empty()) {
         const auto& nominal = workspace->runs[static_cast<std::size_t>(sim::RunKind::Nominal)];
         for (std::uint32_t a = 0; a < count; ++a) {
@@ -176,12 +238,23 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
     if (!opt.html.empty()) {
         files.emplace_back(opt.html, sim::replay_html(replay));
     }
+    std::optional<sim::TrajectoryFile> trajectories;
+    if (!opt.trajectories.empty()) {
+        trajectories.emplace(opt.trajectories);
+        std::string rows;
+        sim::append_trajectories(rows, workspace->runs, scenario, params.run, opt.strategy,
+                                 opt.trial);
+        trajectories->add(0, rows);
+    }
     write_all(files);
+    if (trajectories) {
+        trajectories->commit();
+    }
     return 0;
 }
 
 int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_t budget,
-               const Context& ctx) {
+               const sim::ScenarioSpec& spec, const fs::path& scenario_file, const Context& ctx) {
     if (opt.out.empty()) {
         throw UsageError("--trials needs --out DIR (the results store)");
     }
@@ -189,8 +262,16 @@ int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_
         throw UsageError("--shard and --mpi: under MPI each rank takes its own shard; give one "
                          "or the other");
     }
+    if (!opt.trajectories.empty() && (opt.resume || opt.mpi)) {
+        throw UsageError(fmt::format("--trajectories with {}: the file would miss the trials "
+                                     "computed {}; leave it out",
+                                     opt.resume ? "--resume" : "--mpi",
+                                     opt.resume ? "before the interruption" : "by other ranks"));
+    }
     sim::StudyOptions study;
     study.culture_label = fs::path(opt.file).filename().string();
+    study.scenario = spec;
+    study.scenario_label = scenario_file.filename().string();
     study.seed = opt.seed;
     study.trials = opt.trials;
     study.budget = budget;
@@ -211,7 +292,15 @@ int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_
     if (opt.mpi && !study::mpi_linked()) {
         return exec_culture_mpi(ctx);
     }
+    std::optional<sim::TrajectoryFile> trajectories;
+    if (!opt.trajectories.empty()) {
+        trajectories.emplace(opt.trajectories);
+        study.trajectories = &*trajectories;
+    }
     sim::run_study(culture, study, control);
+    if (trajectories) {
+        trajectories->commit();
+    }
     fmt::print("figures: culture report {}\n", base::printable(opt.out));
     return 0;
 }
@@ -242,8 +331,18 @@ int run_sim(const SimOptions& opt, const Context& ctx) {
         }
         budget = *loaded->default_budget;
     }
-    return opt.trials > 0 ? run_trials(opt, *loaded, budget, ctx)
-                          : run_single(opt, *loaded, budget);
+    const fs::path scenario_file = sim::scenario_path(opt.scenario);
+    check_outputs(opt, scenario_file);
+    sim::ScenarioSpec spec;
+    try {
+        spec = read_scenario(scenario_file);
+    } catch (const sim::ScenarioError& e) {
+        // At its place, as the compiler reports a culture's errors.
+        fmt::print(stderr, "{}\n", e.what());
+        return 1;
+    }
+    return opt.trials > 0 ? run_trials(opt, *loaded, budget, spec, scenario_file, ctx)
+                          : run_single(opt, *loaded, budget, spec);
 }
 
 } // namespace
@@ -263,6 +362,12 @@ void register_sim(CLI::App& app, Context& ctx) {
                 fmt::format("Privacy budget g per boat, 1..{} (default: the culture's `budget`)",
                             sim::kMaxBudget),
                 1, sim::kMaxBudget);
+    cmd->add_option("--scenario", o.scenario,
+                    "The water and the vessels: a scenario file (TOML, sim/README.md) or a "
+                    "shipped scenario: parade (default), crossing, overtaking, intersection, "
+                    "open_water");
+    cmd->add_option("--trajectories", o.trajectories,
+                    "Write every boat's path in every run (and every trial of a study) as CSV");
     add_integer(cmd, "--step-limit", o.step_limit,
                 fmt::format("Steps (20 Hz) after which a run ends even with boats under way; such "
                             "runs are reported (default 24000, 20 simulated minutes; at most {})",

@@ -11,7 +11,6 @@ namespace culture::sim {
 static_assert(sizeof(BoatParams) == 16 * sizeof(double), "hash the new BoatParams field");
 static_assert(sizeof(ControlParams) == 3 * sizeof(double), "hash the new ControlParams field");
 static_assert(sizeof(FieldParams) == 7 * sizeof(double), "hash the new FieldParams field");
-static_assert(sizeof(ScenarioParams) == 6 * 8, "hash the new ScenarioParams field");
 static_assert(sizeof(RunParams) == 8 * 8, "hash the new RunParams field");
 
 namespace {
@@ -41,8 +40,6 @@ std::uint64_t params_hash(const SimParams& p) {
     const FieldParams& f = p.field;
     h << f.r_max << f.r_crit << f.goal_slow_radius << f.repulsion_gain << f.repulsion_cap
       << f.starboard_turn << f.head_on_cone;
-    const ScenarioParams& s = p.scenario;
-    h << s.length << s.width << s.per_side << s.spacing << s.margin << s.band;
     const RunParams& r = p.run; // not max_steps: the step_limit parameter
     h << r.hz << r.arrive_radius << r.arrive_speed << r.collision_radius << r.path_every << r.trim
       << r.frechet_every;

@@ -3,6 +3,7 @@
 #include "culture/base/text.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/values.h"
+#include "culture/sim/encounter.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -29,7 +30,8 @@ nlohmann::json run_json(const RunRecord& run) {
     r["arrived"] = run.arrived;
     r["collisions"] = run.collisions;
     r["hit_step_limit"] = run.hit_step_limit;
-    nlohmann::json paths = nlohmann::json::array(), done = nlohmann::json::array();
+    nlohmann::json paths = nlohmann::json::array(), done = nlohmann::json::array(),
+                   depart = nlohmann::json::array();
     for (const BoatTrack& t : run.boats) {
         nlohmann::json flat = nlohmann::json::array();
         for (const PathSample& s : t.path) {
@@ -40,14 +42,21 @@ nlohmann::json run_json(const RunRecord& run) {
         }
         paths.push_back(std::move(flat));
         done.push_back(step_or_minus(t.done_step));
+        depart.push_back(step_or_minus(t.depart_step));
     }
     r["paths"] = std::move(paths);
     r["done"] = std::move(done);
+    r["depart"] = std::move(depart);
+    r["obstacle_hits"] = run.obstacle_hits;
     nlohmann::json pairs = nlohmann::json::array();
     for (const PairEvents& e : run.pairs) {
         pairs.push_back({{"met", step_or_minus(e.met)},
                          {"activated", step_or_minus(e.activated)},
-                         {"critical", step_or_minus(e.critical)}});
+                         {"critical", step_or_minus(e.critical)},
+                         {"encounter",
+                          e.encounter == kNoEncounter
+                              ? std::string()
+                              : std::string(encounter_name(static_cast<Encounter>(e.encounter)))}});
     }
     r["pairs"] = std::move(pairs);
     return r;
@@ -85,17 +94,34 @@ model::Culture shown_culture(const model::Culture& culture) {
 
 } // namespace
 
+std::string view_title(const ReplayInput& in) {
+    return base::clip_text(in.culture.name) + ": " + base::clip_text(in.scenario_title);
+}
+
 std::string replay_html(const ReplayInput& in) {
     const SimParams& p = in.params;
     const model::Culture culture = shown_culture(in.culture);
+    const Water& water = in.scenario.water;
     nlohmann::json data;
     data["culture"] = culture.name;
+    data["title"] = view_title(in);
+    data["scenario"] = base::clip_text(in.scenario_name);
+    data["rules"] = road_rules_name(in.scenario.rules);
     data["strategy"] = in.strategy;
     data["budget"] = in.budget;
     data["seed"] = in.seed;
     data["trial"] = in.trial;
-    data["world"] = {{"length", p.scenario.length},
-                     {"width", p.scenario.width},
+    nlohmann::json obstacles = nlohmann::json::array();
+    for (const Polygon& o : water.obstacles) {
+        nlohmann::json points = nlohmann::json::array();
+        for (const Eigen::Vector2d& v : o.points) {
+            points.push_back({v.x(), v.y()});
+        }
+        obstacles.push_back({{"name", base::clip_text(o.name)}, {"points", std::move(points)}});
+    }
+    data["world"] = {{"min", {water.min.x(), water.min.y()}},
+                     {"max", {water.max.x(), water.max.y()}},
+                     {"obstacles", std::move(obstacles)},
                      {"r_max", p.field.r_max},
                      {"r_crit", p.field.r_crit},
                      {"hz", p.run.hz},
@@ -103,7 +129,8 @@ std::string replay_html(const ReplayInput& in) {
     nlohmann::json boats = nlohmann::json::array();
     for (std::size_t i = 0; i < in.scenario.boats.size(); ++i) {
         const BoatPlan& plan = in.scenario.boats[i];
-        boats.push_back({{"west", plan.from_west},
+        boats.push_back({{"fleet", plan.fleet},
+                         {"fleet_name", base::clip_text(in.scenario.fleet_names[plan.fleet])},
                          {"start", {plan.start.x(), plan.start.y()}},
                          {"goal", {plan.goal.x(), plan.goal.y()}},
                          {"description", explain::format_values(culture, in.boats[i].values)}});

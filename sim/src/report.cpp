@@ -8,8 +8,10 @@
 #include "culture/results/export.h"
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"
+#include "culture/sim/encounter.h"
 #include "culture/sim/study.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fmt/format.h>
@@ -45,6 +47,81 @@ std::string stars(double p) {
 
 std::string number(double v) {
     return fmt::format("{:.6g}", v);
+}
+
+// The culture's name, and "boat: head-on parade" (the culture's and the scenario's): the titles of
+// every figure and of summary.md.
+std::string culture_name(const results::Store& store) {
+    return store.fact("culture_name").value_or(store.fact("culture").value_or("the culture"));
+}
+std::string study_title(const results::Store& store) {
+    return culture_name(store) + ": " + store.fact("scenario_title").value_or("head-on parade");
+}
+
+// The Nominal run's pairs by encounter type (encounter.h), per strategy, and the obstacle hits
+// per run: a section of summary.md and data/encounters.csv.
+std::string encounter_section(const results::Store& store,
+                              const std::vector<std::string>& strategies,
+                              results::ReportOutput& out) {
+    const results::TableSchema& trial = *store.info().table("trial");
+    struct Tally {
+        std::int64_t pairs = 0, collisions = 0, agrees = 0;
+        double min_separation = INFINITY;
+    };
+    std::vector<std::array<Tally, 3>> tallies(strategies.size());
+    std::vector<std::array<std::int64_t, 3>> hits(strategies.size());
+    store.for_each_row("trial", [&](const results::RowView& row) {
+        const auto s = static_cast<std::size_t>(row["strategy"]);
+        for (std::size_t e = 0; e < kEncounters.size(); ++e) {
+            std::string name(encounter_name(kEncounters[e]));
+            std::replace(name.begin(), name.end(), '-', '_');
+            Tally& t = tallies[s][e];
+            t.pairs += row[name];
+            t.collisions += row[name + "_collisions"];
+            t.agrees += row[name + "_culture_agrees"];
+            const auto separation = trial.column(name + "_min_separation");
+            if (row[separation] >= 0) {
+                t.min_separation = std::min(t.min_separation, si(row, trial, separation));
+            }
+        }
+        for (std::size_t k = 0; k < kRunKinds.size(); ++k) {
+            hits[s][k] += row[std::string(run_kind_name(kRunKinds[k])) + "_obstacle_hits"];
+        }
+    });
+    std::string md = "\nEncounters of the Nominal runs by type (COLREGs sectors, classified when "
+                     "the pair first met; `right of way as COLREGs`: the dialogue's winner is "
+                     "the COLREGs stand-on vessel), and obstacle hits:\n\n| strategy | encounter "
+                     "| pairs | collisions | min separation (m) | right of way as COLREGs |\n"
+                     "|---|---|---|---|---|---|\n";
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+        for (std::size_t e = 0; e < kEncounters.size(); ++e) {
+            const Tally& t = tallies[s][e];
+            const bool both = kEncounters[e] == Encounter::HeadOn; // both give way
+            const std::string separation =
+                std::isfinite(t.min_separation) ? fmt::format("{:.1f}", t.min_separation) : "-";
+            const std::string agrees = both || t.pairs == 0
+                                           ? "-"
+                                           : fmt::format("{} ({:.0f}%)", t.agrees,
+                                                         100.0 * static_cast<double>(t.agrees) /
+                                                             static_cast<double>(t.pairs));
+            md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", strategies[s],
+                              encounter_name(kEncounters[e]), t.pairs, t.collisions, separation,
+                              agrees);
+            rows.push_back({strategies[s], std::string(encounter_name(kEncounters[e])),
+                            std::to_string(t.pairs), std::to_string(t.collisions), separation,
+                            both ? "" : std::to_string(t.agrees)});
+        }
+    }
+    out.table("encounters",
+              {"strategy", "encounter", "pairs", "collisions", "min_separation", "culture_agrees"},
+              std::move(rows));
+    md += "\nObstacle hits N/S/O:";
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+        md += fmt::format("{} {} {}/{}/{}", s == 0 ? "" : ";", strategies[s], hits[s][0],
+                          hits[s][1], hits[s][2]);
+    }
+    return md + ".\n";
 }
 
 } // namespace
@@ -94,13 +171,14 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
     out.table("boat_metrics", {"strategy", "metric", "value"}, std::move(long_rows));
 
     std::vector<std::vector<std::string>> summary_rows, test_rows;
+    out.table("study", {"title", "culture"}, {{study_title(store), culture_name(store)}});
     std::string md = fmt::format(
-        "# Boat study ({}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
+        "# {}: {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
-        base::markdown_text(store.fact("culture").value_or("the culture")),
-        store.require("trials").value, store.require("budget").value, two_g,
-        store.require("seed").value, results::join(strategies, " | "), [&] {
+        base::markdown_text(study_title(store)), store.require("trials").value,
+        store.require("budget").value, two_g, store.require("seed").value,
+        results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
                 line += "---|";
@@ -235,6 +313,7 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
                           : fmt::format("\nRuns that reached the step limit ({}): {}.\n",
                                         limited_count, results::join(limited, "; "));
     out.table("step_limit", {"strategy", "trial", "run", "arrived"}, std::move(limited_rows));
+    md += encounter_section(store, strategies, out);
     out.table("trials",
               {"strategy", "trials", "dialogues", "conceded", "unfair_winner", "step_limit_nominal",
                "step_limit_subjective", "step_limit_objective", "collisions_nominal",

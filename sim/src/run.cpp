@@ -1,7 +1,9 @@
 #include "culture/sim/run.h"
 
 #include "culture/sim/controller.h"
+#include "culture/sim/encounter.h"
 #include "culture/sim/field.h"
+#include "culture/sim/obstacle.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -40,6 +42,20 @@ PathSample sample_of(const BoatState& s) {
             static_cast<float>(s.heading), static_cast<float>(s.velocity.norm())};
 }
 
+// A pair's first meeting: its encounter, and under the colregs rules the overtaker keeps clear
+// whatever the dialogue said (encounter.h).
+void meet(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32_t a,
+          std::uint32_t b, PairEvents& ev, PairRule& rule) {
+    const EncounterClass c = classify_encounter(sa.position, sa.heading, sb.position, sb.heading);
+    ev.encounter = static_cast<std::uint8_t>(c.type);
+    ev.give_way = c.give_way;
+    if (rules == RoadRules::Colregs && c.type == Encounter::Overtaking) {
+        rule.loser = c.give_way == 0 ? a : b;
+        rule.winner = c.give_way == 0 ? b : a;
+        rule.loser_yields = true;
+    }
+}
+
 // Encounters of one step: dialogues, activations, separations, collisions, and the avoidance
 // pushes into world.field.
 void encounters(World& w, RunRecord& record) {
@@ -62,9 +78,10 @@ void encounters(World& w, RunRecord& record) {
             }
             const double d = std::sqrt(d2);
             PairEvents& ev = record.pairs[p];
-            const PairRule& rule = w.rules[p];
+            PairRule& rule = w.rules[p];
             if (ev.met == kNever) {
                 ev.met = w.step;
+                meet(w.scenario->rules, sa, sb, a, b, ev, rule);
             }
             ev.min_distance = std::min(ev.min_distance, static_cast<float>(d));
             record.min_separation = std::min(record.min_separation, d);
@@ -88,7 +105,8 @@ void encounters(World& w, RunRecord& record) {
             const BoatState& winner = w.state[rule.winner];
             const BoatState& loser = w.state[rule.loser];
             if (ev.activated != kNever && (closing || d < fp.r_crit)) {
-                w.field[rule.loser] += repulsion(loser, winner, d, fp);
+                w.field[rule.loser] += give_way_push(
+                    loser, winner, d, static_cast<Encounter>(ev.encounter), w.scenario->rules, fp);
             }
             if (d < fp.r_crit) {
                 w.field[rule.winner] += repulsion(winner, loser, d, fp);
@@ -110,17 +128,21 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     w.params = &params;
     w.state.assign(n, BoatState{});
     w.field.assign(n, Eigen::Vector2d::Zero());
-    w.active.assign(n, 1);
+    w.active.assign(n, 0);
+    w.control.assign(n, params.control);
     w.rules.resize(verdicts.size());
     w.in_collision.assign(verdicts.size(), 0);
+    w.in_obstacle.assign(n, 0);
     w.step = 0;
     w.remaining = n;
+    w.waiting = n;
 
     record.kind = kind;
     record.steps = 0;
     record.hit_step_limit = false;
     record.arrived = 0;
     record.collisions = 0;
+    record.obstacle_hits = 0;
     record.min_separation = std::numeric_limits<double>::infinity();
     record.boats.resize(n);
     record.pairs.assign(verdicts.size(), PairEvents{});
@@ -131,11 +153,15 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
         t.lat_accel.resize(rp.max_steps);
         t.yaw_rate.resize(rp.max_steps);
         t.done_step = kNever;
+        t.obstacle_hits = 0;
         BoatState& s = w.state[i];
         const BoatPlan& plan = scenario.boats[i];
         s.position = plan.start;
         const Eigen::Vector2d to_goal = plan.goal - plan.start;
         s.heading = std::atan2(to_goal.y(), to_goal.x());
+        w.control[i].top_speed = plan.speed;
+        const double depart = std::round(plan.depart * rp.hz);
+        t.depart_step = depart < rp.max_steps ? static_cast<std::uint32_t>(depart) : kNever;
     }
     for (std::uint32_t a = 0; a < n; ++a) {
         for (std::uint32_t b = a + 1; b < n; ++b) {
@@ -154,23 +180,42 @@ bool step_world(World& w, RunRecord& record) {
     for (Eigen::Vector2d& f : w.field) {
         f.setZero();
     }
+    const auto n = static_cast<std::uint32_t>(w.state.size());
+    for (std::uint32_t i = 0; w.waiting > 0 && i < n; ++i) {
+        if (record.boats[i].depart_step == w.step) { // enters the water
+            w.active[i] = 1;
+            --w.waiting;
+        }
+    }
     encounters(w, record);
     // Every boat under way steers by its field and moves.
-    const auto n = static_cast<std::uint32_t>(w.state.size());
+    const Water& water = w.scenario->water;
     for (std::uint32_t i = 0; i < n; ++i) {
         if (!w.active[i]) {
             continue;
         }
         BoatState& s = w.state[i];
         BoatTrack& t = record.boats[i];
-        if (w.step % rp.path_every == 0) {
+        const std::uint32_t own_step = w.step - t.depart_step;
+        if (own_step % rp.path_every == 0) {
             t.path.push_back(sample_of(s));
         }
         const Eigen::Vector2d& goal = w.scenario->boats[i].goal;
+        if (!water.obstacles.empty()) {
+            add_obstacle_field(w.field[i], s, goal, water, params.field);
+        }
         const Eigen::Vector2d field = w.field[i] + goal_attraction(s.position, goal, params.field);
-        step_boat(s, control(s, field, params.control), params.boat, rp.dt());
-        t.lat_accel[w.step] = static_cast<float>(s.lat_accel);
-        t.yaw_rate[w.step] = static_cast<float>(s.yaw_rate);
+        step_boat(s, control(s, field, w.control[i]), params.boat, rp.dt());
+        t.lat_accel[own_step] = static_cast<float>(s.lat_accel);
+        t.yaw_rate[own_step] = static_cast<float>(s.yaw_rate);
+        if (!water.obstacles.empty()) {
+            const bool in = obstacle_at(water, s.position) >= 0;
+            if (in && !w.in_obstacle[i]) {
+                ++t.obstacle_hits;
+                ++record.obstacle_hits;
+            }
+            w.in_obstacle[i] = in ? 1 : 0;
+        }
         if ((goal - s.position).squaredNorm() < rp.arrive_radius * rp.arrive_radius &&
             s.velocity.squaredNorm() < rp.arrive_speed * rp.arrive_speed) {
             t.done_step = w.step + 1;
@@ -188,7 +233,8 @@ void finish_world(const World& w, RunRecord& record) {
     record.steps = w.step;
     record.hit_step_limit = w.remaining > 0;
     for (std::size_t i = 0; i < w.state.size(); ++i) {
-        if (w.active[i]) {
+        // Under way at the end, or never departed (its start, so that every boat has a path).
+        if (w.active[i] || record.boats[i].path.empty()) {
             record.boats[i].path.push_back(sample_of(w.state[i]));
         }
     }

@@ -10,10 +10,12 @@
 #include "culture/base/seeds.h"
 #include "culture/dialogue/tables.h"
 #include "culture/model/serialize.h"
+#include "culture/sim/encounter.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
 #include "culture/sim/trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <fmt/format.h>
@@ -25,6 +27,13 @@
 namespace culture::sim {
 
 namespace {
+
+// "head_on", "crossing", "overtaking": the trial table's column names.
+std::string encounter_column(Encounter type) {
+    std::string name(encounter_name(type));
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+}
 
 std::int64_t fixed(double value, double unit) {
     return std::isfinite(value) ? std::llround(value / unit) : -1;
@@ -41,6 +50,7 @@ struct Worker {
     std::unique_ptr<experiment::Worker> dialogue; // on the study's context, every strategy
     std::unique_ptr<TrialWorkspace> trial = std::make_unique<TrialWorkspace>();
     double dialogue_seconds = 0, privacy_seconds = 0;
+    std::string rows; // the trial's trajectories, when written
 };
 
 class BoatWork final : public study::UnitWork {
@@ -106,14 +116,19 @@ class BoatWork final : public study::UnitWork {
         const auto trial = static_cast<std::uint64_t>(unit % o_.trials);
         const Negotiator& negotiator = *negotiators_[s];
         const std::uint64_t seed = base::trial_seed(o_.seed, trial);
-        const Scenario scenario =
-            head_on_parade(params_.scenario, base::stream_seed(seed, base::TrialStream::Scenario));
+        const Scenario scenario = draw_scenario(o_.scenario, seed);
         const auto n = static_cast<std::uint32_t>(scenario.boats.size());
         const double start = thread_seconds();
         const std::vector<model::Agent> boats = negotiator.draw_boats(seed, n);
         const Verdicts verdicts = negotiator.negotiate(boats, seed, *w.dialogue);
         w.dialogue_seconds += thread_seconds() - start;
         const TrialResult r = evaluate_trial(scenario, verdicts, params_, *w.trial);
+        if (o_.trajectories != nullptr) {
+            w.rows.clear();
+            append_trajectories(w.rows, w.trial->runs, scenario, params_.run, o_.strategies[s],
+                                trial);
+            o_.trajectories->add(unit, w.rows);
+        }
 
         results::UnitRows rows(info_, unit);
         auto t = rows.row("trial");
@@ -126,10 +141,19 @@ class BoatWork final : public study::UnitWork {
                 .set(name + "_step_limit", run.hit_step_limit ? 1 : 0)
                 .set(name + "_arrived", run.arrived)
                 .set(name + "_collisions", run.collisions)
-                .set(name + "_min_separation", fixed(run.min_separation, 1e-3));
+                .set(name + "_min_separation", fixed(run.min_separation, 1e-3))
+                .set(name + "_obstacle_hits", run.obstacle_hits);
         }
         t.set("dialogues", r.dialogues).set("conceded", r.conceded);
         t.set("unfair_winner", r.unfair_winner);
+        for (Encounter type : kEncounters) {
+            const EncounterSummary& e = r.encounters[static_cast<std::size_t>(type)];
+            const std::string name = encounter_column(type);
+            t.set(name, e.pairs)
+                .set(name + "_collisions", e.collisions)
+                .set(name + "_min_separation", fixed(e.min_separation, 1e-3))
+                .set(name + "_culture_agrees", e.culture_agrees);
+        }
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoatMetrics& m = r.boats[i];
             rows.row("boat")
@@ -217,6 +241,9 @@ class BoatWork final : public study::UnitWork {
 } // namespace
 
 void validate(const StudyOptions& o) {
+    if (o.scenario.fleets.empty() && o.scenario.arrivals.max == 0) {
+        throw base::UsageError("the study's scenario has no vessels");
+    }
     if (o.trials == 0 || o.trials > kMaxTrials) {
         throw base::UsageError(
             fmt::format("--trials {}: give 1..{} (per strategy)", o.trials, kMaxTrials));
@@ -260,10 +287,16 @@ std::vector<results::TableSchema> study_tables() {
         trial.values.insert(trial.values.end(),
                             {count(r + "_steps"), results::integer(r + "_step_limit", 0, 1),
                              count(r + "_arrived"), count(r + "_collisions"),
-                             metre(r + "_min_separation", 3)});
+                             metre(r + "_min_separation", 3), count(r + "_obstacle_hits")});
     }
     trial.values.insert(trial.values.end(),
                         {count("dialogues"), count("conceded"), count("unfair_winner")});
+    for (Encounter type : kEncounters) { // the Nominal run's pairs by encounter
+        const std::string e = encounter_column(type);
+        trial.values.insert(trial.values.end(),
+                            {count(e), count(e + "_collisions"), metre(e + "_min_separation", 3),
+                             count(e + "_culture_agrees")});
+    }
     const std::int64_t lowest = std::numeric_limits<std::int64_t>::min() + 1;
     return {
         trial,
@@ -288,6 +321,7 @@ results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o
     SimParams params;
     params.run.max_steps = o.step_limit;
     results::RunInfo info;
+    // The scenario's identity is its content (scenario_hash): its file, name and title are facts.
     info.kind = kStudyKind;
     info.params = {
         // The culture's identity is its content (model::content_hash): a renamed file or its
@@ -302,6 +336,7 @@ results::RunInfo study_info(const model::Culture& culture, const StudyOptions& o
         {"path_trials", std::to_string(o.path_trials)},
         {"step_limit", std::to_string(o.step_limit)},
         {"model", model_identity(params)},
+        {"scenario_digest", fmt::format("{:016x}", scenario_hash(o.scenario))},
     };
     info.tables = study_tables();
     return info;
@@ -312,7 +347,16 @@ study::RunSummary run_study(const model::Culture& culture, const StudyOptions& o
     validate(o);
     const results::RunInfo info = study_info(culture, o);
     BoatWork work(culture, o, info); // checks the culture, the strategies and the budget first
-    return study::run_units(info, {{"culture", o.culture_label}}, control, work);
+    return study::run_units(info, study_facts(culture, o), control, work);
+}
+
+std::vector<std::pair<std::string, std::string>> study_facts(const model::Culture& culture,
+                                                             const StudyOptions& o) {
+    return {{"culture", o.culture_label},
+            {"culture_name", culture.name},
+            {"scenario", o.scenario_label},
+            {"scenario_name", o.scenario.name},
+            {"scenario_title", o.scenario.title}};
 }
 
 } // namespace culture::sim

@@ -1,58 +1,149 @@
 #include "culture/sim/svg.h"
 
 #include "culture/base/text.h"
+#include "culture/sim/encounter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 namespace culture::sim {
 
 namespace {
 
-// Boat colours: blues and greens for the west side, reds and oranges for the east.
-std::string boat_colour(std::uint32_t i, bool from_west) {
-    static constexpr const char* west[] = {"#1f77b4", "#2ca02c", "#17becf", "#4e79a7",
-                                           "#59a14f", "#76b7b2", "#3366cc", "#109618"};
-    static constexpr const char* east[] = {"#d62728", "#ff7f0e", "#e377c2", "#e15759",
-                                           "#f28e2b", "#b07aa1", "#dc3912", "#ff9900"};
-    return from_west ? west[i % 8] : east[i % 8];
+// Boat colours by fleet: blues and greens for the first (the parade's west), reds and oranges
+// for the second (its east), then purples, browns and greys.
+std::string boat_colour(std::uint32_t i, std::uint32_t fleet) {
+    static constexpr const char* palettes[][8] = {
+        {"#1f77b4", "#2ca02c", "#17becf", "#4e79a7", "#59a14f", "#76b7b2", "#3366cc", "#109618"},
+        {"#d62728", "#ff7f0e", "#e377c2", "#e15759", "#f28e2b", "#b07aa1", "#dc3912", "#ff9900"},
+        {"#9467bd", "#6a3d9a", "#8e6bb8", "#5b4b8a", "#a05195", "#7a5195", "#665191", "#bc5090"},
+        {"#8c564b", "#a0522d", "#7f4f24", "#b07d48", "#936639", "#6f4e37", "#a47148", "#8b5a2b"},
+        {"#555555", "#7f7f7f", "#2f4f4f", "#696969", "#4d5d53", "#5f6a6a", "#3e4a52", "#707b7c"},
+    };
+    return palettes[fleet % 5][i % 8];
 }
+
+// Text for SVG markup: the culture's, the scenario's and the obstacles' names are the user's.
+std::string xml(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+struct Box {
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    void add(double x, double y) {
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+    }
+};
 
 } // namespace
 
 std::string trajectories_svg(const ReplayInput& in) {
-    const ScenarioParams& sp = in.params.scenario;
-    constexpr double width = 1600.0, height = 420.0, top = 40.0, plot_height = 340.0;
-    const double half_span = 2.5 * sp.band; // metres shown each side of the midline
-    const double sx = width / sp.length;
-    const double sy = plot_height / (2.0 * half_span);
-    auto X = [&](double x) { return x * sx; };
-    auto Y = [&](double y) { return top + plot_height / 2.0 - y * sy; };
+    // What is drawn: every path, start, goal and obstacle, with a margin.
+    Box box;
+    for (const RunRecord& run : in.workspace.runs) {
+        for (const BoatTrack& t : run.boats) {
+            for (const PathSample& s : t.path) {
+                box.add(s.x, s.y);
+            }
+        }
+    }
+    for (const BoatPlan& b : in.scenario.boats) {
+        box.add(b.start.x(), b.start.y());
+        box.add(b.goal.x(), b.goal.y());
+    }
+    for (const Polygon& o : in.scenario.water.obstacles) {
+        for (const Eigen::Vector2d& v : o.points) {
+            box.add(v.x(), v.y());
+        }
+    }
+    const double pad = std::max(50.0, 0.05 * std::max(box.x1 - box.x0, box.y1 - box.y0));
+    box = {box.x0 - pad, box.y0 - pad, box.x1 + pad, box.y1 + pad};
+    const double w = box.x1 - box.x0, h = box.y1 - box.y0;
+    // A long, narrow water (the parade: 20 km, paths within a few hundred metres) is drawn with
+    // its short axis exaggerated; otherwise at one scale.
+    constexpr double width = 1600.0, top = 40.0, bottom = 50.0;
+    const bool exaggerate = w / h > 4.0;
+    const double sx = exaggerate ? width / w : std::min(width / w, 900.0 / h);
+    const double plot_height = exaggerate ? 340.0 : h * sx;
+    const double sy = exaggerate ? plot_height / h : sx;
+    const double plot_width = w * sx;
+    const double height = top + plot_height + bottom;
+    auto X = [&](double x) { return (x - box.x0) * sx; };
+    auto Y = [&](double y) { return top + (box.y1 - y) * sy; };
 
     std::string out =
         fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
                     "viewBox=\"0 0 {:.0f} {:.0f}\" font-family=\"sans-serif\" font-size=\"12\">\n"
-                    "<rect width=\"100%\" height=\"100%\" fill=\"#eef5fa\"/>\n",
-                    width, height, width, height);
-    out += fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">culture sim {}: trial {} (seed "
-                       "{}), strategy {}, budget {} per boat. Solid Nominal, dashed Subjective, "
-                       "dotted Objective. Lateral scale x{:.1f}.</text>\n",
-                       base::clip_text(in.culture.name), in.trial, in.seed, in.strategy, in.budget,
-                       sy / sx);
-    // The midline and a 1 km grid.
-    out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.0f}\" y2=\"{0:.1f}\" "
-                       "stroke=\"#9ab\" stroke-dasharray=\"2,4\"/>\n",
-                       Y(0.0), width);
-    for (double x = 0.0; x <= sp.length; x += 1000.0) {
+                    "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
+                    "<rect x=\"0\" y=\"{:.0f}\" width=\"{:.0f}\" height=\"{:.0f}\" "
+                    "fill=\"#eef5fa\"/>\n",
+                    std::max(width, plot_width), height, std::max(width, plot_width), height, top,
+                    plot_width, plot_height);
+    out += fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">{}: trial {} (seed {}), strategy "
+                       "{}, budget {} per boat. Solid Nominal, dashed Subjective, dotted "
+                       "Objective.{}</text>\n",
+                       xml(view_title(in)), in.trial, in.seed, xml(in.strategy), in.budget,
+                       exaggerate ? fmt::format(" Lateral scale x{:.1f}.", sy / sx) : "");
+    // The water's edges (where they are in view) and a grid.
+    const Water& water = in.scenario.water;
+    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+                       "fill=\"none\" stroke=\"#7fa9c6\" stroke-width=\"2\"/>\n",
+                       X(water.min.x()), Y(water.max.y()), X(water.max.x()) - X(water.min.x()),
+                       Y(water.min.y()) - Y(water.max.y()));
+    const double grid = std::max(w, h) > 4000.0 ? 1000.0 : 100.0;
+    for (double x = std::ceil(box.x0 / grid) * grid; x <= box.x1; x += grid) {
         out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
                            "stroke=\"#d5e3ee\"/><text x=\"{0:.1f}\" y=\"{3:.0f}\" "
-                           "fill=\"#678\" font-size=\"10\">{4:.0f} km</text>\n",
+                           "fill=\"#678\" font-size=\"10\">{4:g} km</text>\n",
                            X(x), top, top + plot_height, top + plot_height + 14, x / 1000.0);
+    }
+    for (double y = std::ceil(box.y0 / grid) * grid; y <= box.y1; y += grid) {
+        out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.0f}\" y2=\"{0:.1f}\" "
+                           "stroke=\"#d5e3ee\"/><text x=\"2\" y=\"{2:.1f}\" fill=\"#678\" "
+                           "font-size=\"10\">{3:g} km</text>\n",
+                           Y(y), plot_width, Y(y) - 2, y / 1000.0);
+    }
+    // The clip keeps an exaggerated path inside the plot.
+    out += fmt::format("<clipPath id=\"plot\"><rect x=\"0\" y=\"{:.0f}\" width=\"{:.0f}\" "
+                       "height=\"{:.0f}\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n",
+                       top, plot_width, plot_height);
+    for (const Polygon& o : water.obstacles) {
+        std::string points;
+        for (const Eigen::Vector2d& v : o.points) {
+            points += fmt::format("{:.1f},{:.1f} ", X(v.x()), Y(v.y()));
+        }
+        out += fmt::format("<polygon points=\"{}\" fill=\"#c8b48a\" stroke=\"#7a6a48\"><title>"
+                           "{}</title></polygon>\n",
+                           points, xml(base::clip_text(o.name)));
     }
     static constexpr const char* dash[] = {"", " stroke-dasharray=\"8,5\"",
                                            " stroke-dasharray=\"2,3\""};
     for (std::size_t i = 0; i < in.scenario.boats.size(); ++i) {
         const BoatPlan& plan = in.scenario.boats[i];
-        const std::string colour = boat_colour(static_cast<std::uint32_t>(i), plan.from_west);
+        const std::string colour = boat_colour(static_cast<std::uint32_t>(i), plan.fleet);
         for (RunKind kind : kRunKinds) {
             const auto k = static_cast<std::size_t>(kind);
             const BoatTrack& track = in.workspace.runs[k].boats[i];
@@ -70,11 +161,20 @@ std::string trajectories_svg(const ReplayInput& in) {
                            "transform=\"translate(-3,-3)\"/>\n",
                            X(plan.goal.x()), Y(plan.goal.y()), colour);
     }
+    out += "</g>\n";
     const RunSummary& n = in.result.runs[0];
+    std::string encounters;
+    for (Encounter type : kEncounters) {
+        const EncounterSummary& e = in.result.encounters[static_cast<std::size_t>(type)];
+        encounters +=
+            fmt::format("{}{} {}", encounters.empty() ? "" : ", ", encounter_name(type), e.pairs);
+    }
     out += fmt::format("<text x=\"8\" y=\"{:.0f}\">Nominal: {} steps, {}/{} arrived, {} "
-                       "collisions, min separation {:.0f} m; {} dialogues, {} conceded.</text>\n",
-                       height - 10, n.steps, n.arrived, in.scenario.boats.size(), n.collisions,
-                       n.min_separation, in.result.dialogues, in.result.conceded);
+                       "collisions, {} obstacle hits, min separation {:.0f} m; {} dialogues, {} "
+                       "conceded; encounters: {}.</text>\n",
+                       height - 14, n.steps, n.arrived, in.scenario.boats.size(), n.collisions,
+                       n.obstacle_hits, n.min_separation, in.result.dialogues, in.result.conceded,
+                       encounters);
     out += "</svg>\n";
     return out;
 }

@@ -14,9 +14,11 @@ double thread_seconds() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// Steps from the boat's departure to its arrival (or the end of the run).
 std::uint32_t under_way(const RunRecord& run, std::uint32_t boat) {
-    const std::uint32_t done = run.boats[boat].done_step;
-    return done == kNever ? run.steps : done;
+    const BoatTrack& t = run.boats[boat];
+    const std::uint32_t end = t.done_step == kNever ? run.steps : t.done_step;
+    return t.depart_step < end ? end - t.depart_step : 0;
 }
 
 // The boat's path at 1 Hz (every frechet_every-th sample, and its last position).
@@ -59,7 +61,8 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
         const auto k = static_cast<std::size_t>(kind);
         run_world(scenario, verdicts, kind, params, ws.world, ws.runs[k]);
         const RunRecord& r = ws.runs[k];
-        result.runs[k] = {r.steps, r.hit_step_limit, r.arrived, r.collisions, r.min_separation};
+        result.runs[k] = {r.steps,      r.hit_step_limit, r.arrived,
+                          r.collisions, r.min_separation, r.obstacle_hits};
     }
     ws.physics_seconds += thread_seconds() - physics_start;
 
@@ -67,10 +70,16 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
     const RunRecord& subjective = ws.runs[static_cast<std::size_t>(RunKind::Subjective)];
     const RunRecord& objective = ws.runs[static_cast<std::size_t>(RunKind::Objective)];
     for (std::size_t p = 0; p < verdicts.size(); ++p) {
-        if (nominal.pairs[p].met != kNever) {
+        const PairEvents& ev = nominal.pairs[p];
+        if (ev.met != kNever) {
             ++result.dialogues;
             result.conceded += verdicts[p].conceded ? 1U : 0U;
             result.unfair_winner += verdicts[p].winner != verdicts[p].objective ? 1U : 0U;
+            EncounterSummary& e = result.encounters[ev.encounter];
+            ++e.pairs;
+            e.collisions += ev.collisions;
+            e.min_separation = std::min(e.min_separation, static_cast<double>(ev.min_distance));
+            e.culture_agrees += ev.give_way != kBothGiveWay && ev.give_way != verdicts[p].winner;
         }
     }
 

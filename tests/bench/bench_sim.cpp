@@ -5,6 +5,7 @@
 #include "culture/compiler/compile.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/scenario_file.h"
 #include "culture/sim/trial.h"
 
 #include <algorithm>
@@ -52,13 +53,12 @@ int main(int argc, char** argv) {
     const sim::Negotiator negotiator(*out.culture, "defensive", 30);
     sim::Negotiator::Worker worker(negotiator.context());
     auto ws = std::make_unique<sim::TrialWorkspace>();
+    const sim::ScenarioSpec parade = sim::load_scenario(sim::scenario_path("parade"));
     std::vector<double> dialogue_ms, physics_ms, frechet_ms, total_ms, steps;
     for (int t = 0; t < trials; ++t) {
         const auto trial = static_cast<std::uint64_t>(t);
         const double start = cpu_ms();
-        const sim::Scenario scenario =
-            sim::head_on_parade(params.scenario, base::stream_seed(base::trial_seed(1, trial),
-                                                                   base::TrialStream::Scenario));
+        const sim::Scenario scenario = sim::draw_scenario(parade, base::trial_seed(1, trial));
         const auto boats = negotiator.draw_boats(base::trial_seed(1, trial), 16);
         const sim::Verdicts verdicts =
             negotiator.negotiate(boats, base::trial_seed(1, trial), worker);

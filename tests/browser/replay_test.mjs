@@ -1,15 +1,19 @@
 // Browser test of the `culture sim --html` replay, in headless Chromium driven by playwright-core:
-// the page loads without console errors, shows 16 boats, scrubbing moves them, the run toggles
-// change the drawn paths, and a click on a dialogue shows its explanation. With HOSTILE_TEXT set
-// (a culture whose sentences carry `<!--<script>` and the like), the explanation shows it as text.
+// the page loads without console errors, shows the scenario's boats (EXPECT_BOATS, default 16),
+// obstacles (EXPECT_OBSTACLES, default 0) and title (EXPECT_TITLE, when set), scrubbing moves the
+// boats in the water, the run toggles change the drawn paths, and a click on a dialogue shows its
+// explanation. With HOSTILE_TEXT set (a culture whose sentences carry `<!--<script>` and the like),
+// the explanation shows it as text.
 //
-//   node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]
+//   node replay_test.mjs REPLAY.html [SCREENSHOT_DIR [SHOT_PREFIX]]
 import { chromium } from "playwright-core";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-const [page_file, shots] = process.argv.slice(2);
+const [page_file, shots, prefix = "replay"] = process.argv.slice(2);
+const expectBoats = Number(process.env.EXPECT_BOATS || 16);
+const expectObstacles = Number(process.env.EXPECT_OBSTACLES || 0);
 if (!page_file) {
   console.error("usage: node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]");
   process.exit(2);
@@ -39,19 +43,33 @@ try {
   await page.goto("file://" + path.resolve(page_file));
   await page.waitForFunction(() => window.replay !== undefined, null, { timeout: 10000 });
 
-  check(await page.evaluate(() => window.replay.boats) === 16, "the replay shows 16 boats");
+  check(await page.evaluate(() => window.replay.boats) === expectBoats,
+        `the replay shows ${expectBoats} boats`);
+  check(await page.evaluate(() => window.replay.obstacles) === expectObstacles,
+        `the replay shows ${expectObstacles} obstacles`);
+  if (process.env.EXPECT_TITLE) {
+    const title = await page.locator("#title").textContent();
+    check(title.includes(process.env.EXPECT_TITLE), `the title names the scenario (${title})`);
+  }
   const canvas = async () => page.evaluate(() => document.getElementById("water").toDataURL());
 
   // Scrubbing: move the slider (as a user does) and compare the boats' screen positions.
   const scrub = page.locator("#scrub");
   await scrub.fill("2000");
   const early = await page.evaluate(() => window.replay.positions());
+  const earlyIn = await page.evaluate(() => window.replay.inWater());
   await scrub.fill("6000");
   const later = await page.evaluate(() => window.replay.positions());
-  const moved = early.filter((p, i) => Math.hypot(p[0] - later[i][0], p[1] - later[i][1]) > 5).length;
+  const laterIn = await page.evaluate(() => window.replay.inWater());
+  // The boats in the water at both times (a scenario's boats depart and arrive at their times).
+  const sailing = early.map((_, i) => earlyIn[i] && laterIn[i]);
+  const count = sailing.filter(Boolean).length;
+  const moved = early.filter((p, i) => sailing[i] &&
+                             Math.hypot(p[0] - later[i][0], p[1] - later[i][1]) > 5).length;
   check(await page.evaluate(() => window.replay.time()) === 6000, "the slider sets the time");
-  check(moved >= 12, `scrubbing moves the boats (${moved} of 16 moved)`);
-  if (shots) await page.screenshot({ path: path.join(shots, "replay-nominal.png") });
+  check(count > 0 && moved >= 0.75 * count,
+        `scrubbing moves the boats (${moved} of the ${count} in the water moved)`);
+  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-nominal.png`) });
 
   // Toggles: the Subjective and Objective paths appear and disappear.
   const nominalOnly = await canvas();
@@ -65,14 +83,16 @@ try {
   const withoutNominal = await canvas();
   check(withoutNominal !== withObjective, "the Nominal toggle changes the drawing");
   await page.locator("#show-nominal").check();
-  if (shots) await page.screenshot({ path: path.join(shots, "replay-all-runs.png") });
+  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-all-runs.png`) });
 
   // A click on a dialogue shows its explanation and jumps to when it started.
-  const count = await page.evaluate(() => window.replay.dialogues);
-  check(count > 0, `the trial has dialogues (${count})`);
-  await page.locator("#dialogues div").nth(Math.min(3, count - 1)).click();
+  const dialogues = await page.evaluate(() => window.replay.dialogues);
+  check(dialogues > 0, `the trial has dialogues (${dialogues})`);
+  await page.locator("#dialogues div").nth(Math.min(3, dialogues - 1)).click();
   const text = await page.locator("#explanation").textContent();
-  check(/right of way/i.test(text) && /r_act/.test(text),
+  // EXPECT_PHRASE: what the culture's explanation says (the boat culture: "right of way").
+  const phrase = process.env.EXPECT_PHRASE ?? "right of way";
+  check(text.toLowerCase().includes(phrase.toLowerCase()) && /r_act/.test(text),
         "a click on a dialogue shows its explanation");
   check(await page.locator("#dialogues div.selected").count() === 1, "the dialogue is selected");
   // A hostile culture (run.sh): its sentences show as written, not as markup.
@@ -94,7 +114,7 @@ try {
   await page.waitForTimeout(600);
   await page.locator("#play").click();
   check(await page.evaluate(() => window.replay.time()) > before, "play advances the replay");
-  if (shots) await page.screenshot({ path: path.join(shots, "replay-dialogue.png") });
+  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-dialogue.png`) });
 
   check(errors.length === 0, `no console errors (${errors.join(" | ")})`);
   check(requests.length === 0, `no network requests (${requests.join(" ")})`);

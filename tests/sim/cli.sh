@@ -85,4 +85,44 @@ status=0; "$culture" export-results "$work/study" --csv "$work/study/results.sql
   2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "is the results store" "$work/err.txt" || fail "--csv over the store"
 "$culture" export-results "$work/study" --digest > /dev/null || fail "the store survives"
+
+# Scenarios: a shipped one by name, a file with an error refused at its line and column (exit 1),
+# an unknown name (exit 2), trajectories as CSV (and never over an input).
+"$culture" sim "$src/examples/boat.culture" --scenario crossing --seed 3 --budget 30 \
+  --trajectories "$work/paths.csv" --svg "$work/crossing.svg" > "$work/crossing.txt"
+grep -q "^scenario crossing (crossing streams at 90 degrees, rules colregs)" "$work/crossing.txt" ||
+  fail "the crossing scenario's summary"
+grep -q "^encounters (nominal): head-on [0-9]*.*; crossing [1-9]" "$work/crossing.txt" ||
+  fail "the summary's encounters by type"
+head -1 "$work/paths.csv" | grep -qx "strategy,trial,run,boat,fleet,t,x,y,heading,speed" ||
+  fail "the trajectories' header"
+grep -q "^defensive,0,subjective,7,northbound,[0-9.]*,[0-9.]*,[0-9.-]*," "$work/paths.csv" ||
+  fail "a northbound boat's rows"
+grep -q "boat: crossing streams at 90 degrees" "$work/crossing.svg" || fail "the SVG's title"
+sed 's/^start_spread = \[150.0, 0.0\]/start_spread = [150.0, "wide"]/' \
+  "$src/sim/scenarios/crossing.toml" > "$work/bad.toml"
+line=$(grep -n '"wide"' "$work/bad.toml" | cut -d: -f1)
+status=0; "$culture" sim "$src/examples/boat.culture" --scenario "$work/bad.toml" --budget 30 \
+  > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 1 ] && grep -q "^$work/bad.toml:$line:24: error: \`start_spread\` must be a number" \
+  "$work/err.txt" || fail "a bad scenario at its line: $(cat "$work/err.txt")"
+status=0; "$culture" sim "$src/examples/boat.culture" --scenario atlantis --budget 30 \
+  > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 2 ] && grep -q "known: .*parade" "$work/err.txt" || fail "an unknown scenario"
+status=0; "$culture" sim "$src/examples/boat.culture" --scenario "$work/bad.toml" --budget 30 \
+  --trajectories "$work/bad.toml" > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 2 ] && grep -q "is the input scenario" "$work/err.txt" ||
+  fail "--trajectories over the scenario"
+# A study of a scenario writes every trial's paths; resuming with another scenario is refused.
+"$culture" sim "$src/examples/boat.culture" --scenario overtaking --trials 2 \
+  --strategies defensive --budget 30 --privacy-dialogues 0 --quiet --out "$work/over" \
+  --trajectories "$work/over.csv" > /dev/null
+[ "$(cut -d, -f2 "$work/over.csv" | sort -u | tr '\n' ' ')" = "0 1 trial " ] ||
+  fail "the study's trajectories hold both trials"
+status=0; "$culture" sim "$src/examples/boat.culture" --scenario crossing --trials 2 \
+  --strategies defensive --budget 30 --privacy-dialogues 0 --quiet --out "$work/over" --resume \
+  > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 1 ] && grep -q "scenario_digest" "$work/err.txt" || fail "resume with another scenario"
+"$culture" report "$work/over" > /dev/null 2>&1 || fail "culture report (overtaking)"
+grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the encounters"
 echo "sim cli: ok"

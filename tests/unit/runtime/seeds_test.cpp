@@ -14,6 +14,7 @@ TEST_CASE("named streams under one parent never give the same seed") {
     const std::vector<std::uint8_t> trial_tags{
         static_cast<std::uint8_t>(base::TrialStream::Agent),
         static_cast<std::uint8_t>(base::TrialStream::Scenario),
+        static_cast<std::uint8_t>(base::TrialStream::Spawn),
         static_cast<std::uint8_t>(base::TrialStream::BoatDialogue),
         static_cast<std::uint8_t>(base::TrialStream::PrivacyPairs),
         static_cast<std::uint8_t>(base::TrialStream::Dialogue),

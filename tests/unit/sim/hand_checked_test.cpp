@@ -38,8 +38,8 @@ namespace {
 
 sim::Scenario pair_scenario(double west_y, double east_y) {
     sim::Scenario s;
-    s.boats.push_back({{500.0, west_y}, {19500.0, west_y}, true});
-    s.boats.push_back({{19500.0, east_y}, {500.0, east_y}, false});
+    s.boats.push_back({{500.0, west_y}, {19500.0, west_y}});
+    s.boats.push_back({{19500.0, east_y}, {500.0, east_y}});
     return s;
 }
 

@@ -1,13 +1,14 @@
 // The boat model pinned like Box2D pins its world: its identity (a hash of every SimParams value
 // and the model version) and trial 0's result (steps, paths, metrics) are constants here, so a
-// change to the physics, the controller, the field, the scenario or the metrics fails this test
-// until it is meant (then: bump sim::kModelVersion if the code changed, and update the pins).
+// change to the physics, the controller, the field, the parade's file or the metrics fails this
+// test until it is meant (then: bump sim::kModelVersion if the code changed, and update the pins).
 
 #include "culture/base/seeds.h"
 #include "culture/compiler/compile.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/params.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/scenario_file.h"
 #include "culture/sim/trial.h"
 
 #include <cmath>
@@ -21,7 +22,10 @@ namespace base = culture::base;
 
 namespace {
 
-const std::string kPinnedModel = "boat-2/197bc07d78a272d8";
+// The identity moved from boat-2/197bc07d78a272d8 when the parade's six constants left params.h
+// for sim/scenarios/parade.toml (a study keys the scenario by its own content hash); the trial pin
+// below did not move: the parade file reproduces the trial bit for bit.
+const std::string kPinnedModel = "boat-2/e4586197a1a15522";
 constexpr std::uint64_t kPinnedTrial0 = 0x6a5f0cf5ebd21dd;
 
 struct Digest {
@@ -45,9 +49,6 @@ TEST_CASE("the model's identity names every constant of params.h") {
     p.field.r_crit = 99;
     CHECK(sim::model_identity(p) != kPinnedModel);
     p = defaults;
-    p.scenario.per_side = 7;
-    CHECK(sim::model_identity(p) != kPinnedModel);
-    p = defaults;
     p.run.frechet_every = 3;
     CHECK(sim::model_identity(p) != kPinnedModel);
     p = defaults;
@@ -64,8 +65,10 @@ TEST_CASE("trial 0 of seed 1 (boat.culture, defensive, g = 30) is pinned: steps,
     const sim::SimParams params;
     const sim::Negotiator negotiator(*out.culture, "defensive", 30);
     const std::uint64_t seed = base::trial_seed(1, 0);
-    const sim::Scenario scenario =
-        sim::head_on_parade(params.scenario, base::stream_seed(seed, base::TrialStream::Scenario));
+    // The paper's parade is a scenario file; it gives the trial the pin had before scenarios were
+    // files.
+    const sim::Scenario scenario = sim::draw_scenario(
+        sim::load_scenario(std::string(CULTURE_SCENARIOS_DIR) + "/parade.toml"), seed);
     const auto boats = negotiator.draw_boats(seed, 16);
     sim::Negotiator::Worker worker(negotiator.context());
     const sim::Verdicts verdicts = negotiator.negotiate(boats, seed, worker);

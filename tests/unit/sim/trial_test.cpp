@@ -4,6 +4,7 @@
 #include "culture/results/store.h"
 #include "culture/sim/negotiate.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
 #include "culture/sim/trial.h"
 
@@ -24,6 +25,12 @@ model::Culture load(const std::string& name) {
     return std::move(*out.culture);
 }
 
+const sim::ScenarioSpec& parade() {
+    static const sim::ScenarioSpec spec =
+        sim::load_scenario(std::string(CULTURE_SCENARIOS_DIR) + "/parade.toml");
+    return spec;
+}
+
 struct Trial {
     sim::Scenario scenario;
     std::vector<model::Agent> boats;
@@ -35,8 +42,7 @@ Trial run_trial(const sim::Negotiator& negotiator, std::uint64_t seed, std::uint
                 sim::TrialWorkspace& ws, const sim::SimParams& params = {}) {
     Trial t;
     const std::uint64_t trial_seed = base::trial_seed(seed, trial);
-    t.scenario = sim::head_on_parade(params.scenario,
-                                     base::stream_seed(trial_seed, base::TrialStream::Scenario));
+    t.scenario = sim::draw_scenario(parade(), trial_seed);
     t.boats = negotiator.draw_boats(trial_seed, 16);
     sim::Negotiator::Worker worker(negotiator.context());
     t.verdicts = negotiator.negotiate(t.boats, trial_seed, worker);
@@ -47,21 +53,20 @@ Trial run_trial(const sim::Negotiator& negotiator, std::uint64_t seed, std::uint
 } // namespace
 
 TEST_CASE("the head-on parade: 8 boats a side, 1 km apart, starts and goals in the band") {
-    const sim::ScenarioParams p;
-    const sim::Scenario s = sim::head_on_parade(p, 3);
+    const sim::Scenario s = sim::draw_scenario(parade(), 3);
     REQUIRE(s.boats.size() == 16);
+    CHECK(s.rules == sim::RoadRules::Paper);
     for (std::size_t i = 0; i < s.boats.size(); ++i) {
-        CHECK(s.boats[i].from_west == (i < 8));
-        CHECK(std::abs(s.boats[i].start.y()) <= p.band);
-        CHECK(std::abs(s.boats[i].goal.y()) <= p.band);
-        CHECK((s.boats[i].goal.x() > s.boats[i].start.x()) == s.boats[i].from_west);
+        const bool from_west = i < 8;
+        CHECK(s.boats[i].fleet == (from_west ? 0U : 1U));
+        CHECK(std::abs(s.boats[i].start.y()) <= 200.0);
+        CHECK(std::abs(s.boats[i].goal.y()) <= 200.0);
+        CHECK((s.boats[i].goal.x() > s.boats[i].start.x()) == from_west);
+        CHECK(s.boats[i].depart == 0.0);
         for (std::size_t j = 0; j < i; ++j) {
             CHECK(std::abs(s.boats[i].start.x() - s.boats[j].start.x()) >= 1000.0);
         }
     }
-    sim::ScenarioParams crowded = p;
-    crowded.per_side = 20;
-    CHECK_THROWS_AS(sim::head_on_parade(crowded, 1), std::invalid_argument);
 }
 
 TEST_CASE("a boat trial: everyone arrives, nobody collides, and it is reproducible") {
@@ -103,8 +108,8 @@ TEST_CASE("the loser gives way from the activation radius of the paper's definit
     // r_act = r_crit; then nothing spent, so r_act = r_max.
     sim::SimParams params;
     sim::Scenario s;
-    s.boats.push_back({{0.0, 0.0}, {6000.0, 0.0}, true});
-    s.boats.push_back({{3000.0, 0.0}, {-3000.0, 0.0}, false});
+    s.boats.push_back({{0.0, 0.0}, {6000.0, 0.0}});
+    s.boats.push_back({{3000.0, 0.0}, {-3000.0, 0.0}});
     auto ws = std::make_unique<sim::TrialWorkspace>();
     for (const double share : {1.0, 0.5, 0.0}) {
         sim::Verdicts v(1);
@@ -198,6 +203,8 @@ TEST_CASE("a study's store is the same for 1 and 2 threads, and --resume finishe
     const model::Culture boat = load("boat.culture");
     sim::StudyOptions o;
     o.culture_label = "boat.culture";
+    o.scenario = parade();
+    o.scenario_label = "parade.toml";
     o.trials = 1;
     o.strategies = {"min_cost", "defensive"};
     o.privacy_agents = 40;

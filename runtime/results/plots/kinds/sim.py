@@ -19,6 +19,14 @@ PANELS = [
 ]
 
 
+def title(data_dir, column="title"):
+    """The culture's and the scenario's names ("boat: head-on parade"), or the culture's
+    (column "culture"), from data/study.csv."""
+    path = os.path.join(data_dir, "study.csv")
+    rows = read_csv(path) if os.path.exists(path) else []
+    return str(rows[0][column]) if rows else "Boat study"
+
+
 def stars(p):
     return "***" if p < 0.001 else "**" if p < 0.01 else "*" if p < 0.05 else None
 
@@ -58,25 +66,32 @@ def global_results(data_dir, out_dir):
             ax.text((a + b) / 2, y, mark, ha="center", va="bottom", fontsize=8)
             level += 1
         ax.set_ylim(top=top + span * (0.12 + 0.08 * level))
-    fig.suptitle("Boat study: per-boat ride quality (top) and trajectory disagreement (bottom); "
-                 "paired t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
+    fig.suptitle(f"{title(data_dir)}: per-boat ride quality (top) and trajectory disagreement "
+                 "(bottom); paired t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
     save(fig, out_dir, "global-results")
 
 
 def compare_trajec(data_dir, out_dir):
     rows = read_csv(os.path.join(data_dir, "compare_path.csv"))
     meta = read_csv(os.path.join(data_dir, "compare_meta.csv"))[0]
-    fig, ax = plt.subplots(figsize=(11, 3.6))
+    xs = [r["x"] for r in rows] or [0.0]
+    ys = [r["y"] for r in rows] or [0.0]
+    # A long straight passage (the parade's) is drawn with y in metres, exaggerated; any other
+    # path at one scale, both axes in km.
+    narrow = (max(xs) - min(xs)) > 4 * (max(ys) - min(ys))
+    fig, ax = plt.subplots(figsize=(11, 3.6) if narrow else (7.5, 6.5))
     looks = {"nominal": ("-", 2.0, "Nominal"), "subjective": ("--", 1.5, "Subjective (hypothetical)"),
              "objective": (":", 2.0, "Objective (hypothetical)")}
     for run, group in by(rows, "run").items():
         line, width, label = looks[run]
-        ax.plot([r["x"] / 1000 for r in group], [r["y"] for r in group], line, linewidth=width,
-                label=label)
+        ax.plot([r["x"] / 1000 for r in group], [r["y"] / (1 if narrow else 1000) for r in group],
+                line, linewidth=width, label=label)
     ax.set_xlabel("x (km)")
-    ax.set_ylabel("y (m)")
-    ax.set_title(f"Boat {meta['boat']}, trial {meta['trial']}, strategy {meta['strategy']}: "
-                 "the three runs' paths", fontsize=10)
+    ax.set_ylabel("y (m)" if narrow else "y (km)")
+    if not narrow:
+        ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title(f"{title(data_dir)}: boat {meta['boat']}, trial {meta['trial']}, strategy "
+                 f"{meta['strategy']}: the three runs' paths", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     save(fig, out_dir, "compare-trajec")
@@ -99,7 +114,7 @@ def privacy_efficiency(data_dir, out_dir):
         ax.plot(xs, ys, color=colour, label=strategy, linewidth=1.6)
     ax.set_xlabel("privacy cost z of the dialogue (both agents)")
     ax.set_ylabel("share of dialogues with cost <= z")
-    ax.set_title("Boat culture: unrestricted dialogues", fontsize=10)
+    ax.set_title(f"{title(data_dir, 'culture')}: unrestricted dialogues", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     save(fig, out_dir, "privacy-efficiency")

@@ -2,7 +2,8 @@
 // Every number of the boat simulator, in one place, with its unit. The defaults are the model of
 // sim/README.md ("Model and constants"): the vehicle constants follow the planar car model of
 // Marco Monster's "Car physics for games" as adapted for boats by the paper's authors; the
-// scenario, radii and field follow the paper's section 6.
+// radii and field follow the paper's section 6. The water and the vessels are not here: they are
+// a scenario (scenario.h), a file of its own with an identity of its own (scenario_hash).
 
 #include <cstdint>
 #include <numbers>
@@ -54,16 +55,6 @@ struct FieldParams {
                                                     // and on a reciprocal course within this
 };
 
-// The head-on parade.
-struct ScenarioParams {
-    double length = 20000.0;    // m, west-east extent of the water
-    double width = 2000.0;      // m, south-north extent
-    std::uint32_t per_side = 8; // boats starting from the west, and as many from the east
-    double spacing = 1100.0;    // m, longitudinal distance between consecutive starts
-    double margin = 500.0;      // m, starts and goals are this far from the west/east edges
-    double band = 200.0;        // m, start and goal lateral positions uniform in +-band
-};
-
 // One run of the world.
 struct RunParams {
     double hz = 20.0;                // fixed step rate
@@ -81,7 +72,6 @@ struct SimParams {
     BoatParams boat;
     ControlParams control;
     FieldParams field;
-    ScenarioParams scenario;
     RunParams run;
 };
 

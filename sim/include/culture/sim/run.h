@@ -9,7 +9,11 @@
 //   Objective   omega decides every conflict at cost 0, so the loser avoids from r_max.
 // A dialogue happens (is recorded) when a pair first comes within r_max. A field stays active
 // until the pair is out of r_max; a boat is pushed only while the pair closes in, or inside
-// r_crit, so that it returns to its course once the other boat is passed.
+// r_crit, so that it returns to its course once the other boat is passed. How the loser's push is
+// steered follows the pair's encounter and the scenario's rules of the road (encounter.h), and
+// under the colregs rules an overtaker keeps clear whatever its dialogue said. A boat is in the
+// water from its departure (scenario.h) until it arrives; obstacles repel it (obstacle.h) and
+// entering one is a collision.
 //
 // A run is split in three: make_world (the boats at their starts, each pair's rule), step_world
 // (one 20 Hz step: encounters, fields, boats moved, recorded), finish_world (the last positions).
@@ -41,11 +45,15 @@ struct PathSample {
 };
 
 struct BoatTrack {
-    std::vector<PathSample> path;     // every path_every steps from step 0, plus the last step
-    std::vector<float> lat_accel;     // m/s^2 per step while under way
-    std::vector<float> yaw_rate;      // rad/s per step while under way
+    std::vector<PathSample> path;     // every path_every steps from its departure, plus the last
+    std::vector<float> lat_accel;     // m/s^2 per step while under way, from its departure
+    std::vector<float> yaw_rate;      // rad/s per step while under way, from its departure
+    std::uint32_t depart_step = 0;    // step at which it entered the water
     std::uint32_t done_step = kNever; // step at which it arrived
+    std::uint32_t obstacle_hits = 0;  // entries into an obstacle
 };
+
+inline constexpr std::uint8_t kNoEncounter = 0xFF;
 
 struct PairEvents {
     std::uint32_t met = kNever;       // first step within r_max (the dialogue)
@@ -53,14 +61,17 @@ struct PairEvents {
     std::uint32_t critical = kNever;  // first step within r_crit
     float min_distance = std::numeric_limits<float>::infinity();
     std::uint32_t collisions = 0;
+    std::uint8_t encounter = kNoEncounter; // an Encounter (encounter.h), when met
+    std::uint8_t give_way = 0;             // who keeps clear by COLREGs (EncounterClass)
 };
 
 struct RunRecord {
     RunKind kind = RunKind::Nominal;
-    std::uint32_t steps = 0;      // steps simulated
-    bool hit_step_limit = false;  // some boat had not arrived at max_steps
-    std::uint32_t arrived = 0;    // boats done
-    std::uint32_t collisions = 0; // entries into collision_radius, all pairs
+    std::uint32_t steps = 0;         // steps simulated
+    bool hit_step_limit = false;     // some boat had not arrived at max_steps
+    std::uint32_t arrived = 0;       // boats done
+    std::uint32_t collisions = 0;    // entries into collision_radius, all pairs
+    std::uint32_t obstacle_hits = 0; // entries into an obstacle, all boats
     double min_separation = std::numeric_limits<double>::infinity();
     std::vector<BoatTrack> boats;
     std::vector<PairEvents> pairs; // by pair_index
@@ -80,9 +91,12 @@ struct World {
     std::vector<BoatState> state;
     std::vector<Eigen::Vector2d> field; // this step's repulsion, by boat
     std::vector<std::uint8_t> active;   // under way
+    std::vector<ControlParams> control; // by boat: its top speed
     std::vector<PairRule> rules;        // by pair_index
     std::vector<std::uint8_t> in_collision;
+    std::vector<std::uint8_t> in_obstacle; // by boat
     std::uint32_t step = 0, remaining = 0;
+    std::uint32_t waiting = 0; // boats not yet departed
 };
 
 // The world of run `kind` at step 0, and `record` emptied for it. Throws std::invalid_argument

@@ -10,6 +10,8 @@
 #include "culture/model/culture.h"
 #include "culture/results/store.h"
 #include "culture/sim/params.h"
+#include "culture/sim/scenario.h"
+#include "culture/sim/trajectories.h"
 #include "culture/study/runner.h"
 
 #include <cstdint>
@@ -28,6 +30,11 @@ inline constexpr std::int64_t kPrivacyUnit = 1'000'000'000;
 
 struct StudyOptions {
     std::string culture_label; // the culture's file, recorded as a fact (not a parameter)
+    // The scenario every trial draws from (scenario_file.h); the store keys it by its content
+    // (scenario_hash) and records its file, name and title as facts.
+    ScenarioSpec scenario;
+    std::string scenario_label;
+    TrajectoryFile* trajectories = nullptr; // every trial's paths, when given (not owned)
     std::uint64_t seed = 1;
     std::uint32_t trials = 100; // per strategy
     std::vector<std::string> strategies{"random", "min_cost", "offensive", "defensive"};
@@ -47,6 +54,11 @@ void validate(const StudyOptions& options);
 results::RunInfo study_info(const model::Culture& culture, const StudyOptions& options);
 // The boat study's row tables, declared once: what the study writes and its report reads.
 std::vector<results::TableSchema> study_tables();
+
+// The facts a study records beside its parameters: the culture's file and name, the scenario's
+// file, name and title (what the report's titles say).
+std::vector<std::pair<std::string, std::string>> study_facts(const model::Culture& culture,
+                                                             const StudyOptions& options);
 
 // Runs the study on the runner. Throws base::Error (results::StoreError, CultureError, usage)
 // with a message for the user.

@@ -1,7 +1,8 @@
 #pragma once
-// The trajectories of one trial as an SVG picture: every boat's Nominal path solid, Subjective
-// dashed, Objective dotted, with the lateral axis exaggerated (the water is 10 times longer than
-// wide and the manoeuvres are tens of metres).
+// The trajectories of one trial as an SVG picture, titled by the culture and the scenario: the
+// water, its obstacles, every boat's Nominal path solid, Subjective dashed, Objective dotted; a
+// long narrow view (the parade: 20 km of paths a few hundred metres wide) has its short axis
+// exaggerated.
 
 #include "culture/sim/replay.h"
 

@@ -9,6 +9,7 @@
 //   subjectivity gap      = Frechet(Subjective, Objective),
 //     discrete Frechet distances of the boat's paths sampled at 1 Hz.
 
+#include "culture/sim/encounter.h"
 #include "culture/sim/frechet.h"
 #include "culture/sim/run.h"
 
@@ -34,14 +35,25 @@ struct RunSummary {
     std::uint32_t arrived = 0;
     std::uint32_t collisions = 0;
     double min_separation = 0.0;
+    std::uint32_t obstacle_hits = 0;
+};
+
+// The pairs of one encounter type in the Nominal run (encounter.h).
+struct EncounterSummary {
+    std::uint32_t pairs = 0;      // pairs that met in this encounter
+    std::uint32_t collisions = 0; // entries into collision_radius among them
+    double min_separation = std::numeric_limits<double>::infinity(); // m
+    // Crossing and overtaking: the dialogue gave right of way to COLREGs' stand-on vessel.
+    std::uint32_t culture_agrees = 0;
 };
 
 struct TrialResult {
     std::array<RunSummary, 3> runs; // by RunKind
     std::vector<BoatMetrics> boats;
-    std::uint32_t dialogues = 0;     // pairs that came within r_max in the Nominal run
-    std::uint32_t conceded = 0;      // of those, dialogues ended by a concession
-    std::uint32_t unfair_winner = 0; // of those, the dialogue's winner was not omega's
+    std::uint32_t dialogues = 0;                // pairs that came within r_max in the Nominal run
+    std::uint32_t conceded = 0;                 // of those, dialogues ended by a concession
+    std::uint32_t unfair_winner = 0;            // of those, the dialogue's winner was not omega's
+    std::array<EncounterSummary, 3> encounters; // by Encounter
 };
 
 // The comfort areas of one boat's track over the middle of its `under_way` steps.

@@ -7,7 +7,8 @@
 //            │               ├─ Culture              the random culture of trial t (`study random`)
 //            │               ├─ Dialogue pro ─ opp ─ strategy hash [─ opponent's strategy hash]
 //            │               │                       a study's or tournament's dialogue
-//            │               ├─ Scenario             the boat parade of trial t
+//            │               ├─ Scenario             the boat scenario's fleets of trial t
+//            │               ├─ Spawn                its Poisson arrivals (sim/scenario.h)
 //            │               └─ BoatDialogue p       the dialogue of boat pair p (sim::pair_index)
 //            └─ Privacy ─────┬─ Agent k              agent k of the privacy experiment's population
 //                            ├─ PrivacyPairs         which pairs of it meet
@@ -17,7 +18,7 @@
 // byte, the index below it (< 2^56). For a fixed parent, derive_seed is a bijection of the index
 // (an odd multiplier, an xor, the splitmix64 finaliser), so two different (stream, index) steps
 // from one parent never give one seed: streams are disjoint by construction
-// (tests/unit/runtime/seeds_test.cpp). A stream of one seed (Culture, Scenario, PrivacyPairs)
+// (tests/unit/runtime/seeds_test.cpp). A stream of one seed (Culture, Scenario, Spawn, PrivacyPairs)
 // takes the last index, kWhole. The tags of Trial and Agent are 0, so that trial t of a run is
 // derive_seed(run, t) and agent k of it derive_seed(trial, k): the rule the studies always had.
 
@@ -36,7 +37,8 @@ enum class RunStream : std::uint8_t {
 // Streams under a trial seed (or the privacy experiment's).
 enum class TrialStream : std::uint8_t {
     Agent = 0x00,        // index: the agent
-    Scenario = 0x10,     // one seed: the boat parade
+    Scenario = 0x10,     // one seed: the boat scenario's fleets (their spreads)
+    Spawn = 0x18,        // one seed: the boat scenario's Poisson arrivals
     BoatDialogue = 0x20, // index: the boat pair
     PrivacyPairs = 0x30, // one seed: the pairs the privacy experiment draws
     Dialogue = 0x40,     // index: the proponent (then derive_seed by opponent and strategies)

@@ -1,0 +1,91 @@
+#include "culture/sim/encounter.h"
+
+#include "culture/sim/field.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace culture::sim {
+
+std::string_view encounter_name(Encounter type) {
+    switch (type) {
+    case Encounter::HeadOn:
+        return "head-on";
+    case Encounter::Crossing:
+        return "crossing";
+    case Encounter::Overtaking:
+        return "overtaking";
+    }
+    return "?";
+}
+
+double relative_bearing(const Eigen::Vector2d& self, double heading, const Eigen::Vector2d& other) {
+    const Eigen::Vector2d to = other - self;
+    return wrap_angle(std::atan2(to.y(), to.x()) - heading);
+}
+
+EncounterClass classify_encounter(const Eigen::Vector2d& pa, double ha, const Eigen::Vector2d& pb,
+                                  double hb) {
+    const double b_from_a = relative_bearing(pa, ha, pb);
+    const double a_from_b = relative_bearing(pb, hb, pa);
+    const double course = std::abs(wrap_angle(hb - ha)); // 0: same course, pi: reciprocal
+    constexpr double kSameCourse = std::numbers::pi - kAbaftBeam;
+    if (course < kSameCourse) {
+        if (std::abs(b_from_a) > kAbaftBeam) {
+            return {Encounter::Overtaking, 1}; // b comes up on a from astern
+        }
+        if (std::abs(a_from_b) > kAbaftBeam) {
+            return {Encounter::Overtaking, 0};
+        }
+    }
+    constexpr double kBeam = std::numbers::pi / 2.0;
+    if (course > std::numbers::pi - kHeadOnTolerance && std::abs(b_from_a) < kBeam &&
+        std::abs(a_from_b) < kBeam) {
+        return {Encounter::HeadOn, kBothGiveWay};
+    }
+    // The give-way vessel has the other on its starboard side (a negative bearing): the one that
+    // sees the other further to starboard.
+    return {Encounter::Crossing, static_cast<std::uint8_t>(b_from_a <= a_from_b ? 0 : 1)};
+}
+
+Eigen::Vector2d give_way_push(const BoatState& self, const BoatState& other, double d,
+                              Encounter type, RoadRules rules, const FieldParams& p) {
+    if (rules == RoadRules::Paper) {
+        return repulsion(self, other, d, p);
+    }
+    const double strength = repulsion_strength(d, p);
+    if (strength <= 0.0) {
+        return Eigen::Vector2d::Zero();
+    }
+    const Eigen::Vector2d away = (self.position - other.position) / d;
+    switch (type) {
+    case Encounter::HeadOn: {
+        // Turning the backward push counter-clockwise sends it to this boat's starboard.
+        const double c = std::cos(p.starboard_turn), s = std::sin(p.starboard_turn);
+        return strength * Eigen::Vector2d(c * away.x() - s * away.y(), s * away.x() + c * away.y());
+    }
+    case Encounter::Crossing: {
+        // Away from where the other will be at the closest approach: this boat slows and turns
+        // behind it.
+        const Eigen::Vector2d dp = self.position - other.position;
+        const Eigen::Vector2d dv = self.velocity - other.velocity;
+        const double dv2 = dv.squaredNorm();
+        const double t = dv2 > 1e-9 ? std::clamp(-dp.dot(dv) / dv2, 0.0, kCrossingLookahead) : 0.0;
+        const Eigen::Vector2d from = self.position - (other.position + t * other.velocity);
+        const double n = from.norm();
+        return strength * (n > 1e-6 ? Eigen::Vector2d(from / n) : away);
+    }
+    case Encounter::Overtaking: {
+        // Off the other's track, to the side this boat is on (its own starboard when dead astern).
+        const Eigen::Vector2d bow(std::cos(other.heading), std::sin(other.heading));
+        Eigen::Vector2d side = away - away.dot(bow) * bow;
+        if (side.norm() < 0.2) {
+            side = Eigen::Vector2d(std::sin(self.heading), -std::cos(self.heading));
+        }
+        return strength * side.normalized();
+    }
+    }
+    return strength * away;
+}
+
+} // namespace culture::sim

@@ -1,0 +1,394 @@
+// Scenario files: TOML read by toml++ (Debian's libtomlplusplus-dev), every value checked at its
+// place. The reader accepts exactly the keys of sim/README.md "Scenario files": an unknown key is
+// refused (a misspelt `spred` would otherwise be silently the default).
+
+#include "culture/sim/scenario_file.h"
+
+#include "culture/base/resources.h"
+#include "culture/io/file.h"
+#include "culture/sim/obstacle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+// Header-only: the culture binary links statically, and Debian ships toml++ as a shared library.
+#define TOML_HEADER_ONLY 1
+#include <toml++/toml.h>
+
+namespace culture::sim {
+
+ScenarioError::ScenarioError(std::string file_, std::uint32_t line_, std::uint32_t column_,
+                             std::string what)
+    : base::InputError(fmt::format("{}:{}:{}: error: {}", file_, line_, column_, what)),
+      file(std::move(file_)), line(line_), column(column_), what_(std::move(what)) {}
+
+namespace {
+
+// The largest coordinate, speed or time accepted: far beyond any water, small enough that no sum
+// of them overflows or loses the metre.
+constexpr double kMaxMagnitude = 1e7;
+
+class Reader {
+  public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const toml::source_region& at, const std::string& what) const {
+        throw ScenarioError(file_, at.begin.line, at.begin.column, what);
+    }
+
+    // Refuses keys of `table` not in `known`.
+    void only(const toml::table& table, std::initializer_list<std::string_view> known,
+              std::string_view where) const {
+        for (auto&& [key, node] : table) {
+            if (std::find(known.begin(), known.end(), key.str()) == known.end()) {
+                std::string list;
+                for (std::string_view k : known) {
+                    list += (list.empty() ? "" : ", ") + std::string(k);
+                }
+                fail(key.source(),
+                     fmt::format("unknown key `{}` in {} (known: {})", key.str(), where, list));
+            }
+        }
+    }
+
+    const toml::node* required(const toml::table& table, std::string_view key,
+                               std::string_view where) const {
+        const toml::node* node = table.get(key);
+        if (node == nullptr) {
+            fail(table.source(), fmt::format("{} needs `{}`", where, key));
+        }
+        return node;
+    }
+
+    double number(const toml::node& node, std::string_view key, double min, double max) const {
+        std::optional<double> v;
+        if (const auto* i = node.as_integer()) {
+            v = static_cast<double>(i->get());
+        } else if (const auto* f = node.as_floating_point()) {
+            v = f->get();
+        }
+        if (!v) {
+            fail(node.source(), fmt::format("`{}` must be a number", key));
+        }
+        if (!std::isfinite(*v) || *v < min || *v > max) {
+            fail(node.source(),
+                 fmt::format("`{}` = {} is out of range: give {}..{}", key, *v, min, max));
+        }
+        return *v;
+    }
+    double number(const toml::table& t, std::string_view key, double fallback, double min,
+                  double max) const {
+        const toml::node* node = t.get(key);
+        return node == nullptr ? fallback : number(*node, key, min, max);
+    }
+
+    std::uint32_t count(const toml::table& t, std::string_view key, std::uint32_t fallback,
+                        std::uint32_t min, std::uint32_t max) const {
+        const toml::node* node = t.get(key);
+        if (node == nullptr) {
+            return fallback;
+        }
+        const auto* i = node->as_integer();
+        if (i == nullptr) {
+            fail(node->source(), fmt::format("`{}` must be a whole number", key));
+        }
+        if (i->get() < min || i->get() > max) {
+            fail(node->source(),
+                 fmt::format("`{}` = {} is out of range: give {}..{}", key, i->get(), min, max));
+        }
+        return static_cast<std::uint32_t>(i->get());
+    }
+
+    std::string text(const toml::table& t, std::string_view key, std::string fallback) const {
+        const toml::node* node = t.get(key);
+        if (node == nullptr) {
+            return fallback;
+        }
+        const auto* s = node->as_string();
+        if (s == nullptr) {
+            fail(node->source(), fmt::format("`{}` must be a string", key));
+        }
+        return s->get();
+    }
+
+    Eigen::Vector2d point(const toml::node& node, std::string_view key) const {
+        const auto* a = node.as_array();
+        if (a == nullptr || a->size() != 2) {
+            fail(node.source(), fmt::format("`{}` must be a point [x, y] in metres", key));
+        }
+        return {number((*a)[0], key, -kMaxMagnitude, kMaxMagnitude),
+                number((*a)[1], key, -kMaxMagnitude, kMaxMagnitude)};
+    }
+    Eigen::Vector2d point(const toml::table& t, std::string_view key,
+                          const Eigen::Vector2d& fallback) const {
+        const toml::node* node = t.get(key);
+        return node == nullptr ? fallback : point(*node, key);
+    }
+
+    // The array of tables `key` (a [[key]] section), or none.
+    std::vector<const toml::table*> tables(const toml::table& t, std::string_view key) const {
+        std::vector<const toml::table*> out;
+        const toml::node* node = t.get(key);
+        if (node == nullptr) {
+            return out;
+        }
+        const auto* a = node->as_array();
+        if (a == nullptr || !a->is_array_of_tables()) {
+            fail(node->source(), fmt::format("`{}` must be an array of tables ([[{}]])", key, key));
+        }
+        for (const toml::node& e : *a) {
+            out.push_back(e.as_table());
+        }
+        return out;
+    }
+
+    const toml::table* table(const toml::table& t, std::string_view key) const {
+        const toml::node* node = t.get(key);
+        if (node != nullptr && node->as_table() == nullptr) {
+            fail(node->source(), fmt::format("`{}` must be a table ([{}])", key, key));
+        }
+        return node == nullptr ? nullptr : node->as_table();
+    }
+
+  private:
+    std::string file_;
+};
+
+Polygon read_obstacle(const Reader& r, const toml::table& t, std::size_t index) {
+    r.only(t, {"name", "points"}, "[[water.obstacle]]");
+    Polygon p;
+    p.name = r.text(t, "name", fmt::format("obstacle {}", index));
+    const toml::node* node = r.required(t, "points", "[[water.obstacle]]");
+    const auto* a = node->as_array();
+    if (a == nullptr || a->size() < 3 || a->size() > 1000) {
+        r.fail(node->source(), "`points` must be an array of 3 to 1000 points [[x, y], ...]");
+    }
+    for (const toml::node& e : *a) {
+        p.points.push_back(r.point(e, "points"));
+    }
+    if (std::abs(signed_area2(p)) < 1e-6) {
+        r.fail(node->source(), fmt::format("obstacle `{}` has no area", p.name));
+    }
+    const std::size_t n = p.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1) {
+                continue; // neighbours through the closing edge
+            }
+            if (segments_cross(p.points[i], p.points[(i + 1) % n], p.points[j],
+                               p.points[(j + 1) % n])) {
+                r.fail(node->source(), fmt::format("obstacle `{}` crosses itself (edges {} and {})",
+                                                   p.name, i + 1, j + 1));
+            }
+        }
+    }
+    return p;
+}
+
+Water read_water(const Reader& r, const toml::table& t) {
+    r.only(t, {"x", "y", "obstacle_range", "obstacle"}, "[water]");
+    Water w;
+    const Eigen::Vector2d x = r.point(*r.required(t, "x", "[water]"), "x");
+    const Eigen::Vector2d y = r.point(*r.required(t, "y", "[water]"), "y");
+    if (x[1] - x[0] < 100.0) {
+        r.fail(t.get("x")->source(), "`x` = [west, east]: the east edge must be at least 100 m "
+                                     "east of the west edge");
+    }
+    if (y[1] - y[0] < 100.0) {
+        r.fail(t.get("y")->source(), "`y` = [south, north]: the north edge must be at least "
+                                     "100 m north of the south edge");
+    }
+    w.min = {x[0], y[0]};
+    w.max = {x[1], y[1]};
+    w.obstacle_range = r.number(t, "obstacle_range", w.obstacle_range, 1.0, 10000.0);
+    std::size_t k = 0;
+    for (const toml::table* o : r.tables(t, "obstacle")) {
+        w.obstacles.push_back(read_obstacle(r, *o, ++k));
+    }
+    return w;
+}
+
+// A place a vessel may start or head for: in the water, outside every obstacle.
+void check_place(const Reader& r, const Water& w, const Eigen::Vector2d& p,
+                 const toml::source_region& at, std::string_view what) {
+    if (p.x() < w.min.x() || p.x() > w.max.x() || p.y() < w.min.y() || p.y() > w.max.y()) {
+        r.fail(at, fmt::format("{} ({:.1f}, {:.1f}) is outside the water ({}..{} x {}..{} m)", what,
+                               p.x(), p.y(), w.min.x(), w.max.x(), w.min.y(), w.max.y()));
+    }
+    for (const Polygon& o : w.obstacles) {
+        if (inside(o, p)) {
+            r.fail(at, fmt::format("{} ({:.1f}, {:.1f}) is inside obstacle `{}`", what, p.x(),
+                                   p.y(), o.name));
+        }
+    }
+}
+
+Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::size_t index) {
+    r.only(t,
+           {"name", "count", "start", "step", "start_spread", "goal", "goal_step", "goal_spread",
+            "speed", "depart", "depart_step"},
+           "[[fleet]]");
+    Fleet f;
+    f.name = r.text(t, "name", fmt::format("fleet {}", index));
+    f.count = r.count(t, "count", 1, 1, kMaxVessels);
+    f.start = r.point(*r.required(t, "start", "[[fleet]]"), "start");
+    f.goal = r.point(*r.required(t, "goal", "[[fleet]]"), "goal");
+    f.step = r.point(t, "step", f.step);
+    f.goal_step = r.point(t, "goal_step", f.goal_step);
+    f.start_spread = r.point(t, "start_spread", f.start_spread);
+    f.goal_spread = r.point(t, "goal_spread", f.goal_spread);
+    f.speed = r.number(t, "speed", f.speed, 1.0, 100.0);
+    f.depart = r.number(t, "depart", f.depart, 0.0, kMaxMagnitude);
+    f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxMagnitude);
+    // Every vessel's start and goal, at both ends of its spread, is a place a vessel may be.
+    const toml::source_region& at = t.get("start")->source();
+    const toml::source_region& goal_at = t.get("goal")->source();
+    for (std::uint32_t k = 0; k < f.count; ++k) {
+        for (double u : {-1.0, 1.0}) {
+            const double kd = k;
+            check_place(r, w, f.start + f.step * kd + f.start_spread * u, at,
+                        fmt::format("fleet `{}`: vessel {}'s start", f.name, k));
+            check_place(r, w, f.goal + f.goal_step * kd + f.goal_spread * u, goal_at,
+                        fmt::format("fleet `{}`: vessel {}'s goal", f.name, k));
+        }
+    }
+    return f;
+}
+
+Arrivals read_arrivals(const Reader& r, const toml::table& t, const Water& w) {
+    r.only(t, {"name", "rate", "until", "max", "edges", "inset", "speed"}, "[arrivals]");
+    Arrivals a;
+    a.name = r.text(t, "name", a.name);
+    a.rate = r.number(*r.required(t, "rate", "[arrivals]"), "rate", 1e-6, 100.0);
+    a.until = r.number(*r.required(t, "until", "[arrivals]"), "until", 1.0, kMaxMagnitude);
+    a.max = r.count(t, "max", kMaxVessels, 1, kMaxVessels);
+    a.inset = r.number(t, "inset", a.inset, 0.0, kMaxMagnitude);
+    if (2.0 * a.inset >= std::min(w.length(), w.width())) {
+        r.fail(t.get("inset")->source(), "`inset` leaves no edge to arrive on: it must be less "
+                                         "than half the water's length and width");
+    }
+    const toml::node* edges = r.required(t, "edges", "[arrivals]");
+    const auto* list = edges->as_array();
+    if (list == nullptr || list->empty()) {
+        r.fail(edges->source(),
+               "`edges` must be a list of \"west\", \"east\", \"south\", \"north\"");
+    }
+    for (const toml::node& e : *list) {
+        const auto* s = e.as_string();
+        std::optional<Edge> edge;
+        for (Edge candidate : {Edge::West, Edge::East, Edge::South, Edge::North}) {
+            if (s != nullptr && s->get() == edge_name(candidate)) {
+                edge = candidate;
+            }
+        }
+        if (!edge) {
+            r.fail(e.source(), "an edge is one of \"west\", \"east\", \"south\", \"north\"");
+        }
+        if (std::find(a.edges.begin(), a.edges.end(), *edge) != a.edges.end()) {
+            r.fail(e.source(), fmt::format("edge \"{}\" is listed twice", edge_name(*edge)));
+        }
+        a.edges.push_back(*edge);
+    }
+    if (const toml::node* speed = t.get("speed")) {
+        if (speed->is_number()) {
+            a.speed_min = a.speed_max = r.number(*speed, "speed", 1.0, 100.0);
+        } else {
+            const auto* range = speed->as_array();
+            if (range == nullptr || range->size() != 2) {
+                r.fail(speed->source(), "`speed` is a speed in m/s or a range [low, high]");
+            }
+            a.speed_min = r.number((*range)[0], "speed", 1.0, 100.0);
+            a.speed_max = r.number((*range)[1], "speed", a.speed_min, 100.0);
+        }
+    }
+    for (Edge e : a.edges) { // the arrivals' start and goal lines stay clear of the obstacles
+        const Eigen::Vector2d p = arrival_point(w, e, a.inset, 0.0);
+        const Eigen::Vector2d q = arrival_point(w, e, a.inset, 1.0);
+        for (const Polygon& o : w.obstacles) {
+            if (segment_meets(o, p, q)) {
+                r.fail(edges->source(), fmt::format("obstacle `{}` lies on the {} edge's arrival "
+                                                    "line ({} m inside it)",
+                                                    o.name, edge_name(e), a.inset));
+            }
+        }
+    }
+    return a;
+}
+
+} // namespace
+
+ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
+    const Reader r(file);
+    toml::table doc;
+    try {
+        doc = toml::parse(text, file);
+    } catch (const toml::parse_error& e) {
+        r.fail(e.source(), std::string(e.description()));
+    }
+    r.only(doc, {"name", "title", "description", "rules", "water", "fleet", "arrivals"},
+           "the scenario");
+    ScenarioSpec s;
+    s.name = r.text(doc, "name", std::filesystem::path(file).stem().string());
+    s.title = r.text(doc, "title", s.name);
+    s.description = r.text(doc, "description", "");
+    const std::string rules = r.text(doc, "rules", "colregs");
+    s.rules = rules == "paper" ? RoadRules::Paper : RoadRules::Colregs;
+    if (rules != "paper" && rules != "colregs") {
+        r.fail(doc.get("rules")->source(),
+               fmt::format("`rules` = \"{}\": give \"colregs\" (by encounter) or \"paper\" (the "
+                           "paper's field for every pair)",
+                           rules));
+    }
+    const toml::table* water = r.table(doc, "water");
+    if (water == nullptr) {
+        r.fail(doc.source(), "the scenario needs a [water] table (x = [west, east], y = [south, "
+                             "north])");
+    }
+    s.water = read_water(r, *water);
+    std::size_t k = 0;
+    std::uint32_t vessels = 0;
+    for (const toml::table* f : r.tables(doc, "fleet")) {
+        s.fleets.push_back(read_fleet(r, *f, s.water, ++k));
+        vessels += s.fleets.back().count;
+        if (vessels > kMaxVessels) {
+            r.fail(f->source(), fmt::format("more than {} vessels (the pairs' dialogues grow as "
+                                            "the square)",
+                                            kMaxVessels));
+        }
+    }
+    if (const toml::table* a = r.table(doc, "arrivals")) {
+        s.arrivals = read_arrivals(r, *a, s.water);
+        if (vessels + s.arrivals.max > kMaxVessels) {
+            r.fail(a->source(), fmt::format("fleets ({}) and at most `max` = {} arrivals exceed "
+                                            "{} vessels: lower `max`",
+                                            vessels, s.arrivals.max, kMaxVessels));
+        }
+    }
+    if (s.fleets.empty() && s.arrivals.max == 0) {
+        r.fail(doc.source(), "the scenario has no vessels: give a [[fleet]] or [arrivals]");
+    }
+    return s;
+}
+
+ScenarioSpec load_scenario(const std::filesystem::path& path) {
+    auto read = io::read_file(path);
+    if (auto* error = std::get_if<io::Error>(&read)) {
+        throw base::IoError(error->message);
+    }
+    return parse_scenario(std::get<std::string>(read), path.string());
+}
+
+std::filesystem::path scenarios_dir() {
+    return base::resource_dir("scenarios");
+}
+
+std::filesystem::path scenario_path(const std::string& arg) {
+    const std::filesystem::path p(arg);
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec) || p.has_parent_path() || p.has_extension()) {
+        return p;
+    }
+    return scenarios_dir() / (arg + ".toml");
+}
+
+} // namespace culture::sim

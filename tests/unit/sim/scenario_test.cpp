@@ -1,0 +1,213 @@
+// Scenario files (scenario_file.h): the shipped ones read and draw; a mistake is refused at its
+// line and column; draws depend on the trial seed only (fleets from the Scenario stream, arrivals
+// from the Spawn stream); a study keys its scenario by content and writes trajectories in trial
+// order whatever the threads.
+
+#include "culture/base/seeds.h"
+#include "culture/compiler/compile.h"
+#include "culture/results/store.h"
+#include "culture/sim/obstacle.h"
+#include "culture/sim/scenario_file.h"
+#include "culture/sim/study.h"
+
+#include <doctest/doctest.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+using namespace culture;
+
+namespace {
+
+std::string shipped(const std::string& name) {
+    return std::string(CULTURE_SCENARIOS_DIR) + "/" + name + ".toml";
+}
+
+// The error a text gives, as "LINE:COLUMN: WHAT".
+std::string error_of(const std::string& text) {
+    try {
+        (void)sim::parse_scenario(text, "bad.toml");
+    } catch (const sim::ScenarioError& e) {
+        CHECK(std::string(e.what()).starts_with("bad.toml:"));
+        return std::to_string(e.line) + ":" + std::to_string(e.column) + ": " + e.what_;
+    }
+    return "no error";
+}
+
+const std::string kWater = "[water]\nx = [0.0, 5000.0]\ny = [0.0, 5000.0]\n";
+const std::string kFleet =
+    "[[fleet]]\nname = \"a\"\nstart = [100.0, 2500.0]\ngoal = [4900.0, 2500.0]\n";
+
+} // namespace
+
+TEST_CASE("every shipped scenario reads and draws inside its water") {
+    for (const char* name : {"parade", "crossing", "overtaking", "intersection", "open_water"}) {
+        INFO(name);
+        const sim::ScenarioSpec spec = sim::load_scenario(shipped(name));
+        CHECK(spec.name == name);
+        CHECK_FALSE(spec.title.empty());
+        const sim::Scenario s = sim::draw_scenario(spec, base::trial_seed(1, 0));
+        REQUIRE(s.boats.size() >= 8);
+        for (const sim::BoatPlan& b : s.boats) {
+            for (const Eigen::Vector2d& p : {b.start, b.goal}) {
+                CHECK(p.x() >= s.water.min.x());
+                CHECK(p.x() <= s.water.max.x());
+                CHECK(p.y() >= s.water.min.y());
+                CHECK(p.y() <= s.water.max.y());
+                CHECK(sim::obstacle_at(s.water, p) < 0);
+            }
+            CHECK(b.fleet < s.fleet_names.size());
+        }
+    }
+    CHECK(sim::load_scenario(shipped("parade")).rules == sim::RoadRules::Paper);
+    CHECK(sim::load_scenario(shipped("crossing")).rules == sim::RoadRules::Colregs);
+    CHECK(sim::load_scenario(shipped("intersection")).water.obstacles.size() == 4);
+}
+
+TEST_CASE("a scenario's draws: the trial seed decides every one, arrivals by their own stream") {
+    const sim::ScenarioSpec spec = sim::load_scenario(shipped("open_water"));
+    const sim::Scenario a = sim::draw_scenario(spec, base::trial_seed(1, 0));
+    const sim::Scenario b = sim::draw_scenario(spec, base::trial_seed(1, 0));
+    const sim::Scenario c = sim::draw_scenario(spec, base::trial_seed(1, 1));
+    REQUIRE(a.boats.size() == b.boats.size());
+    for (std::size_t i = 0; i < a.boats.size(); ++i) {
+        CHECK(a.boats[i].start == b.boats[i].start);
+        CHECK(a.boats[i].depart == b.boats[i].depart);
+    }
+    CHECK(a.boats[0].start != c.boats[0].start);
+    // Poisson: departures ascend within `until`, speeds within the range, never more than `max`.
+    CHECK(a.boats.size() <= spec.arrivals.max);
+    for (std::size_t i = 1; i < a.boats.size(); ++i) {
+        CHECK(a.boats[i].depart > a.boats[i - 1].depart);
+        CHECK(a.boats[i].depart < spec.arrivals.until);
+        CHECK(a.boats[i].speed >= spec.arrivals.speed_min);
+        CHECK(a.boats[i].speed <= spec.arrivals.speed_max);
+    }
+    // Arrivals do not move the fleets' draws: a fleet's boats are the same with or without them.
+    sim::ScenarioSpec mixed = sim::load_scenario(shipped("crossing"));
+    const sim::Scenario plain = sim::draw_scenario(mixed, base::trial_seed(3, 2));
+    mixed.arrivals = spec.arrivals;
+    const sim::Scenario with = sim::draw_scenario(mixed, base::trial_seed(3, 2));
+    REQUIRE(with.boats.size() > plain.boats.size());
+    for (std::size_t i = 0; i < plain.boats.size(); ++i) {
+        CHECK(with.boats[i].start == plain.boats[i].start);
+        CHECK(with.boats[i].goal == plain.boats[i].goal);
+    }
+    // The content hash: the same for the same content, another for one value changed; the
+    // name and title are not part of it.
+    sim::ScenarioSpec renamed = spec;
+    renamed.name = "elsewhere";
+    renamed.title = "elsewhere";
+    CHECK(sim::scenario_hash(renamed) == sim::scenario_hash(spec));
+    renamed.arrivals.rate *= 2;
+    CHECK(sim::scenario_hash(renamed) != sim::scenario_hash(spec));
+}
+
+TEST_CASE("a scenario file with an error is refused at its line and column") {
+    CHECK(error_of(kWater + kFleet) == "no error");
+    // TOML syntax.
+    CHECK(error_of(kWater + "[[fleet]]\nname = \"a\nstart = [1, 2]\n")
+              .starts_with("5:10: Error while parsing string"));
+    // An unknown key (a misspelt one), in its table.
+    CHECK(error_of(kWater + kFleet + "spred = [0.0, 1.0]\n") ==
+          "8:1: unknown key `spred` in [[fleet]] (known: name, count, start, step, start_spread, "
+          "goal, goal_step, goal_spread, speed, depart, depart_step)");
+    // Wrong types and ranges, at the value.
+    CHECK(error_of(kWater + kFleet + "count = \"eight\"\n") ==
+          "8:9: `count` must be a whole number");
+    CHECK(
+        error_of(kWater + kFleet + "count = 0\n").starts_with("8:9: `count` = 0 is out of range"));
+    CHECK(error_of(kWater + kFleet + "speed = 500\n").starts_with("8:9: `speed` = 500 is out of"));
+    CHECK(error_of(kWater + kFleet + "step = [1.0]\n") ==
+          "8:8: `step` must be a point [x, y] in metres");
+    CHECK(error_of("rules = \"sail\"\n" + kWater + kFleet).starts_with("1:9: `rules` = \"sail\""));
+    // Geometry: a start outside the water, a vessel whose spread reaches an obstacle.
+    CHECK(error_of(kWater + "[[fleet]]\nstart = [-10.0, 2500.0]\ngoal = [4900.0, 2500.0]\n") ==
+          "5:9: fleet `fleet 1`: vessel 0's start (-10.0, 2500.0) is outside the water (0..5000 "
+          "x 0..5000 m)");
+    const std::string island = "[[water.obstacle]]\nname = \"rock\"\npoints = [[2000.0, 2000.0], "
+                               "[3000.0, 2000.0], [2500.0, 3000.0]]\n";
+    CHECK(error_of(kWater + island +
+                   "[[fleet]]\nstart = [100.0, 2500.0]\ngoal = [2500.0, 2400.0]\n") ==
+          "9:8: fleet `fleet 1`: vessel 0's goal (2500.0, 2400.0) is inside obstacle `rock`");
+    CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0.0, 0.0], [1.0, 1.0]]\n" + kFleet)
+              .starts_with("5:10: `points` must be an array of 3 to 1000 points"));
+    CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 20]]\n" +
+                   kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
+    // Missing parts, at the table that lacks them.
+    CHECK(error_of(kFleet) == "1:1: the scenario needs a [water] table (x = [west, east], y = "
+                              "[south, north])");
+    CHECK(error_of(kWater + "[[fleet]]\nname = \"a\"\n") == "4:1: [[fleet]] needs `start`");
+    CHECK(error_of(kWater) == "1:1: the scenario has no vessels: give a [[fleet]] or [arrivals]");
+    // Arrivals: an unknown edge, an edge twice, too many vessels.
+    const std::string arrivals = "[arrivals]\nrate = 0.1\nuntil = 100\n";
+    CHECK(error_of(kWater + arrivals + "edges = [\"up\"]\n") ==
+          "7:10: an edge is one of \"west\", \"east\", \"south\", \"north\"");
+    CHECK(error_of(kWater + arrivals + "edges = [\"west\", \"west\"]\n") ==
+          "7:18: edge \"west\" is listed twice");
+    CHECK(error_of(kWater + kFleet + "count = 200\n" + arrivals + "edges = [\"west\"]\nmax = 100\n")
+              .starts_with("9:1: fleets (200) and at most `max` = 100 arrivals exceed 256"));
+}
+
+TEST_CASE("a study keys its scenario by content and writes trajectories in trial order") {
+    auto out = compiler::compile_file(std::string(CULTURE_EXAMPLES_DIR) + "/boat.culture");
+    REQUIRE(out.culture.has_value());
+    sim::StudyOptions o;
+    o.culture_label = "boat.culture";
+    o.scenario = sim::load_scenario(shipped("crossing"));
+    o.scenario_label = "crossing.toml";
+    o.trials = 3;
+    o.strategies = {"defensive"};
+    o.privacy_dialogues = 0;
+    o.step_limit = 4000;
+    const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                       ("culture-sim-scenario-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root);
+    study::RunControl control;
+    control.quiet = true;
+    auto read = [](const std::filesystem::path& p) {
+        std::ifstream in(p);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    std::string csv[2];
+    for (unsigned threads : {1U, 3U}) {
+        control.threads = threads;
+        control.out = root / ("t" + std::to_string(threads));
+        sim::TrajectoryFile file(root / ("t" + std::to_string(threads) + ".csv"));
+        o.trajectories = &file;
+        sim::run_study(*out.culture, o, control);
+        file.commit();
+        csv[threads == 1 ? 0 : 1] = read(file.target());
+    }
+    CHECK(csv[0] == csv[1]);
+    CHECK(csv[0].starts_with(sim::kTrajectoryHeader));
+    CHECK(csv[0].find("\ndefensive,2,objective,6,northbound,") != std::string::npos);
+    // Rows of trial 0 come before trial 1's.
+    CHECK(csv[0].find("\ndefensive,0,") < csv[0].find("\ndefensive,1,"));
+    CHECK(std::filesystem::directory_iterator(root) != std::filesystem::directory_iterator());
+    for (const auto& e : std::filesystem::directory_iterator(root)) {
+        CHECK(e.path().string().find(".spool-") == std::string::npos); // nothing left behind
+    }
+    const results::Store store = results::Store::open(root / "t1");
+    CHECK(store.require("scenario_digest").value.size() == 16);
+    CHECK(store.fact("scenario_name") == "crossing");
+    // Resumed with another scenario: refused, naming it.
+    o.trajectories = nullptr;
+    o.scenario = sim::load_scenario(shipped("overtaking"));
+    control.resume = true;
+    control.out = root / "t1";
+    CHECK_THROWS_WITH_AS(sim::run_study(*out.culture, o, control),
+                         doctest::Contains("scenario_digest"), results::StoreError);
+    // An uncommitted trajectory file leaves no file behind.
+    {
+        sim::TrajectoryFile file(root / "dropped.csv");
+        file.add(0, "x\n");
+    }
+    CHECK_FALSE(std::filesystem::exists(root / "dropped.csv"));
+    std::filesystem::remove_all(root);
+}
