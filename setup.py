@@ -51,6 +51,9 @@ class BuildPyWithStdlib(build_py):
         super().run()
         shutil.copytree(ROOT / "stdlib", Path(self.build_lib) / "culture" / "stdlib",
                         dirs_exist_ok=True)
+        # The simulator's shipped scenarios (culture sim --scenario NAME).
+        shutil.copytree(ROOT / "sim" / "scenarios", Path(self.build_lib) / "culture" / "scenarios",
+                        dirs_exist_ok=True)
 
 
 setup(

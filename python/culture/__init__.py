@@ -87,18 +87,24 @@ def _diagnostic(raw: dict) -> Diagnostic:
                       raw["column"], notes, raw["rendered"])
 
 
-def _packaged_stdlib() -> Optional[str]:
-    """The stdlib beside the package: installed with it (pip install), or the build tree's
-    share/culture/stdlib (build/python/culture -> build/share/culture), found as the driver
-    finds it beside its executable (runtime/base resources.h). None when neither exists."""
+def _packaged(name: str) -> Optional[str]:
+    """A data folder beside the package ("stdlib", "scenarios"): installed with it (pip
+    install), or the build tree's share/culture/NAME (build/python/culture -> build/share/culture),
+    found as the driver finds it beside its executable (runtime/base resources.h). None when
+    neither exists."""
     package = Path(__file__).resolve().parent
-    if (package / "stdlib").is_dir():
-        return str(package / "stdlib")
+    if (package / name).is_dir():
+        return str(package / name)
     for folder in list(package.parents)[:4]:
-        candidate = folder / "share" / "culture" / "stdlib"
+        candidate = folder / "share" / "culture" / name
         if candidate.is_dir():
             return str(candidate.resolve())
     return None
+
+
+def _packaged_stdlib() -> Optional[str]:
+    """The stdlib beside the package (_packaged)."""
+    return _packaged("stdlib")
 
 
 def _is_path(source: Union[str, os.PathLike]) -> bool:

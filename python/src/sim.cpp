@@ -11,6 +11,7 @@
 #include "culture/sim/negotiate.h"
 #include "culture/sim/replay.h"
 #include "culture/sim/scenario.h"
+#include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
 #include "culture/sim/svg.h"
 #include "culture/sim/trial.h"
@@ -43,8 +44,21 @@ struct SimTrial {
         return workspace->runs[static_cast<std::size_t>(kind)];
     }
     sim::ReplayInput replay() const {
-        return {culture->model(), scenario, boats,  verdicts, result, *workspace,
-                params,           strategy, budget, seed,     trial,  {}};
+        const sim::ScenarioSpec& spec = parade();
+        return {culture->model(), scenario, boats, verdicts, result,    *workspace, params,
+                strategy,         budget,   seed,  trial,    spec.name, spec.title, {}};
+    }
+    // The scenario until the binding takes one (`culture sim`'s default, --scenario parade), from
+    // the package's scenarios (culture._packaged). Called first with the GIL held.
+    static const sim::ScenarioSpec& parade() {
+        static const sim::ScenarioSpec spec = [] {
+            const py::object folder = py::module_::import("culture").attr("_packaged")("scenarios");
+            const std::string file = std::string(sim::kDefaultScenario) + ".toml";
+            return sim::load_scenario(folder.is_none()
+                                          ? sim::scenario_path(sim::kDefaultScenario)
+                                          : std::filesystem::path(py::str(folder)) / file);
+        }();
+        return spec;
     }
 };
 using SimTrialPtr = std::shared_ptr<SimTrial>;
@@ -97,14 +111,14 @@ SimTrialPtr simulate(const CulturePtr& culture, std::uint64_t seed, std::int64_t
     t->seed = seed;
     t->trial = static_cast<std::uint64_t>(trial);
     t->params.run.max_steps = step_limit_of(step_limit);
+    (void)SimTrial::parade(); // read with the GIL held
     {
         py::gil_scoped_release unlocked;
         // The sequence of `culture sim` (compiler/driver/cmd_sim.cpp) and of the boat study's
         // trial units (sim/src/study.cpp), seeds by the one rule (base/seeds.h).
         t->negotiator = std::make_unique<sim::Negotiator>(culture->model(), strategy, t->budget);
         const std::uint64_t trial_seed = base::trial_seed(seed, t->trial);
-        t->scenario = sim::head_on_parade(
-            t->params.scenario, base::stream_seed(trial_seed, base::TrialStream::Scenario));
+        t->scenario = sim::draw_scenario(SimTrial::parade(), trial_seed);
         t->boats = t->negotiator->draw_boats(trial_seed,
                                              static_cast<std::uint32_t>(t->scenario.boats.size()));
         sim::Negotiator::Worker worker(t->negotiator->context());
@@ -163,7 +177,7 @@ py::dict boat_metrics(const SimTrial& t) {
     for (std::uint32_t i = 0; i < t.count(); ++i) {
         const sim::BoatPlan& plan = t.scenario.boats[i];
         ids[i] = i;
-        west[i] = plan.from_west ? 1 : 0;
+        west[i] = plan.fleet == 0 ? 1 : 0; // the parade's first fleet starts in the west
         start_x.push_back(plan.start.x());
         start_y.push_back(plan.start.y());
         goal_x.push_back(plan.goal.x());
@@ -371,6 +385,8 @@ void study_options(const py::dict& given, const model::Culture& culture, sim::St
     o.budget = budget_of(culture, budget);
     o.step_limit = step_limit_of(step_limit);
     o.culture_label = std::filesystem::path(culture.source_path).filename().string();
+    o.scenario = SimTrial::parade();
+    o.scenario_label = sim::scenario_path(sim::kDefaultScenario).filename().string();
     control.quiet = true; // no terminal bar: culture.sim() reports progress itself
     control.label = "sim";
     control.unit_noun = "units";

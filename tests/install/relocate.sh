@@ -38,6 +38,9 @@ culture report study/ >/dev/null
 test -s study/report/summary.md
 ls study/report/*.png >/dev/null
 ls study/report/*.svg >/dev/null
+# The simulator's shipped scenarios (share/culture/scenarios), by name.
+culture sim "$prefix/share/culture/examples/boat.culture" --scenario crossing --step-limit 400 >sim.txt
+grep -q "^scenario crossing" sim.txt
 # Without the data folder the stdlib is missing, and the error says where it was expected.
 mkdir -p lone/bin && cp "$prefix/bin/culture" lone/bin/
 if lone/bin/culture check seat.culture 2>err.txt; then
@@ -46,7 +49,7 @@ fi
 grep -q "lone/share/culture/stdlib" err.txt
 # CULTURE_PATH brings it back.
 CULTURE_PATH="$prefix/share/culture/stdlib" lone/bin/culture check seat.culture
-echo "relocated install: check, play, study and report work"
+echo "relocated install: check, play, study, report and sim --scenario work"
 STEPS
 
 if unshare -m true 2>/dev/null; then
