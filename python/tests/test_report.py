@@ -23,7 +23,7 @@ def test_report_tables_are_culture_report(cli, examples, tmp_path):
     expected_tables = {"random": {"curves", "privacy"}, "culture": {"curves", "privacy", "audit"},
                        "tournament": {"matrix"},
                        "sim": {"boat_metrics", "summary", "paired_tests", "trials", "step_limit",
-                               "compare_path", "compare_meta", "privacy"}}
+                               "compare_path", "compare_meta", "privacy", "study", "encounters"}}
     for kind, results in stores(examples, tmp_path):
         folder = tmp_path / f"{kind}-report"
         cli("report", tmp_path / kind, "--out", folder)
