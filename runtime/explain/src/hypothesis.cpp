@@ -9,8 +9,16 @@
 //     subject contains no clause (no conjunction, relative pronoun, comma or second pronoun);
 //   - determiner + singular noun + a verb in the third person ("My officer outranks yours").
 //
-// Anything else gets the neutral form "Perhaps <sentence>", which is always grammatical. An
-// author who wants other words writes `hypothesis "..."` after the argument's sentence.
+// and only in a sentence of one clause: "may" hedges the clause it is put in, so in "I carry
+// medical supplies and you do not" it would hedge the speaker's part and leave "you do not" a
+// claim about the adversary, which is not what a hypothesis says (the meaning would change).
+// A sentence with a comma, semicolon or colon or a conjunction that may start a clause ("and",
+// "but", "so", "because", ...) is never rewritten.
+//
+// Anything else gets the neutral form "Perhaps <sentence>", which is always grammatical and
+// hedges the whole sentence: clauses joined by a semicolon are joined by "and" under it
+// ("Perhaps my exam counts and yours is a mock"), so that none reads as asserted. An author who
+// wants other words writes `hypothesis "..."` after the argument's sentence.
 
 #include "culture/explain/explain.h"
 #include "sentence.h"
@@ -280,6 +288,39 @@ std::optional<std::string> hedge_subject(const std::vector<std::string_view>& wo
     return std::nullopt;
 }
 
+// Words that may join two clauses: a sentence holding one is not rewritten (see the top).
+constexpr std::array<std::string_view, 14> kClauseJoins{
+    "and",    "but",     "or",       "nor",    "so",      "yet",    "while",
+    "whilst", "whereas", "although", "though", "because", "unless", "whereby"};
+
+bool one_clause(const std::vector<std::string_view>& words) {
+    return std::none_of(words.begin(), words.end(), [](std::string_view w) {
+        return w.find_first_of(",;:") != std::string_view::npos ||
+               one_of(std::string_view(lower(w)), kClauseJoins);
+    });
+}
+
+// "A; B" -> "A and B", "A; but B" -> "A but B": one sentence for "Perhaps" to hedge whole.
+std::string join_semicolons(std::string_view s) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const std::size_t semi = s.find(';', i);
+        out += s.substr(i, semi == std::string_view::npos ? std::string_view::npos : semi - i);
+        if (semi == std::string_view::npos) {
+            break;
+        }
+        i = semi + 1;
+        while (i < s.size() && s[i] == ' ') {
+            ++i;
+        }
+        const std::vector<std::string_view> next = split_words(s.substr(i));
+        const bool joined = !next.empty() && one_of(std::string_view(lower(next[0])), kClauseJoins);
+        out += joined ? " " : " and ";
+    }
+    return out;
+}
+
 // "Intensive" -> "intensive" after "Perhaps": a capitalised word that is not "I" and not an
 // acronym. Sentences of a culture are generic norms, so a leading proper noun is rare.
 bool lower_after_perhaps(std::string_view word) {
@@ -291,6 +332,15 @@ bool lower_after_perhaps(std::string_view word) {
                         [](char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; });
 }
 
+// The neutral form of the whole sentence.
+std::string perhaps(std::string_view s, const std::vector<std::string_view>& words) {
+    std::string out = fmt::format("Perhaps {}", join_semicolons(s));
+    if (lower_after_perhaps(words[0])) {
+        out[8] = static_cast<char>(std::tolower(static_cast<unsigned char>(out[8])));
+    }
+    return out;
+}
+
 } // namespace
 
 std::string as_hypothesis(std::string_view sentence) {
@@ -299,6 +349,11 @@ std::string as_hypothesis(std::string_view sentence) {
     if (words.empty()) {
         return "Perhaps so";
     }
+    if (!one_clause(words)) {
+        return perhaps(s, words);
+    }
+    // Already hedged, in its only clause ("My battery is low: a detour could strand me" is two,
+    // and only the second is hedged).
     constexpr std::array<std::string_view, 4> already_hedged{"may", "might", "could", "perhaps"};
     if (std::any_of(words.begin(), words.end(), [&](std::string_view w) {
             return one_of(std::string_view(lower(w)), already_hedged);
@@ -329,11 +384,7 @@ std::string as_hypothesis(std::string_view sentence) {
     if (std::optional<std::string> hedged = hedge_subject(words)) {
         return *hedged;
     }
-    std::string out = fmt::format("Perhaps {}", s);
-    if (lower_after_perhaps(words[0])) {
-        out[8] = static_cast<char>(std::tolower(static_cast<unsigned char>(out[8])));
-    }
-    return out;
+    return perhaps(s, words);
 }
 
 } // namespace culture::explain

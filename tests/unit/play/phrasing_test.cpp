@@ -49,9 +49,6 @@ constexpr Row kRows[] = {
     {"My vessel is older than yours.", "My vessel may be older than yours"},
     {"My cohort's results are below target.", "My cohort's results may be below target"},
     {"My patient was referred before yours.", "My patient may have been referred before yours"},
-    {"My patient will die within hours without the bed; yours can safely wait.",
-     "My patient may die within hours without the bed; yours can safely wait"},
-    {"My delivery is a STAT order; yours is not.", "My delivery may be a STAT order; yours is not"},
     {"My car is not a taxi.", "My car may not be a taxi"},
     {"My students have no other room.", "My students may have no other room"},
     {"My students can't use the stairs.", "My students may not be able to use the stairs"},
@@ -89,6 +86,21 @@ constexpr Row kRows[] = {
     {"I'd lose my slot.", "Perhaps I'd lose my slot"},
     {"Emergency vehicles go first, and mine is one.",
      "Perhaps emergency vehicles go first, and mine is one"},
+    // Two clauses: "may" would hedge only the first and leave the second a claim (about the
+    // adversary, often), so the whole sentence is hedged, a semicolon read as "and".
+    {"I carry medical supplies and you do not.", "Perhaps I carry medical supplies and you do not"},
+    {"I am older but you are sicker.", "Perhaps I am older but you are sicker"},
+    {"My patient will die within hours without the bed; yours can safely wait.",
+     "Perhaps my patient will die within hours without the bed and yours can safely wait"},
+    {"My delivery is a STAT order; yours is not.",
+     "Perhaps my delivery is a STAT order and yours is not"},
+    {"Your exam is only a mock; mine counts.", "Perhaps your exam is only a mock and mine counts"},
+    {"My exam counts; but yours is a mock.", "Perhaps my exam counts but yours is a mock"},
+    {"I booked earlier, so the hall is mine.", "Perhaps I booked earlier, so the hall is mine"},
+    {"I need the seat because I am ill.", "Perhaps I need the seat because I am ill"},
+    {"I am 65 or older.", "Perhaps I am 65 or older"},
+    {"My battery is critically low: a detour could strand me.",
+     "Perhaps my battery is critically low: a detour could strand me"},
     {"", "Perhaps so"},
 };
 
