@@ -19,6 +19,7 @@ option(CULTURE_WERROR "Treat warnings as errors" OFF)
 option(CULTURE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CULTURE_TSAN "Build with ThreadSanitizer (for the tests labelled threaded)" OFF)
 option(CULTURE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(CULTURE_WASM "The WebAssembly build of the playground (emcmake cmake; cmake/wasm.cmake)" OFF)
 
 # ccache, when installed, makes rebuilds across several checkouts of the tree cheap.
 find_program(CULTURE_CCACHE ccache)
@@ -71,7 +72,7 @@ find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(pybind11_FOUND AND NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN AND NOT CULTURE_FUZZ)
+if(pybind11_FOUND AND NOT CULTURE_WASM AND NOT CULTURE_SANITIZE AND NOT CULTURE_TSAN AND NOT CULTURE_FUZZ)
   set(culture_python_default ON)
 else()
   set(culture_python_default OFF)
@@ -86,11 +87,15 @@ if(CULTURE_PYTHON)
   add_compile_options(-fno-semantic-interposition)
 endif()
 
-find_package(fmt REQUIRED) # linked statically as culture_fmt: see cmake/archives.cmake
-include(cmake/archives.cmake)
-find_package(CLI11 REQUIRED)
-find_package(doctest REQUIRED)
-find_package(nlohmann_json REQUIRED)
+if(CULTURE_WASM)
+  include(cmake/wasm.cmake) # the same targets, for Emscripten
+else()
+  find_package(fmt REQUIRED) # linked statically as culture_fmt: see cmake/archives.cmake
+  include(cmake/archives.cmake)
+  find_package(CLI11 REQUIRED)
+  find_package(doctest REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+endif()
 # Eigen is found where it is used (sim/CMakeLists.txt), not required by the whole tree.
 
 # The version's one source is project(VERSION) above: culture/version.h (target culture_version)
@@ -101,6 +106,17 @@ target_include_directories(culture_version INTERFACE ${CMAKE_BINARY_DIR}/generat
 
 
 enable_testing()
+
+# The WebAssembly build: the compiler's and the runtime's libraries, the playground page and its
+# tests (tests/playground), nothing else.
+if(CULTURE_WASM)
+  add_subdirectory(runtime)
+  add_subdirectory(grammar)
+  add_subdirectory(compiler)
+  add_subdirectory(playground)
+  add_subdirectory(tests/playground)
+  return()
+endif()
 
 add_subdirectory(runtime)
 add_subdirectory(sim)

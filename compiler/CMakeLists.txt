@@ -30,4 +30,7 @@ target_link_libraries(culture_compiler PUBLIC culture_diagnostics culture_model 
 
 add_subdirectory(expect)
 add_subdirectory(lsp)
-add_subdirectory(driver)
+add_subdirectory(serve)
+if(NOT CULTURE_WASM) # the WebAssembly build has the playground's entry point instead
+  add_subdirectory(driver)
+endif()

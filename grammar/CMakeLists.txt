@@ -10,7 +10,9 @@
 # Any other version is refused at configure time rather than failing somewhere in the build.
 set(CULTURE_ANTLR_TOOL_VERSION 4.7.2)
 set(CULTURE_ANTLR_RUNTIME_VERSION 4.9)
-find_package(antlr4-runtime ${CULTURE_ANTLR_RUNTIME_VERSION} EXACT REQUIRED)
+if(NOT CULTURE_WASM) # there, built from Debian's source package of the same version (cmake/wasm.cmake)
+  find_package(antlr4-runtime ${CULTURE_ANTLR_RUNTIME_VERSION} EXACT REQUIRED)
+endif()
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 execute_process(COMMAND ${ANTLR4_TOOL} OUTPUT_VARIABLE culture_antlr_banner
   ERROR_VARIABLE culture_antlr_banner RESULT_VARIABLE culture_antlr_status)
@@ -48,8 +50,9 @@ add_custom_command(
 # InterpreterData() {} uses it (GCC accepts). Clang builds (the fuzz targets) therefore read a
 # copy of the headers whose Vocabulary constructor value-initialises the members: the same
 # object, and no change to the installed library's ABI (the constructor is inline).
+# Emscripten's libc++ has a user-provided vector(): no workaround there.
 set(CULTURE_ANTLR_INCLUDE ${ANTLR4_INCLUDE_DIR})
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT CULTURE_WASM)
   set(CULTURE_ANTLR_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/antlr4-runtime-clang)
   file(COPY ${ANTLR4_INCLUDE_DIR}/ DESTINATION ${CULTURE_ANTLR_INCLUDE})
   file(READ ${ANTLR4_INCLUDE_DIR}/Vocabulary.h culture_vocabulary)

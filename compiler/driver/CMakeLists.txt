@@ -44,7 +44,7 @@ target_sources(culture_driver PRIVATE cmd_completion.cpp)
 target_link_libraries(culture_driver PUBLIC culture_base)
 # `culture serve`: JSON requests and answers, one per line, the culture kept loaded (SERVE.md).
 target_sources(culture_driver PRIVATE cmd_serve.cpp)
-target_link_libraries(culture_driver PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(culture_driver PUBLIC culture_serve)
 
 add_executable(culture)
 target_link_libraries(culture PRIVATE culture_driver culture_study_gather)

@@ -2,8 +2,10 @@
 # stable semantics, acceptance, witnesses, ICCMA file readers) over plain frameworks: it knows
 # nothing of cultures (dialogue::framework_of maps one). The exact search uses CaDiCaL (Debian
 # libcadical-dev, static).
-find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
-find_path(CADICAL_INCLUDE_DIR NAMES cadical.hpp REQUIRED)
+if(NOT CULTURE_WASM) # there, built from Debian's source package (cmake/wasm.cmake)
+  find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+  find_path(CADICAL_INCLUDE_DIR NAMES cadical.hpp REQUIRED)
+endif()
 
 add_library(culture_argu
   src/acceptance.cpp

@@ -20,6 +20,6 @@ target_link_libraries(culture_dialogue PUBLIC culture_vm culture_base culture_ar
 # The fast path counts bits in its inner loop; without POPCNT, std::popcount is a libgcc call.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mpopcnt CULTURE_HAS_MPOPCNT)
-if(CULTURE_HAS_MPOPCNT)
+if(CULTURE_HAS_MPOPCNT AND NOT CULTURE_WASM) # WebAssembly has its popcnt instruction
   target_compile_options(culture_dialogue PRIVATE -mpopcnt)
 endif()

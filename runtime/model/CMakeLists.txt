@@ -7,8 +7,10 @@ add_library(culture_model
 )
 target_include_directories(culture_model PUBLIC include)
 # xxHash (Debian libxxhash-dev): the .cbin checksum; static when Debian's archive is there.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash) # cmake/archives.cmake
+if(NOT CULTURE_WASM) # there, header-only (cmake/wasm.cmake)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+  culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash) # cmake/archives.cmake
+endif()
 target_link_libraries(culture_model PUBLIC culture_fmt PRIVATE culture_base culture_io ${CULTURE_XXHASH}
   culture_warnings)

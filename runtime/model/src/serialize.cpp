@@ -35,7 +35,6 @@
 #include "culture/model/opcodes.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
@@ -63,7 +62,12 @@ class Writer {
         u32(static_cast<std::uint32_t>(v));
         u32(static_cast<std::uint32_t>(v >> 32));
     }
-    void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+    // memcpy rather than std::bit_cast: the playground's libc++ (Emscripten 3.1.6) has none.
+    void f64(double v) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        u64(bits);
+    }
     void count(std::size_t n) { u32(static_cast<std::uint32_t>(n)); }
     void str(const std::string& s) {
         count(s.size());
@@ -124,7 +128,12 @@ class Reader {
         std::uint64_t hi = u32(what);
         return lo | (hi << 32);
     }
-    double f64(std::string_view what) { return std::bit_cast<double>(u64(what)); }
+    double f64(std::string_view what) {
+        const std::uint64_t bits = u64(what);
+        double v = 0;
+        std::memcpy(&v, &bits, sizeof v);
+        return v;
+    }
     // A list count, checked against the bytes left given the smallest size of one element, so
     // that a corrupted count can never make the loader allocate gigabytes.
     std::uint32_t count(std::string_view what, std::size_t min_element_bytes) {

@@ -1,0 +1,153 @@
+// agents and study: the agents of the loaded culture (its samples and drawn ones) and a small
+// in-memory fairness study, a budget sweep over pairs drawn from the culture's population.
+#include "state.h"
+
+#include "culture/agents/population.h"
+#include "culture/base/seeds.h"
+#include "culture/experiment/experiment.h"
+
+#include <fmt/format.h>
+
+namespace culture::serve {
+
+namespace {
+
+constexpr std::int64_t kMaxDrawn = 1000;
+constexpr std::int64_t kMaxPairs = 100000;
+constexpr std::int64_t kMaxSweepBudget = 200;
+
+std::string value_text(const model::Feature& f, model::Value v) {
+    if (f.kind == model::FeatureKind::Int) {
+        return std::to_string(v);
+    }
+    return f.values.at(static_cast<std::size_t>(v));
+}
+
+// An agent as a page shows and edits it: its values by feature, and the one-line description
+// (`name:feature=value,...`) that play and omega accept back.
+Json agent_json(const model::Culture& c, const model::Agent& a) {
+    Json values = Json::object();
+    std::string spec = a.name + ":";
+    for (std::size_t f = 0; f < c.features.size(); ++f) {
+        const std::string text = value_text(c.features[f], a.values[f]);
+        values[c.features[f].name] = text;
+        spec += fmt::format("{}{}={}", f == 0 ? "" : ",", c.features[f].name, text);
+    }
+    return {{"name", a.name}, {"values", values}, {"spec", spec}};
+}
+
+std::uint64_t seed_field(const Json& request) {
+    const Json* seed = field(request, "seed");
+    if (seed == nullptr) {
+        return 1;
+    }
+    if (!seed->is_number_unsigned()) {
+        throw RequestError{"request", "\"seed\" must be an integer >= 0"};
+    }
+    return seed->get<std::uint64_t>();
+}
+
+model::Agent drawn(const model::Culture& c, std::string name, std::uint64_t seed,
+                   std::uint64_t trial, std::uint64_t index) {
+    agents::Parsed<model::Agent> a = agents::draw_agent(c, std::move(name), seed, trial, index);
+    if (auto* error = std::get_if<agents::SpecError>(&a)) {
+        throw RequestError{"agent", error->message};
+    }
+    return std::get<model::Agent>(std::move(a));
+}
+
+} // namespace
+
+// {"draw": N, "seed": S}: the features, the sample agents and N agents drawn from the
+// population (agent k as `culture study` draws agent k of trial 0).
+Json op_agents(Server::State& s, const Json& request) {
+    const model::Culture& c = s.culture().culture;
+    const auto count = static_cast<std::size_t>(integer_field(request, "draw", 0, kMaxDrawn, 0));
+    const std::uint64_t seed = seed_field(request);
+    Json features = Json::array();
+    for (const model::Feature& f : c.features) {
+        Json entry = {{"name", f.name}, {"cost", f.cost}};
+        if (f.kind == model::FeatureKind::Int) {
+            entry["min"] = f.min;
+            entry["max"] = f.max;
+        } else {
+            entry["values"] = f.values;
+        }
+        features.push_back(std::move(entry));
+    }
+    Json samples = Json::array();
+    for (const model::Agent& a : c.agents) {
+        samples.push_back(agent_json(c, a));
+    }
+    Json draws = Json::array();
+    for (std::size_t k = 0; k < count; ++k) {
+        draws.push_back(agent_json(c, drawn(c, fmt::format("agent{}", k), seed, 0, k)));
+    }
+    return {{"features", features}, {"samples", samples}, {"drawn", draws}};
+}
+
+// {"pairs": N, "from": A, "to": B, "seed", "budgets": G, "strategies": [...]}: pairs A..B-1 of
+// a study of N pairs (pair k: agents drawn as agent 0 and 1 of trial k), each pair's dialogue
+// played at every budget 0..G under each strategy (both players). Answers, per strategy and
+// budget, how many dialogues gave the objectively fair winner (omega). Chunks of one study add
+// up to the whole: a caller shows progress by asking for them in turn.
+Json op_study(Server::State& s, const Json& request) {
+    const model::Culture& c = s.culture().culture;
+    const std::int64_t pairs = integer_field(request, "pairs", 1, kMaxPairs, 20);
+    const auto from = static_cast<std::uint64_t>(integer_field(request, "from", 0, pairs, 0));
+    const auto to = static_cast<std::uint64_t>(
+        integer_field(request, "to", static_cast<std::int64_t>(from), pairs, pairs));
+    const auto budgets =
+        static_cast<std::size_t>(integer_field(request, "budgets", 0, kMaxSweepBudget, 20));
+    const std::uint64_t seed = seed_field(request);
+    std::vector<std::string> names{"defensive"};
+    if (const Json* given = field(request, "strategies")) {
+        if (!given->is_array() || given->empty() || given->size() > 16) {
+            throw RequestError{"request", "\"strategies\" must be an array of 1..16 names"};
+        }
+        names.clear();
+        for (const Json& n : *given) {
+            if (!n.is_string()) {
+                throw RequestError{"request", "\"strategies\" must be an array of names"};
+            }
+            names.push_back(n.get<std::string>());
+            strategy(s.culture(), names.back()); // the "did you mean" error for a bad name
+        }
+    }
+    const dialogue::NodeId open = opening(s.culture(), request);
+    const experiment::Context context(c, c.nodes[open].argument, names);
+    experiment::Worker worker(context);
+    std::vector<std::vector<std::uint32_t>> fair(names.size(),
+                                                 std::vector<std::uint32_t>(budgets + 1, 0));
+    std::uint32_t omega_pro = 0;
+    std::vector<dialogue::FastResult> results(budgets + 1);
+    for (std::uint64_t k = from; k < to; ++k) {
+        const model::Agent pro = drawn(c, "pro", seed, k, 0);
+        const model::Agent opp = drawn(c, "opp", seed, k, 1);
+        const std::span<const base::Word> verdicts = worker.verdicts(pro.values, opp.values);
+        std::vector<base::Word> bits(verdicts.begin(), verdicts.end()); // sweep reuses the buffer
+        const dialogue::Role omega = worker.omega(bits);
+        omega_pro += omega == dialogue::Role::Pro ? 1U : 0U;
+        const std::uint64_t dialogue_seed =
+            base::stream_seed(base::trial_seed(seed, k),
+                              static_cast<std::uint8_t>(base::TrialStream::Dialogue), 0);
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            const dialogue::Strategy& st = context.strategy(names[i]);
+            worker.sweep(bits, st, st, dialogue_seed, results, {pro.values, opp.values});
+            for (std::size_t g = 0; g <= budgets; ++g) {
+                fair[i][g] += results[g].winner == omega ? 1U : 0U;
+            }
+        }
+    }
+    Json by_strategy = Json::array();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        by_strategy.push_back({{"strategy", names[i]}, {"fair", fair[i]}});
+    }
+    return {{"from", from},
+            {"to", to},
+            {"budgets", budgets},
+            {"omega_pro", omega_pro},
+            {"strategies", by_strategy}};
+}
+
+} // namespace culture::serve

@@ -1,0 +1,1 @@
+# The playground's tests (tests/playground): added with the test scripts.
