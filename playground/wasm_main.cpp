@@ -32,4 +32,6 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* culture_request(const char* request)
     return last_answer().c_str();
 }
 
-int main() { return 0; }
+int main() {
+    return 0;
+}

@@ -1,12 +1,11 @@
 // compile, play, omega, table: the culture loaded and its dialogues.
-#include "state.h"
-
 #include "culture/agents/agent_spec.h"
 #include "culture/dialogue/dialogue.h"
 #include "culture/dialogue/player.h"
 #include "culture/explain/explain.h"
 #include "culture/explain/json.h"
 #include "culture/explain/of_dialogue.h"
+#include "state.h"
 
 #include <fmt/format.h>
 
@@ -177,8 +176,8 @@ Json op_omega(Server::State& s, const Json& request) {
     const model::Agent pro = agent(l, request, "pro");
     const model::Agent opp = agent(l, request, "opp");
     const dialogue::NodeId open = opening(l, request);
-    return {{"omega",
-             std::string(model::role_name(l.oracle.outcome(pro.values, opp.values, open)))}};
+    return {
+        {"omega", std::string(model::role_name(l.oracle.outcome(pro.values, opp.values, open)))}};
 }
 
 // omega and a dialogue for every ordered pair of the culture's agents.
@@ -201,12 +200,11 @@ Json op_table(Server::State& s, const Json& request) {
                                  dialogue::make_player(opp, ob, &st), config);
             d.run();
             const std::optional<model::Role> winner = d.winner();
-            rows.push_back(
-                {{"pro", pro.name},
-                 {"opp", opp.name},
-                 {"omega", std::string(model::role_name(
-                               l.oracle.outcome(pro.values, opp.values, open)))},
-                 {"winner", winner ? std::string(model::role_name(*winner)) : "none"}});
+            rows.push_back({{"pro", pro.name},
+                            {"opp", opp.name},
+                            {"omega", std::string(model::role_name(
+                                          l.oracle.outcome(pro.values, opp.values, open)))},
+                            {"winner", winner ? std::string(model::role_name(*winner)) : "none"}});
         }
     }
     return {{"strategy", name}, {"rows", rows}};

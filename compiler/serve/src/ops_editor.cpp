@@ -1,9 +1,8 @@
 // check, hover, test, export: what an editor shows of a culture's text (the language server's
 // analyses) and of the loaded culture (its expectations, its expansion in every export format).
-#include "state.h"
-
 #include "culture/expect/expect.h"
 #include "culture/export/export.h"
+#include "state.h"
 
 #include <fmt/format.h>
 
@@ -18,9 +17,9 @@ const compiler::CompileOutput& compiled(Server::State& s, const Json& request,
         compiler::CompileOptions options;
         options.import_paths = s.options.import_paths;
         options.warnings = false;
-        storage = compiler::compile_source(string_field(request, "source", true),
-                                           string_field(request, "name", false, "<serve>"),
-                                           options);
+        storage =
+            compiler::compile_source(string_field(request, "source", true),
+                                     string_field(request, "name", false, "<serve>"), options);
         return *storage;
     }
     const compiler::CompileOutput* out = s.document.output();
@@ -98,8 +97,8 @@ Json op_export(Server::State& s, const Json& request) {
     }
     const std::string text =
         *format == exporter::Format::Json
-            ? exporter::write_json(l.culture, l.verifier_sources.empty() ? nullptr
-                                                                         : &l.verifier_sources)
+            ? exporter::write_json(l.culture,
+                                   l.verifier_sources.empty() ? nullptr : &l.verifier_sources)
             : exporter::write(l.culture, *format);
     return {{"format", name}, {"text", text}};
 }

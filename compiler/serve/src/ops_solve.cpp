@@ -1,9 +1,8 @@
 // solve: an ICCMA query on a framework given in the request (not the loaded culture).
-#include "state.h"
-
 #include "culture/argu/read.h"
 #include "culture/argu/solve.h"
 #include "culture/argu/task.h"
+#include "state.h"
 
 #include <fmt/format.h>
 
@@ -21,8 +20,7 @@ constexpr std::size_t kMaxExtensions = 10000; // EE-*: answered up to this many
 // {"task": "DS-PR", "arguments": N, "attacks": [[1, 2], ...], "argument": K}: a framework
 // of its own (ICCMA ids from 1), independent of the loaded culture.
 Json op_solve(const Json& request) {
-    const std::optional<argu::Task> task =
-        argu::parse_task(string_field(request, "task", true));
+    const std::optional<argu::Task> task = argu::parse_task(string_field(request, "task", true));
     if (!task || !argu::is_supported(*task)) {
         throw RequestError{"solve", "\"task\": not a supported ICCMA task (DC-PR, DS-PR, "
                                     "SE-GR, ...)"};
@@ -30,8 +28,8 @@ Json op_solve(const Json& request) {
     const Json* n = field(request, "arguments");
     if (n == nullptr || !n->is_number_unsigned() || n->get<std::uint64_t>() == 0 ||
         n->get<std::uint64_t>() > kMaxSolveArguments) {
-        throw RequestError{"solve", fmt::format("\"arguments\" must be an integer in 1..{}",
-                                                kMaxSolveArguments)};
+        throw RequestError{
+            "solve", fmt::format("\"arguments\" must be an integer in 1..{}", kMaxSolveArguments)};
     }
     const auto count = static_cast<argu::NodeId>(n->get<std::uint64_t>());
     const Json* attacks = field(request, "attacks");

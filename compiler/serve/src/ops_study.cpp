@@ -1,10 +1,9 @@
 // agents and study: the agents of the loaded culture (its samples and drawn ones) and a small
 // in-memory fairness study, a budget sweep over pairs drawn from the culture's population.
-#include "state.h"
-
 #include "culture/agents/population.h"
 #include "culture/base/seeds.h"
 #include "culture/experiment/experiment.h"
+#include "state.h"
 
 #include <fmt/format.h>
 
@@ -128,9 +127,8 @@ Json op_study(Server::State& s, const Json& request) {
         std::vector<base::Word> bits(verdicts.begin(), verdicts.end()); // sweep reuses the buffer
         const dialogue::Role omega = worker.omega(bits);
         omega_pro += omega == dialogue::Role::Pro ? 1U : 0U;
-        const std::uint64_t dialogue_seed =
-            base::stream_seed(base::trial_seed(seed, k),
-                              static_cast<std::uint8_t>(base::TrialStream::Dialogue), 0);
+        const std::uint64_t dialogue_seed = base::stream_seed(
+            base::trial_seed(seed, k), static_cast<std::uint8_t>(base::TrialStream::Dialogue), 0);
         for (std::size_t i = 0; i < names.size(); ++i) {
             const dialogue::Strategy& st = context.strategy(names[i]);
             worker.sweep(bits, st, st, dialogue_seed, results, {pro.values, opp.values});

@@ -1,7 +1,6 @@
 // Framing and dispatch: a line in, a line out, every failure an error answer.
-#include "state.h"
-
 #include "culture/agents/agent_spec.h"
+#include "state.h"
 
 #include <fmt/format.h>
 
@@ -75,8 +74,8 @@ std::string string_field(const Json& request, const char* name, bool required,
     return value->get<std::string>();
 }
 
-std::int64_t integer_field(const Json& request, const char* name, std::int64_t lo,
-                           std::int64_t hi, std::int64_t fallback) {
+std::int64_t integer_field(const Json& request, const char* name, std::int64_t lo, std::int64_t hi,
+                           std::int64_t fallback) {
     const Json* value = field(request, name);
     if (value == nullptr) {
         return fallback;
@@ -118,9 +117,9 @@ Server::Server(Options options) : state_(std::make_unique<State>(std::move(optio
 Server::~Server() = default;
 
 std::string Server::too_long(std::size_t line_number) {
-    return dump(error_answer(nullptr, RequestError{"request",
-                                                   fmt::format("line {}: longer than {} bytes",
-                                                               line_number, max_line())}));
+    return dump(
+        error_answer(nullptr, RequestError{"request", fmt::format("line {}: longer than {} bytes",
+                                                                  line_number, max_line())}));
 }
 
 Server::Answer Server::handle(std::string_view line, std::size_t line_number) {

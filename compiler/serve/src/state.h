@@ -56,8 +56,8 @@ const Json* field(const Json& request, const char* name);
 std::string string_field(const Json& request, const char* name, bool required,
                          std::string fallback = {});
 // An integer field in [lo, hi], `fallback` when absent.
-std::int64_t integer_field(const Json& request, const char* name, std::int64_t lo,
-                           std::int64_t hi, std::int64_t fallback);
+std::int64_t integer_field(const Json& request, const char* name, std::int64_t lo, std::int64_t hi,
+                           std::int64_t fallback);
 
 // Shared by the dialogue ops.
 model::Agent agent(Loaded& l, const Json& request, const char* role);
@@ -70,7 +70,7 @@ Json op_compile(Server::State& s, const Json& request); // ops_culture.cpp
 Json op_play(Server::State& s, const Json& request);
 Json op_omega(Server::State& s, const Json& request);
 Json op_table(Server::State& s, const Json& request);
-Json op_solve(const Json& request); // ops_solve.cpp
+Json op_solve(const Json& request);                   // ops_solve.cpp
 Json op_check(Server::State& s, const Json& request); // ops_editor.cpp
 Json op_hover(Server::State& s, const Json& request);
 Json op_test(Server::State& s, const Json& request);

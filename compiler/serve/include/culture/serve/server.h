@@ -25,7 +25,7 @@ class Server {
     Server& operator=(const Server&) = delete;
 
     struct Answer {
-        std::string line; // the answer object, one line (no newline)
+        std::string line;  // the answer object, one line (no newline)
         bool quit = false; // the request was {"op": "quit"}
     };
     // Answers one request line (line_number for messages about the line itself). Never throws:
