@@ -25,6 +25,20 @@ cmp -s "$work/seat.culture" "$work/cut.culture" && fail "the cost of $2 was not 
 "$culture" study culture "$work/cut.culture" $params --out "$work/cut"
 "$python" "$check" culture "$culture" "$work/seat" "$work/seat.culture" "$work/cut" >/dev/null
 
+# A larger study is replayed on a sample, its first 200 agents (39,800 ordered pairs): the
+# "instead of" numbers are those of the study of those 200 agents, the cut's the same for the
+# edited culture.
+"$culture" study culture "$work/seat.culture" --trials 1 --agents 202 --budgets 0..8 --seed 5 \
+    --quiet --out "$work/big"
+"$culture" report "$work/big" 2>/dev/null
+sample="--trials 1 --agents 200 --budgets 0..8 --seed 5 --quiet"
+"$culture" study culture "$work/seat.culture" $sample --out "$work/sample"
+set -- $("$python" "$check" culture "$culture" "$work/big" "$work/seat.culture" "" "$work/sample")
+sed "s/^\(argument $2 .*\) cost [0-9][0-9]*/\1 cost $3/" "$work/seat.culture" >"$work/cut2.culture"
+"$culture" study culture "$work/cut2.culture" $sample --out "$work/sample_cut"
+"$python" "$check" culture "$culture" "$work/big" "$work/seat.culture" "$work/sample_cut" \
+    "$work/sample" >/dev/null
+
 # Without the culture (moved away after the study), the report says why nothing is measured.
 mv "$work/seat.culture" "$work/seat.moved"
 "$culture" report "$work/seat" 2>/dev/null

@@ -2,12 +2,13 @@
 """Checks the numbers of a report's headline against the store, computed here independently
 from `culture export-results` CSV (tests/study/headline.sh runs it).
 
-  headline_check.py culture CULTURE_BIN STUDY_DIR CULTURE_FILE [CUT_STUDY_DIR]
+  headline_check.py culture CULTURE_BIN STUDY_DIR CULTURE_FILE [CUT_STUDY_DIR [SAMPLE_DIR]]
       every headline of STUDY_DIR/report/summary.md: the argument named is the one with the
       largest share of dialogues as an unaffordable reason over the finite budgets, and every
       share and budget it quotes is the store's. With CUT_STUDY_DIR (the same study of a copy
       of the culture whose named argument costs what the headline's cut says), the measured
-      counterfactual's numbers are that study's, and its "instead of" numbers this one's.
+      counterfactual's numbers are that study's, and its "instead of" numbers this one's (or,
+      for a study replayed on a sample, SAMPLE_DIR's: the same study of the sample's agents).
       Prints the strategy and argument of the first headline (for the shell to build the copy).
   headline_check.py tournament CULTURE_BIN STUDY_DIR
       the takeaway line: the opponent's best reply and the l_SL ranges, from the matches table.
@@ -93,7 +94,9 @@ CUT = re.compile(
     r"^ Cutting its cost to (\d+) would make it that reason in ([\d.]+%) of the dialogues over "
     r"budgets \d+\.\.\d+ \(instead of ([\d.]+%)\) and in ([\d.]+%) at g = (\d+) \(instead of "
     r"([\d.]+%)\); the loss would be ([\d.]+%) at g = \d+ \(instead of ([\d.]+%)\) and under 1% "
-    r"from (.+?) \(instead of (.+?)\)\. Measured: every dialogue of the study")
+    r"from (.+?) \(instead of (.+?)\)\. Measured: (every dialogue of the study \(\d+ per "
+    r"budget\)|the \d+ dialogues per budget among the study's first (\d+) agents of trial 0) "
+    r"replayed")
 
 
 def expect(what, shown, computed):
@@ -111,12 +114,15 @@ def expect_cut(what, shown, audit, strategy, g, arg):
         expect(f"{what}, {label}", a, b)
 
 
-def check_culture(culture, study, culture_file, cut_study):
+def check_culture(culture, study, culture_file, cut_study, sample_study):
     names = [a["name"] for a in json.loads(subprocess.run(
         [culture, "export", culture_file, "--format", "json"], check=True, capture_output=True,
         text=True).stdout)["arguments"]]
     audit = Audit(culture, study)
     cut = Audit(culture, cut_study) if cut_study else None
+    # A large study's cut is measured on a sample: its "instead of" numbers are those of the
+    # study of the sample's agents alone (agent k is the same agent however many are drawn).
+    before = Audit(culture, sample_study) if sample_study else audit
     with open(f"{study}/report/summary.md") as f:
         lines = [line.rstrip("\n") for line in f if line.startswith("- **Under ")]
     if not lines:
@@ -145,9 +151,11 @@ def check_culture(culture, study, culture_file, cut_study):
                pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]))
         c = CUT.match(m.group(13))
         if not c:
-            fail(f"{strategy}: no measured counterfactual over the whole study: {m.group(13)}")
-        # "instead of": the study as it is, replayed whole, is the store.
-        expect_cut(f"{strategy}: before the cut", [c.group(i) for i in (3, 6, 8, 10)], audit,
+            fail(f"{strategy}: no measured counterfactual: {m.group(13)}")
+        if (c.group(12) is None) != (sample_study is None):
+            fail(f"{strategy}: the cut's sample is not the one expected: {c.group(11)}")
+        # "instead of": the study as it is, replayed on the sample (or whole), is the store.
+        expect_cut(f"{strategy}: before the cut", [c.group(i) for i in (3, 6, 8, 10)], before,
                    strategy, g, arg)
         if first is None:
             first = (strategy, name, c.group(1))
@@ -195,7 +203,8 @@ def check_tournament(culture, study):
 def main():
     if len(sys.argv) >= 5 and sys.argv[1] == "culture":
         check_culture(sys.argv[2], sys.argv[3], sys.argv[4],
-                      sys.argv[5] if len(sys.argv) > 5 else None)
+                      sys.argv[5] if len(sys.argv) > 5 and sys.argv[5] else None,
+                      sys.argv[6] if len(sys.argv) > 6 and sys.argv[6] else None)
     elif len(sys.argv) == 4 and sys.argv[1] == "tournament":
         check_tournament(sys.argv[2], sys.argv[3])
     else:

@@ -72,19 +72,21 @@ CostCut measure_cost_cut(const results::Store& store, const model::Culture& cult
     o.y2 = store.require_number("y2");
     const auto study_agents = static_cast<std::int64_t>(store.require_number("agents"));
     const auto study_trials = static_cast<std::int64_t>(store.require_number("trials"));
-    CostCut cut;
-    // The largest agent count whose ordered pairs fit the bound, then as many trials as fit.
-    cut.agents = std::min<std::int64_t>(study_agents, 200);
-    while (cut.agents > 2 && cut.agents * (cut.agents - 1) > kCostCutPairs) {
-        --cut.agents;
-    }
-    cut.trials =
-        std::clamp<std::int64_t>(kCostCutPairs / (cut.agents * (cut.agents - 1)), 1, study_trials);
-    o.agents = cut.agents;
-    o.trials = cut.trials;
     if (auto problem = validate(o)) {
         throw base::Error(base::Fault::Internal, "the report's replay: " + *problem);
     }
+    // The largest agent count whose ordered pairs fit both bounds, then as many trials as fit.
+    const std::int64_t rows = o.budget_hi - o.budget_lo + 2;
+    const std::int64_t pairs =
+        std::min(kCostCutPairs, std::max<std::int64_t>(2, kCostCutDialogues / rows));
+    CostCut cut;
+    cut.agents = std::min<std::int64_t>(study_agents, 200);
+    while (cut.agents > 2 && cut.agents * (cut.agents - 1) > pairs) {
+        --cut.agents;
+    }
+    cut.trials = std::clamp<std::int64_t>(pairs / (cut.agents * (cut.agents - 1)), 1, study_trials);
+    o.agents = cut.agents;
+    o.trials = cut.trials;
     if (argument >= culture.arguments.size()) {
         throw base::Error(base::Fault::Internal,
                           fmt::format("the report's replay: no argument {}", argument));

@@ -24,9 +24,12 @@ struct CostCut {
     AuditCounts before, after;
 };
 
-// At most this many ordered pairs per budget in the sample (the replay plays every budget of
-// the study, twice): a few seconds of CPU on boat.culture's 61 budgets.
+// At most this many ordered pairs per budget in the sample, and at most kCostCutDialogues
+// dialogues over its budgets (the replay plays every budget of the study, twice, per
+// strategy): about a second of CPU per strategy on boat.culture's 61 budgets, and no more for
+// a study of thousands of budgets (fewer agents then).
 inline constexpr std::int64_t kCostCutPairs = 40000;
+inline constexpr std::int64_t kCostCutDialogues = kCostCutPairs * 61;
 
 // Replays `strategy` of the culture study in `store` (its seed and budgets) on the sample, for
 // `culture` (the study's, checked by the caller) and for a copy whose argument `argument` costs

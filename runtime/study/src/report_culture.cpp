@@ -234,9 +234,10 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
         sample);
 }
 
-// What the headline's argument costs: its own costs, or under per-feature accounting (known
-// when the culture is at hand) the features raising it discloses and what they cost.
-std::string headline_cost(const ArgumentInfo& info, const StudyCulture& source, std::size_t arg) {
+// What an argument costs, as the headline and the ranking say it: its own costs, or under
+// per-feature accounting (known when the culture is at hand) the features raising it discloses and
+// what they cost.
+std::string cost_of(const ArgumentInfo& info, const StudyCulture& source, std::size_t arg) {
     const model::Culture* c = source.culture;
     if (c == nullptr || c->accounting != model::Accounting::PerFeature) {
         return cost_text(info.hypothesis_cost, info.fact_cost);
@@ -279,7 +280,7 @@ std::string headline(const results::Store& store, const Audit& a,
     out += fmt::format(
         "`{}` ({}) is the reason the loser could not afford in {} of the dialogues over {}, "
         "more than any other argument, and in {} at g = {}{}; {} ({} at g = {}).",
-        args[*top].name, headline_cost(args[*top], source, *top),
+        args[*top].name, cost_of(args[*top], source, *top),
         percent(best.unaffordable, best.dialogues), sweep_text(a.budgets),
         percent(best.peak_unaffordable, best.peak_dialogues), g,
         has_unlimited
@@ -293,7 +294,13 @@ std::string headline(const results::Store& store, const Audit& a,
 
 // Per strategy, the arguments ranked by their share of dialogues as an unaffordable reason.
 std::string ranking(const Audit& a, const std::vector<ArgumentInfo>& args,
-                    const std::vector<std::string>& strategies, const std::string& motion) {
+                    const std::vector<std::string>& strategies, const StudyCulture& source) {
+    std::string motion; // marked when the culture is at hand
+    if (source.culture != nullptr) {
+        for (const model::Argument& argument : source.culture->arguments) {
+            motion = argument.motion ? argument.name : motion;
+        }
+    }
     const std::size_t unlimited = a.budgets.size() - 1; // -1 sorts last
     const bool has_unlimited = a.budgets.back() < 0;
     std::string md = fmt::format(
@@ -335,10 +342,7 @@ std::string ranking(const Audit& a, const std::vector<ArgumentInfo>& args,
             };
             const ArgumentInfo& info = args[arg];
             md += fmt::format("| `{}`{} | {} | {} | {} | {} | {} |\n", info.name,
-                              info.name == motion ? " (motion)" : "",
-                              info.hypothesis_cost == info.fact_cost
-                                  ? info.fact_cost
-                                  : info.hypothesis_cost + " / " + info.fact_cost,
+                              info.name == motion ? " (motion)" : "", cost_of(info, source, arg),
                               percent(r.unaffordable, r.dialogues), at_most(r), at_most(dec),
                               has_unlimited ? percent(decided_unlimited, a.dialogues[st][unlimited])
                                             : "-");
@@ -397,13 +401,7 @@ void report_culture(const results::Store& store, results::ReportOutput& out,
               "(the dialogue is subjectively unfair, l_SL). Shares are of all the dialogues at "
               "that budget.\n\n";
     }
-    std::string motion; // marked in the ranking when the culture is at hand
-    if (source.culture != nullptr) {
-        for (const model::Argument& argument : source.culture->arguments) {
-            motion = argument.motion ? argument.name : motion;
-        }
-    }
-    md += ranking(a, args, s.strategies, motion);
+    md += ranking(a, args, s.strategies, source);
     md += report_budgets(store, out, "culture",
                          {"local_global", "local_objective", "audit", "flips"});
     md += "\n## Outcome flips\n\nShare of dialogues whose winner changes from budget g - 1 to "
