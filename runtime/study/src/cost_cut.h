@@ -29,7 +29,7 @@ struct CostCut {
 // strategy): about a second of CPU per strategy on boat.culture's 61 budgets, and no more for
 // a study of thousands of budgets (fewer agents then).
 inline constexpr std::int64_t kCostCutPairs = 40000;
-inline constexpr std::int64_t kCostCutDialogues = kCostCutPairs * 61;
+inline constexpr std::int64_t kCostCutDialogues = kCostCutPairs * 62; // 61 budgets + unlimited
 
 // Replays `strategy` of the culture study in `store` (its seed and budgets) on the sample, for
 // `culture` (the study's, checked by the caller) and for a copy whose argument `argument` costs
