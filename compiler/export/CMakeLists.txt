@@ -8,5 +8,5 @@ add_library(culture_export
   src/write_interchange.cpp
 )
 target_include_directories(culture_export PUBLIC include)
-target_link_libraries(culture_export PUBLIC culture_model PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(culture_export PUBLIC culture_model PRIVATE culture_base nlohmann_json::nlohmann_json
   culture_fmt culture_warnings)

@@ -1,8 +1,7 @@
 #include "culture/sim/params.h"
 
-#include "culture/base/rng.h"
+#include "value_hash.h"
 
-#include <bit>
 #include <fmt/format.h>
 
 namespace culture::sim {
@@ -13,24 +12,8 @@ static_assert(sizeof(ControlParams) == 3 * sizeof(double), "hash the new Control
 static_assert(sizeof(FieldParams) == 7 * sizeof(double), "hash the new FieldParams field");
 static_assert(sizeof(RunParams) == 8 * 8, "hash the new RunParams field");
 
-namespace {
-
-struct Hasher {
-    std::uint64_t h = 0x626f6174; // "boat"
-    Hasher& operator<<(double v) {
-        h = base::derive_seed(h, std::bit_cast<std::uint64_t>(v));
-        return *this;
-    }
-    Hasher& operator<<(std::uint32_t v) {
-        h = base::derive_seed(h, v);
-        return *this;
-    }
-};
-
-} // namespace
-
 std::uint64_t params_hash(const SimParams& p) {
-    Hasher h;
+    ValueHasher h(0x626f6174); // "boat"
     const BoatParams& b = p.boat;
     h << b.mass << b.inertia << b.cg_to_bow << b.cg_to_stern << b.cg_height << b.weight_transfer
       << b.gravity << b.engine_force << b.brake_force << b.stiffness_bow << b.stiffness_stern

@@ -2,28 +2,11 @@
 
 #include "culture/base/rng.h"
 #include "culture/base/seeds.h"
+#include "value_hash.h"
 
-#include <bit>
 #include <cmath>
 
 namespace culture::sim {
-
-namespace {
-
-struct Hasher {
-    std::uint64_t h = 0x7363656e; // "scen"
-    Hasher& operator<<(double v) {
-        h = base::derive_seed(h, std::bit_cast<std::uint64_t>(v));
-        return *this;
-    }
-    Hasher& operator<<(std::uint64_t v) {
-        h = base::derive_seed(h, v);
-        return *this;
-    }
-    Hasher& operator<<(const Eigen::Vector2d& v) { return *this << v.x() << v.y(); }
-};
-
-} // namespace
 
 Eigen::Vector2d arrival_point(const Water& w, Edge edge, double inset, double u) {
     const double x = w.min.x() + inset + u * (w.length() - 2.0 * inset);
@@ -69,7 +52,7 @@ std::string_view edge_name(Edge edge) {
 }
 
 std::uint64_t scenario_hash(const ScenarioSpec& s) {
-    Hasher h;
+    ValueHasher h(0x7363656e); // "scen"
     h << std::uint64_t{static_cast<std::uint8_t>(s.rules)} << s.water.min << s.water.max
       << s.water.obstacle_range << std::uint64_t{s.water.obstacles.size()};
     for (const Polygon& p : s.water.obstacles) {

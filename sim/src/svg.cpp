@@ -24,30 +24,6 @@ std::string boat_colour(std::uint32_t i, std::uint32_t fleet) {
     return palettes[fleet % 5][i % 8];
 }
 
-// Text for SVG markup: the culture's, the scenario's and the obstacles' names are the user's.
-std::string xml(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
-
 struct Box {
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     void add(double x, double y) {
@@ -102,11 +78,12 @@ std::string trajectories_svg(const ReplayInput& in) {
                     "fill=\"#eef5fa\"/>\n",
                     std::max(width, plot_width), height, std::max(width, plot_width), height, top,
                     plot_width, plot_height);
-    out += fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">{}: trial {} (seed {}), strategy "
-                       "{}, budget {} per boat. Solid Nominal, dashed Subjective, dotted "
-                       "Objective.{}</text>\n",
-                       xml(view_title(in)), in.trial, in.seed, xml(in.strategy), in.budget,
-                       exaggerate ? fmt::format(" Lateral scale x{:.1f}.", sy / sx) : "");
+    out +=
+        fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">{}: trial {} (seed {}), strategy "
+                    "{}, budget {} per boat. Solid Nominal, dashed Subjective, dotted "
+                    "Objective.{}</text>\n",
+                    base::xml_text(view_title(in)), in.trial, in.seed, base::xml_text(in.strategy),
+                    in.budget, exaggerate ? fmt::format(" Lateral scale x{:.1f}.", sy / sx) : "");
     // The water's edges (where they are in view) and a grid.
     const Water& water = in.scenario.water;
     out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
@@ -137,7 +114,7 @@ std::string trajectories_svg(const ReplayInput& in) {
         }
         out += fmt::format("<polygon points=\"{}\" fill=\"#c8b48a\" stroke=\"#7a6a48\"><title>"
                            "{}</title></polygon>\n",
-                           points, xml(base::clip_text(o.name)));
+                           points, base::xml_text(base::clip_text(o.name)));
     }
     static constexpr const char* dash[] = {"", " stroke-dasharray=\"8,5\"",
                                            " stroke-dasharray=\"2,3\""};

@@ -2,6 +2,7 @@
 // networkx.read_graphml, yEd), networkx's node-link JSON (networkx.node_link_graph, D3), and the
 // names side file of a comment-free i23 (PyArg and other strict ICCMA 2023 readers take `#`
 // lines for attacks). Every one is in canonical order and names nodes as `culture solve` does.
+#include "culture/base/text.h"
 #include "culture/export/export.h"
 
 #include <fmt/format.h>
@@ -11,28 +12,7 @@ namespace culture::exporter {
 
 namespace {
 
-std::string xml_text(std::string_view s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out.push_back(c);
-        }
-    }
-    return out;
-}
+using base::xml_text;
 
 // What each node is, for the attribute-carrying formats (GraphML, node-link).
 struct NodeFacts {

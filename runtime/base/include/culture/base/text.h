@@ -170,7 +170,8 @@ inline std::string clip_text(std::string_view text, std::size_t max_chars = kMax
 // the one definition its writers use:
 //   terminal   printable() above;
 //   Markdown   markdown_text(): summary.md files;
-//   <script>   script_json(): JSON embedded in an HTML page's <script> element (the replay).
+//   <script>   script_json(): JSON embedded in an HTML page's <script> element (the replay);
+//   XML        xml_text(): text and attribute values of SVG and GraphML.
 
 // `text` as literal Markdown text inline (a table cell, a title, a list item): control
 // characters and invalid UTF-8 become `?` (a newline would end the line, and the table or list
@@ -208,6 +209,31 @@ inline std::string markdown_text(std::string_view text) {
             break;
         }
         out.push_back(c);
+    }
+    return out;
+}
+
+// `text` as XML character data or a double-quoted attribute value: &, <, > and " escaped.
+inline std::string xml_text(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out.push_back(c);
+        }
     }
     return out;
 }
