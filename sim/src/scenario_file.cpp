@@ -5,6 +5,7 @@
 #include "culture/sim/scenario_file.h"
 
 #include "culture/base/resources.h"
+#include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/sim/obstacle.h"
 
@@ -27,6 +28,8 @@ namespace {
 // The largest coordinate, speed or time accepted: far beyond any water, small enough that no sum
 // of them overflows or loses the metre.
 constexpr double kMaxMagnitude = 1e7;
+// The longest name, title or description.
+constexpr std::size_t kMaxTextBytes = 1000;
 
 class Reader {
   public:
@@ -107,6 +110,14 @@ class Reader {
         const auto* s = node->as_string();
         if (s == nullptr) {
             fail(node->source(), fmt::format("`{}` must be a string", key));
+        }
+        // Names and titles are shown in terminals, pages, figures and CSV files: one line of
+        // text, of a length people read.
+        if (const auto problem = base::find_text_problem(s->get())) {
+            fail(node->source(), fmt::format("`{}` has a {}", key, base::describe(*problem)));
+        }
+        if (s->get().size() > kMaxTextBytes) {
+            fail(node->source(), fmt::format("`{}` is longer than {} bytes", key, kMaxTextBytes));
         }
         return s->get();
     }

@@ -16,6 +16,18 @@ std::string reason() {
     return std::strerror(errno);
 }
 
+// A CSV field: quoted when it holds a comma or a quote (a fleet's name is the user's).
+std::string csv_field(std::string_view text) {
+    if (text.find_first_of(",\"") == std::string_view::npos) {
+        return std::string(text);
+    }
+    std::string out = "\"";
+    for (const char c : text) {
+        out += c == '"' ? "\"\"" : std::string(1, c);
+    }
+    return out + "\"";
+}
+
 } // namespace
 
 void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
@@ -28,7 +40,7 @@ void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
             if (t.depart_step == kNever) {
                 continue; // never in the water
             }
-            const std::string_view fleet = scenario.fleet_names[scenario.boats[i].fleet];
+            const std::string fleet = csv_field(scenario.fleet_names[scenario.boats[i].fleet]);
             const std::uint32_t end = t.done_step == kNever ? run.steps : t.done_step;
             for (std::size_t k = 0; k < t.path.size(); ++k) {
                 const PathSample& s = t.path[k];

@@ -5,6 +5,7 @@
 #include "culture/sim/run.h"
 #include "culture/sim/trial.h"
 
+#include <array>
 #include <cmath>
 #include <doctest/doctest.h>
 #include <memory>
@@ -78,10 +79,11 @@ TEST_CASE("overtaking: more than 22.5 degrees abaft the beam on a similar course
 namespace {
 
 // Two boats and one verdict under `rules`; returns the Nominal record.
-const sim::RunRecord& two_boats(sim::Scenario s, std::uint8_t winner, sim::TrialWorkspace& ws) {
+const sim::RunRecord& two_boats(sim::Scenario s, std::uint8_t winner, sim::TrialWorkspace& ws,
+                                double spent_share = 0.5) {
     sim::Verdicts v(1);
     v[0].winner = v[0].objective = winner;
-    v[0].spent_share = 0.5;
+    v[0].spent_share = spent_share;
     static const sim::SimParams params;
     sim::evaluate_trial(s, v, params, ws);
     return ws.runs[0];
@@ -152,4 +154,37 @@ TEST_CASE("give-way behaviour follows the encounter under the colregs rules") {
         paper_slow_off = std::max(paper_slow_off, std::abs(s.y));
     }
     CHECK(paper_slow_off > slow_off);
+}
+
+TEST_CASE("head-on under the colregs rules: both turn to starboard and pass port to port") {
+    // Both budgets spent (r_act = r_crit): the loser turns late, so the winner, inside r_crit,
+    // turns too; each to its own starboard (eastbound a to the south, westbound b to the north).
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    const sim::Scenario s =
+        pair(sim::RoadRules::Colregs, {{-3000, 0}, {3000, 0}}, {{3000, 10}, {-3000, 10}});
+    auto extremes = [](const sim::RunRecord& r) {
+        float a_south = 0, a_north = 0, b_north = 0;
+        for (const sim::PathSample& p : r.boats[0].path) {
+            a_south = std::min(a_south, p.y);
+            a_north = std::max(a_north, p.y);
+        }
+        for (const sim::PathSample& p : r.boats[1].path) {
+            b_north = std::max(b_north, p.y);
+        }
+        return std::array<float, 3>{a_south, a_north, b_north};
+    };
+    const sim::RunRecord& late = two_boats(s, 0, *ws, 1.0);
+    REQUIRE(late.pairs[0].encounter == static_cast<std::uint8_t>(sim::Encounter::HeadOn));
+    CHECK(late.pairs[0].give_way == sim::kBothGiveWay);
+    CHECK(late.collisions == 0);
+    auto [a_south, a_north, b_north] = extremes(late);
+    CHECK(a_south < -5);
+    CHECK(a_north < 1);
+    CHECK(b_north > 25);
+    // Nothing spent (r_act = r_max): the loser turns early and the winner holds its course.
+    const sim::RunRecord& early = two_boats(s, 0, *ws, 0.0);
+    CHECK(early.collisions == 0);
+    const std::array<float, 3> e = extremes(early);
+    CHECK(e[0] > -1);
+    CHECK(e[2] > 40);
 }

@@ -9,10 +9,12 @@
 #include "culture/sim/obstacle.h"
 #include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
+#include "culture/sim/trial.h"
 
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -136,6 +138,9 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
               .starts_with("5:10: `points` must be an array of 3 to 1000 points"));
     CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 20]]\n" +
                    kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
+    // Names are one line of text.
+    CHECK(error_of("title = \"a\\u001bb\"\n" + kWater + kFleet) ==
+          "1:9: `title` has a control character U+001B");
     // Missing parts, at the table that lacks them.
     CHECK(error_of(kFleet) == "1:1: the scenario needs a [water] table (x = [west, east], y = "
                               "[south, north])");
@@ -210,4 +215,21 @@ TEST_CASE("a study keys its scenario by content and writes trajectories in trial
     }
     CHECK_FALSE(std::filesystem::exists(root / "dropped.csv"));
     std::filesystem::remove_all(root);
+}
+
+TEST_CASE("trajectory rows: SI units from the boat's departure, a fleet's name quoted for CSV") {
+    const sim::ScenarioSpec spec = sim::parse_scenario(
+        kWater + "[[fleet]]\nname = 'north, \"fast\"'\nstart = [100.0, 2500.0]\n"
+                 "goal = [900.0, 2500.0]\ndepart = 2.0\n",
+        "one.toml");
+    const sim::Scenario s = sim::draw_scenario(spec, 1);
+    const sim::SimParams params;
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    (void)sim::evaluate_trial(s, {}, params, *ws);
+    std::string rows;
+    sim::append_trajectories(rows, ws->runs, s, params.run, "defensive", 4);
+    // The first sample at its departure (2 s), at rest at its start; then every 0.5 s.
+    CHECK(rows.starts_with("defensive,4,nominal,0,\"north, \"\"fast\"\"\",2.00,100.00,2500.00,"
+                           "0.0000,0.00\ndefensive,4,nominal,0,\"north, \"\"fast\"\"\",2.50,"));
+    CHECK(ws->runs[0].arrived == 1);
 }

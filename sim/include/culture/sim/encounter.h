@@ -6,7 +6,7 @@
 //               holds "notwithstanding" the others, so under the colregs rules the overtaker gives
 //               way whatever the dialogue said), moving aside off the other's track;
 //   head-on     reciprocal courses within 6 degrees, each ahead of the other's beam: both turn to
-//               starboard;
+//               starboard (the loser from its activation radius, the winner inside r_crit);
 //   crossing    otherwise: the give-way vessel (COLREGs: the one that has the other on its
 //               starboard side; here: whichever the dialogue made give way) passes astern, repelled
 //               from where the other will be at their closest approach.
