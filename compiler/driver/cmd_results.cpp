@@ -12,6 +12,7 @@
 #include "culture/results/export.h"
 #include "culture/results/store.h"
 #include "culture/sim/report_kinds.h"
+#include "culture/study/options.h"
 #include "report_kinds.h"
 
 #include <algorithm>
@@ -249,6 +250,7 @@ int run_report(const ReportOptions& opt) {
                        sim::report_kind_names());
             return 1;
         }
+        study::check_store_strategies(store); // a report's work grows with their pairs
         if (auto refusal = check_report_folder(out, store.path())) {
             fmt::print(stderr, "culture report: error: {}\n", base::printable(*refusal));
             return 2;

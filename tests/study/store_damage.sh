@@ -75,7 +75,8 @@ expect 1 "parameter \`y1\` = 'abc' is not a number" "$culture" report "$work/y1"
 damaged no_y1 "DELETE FROM params WHERE name = 'y1'"
 expect 1 "the store records no parameter \`y1\`" "$culture" report "$work/no_y1"
 # A grid larger than a study may make (options.h: kMaxReportCells, kMaxAuditCells), in a store
-# written otherwise: refused at once, before any output, not a runaway.
+# written otherwise: refused at once, before any output, not a runaway; so are strategies that a
+# study would refuse (101 made the tournament's and the boat study's pairs a runaway).
 damaged grid "WITH RECURSIVE g(n) AS (SELECT 5 UNION ALL SELECT n + 1 FROM g WHERE n < 3000)
 INSERT INTO budgets SELECT trial, strategy, g.n, dialogues, conceded, wrong, pro_wins, c1, c2, c3,
 re_arcs, flips, differs_unlimited FROM budgets, g WHERE budget = 4;
@@ -88,8 +89,12 @@ expect 1 "the report would have more than 10000 cells (4 strategies x at least 2
 sql "$work/pairs/results.sqlite" "UPDATE params SET value = (WITH RECURSIVE g(n) AS (SELECT 1
 UNION ALL SELECT n + 1 FROM g WHERE n < 101) SELECT group_concat('s' || n, ',') FROM g)
 WHERE name = 'strategies'"
-expect 1 "the report would have more than 10000 cells (101 x 101 strategy pairs)" \
-    "$culture" report "$work/pairs"
+expect 1 "parameter \`strategies\`: unknown strategy 's1'" "$culture" report "$work/pairs"
+"$culture" sim "$src/examples/boat.culture" --trials 1 --strategies defensive --budget 30 \
+    --privacy-agents 4 --privacy-dialogues 4 --quiet --out "$work/boats" >/dev/null 2>&1
+sql "$work/boats/results.sqlite" "UPDATE params SET value = 'defensive,defensive'
+WHERE name = 'strategies'"
+expect 1 "parameter \`strategies\`: 'defensive' is named twice" "$culture" report "$work/boats"
 # The culture report's own inputs: the arguments fact and the audit's argument index.
 "$culture" study culture "$src/examples/seat.culture" --trials 2 --agents 6 --budgets 0..4 \
     --quiet --out "$work/audit" 2>/dev/null

@@ -49,6 +49,37 @@ constexpr std::int64_t kMaxTrials = 1'000'000; // the unit list is held in memor
 
 } // namespace
 
+std::optional<std::string> strategies_problem(const std::vector<std::string>& strategies) {
+    if (strategies.empty()) {
+        return std::string("name at least one strategy");
+    }
+    const std::vector<std::string> known = dialogue::strategy_names();
+    for (std::size_t i = 0; i < strategies.size(); ++i) {
+        const std::string& s = strategies[i];
+        if (std::find(known.begin(), known.end(), s) == known.end()) {
+            return dialogue::unknown_strategy_message(s);
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (strategies[j] == s) {
+                return fmt::format("'{}' is named twice", s);
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+void check_store_strategies(const results::Store& store) {
+    const results::Param* p = store.info().param("strategies");
+    if (p == nullptr) {
+        return; // a store without strategies: its readers say so if they need them
+    }
+    if (auto problem = strategies_problem(results::split_list(p->value))) {
+        throw results::StoreError(fmt::format("{}: parameter `strategies`: {} (a damaged store)",
+                                              base::printable(store.path().string()),
+                                              base::printable(*problem)));
+    }
+}
+
 std::optional<std::string> validate(StudyOptions& o) {
     if (o.trials < 1) {
         return fmt::format("--trials {}: a study needs at least one trial", o.trials);
@@ -64,20 +95,8 @@ std::optional<std::string> validate(StudyOptions& o) {
     if (o.agents > kMaxAgents) {
         return fmt::format("--agents {}: at most {} agents", o.agents, kMaxAgents);
     }
-    if (o.strategies.empty()) {
-        return std::string("--strategies: name at least one strategy");
-    }
-    const std::vector<std::string> known = dialogue::strategy_names();
-    for (std::size_t i = 0; i < o.strategies.size(); ++i) {
-        const std::string& s = o.strategies[i];
-        if (std::find(known.begin(), known.end(), s) == known.end()) {
-            return "--strategies: " + dialogue::unknown_strategy_message(s);
-        }
-        for (std::size_t j = 0; j < i; ++j) {
-            if (o.strategies[j] == s) {
-                return fmt::format("--strategies: '{}' is named twice", s);
-            }
-        }
+    if (auto problem = strategies_problem(o.strategies)) {
+        return "--strategies: " + *problem;
     }
     // --budgets LO..HI (or a single budget).
     const std::string& b = o.budgets;

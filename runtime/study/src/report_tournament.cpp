@@ -78,8 +78,6 @@ void report_tournament(const results::Store& store, results::ReportOutput& out) 
     store.expect_tables(study_tables(Kind::Tournament));
     const std::vector<std::string> strategies = store.require_list("strategies");
     const std::size_t n = strategies.size();
-    check_report_size(store, "cells", n * n, kMaxReportCells,
-                      fmt::format("{0} x {0} strategy pairs", n));
     const char* metrics[] = {"pro_wins", "l_OL", "l_SL"};
     // samples[metric][pro][opp] = the trials' rates, summarised as they are read.
     std::vector<std::vector<std::vector<results::Sample>>> samples(

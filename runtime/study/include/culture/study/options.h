@@ -45,6 +45,14 @@ struct StudyOptions {
     std::int64_t shard_index = 0, shard_count = 1;
 };
 
+// What is wrong with a list of strategies (none, a name not in the registry, a name given
+// twice), in words; nullopt if nothing. The one rule of --strategies and of a store's
+// `strategies` parameter.
+std::optional<std::string> strategies_problem(const std::vector<std::string>& strategies);
+// Refuses (StoreError) a store whose `strategies` parameter breaks that rule: what a report
+// checks first, since its work grows with the strategies (pairs of them: paired tests, matches).
+void check_store_strategies(const results::Store& store);
+
 // "random", "culture", "tournament": the kind recorded in the store.
 const char* kind_name(Kind kind);
 
