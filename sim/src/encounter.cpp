@@ -1,7 +1,5 @@
 #include "culture/sim/encounter.h"
 
-#include "culture/sim/field.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -48,11 +46,8 @@ EncounterClass classify_encounter(const Eigen::Vector2d& pa, double ha, const Ei
     return {Encounter::Crossing, static_cast<std::uint8_t>(b_from_a <= a_from_b ? 0 : 1)};
 }
 
-Eigen::Vector2d give_way_push(const BoatState& self, const BoatState& other, double d,
-                              Encounter type, RoadRules rules, const FieldParams& p) {
-    if (rules == RoadRules::Paper) {
-        return repulsion(self, other, d, p);
-    }
+Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, double d,
+                             Encounter type, const FieldParams& p) {
     const double strength = repulsion_strength(d, p);
     if (strength <= 0.0) {
         return Eigen::Vector2d::Zero();

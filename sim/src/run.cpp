@@ -190,6 +190,7 @@ bool step_world(World& w, RunRecord& record) {
     encounters(w, record);
     // Every boat under way steers by its field and moves.
     const Water& water = w.scenario->water;
+    const bool obstacles = !water.obstacles.empty();
     for (std::uint32_t i = 0; i < n; ++i) {
         if (!w.active[i]) {
             continue;
@@ -201,14 +202,14 @@ bool step_world(World& w, RunRecord& record) {
             t.path.push_back(sample_of(s));
         }
         const Eigen::Vector2d& goal = w.scenario->boats[i].goal;
-        if (!water.obstacles.empty()) {
+        if (obstacles) {
             add_obstacle_field(w.field[i], s, goal, water, params.field);
         }
         const Eigen::Vector2d field = w.field[i] + goal_attraction(s.position, goal, params.field);
         step_boat(s, control(s, field, w.control[i]), params.boat, rp.dt());
         t.lat_accel[own_step] = static_cast<float>(s.lat_accel);
         t.yaw_rate[own_step] = static_cast<float>(s.yaw_rate);
-        if (!water.obstacles.empty()) {
+        if (obstacles) {
             const bool in = obstacle_at(water, s.position) >= 0;
             if (in && !w.in_obstacle[i]) {
                 ++t.obstacle_hits;

@@ -15,6 +15,7 @@
 // pair is steered by the paper's field (field.h) and the encounter is only reported.
 
 #include "culture/sim/boat.h"
+#include "culture/sim/field.h"
 #include "culture/sim/params.h"
 #include "culture/sim/scenario.h"
 
@@ -58,7 +59,14 @@ double relative_bearing(const Eigen::Vector2d& self, double heading, const Eigen
 // The push that makes `self` give way to `other` at distance d (> 0) in an encounter of `type`
 // under `rules`: the paper's repulsion (field.h) under the paper's rules; under colregs the
 // repulsion's strength, directed by the encounter (see above).
-Eigen::Vector2d give_way_push(const BoatState& self, const BoatState& other, double distance,
-                              Encounter type, RoadRules rules, const FieldParams& params);
+// The colregs push (encounter.cpp).
+Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, double distance,
+                             Encounter type, const FieldParams& params);
+// Inline, so that the paper's rules cost the step nothing over calling repulsion() directly.
+inline Eigen::Vector2d give_way_push(const BoatState& self, const BoatState& other, double distance,
+                                     Encounter type, RoadRules rules, const FieldParams& params) {
+    return rules == RoadRules::Paper ? repulsion(self, other, distance, params)
+                                     : colregs_push(self, other, distance, type, params);
+}
 
 } // namespace culture::sim
