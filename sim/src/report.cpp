@@ -173,12 +173,14 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
     std::vector<std::vector<std::string>> summary_rows, test_rows;
     out.table("study", {"title", "culture"}, {{study_title(store), culture_name(store)}});
     std::string md = fmt::format(
-        "# {}: {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
+        "# {} ({}, {}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
-        base::markdown_text(study_title(store)), store.require("trials").value,
-        store.require("budget").value, two_g, store.require("seed").value,
-        results::join(strategies, " | "), [&] {
+        base::markdown_text(study_title(store)),
+        base::markdown_text(store.fact("culture").value_or("the culture")),
+        base::markdown_text(store.fact("scenario").value_or("parade.toml")),
+        store.require("trials").value, store.require("budget").value, two_g,
+        store.require("seed").value, results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
                 line += "---|";

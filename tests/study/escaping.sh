@@ -62,5 +62,5 @@ cp "$src/examples/boat.culture" "$work/boat $hostile.culture"
 "$culture" sim "$work/boat $hostile.culture" --trials 1 --strategies defensive --budget 30 \
   --out "$work/boats" >"$work/sim.out" 2>&1 || fail "sim: $(cat "$work/sim.out")"
 "$culture" report "$work/boats" 2>"$work/sim_report.err" || fail "sim report: $(cat "$work/sim_report.err")"
-check_summary "$work/boats/report/summary.md" "# Boat study ("
+check_summary "$work/boats/report/summary.md" "# boat: head-on parade ("
 echo "escaping: ok"
