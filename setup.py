@@ -38,7 +38,9 @@ class CMakeBuild(build_ext):
             if shutil.which("ninja"):
                 configure += ["-G", "Ninja"]
         subprocess.check_call(configure)
-        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
+        # As many jobs as the CPUs this process may run on (what `nproc` says; os.cpu_count()
+        # counts the machine's, which a container or taskset may not give it).
+        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(len(os.sched_getaffinity(0))))
         subprocess.check_call(["cmake", "--build", str(build), "--target", "_culture", "-j", jobs])
         built = next((build / "python" / "culture").glob("_culture*.so"))
         target = Path(self.get_ext_fullpath(ext.name))
