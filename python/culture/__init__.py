@@ -1,5 +1,6 @@
 """The culture toolchain from Python: compile cultures, play privacy-aware dialogues, solve
-argumentation frameworks, run the fairness studies and read their results.
+argumentation frameworks, run the fairness studies and the boat simulator, and read their
+results.
 
     import culture
     c = culture.compile("examples/seat.culture")

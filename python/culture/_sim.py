@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Optional, Sequence, Union
+from typing import Optional, Sequence, Union, overload
 
 from . import _culture
 from ._results import Results
@@ -158,6 +158,20 @@ class SimTrial:
     def __repr__(self) -> str:
         return (f"<SimTrial seed {self.seed} trial {self.trial}: {self._trial.boat_count} "
                 f"boats, {self.strategy}, g = {self.budget}, {self.dialogues} dialogues>")
+
+
+@overload
+def sim(culture: _culture.Culture, *, seed: int = ..., budget: Optional[int] = ...,
+        step_limit: Optional[int] = ..., trial: Optional[int] = ...,
+        strategy: Optional[str] = ..., trials: None = ...) -> SimTrial: ...
+
+
+@overload
+def sim(culture: _culture.Culture, *, seed: int = ..., budget: Optional[int] = ...,
+        step_limit: Optional[int] = ..., trials: int, out: Union[str, os.PathLike],
+        strategies: Optional[Sequence[str]] = ..., threads: int = ...,
+        shard: Optional[str] = ..., resume: bool = ..., privacy_agents: Optional[int] = ...,
+        privacy_dialogues: Optional[int] = ..., progress: Progress = ...) -> Results: ...
 
 
 def sim(culture: _culture.Culture, *, seed: int = 1, budget: Optional[int] = None,
