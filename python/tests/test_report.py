@@ -1,5 +1,8 @@
 """Results.report(): the derived tables of `culture report`, by the same code, for every kind."""
 
+import os
+import subprocess
+
 import pytest
 
 import culture
@@ -24,9 +27,16 @@ def test_report_tables_are_culture_report(cli, examples, tmp_path):
                        "tournament": {"matrix"},
                        "sim": {"boat_metrics", "summary", "paired_tests", "trials", "step_limit",
                                "compare_path", "compare_meta", "privacy", "study", "encounters"}}
-    for kind, results in stores(examples, tmp_path):
+    made = dict(stores(examples, tmp_path))
+    # The four reports at once: each is mostly matplotlib drawing its figures.
+    reports = {kind: subprocess.Popen([os.environ["CULTURE_BIN"], "report", tmp_path / kind,
+                                       "--out", tmp_path / f"{kind}-report"],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+               for kind in made}
+    for kind, report in reports.items():
+        assert report.wait() == 0, report.stderr.read()
+    for kind, results in made.items():
         folder = tmp_path / f"{kind}-report"
-        cli("report", tmp_path / kind, "--out", folder)
         files = {p.stem: p for p in (folder / "data").glob("*.csv")}
         texts = results.report_csv()
         assert set(texts) == set(files) == expected_tables[kind], kind
