@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from typing import Optional, Sequence, Union, overload
 
 from . import _culture
@@ -15,12 +16,32 @@ _UNITS = {
     "goal_y": "m", "lat_accel_area": "m/s", "yaw_rate_area": "rad", "lat_jerk_area": "m/s^2",
     "objective_unfairness": "m", "subjective_unfairness": "m", "subjectivity_gap": "m",
     "met_seconds": "s", "min_distance": "m", "t": "s", "x": "m", "y": "m", "heading": "rad",
-    "speed": "m/s", "lat_accel": "m/s^2", "yaw_rate": "rad/s",
+    "speed": "m/s", "lat_accel": "m/s^2", "yaw_rate": "rad/s", "depart": "s",
 }
+Scenario = Union[None, str, os.PathLike]
 
 _TRIAL_ONLY = ("trial", "strategy")
+
+# What each keyword means is in sim()'s docstring.
 _STUDY_ONLY = ("out", "strategies", "threads", "shard", "resume", "privacy_agents",
                "privacy_dialogues", "progress")
+
+
+def _scenario_file(scenario: Scenario) -> str:
+    """The file `culture sim --scenario ARG` reads: ARG itself when it is a path (a file, or a
+    name with a folder or an extension), else the shipped scenario ARG (culture/scenarios, or
+    the build tree's share/culture/scenarios). None is the paper's parade."""
+    from . import _packaged
+    name = "parade" if scenario is None else scenario
+    path = Path(name)
+    if isinstance(name, os.PathLike) or path.is_file() or path.parent != Path(".") or path.suffix:
+        return os.fspath(path)
+    folder = _packaged("scenarios")
+    known = sorted(p.stem for p in Path(folder).glob("*.toml")) if folder else []
+    if name not in known:
+        raise ValueError(f"scenario '{name}': no such file, nor a shipped scenario (known: "
+                         f"{', '.join(known) or 'none found beside the package'})")
+    return os.fspath(Path(folder) / f"{name}.toml")
 
 
 def _frame(columns: dict, index: Optional[str] = None):
@@ -34,12 +55,14 @@ class SimTrial:
     """One simulated trial: the Nominal, Subjective and Objective runs of one scenario, the
     same as `culture sim FILE --seed SEED --trial TRIAL` (same numbers, same SVG and replay).
 
-        t = culture.sim(c, seed=1, trial=0, strategy="defensive", budget=30)
+        t = culture.sim(c, seed=1, trial=0, strategy="defensive", budget=30, scenario="parade")
+        t.scenario                   # name, title, rules, fleets, water, obstacles
         t.runs                       # DataFrame, one row per run: steps, seconds, arrived, ...
+        t.encounters                 # DataFrame: the Nominal run's pairs by encounter type
         t.boats                      # DataFrame, one row per boat: the metrics of sections 6.5-6.6
-        t.boats.mean()               # the "means per boat" line of `culture sim`
+        t.boats.mean(numeric_only=True)  # the "means per boat" line of `culture sim`
         t.pairs                      # DataFrame, the dialogues (pairs that met): who won, omega's
-        t.trajectories               # DataFrame: run, boat, t, x, y, heading, speed (SI units)
+        t.trajectories               # DataFrame: run, boat, fleet, t, x, y, heading, speed (SI)
         t.path("nominal", 3)         # NumPy (n, 5): t, x, y, heading, speed of boat 3
         open("t.html", "w").write(t.html())   # the replay of `culture sim --html`
 
@@ -105,18 +128,40 @@ class SimTrial:
         return self._trial.boats
 
     @property
+    def scenario(self) -> dict:
+        """The scenario: name, title, description, rules ("paper" or "colregs"), fleets (their
+        names; boats' `fleet` indexes them), water (x_min, y_min, x_max, y_max in m), obstacles
+        (name, (n, 2) array of corners in m)."""
+        return self._trial.scenario()
+
+    @property
     def runs(self):
         """One row per run (nominal, subjective, objective): steps, seconds,
-        step_limit_reached, arrived, collisions, min_separation (m; inf with one boat)."""
+        step_limit_reached, arrived, collisions, min_separation (m; inf with one boat),
+        obstacle_hits."""
         return _frame(self._trial.runs(), "run")
 
     @property
+    def encounters(self):
+        """The Nominal run's pairs that met, by encounter type (head-on, crossing, overtaking):
+        pairs, collisions, min_separation (m), culture_agrees (crossing and overtaking: the
+        dialogue gave right of way to the COLREGs stand-on vessel)."""
+        return _frame(self._trial.encounters(), "encounter")
+
+    def _fleets(self, codes):
+        import pandas
+        return pandas.Categorical.from_codes(codes, categories=self.scenario["fleets"])
+
+    @property
     def boats(self):
-        """One row per boat: from_west, start and goal (m), and the metrics: lat_accel_area
+        """One row per boat: fleet, start and goal (m), speed (m/s, its top speed), depart (s),
+        and the metrics: lat_accel_area
         (m/s), yaw_rate_area (rad), lat_jerk_area (m/s^2) of the Nominal run's middle 80%;
         objective_unfairness = Frechet(N, O), subjective_unfairness = Frechet(N, S),
         subjectivity_gap = Frechet(S, O) (m); min_separation (m, Nominal run)."""
-        return _frame(self._trial.boat_metrics(), "boat")
+        columns = self._trial.boat_metrics()
+        columns["fleet"] = self._fleets(columns["fleet"])
+        return _frame(columns, "boat")
 
     @property
     def pairs(self):
@@ -127,13 +172,15 @@ class SimTrial:
 
     @property
     def trajectories(self):
-        """Every boat's path in every run, sampled at 2 Hz plus each boat's last position:
-        run (a Categorical: nominal, subjective, objective), boat, t (s), x, y (m), heading
-        (rad), speed (m/s)."""
+        """Every boat's path in every run, sampled at 2 Hz plus each boat's last position: run
+        (a Categorical: nominal, subjective, objective), boat, fleet, t (s from the start of the
+        run), x, y (m, x east, y north), heading (rad, counter-clockwise from east), speed
+        (m/s). The rows of `culture sim --trajectories`, at full precision."""
         import pandas
         columns = self._trial.trajectories()
         names = columns.pop("runs")
         columns["run"] = pandas.Categorical.from_codes(columns["run"], categories=names)
+        columns["fleet"] = self._fleets(columns["fleet"])
         return _frame(columns)
 
     def path(self, run: str, boat: int):
@@ -162,20 +209,21 @@ class SimTrial:
 
 @overload
 def sim(culture: _culture.Culture, *, seed: int = ..., budget: Optional[int] = ...,
-        step_limit: Optional[int] = ..., trial: Optional[int] = ...,
+        step_limit: Optional[int] = ..., scenario: Scenario = ..., trial: Optional[int] = ...,
         strategy: Optional[str] = ..., trials: None = ...) -> SimTrial: ...
 
 
 @overload
 def sim(culture: _culture.Culture, *, seed: int = ..., budget: Optional[int] = ...,
-        step_limit: Optional[int] = ..., trials: int, out: Union[str, os.PathLike],
+        step_limit: Optional[int] = ..., scenario: Scenario = ..., trials: int,
+        out: Union[str, os.PathLike],
         strategies: Optional[Sequence[str]] = ..., threads: int = ...,
         shard: Optional[str] = ..., resume: bool = ..., privacy_agents: Optional[int] = ...,
         privacy_dialogues: Optional[int] = ..., progress: Progress = ...) -> Results: ...
 
 
 def sim(culture: _culture.Culture, *, seed: int = 1, budget: Optional[int] = None,
-        step_limit: Optional[int] = None, trial: Optional[int] = None,
+        step_limit: Optional[int] = None, scenario: Scenario = None, trial: Optional[int] = None,
         strategy: Optional[str] = None, trials: Optional[int] = None,
         out: Union[str, os.PathLike, None] = None, strategies: Optional[Sequence[str]] = None,
         threads: int = 0, shard: Optional[str] = None, resume: bool = False,
@@ -202,20 +250,24 @@ def sim(culture: _culture.Culture, *, seed: int = 1, budget: Optional[int] = Non
 
     Both: seed (default 1); budget: the privacy budget g per boat, 1..10^9 (default: the
     culture's `budget`); step_limit: steps (20 Hz) after which a run ends with boats still
-    under way (default 24000).
+    under way (default 24000); scenario: the water and the vessels, as `--scenario`: a
+    scenario file (TOML, sim/README.md "Scenario files"; an error names its line) or a shipped
+    scenario's name: "parade" (the paper's, default), "crossing", "overtaking",
+    "intersection", "open_water".
 
     Options of the other mode are refused (ValueError), as the command refuses them; so are
     bad values, naming the option.
     """
     given = {name: value for name, value in locals().items()
-             if name not in ("culture", "seed", "budget", "step_limit", "trials")
+             if name not in ("culture", "seed", "budget", "step_limit", "scenario", "trials")
              and value not in (None, False, 0)}
     if trials is None:
         for name in _STUDY_ONLY:
             if name in given:
                 raise ValueError(f"{name}= is an option of the study: give trials=N")
         t = _culture.sim_trial(culture, seed, 0 if trial is None else trial,
-                               "defensive" if strategy is None else strategy, budget, step_limit)
+                               "defensive" if strategy is None else strategy, budget, step_limit,
+                               _scenario_file(scenario))
         return SimTrial(t)
     for name in _TRIAL_ONLY:
         if name in given:
@@ -225,7 +277,8 @@ def sim(culture: _culture.Culture, *, seed: int = 1, budget: Optional[int] = Non
     options = {"out": os.fspath(out), "seed": seed, "trials": trials, "budget": budget,
                "step_limit": step_limit, "strategies": list(strategies) if strategies else None,
                "privacy_agents": privacy_agents, "privacy_dialogues": privacy_dialogues,
-               "threads": threads, "shard": shard, "resume": resume}
+               "threads": threads, "shard": shard, "resume": resume,
+               "scenario": _scenario_file(scenario)}
     with _reporter(progress, "unit") as report:
         _culture.run_sim_study(culture, options, report)
     return Results(out)

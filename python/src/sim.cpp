@@ -14,12 +14,14 @@
 #include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
 #include "culture/sim/svg.h"
+#include "culture/sim/trajectories.h"
 #include "culture/sim/trial.h"
 #include "progress.h"
 
 #include <filesystem>
 #include <fmt/format.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 namespace culture::python {
 
@@ -33,7 +35,8 @@ struct SimTrial {
     std::uint64_t seed = 0, trial = 0;
     sim::SimParams params;
     std::unique_ptr<sim::Negotiator> negotiator; // for the replay's transcripts
-    sim::Scenario scenario;
+    sim::ScenarioSpec spec;                      // the scenario file's
+    sim::Scenario scenario;                      // this trial's draw of it
     std::vector<model::Agent> boats;
     sim::Verdicts verdicts;
     sim::TrialResult result;
@@ -44,21 +47,8 @@ struct SimTrial {
         return workspace->runs[static_cast<std::size_t>(kind)];
     }
     sim::ReplayInput replay() const {
-        const sim::ScenarioSpec& spec = parade();
         return {culture->model(), scenario, boats, verdicts, result,    *workspace, params,
                 strategy,         budget,   seed,  trial,    spec.name, spec.title, {}};
-    }
-    // The scenario until the binding takes one (`culture sim`'s default, --scenario parade), from
-    // the package's scenarios (culture._packaged). Called first with the GIL held.
-    static const sim::ScenarioSpec& parade() {
-        static const sim::ScenarioSpec spec = [] {
-            const py::object folder = py::module_::import("culture").attr("_packaged")("scenarios");
-            const std::string file = std::string(sim::kDefaultScenario) + ".toml";
-            return sim::load_scenario(folder.is_none()
-                                          ? sim::scenario_path(sim::kDefaultScenario)
-                                          : std::filesystem::path(py::str(folder)) / file);
-        }();
-        return spec;
     }
 };
 using SimTrialPtr = std::shared_ptr<SimTrial>;
@@ -100,7 +90,8 @@ sim::RunKind run_kind(const std::string& name) {
 
 SimTrialPtr simulate(const CulturePtr& culture, std::uint64_t seed, std::int64_t trial,
                      const std::string& strategy, const std::optional<std::int64_t>& budget,
-                     const std::optional<std::int64_t>& step_limit) {
+                     const std::optional<std::int64_t>& step_limit,
+                     const std::filesystem::path& scenario) {
     if (trial < 0 || trial >= static_cast<std::int64_t>(sim::kMaxTrials)) {
         throw py::value_error(fmt::format("trial={}: give 0..{}", trial, sim::kMaxTrials - 1));
     }
@@ -111,14 +102,14 @@ SimTrialPtr simulate(const CulturePtr& culture, std::uint64_t seed, std::int64_t
     t->seed = seed;
     t->trial = static_cast<std::uint64_t>(trial);
     t->params.run.max_steps = step_limit_of(step_limit);
-    (void)SimTrial::parade(); // read with the GIL held
+    t->spec = sim::load_scenario(scenario); // a ScenarioError names the line: ValueError
     {
         py::gil_scoped_release unlocked;
         // The sequence of `culture sim` (compiler/driver/cmd_sim.cpp) and of the boat study's
         // trial units (sim/src/study.cpp), seeds by the one rule (base/seeds.h).
         t->negotiator = std::make_unique<sim::Negotiator>(culture->model(), strategy, t->budget);
         const std::uint64_t trial_seed = base::trial_seed(seed, t->trial);
-        t->scenario = sim::draw_scenario(SimTrial::parade(), trial_seed);
+        t->scenario = sim::draw_scenario(t->spec, trial_seed);
         t->boats = t->negotiator->draw_boats(trial_seed,
                                              static_cast<std::uint32_t>(t->scenario.boats.size()));
         sim::Negotiator::Worker worker(t->negotiator->context());
@@ -135,7 +126,7 @@ template <typename T> py::array_t<T> array_of(const std::vector<T>& values) {
 // The three runs: one entry per run, as `culture sim` prints them.
 py::dict runs(const SimTrial& t) {
     std::vector<std::string> names;
-    std::vector<std::uint32_t> steps, arrived, collisions;
+    std::vector<std::uint32_t> steps, arrived, collisions, obstacle_hits;
     std::vector<double> seconds, separation;
     std::vector<std::uint8_t> limit;
     for (sim::RunKind kind : sim::kRunKinds) {
@@ -147,6 +138,7 @@ py::dict runs(const SimTrial& t) {
         arrived.push_back(r.arrived);
         collisions.push_back(r.collisions);
         separation.push_back(r.min_separation);
+        obstacle_hits.push_back(r.obstacle_hits);
     }
     py::dict out;
     out["run"] = names;
@@ -156,10 +148,57 @@ py::dict runs(const SimTrial& t) {
     out["arrived"] = array_of(arrived);
     out["collisions"] = array_of(collisions);
     out["min_separation"] = array_of(separation);
+    out["obstacle_hits"] = array_of(obstacle_hits);
     return out;
 }
 
-// Per boat: the trial's metrics (trial.h), its start and goal.
+// The Nominal run's pairs by encounter type (the `encounters` line of `culture sim`).
+py::dict encounters(const SimTrial& t) {
+    std::vector<std::string> names;
+    std::vector<std::uint32_t> pairs, collisions, agrees;
+    std::vector<double> separation;
+    for (sim::Encounter type : sim::kEncounters) {
+        const sim::EncounterSummary& e = t.result.encounters[static_cast<std::size_t>(type)];
+        names.emplace_back(sim::encounter_name(type));
+        pairs.push_back(e.pairs);
+        collisions.push_back(e.collisions);
+        separation.push_back(e.min_separation);
+        agrees.push_back(e.culture_agrees);
+    }
+    py::dict out;
+    out["encounter"] = names;
+    out["pairs"] = array_of(pairs);
+    out["collisions"] = array_of(collisions);
+    out["min_separation"] = array_of(separation);
+    out["culture_agrees"] = array_of(agrees); // crossing, overtaking: with COLREGs' stand-on
+    return out;
+}
+
+// What the scenario file says and this trial drew of it.
+py::dict scenario_info(const SimTrial& t) {
+    const sim::Water& water = t.scenario.water;
+    py::list obstacles;
+    for (const sim::Polygon& p : water.obstacles) {
+        py::array_t<double> points({p.points.size(), std::size_t{2}});
+        auto rows = points.mutable_unchecked<2>();
+        for (std::size_t k = 0; k < p.points.size(); ++k) {
+            rows(static_cast<py::ssize_t>(k), 0) = p.points[k].x();
+            rows(static_cast<py::ssize_t>(k), 1) = p.points[k].y();
+        }
+        obstacles.append(py::make_tuple(p.name, points));
+    }
+    py::dict out;
+    out["name"] = t.spec.name;
+    out["title"] = t.spec.title;
+    out["description"] = t.spec.description;
+    out["rules"] = std::string(sim::road_rules_name(t.scenario.rules));
+    out["fleets"] = t.scenario.fleet_names;
+    out["water"] = py::make_tuple(water.min.x(), water.min.y(), water.max.x(), water.max.y());
+    out["obstacles"] = obstacles;
+    return out;
+}
+
+// Per boat: the trial's metrics (trial.h), its fleet, start, goal, speed and departure.
 py::dict boat_metrics(const SimTrial& t) {
     const std::pair<const char*, double sim::BoatMetrics::*> fields[] = {
         {"lat_accel_area", &sim::BoatMetrics::lat_accel_area},
@@ -171,24 +210,27 @@ py::dict boat_metrics(const SimTrial& t) {
         {"min_separation", &sim::BoatMetrics::min_separation},
     };
     py::dict out;
-    std::vector<std::uint32_t> ids(t.count());
-    std::vector<std::uint8_t> west(t.count());
-    std::vector<double> start_x, start_y, goal_x, goal_y;
+    std::vector<std::uint32_t> ids(t.count()), fleet(t.count());
+    std::vector<double> start_x, start_y, goal_x, goal_y, speed, depart;
     for (std::uint32_t i = 0; i < t.count(); ++i) {
         const sim::BoatPlan& plan = t.scenario.boats[i];
         ids[i] = i;
-        west[i] = plan.fleet == 0 ? 1 : 0; // the parade's first fleet starts in the west
+        fleet[i] = plan.fleet; // into scenario_info's fleets
         start_x.push_back(plan.start.x());
         start_y.push_back(plan.start.y());
         goal_x.push_back(plan.goal.x());
         goal_y.push_back(plan.goal.y());
+        speed.push_back(plan.speed);
+        depart.push_back(plan.depart);
     }
     out["boat"] = array_of(ids);
-    out["from_west"] = array_of(west).attr("astype")("bool");
+    out["fleet"] = array_of(fleet);
     out["start_x"] = array_of(start_x);
     out["start_y"] = array_of(start_y);
     out["goal_x"] = array_of(goal_x);
     out["goal_y"] = array_of(goal_y);
+    out["speed"] = array_of(speed);
+    out["depart"] = array_of(depart);
     for (const auto& [name, field] : fields) {
         std::vector<double> column;
         for (const sim::BoatMetrics& m : t.result.boats) {
@@ -234,17 +276,6 @@ py::dict pairs(const SimTrial& t) {
     return out;
 }
 
-// Sample k of a boat's path is at step k * path_every, the state before that step; its last
-// sample is the boat's end: the step it arrived, else the run's last step (run.cpp).
-double sample_seconds(const SimTrial& t, const sim::RunRecord& run, const sim::BoatTrack& track,
-                      std::size_t k) {
-    const sim::RunParams& rp = t.params.run;
-    if (k + 1 == track.path.size()) {
-        return (track.done_step != sim::kNever ? track.done_step : run.steps) / rp.hz;
-    }
-    return static_cast<double>(k * rp.path_every) / rp.hz;
-}
-
 const sim::BoatTrack& track_of(const SimTrial& t, const sim::RunRecord& run, std::int64_t boat) {
     if (boat < 0 || boat >= t.count()) {
         throw py::index_error(
@@ -262,7 +293,7 @@ py::array_t<double> path(const SimTrial& t, const std::string& run_name, std::in
     for (std::size_t k = 0; k < track.path.size(); ++k) {
         const sim::PathSample& s = track.path[k];
         const auto r = static_cast<py::ssize_t>(k);
-        rows(r, 0) = sample_seconds(t, run, track, k);
+        rows(r, 0) = sim::path_sample_seconds(run, track, k, t.params.run);
         rows(r, 1) = s.x;
         rows(r, 2) = s.y;
         rows(r, 3) = s.heading;
@@ -271,21 +302,26 @@ py::array_t<double> path(const SimTrial& t, const std::string& run_name, std::in
     return out;
 }
 
-// Every boat's path in every run, long format: run, boat, t, x, y, heading, speed.
+// Every boat's path in every run, long format: run, boat, fleet, t, x, y, heading, speed (the
+// rows of `culture sim --trajectories`, at full precision).
 py::dict trajectories(const SimTrial& t) {
     std::vector<std::string> run_names;
     std::vector<std::uint8_t> run_ids;
-    std::vector<std::uint32_t> boat;
+    std::vector<std::uint32_t> boat, fleet;
     std::vector<double> time, x, y, heading, speed;
     for (sim::RunKind kind : sim::kRunKinds) {
         const sim::RunRecord& run = t.run(kind);
         run_names.emplace_back(sim::run_kind_name(kind));
         for (std::uint32_t i = 0; i < t.count(); ++i) {
             const sim::BoatTrack& track = run.boats[i];
+            if (track.depart_step == sim::kNever) {
+                continue; // never in the water (as `culture sim --trajectories`)
+            }
             for (std::size_t k = 0; k < track.path.size(); ++k) {
                 run_ids.push_back(static_cast<std::uint8_t>(kind));
                 boat.push_back(i);
-                time.push_back(sample_seconds(t, run, track, k));
+                fleet.push_back(t.scenario.boats[i].fleet);
+                time.push_back(sim::path_sample_seconds(run, track, k, t.params.run));
                 x.push_back(track.path[k].x);
                 y.push_back(track.path[k].y);
                 heading.push_back(track.path[k].heading);
@@ -297,6 +333,7 @@ py::dict trajectories(const SimTrial& t) {
     out["runs"] = run_names; // the names of run ids 0, 1, 2
     out["run"] = array_of(run_ids);
     out["boat"] = array_of(boat);
+    out["fleet"] = array_of(fleet);
     out["t"] = array_of(time);
     out["x"] = array_of(x);
     out["y"] = array_of(y);
@@ -309,11 +346,10 @@ py::dict trajectories(const SimTrial& t) {
 py::dict series(const SimTrial& t, const std::string& run_name, std::int64_t boat) {
     const sim::RunRecord& run = t.run(run_kind(run_name));
     const sim::BoatTrack& track = track_of(t, run, boat);
-    const std::size_t steps = std::min<std::size_t>(
-        track.done_step != sim::kNever ? track.done_step : run.steps, track.lat_accel.size());
+    const std::size_t steps = sim::under_way(run, static_cast<std::uint32_t>(boat));
     std::vector<double> time(steps);
-    for (std::size_t k = 0; k < steps; ++k) {
-        time[k] = static_cast<double>(k) / t.params.run.hz;
+    for (std::size_t k = 0; k < steps; ++k) { // entry k is the step k after its departure
+        time[k] = static_cast<double>(track.depart_step + k) / t.params.run.hz;
     }
     py::dict out;
     out["t"] = array_of(time);
@@ -343,6 +379,7 @@ std::string replay_html(const SimTrial& t) {
 void study_options(const py::dict& given, const model::Culture& culture, sim::StudyOptions& o,
                    study::RunControl& control) {
     std::optional<std::int64_t> budget, step_limit;
+    std::filesystem::path scenario; // culture/_sim.py resolves the name
     for (auto [key, value] : given) {
         const std::string name = py::str(key);
         if (value.is_none()) {
@@ -371,11 +408,13 @@ void study_options(const py::dict& given, const model::Culture& culture, sim::St
                 study::parse_shard(py::str(value).cast<std::string>());
         } else if (name == "resume") {
             control.resume = value.cast<bool>();
+        } else if (name == "scenario") {
+            scenario = py::str(value).cast<std::string>();
         } else {
             throw py::type_error(fmt::format(
                 "sim() got an unexpected study option '{}' (options: out, seed, trials, budget, "
                 "step_limit, strategies, privacy_agents, privacy_dialogues, threads, shard, "
-                "resume)",
+                "resume, scenario)",
                 name));
         }
     }
@@ -385,8 +424,11 @@ void study_options(const py::dict& given, const model::Culture& culture, sim::St
     o.budget = budget_of(culture, budget);
     o.step_limit = step_limit_of(step_limit);
     o.culture_label = std::filesystem::path(culture.source_path).filename().string();
-    o.scenario = SimTrial::parade();
-    o.scenario_label = sim::scenario_path(sim::kDefaultScenario).filename().string();
+    if (scenario.empty()) {
+        throw py::value_error("the study needs a scenario file");
+    }
+    o.scenario = sim::load_scenario(scenario);
+    o.scenario_label = scenario.filename().string(); // as `culture sim --scenario` records it
     control.quiet = true; // no terminal bar: culture.sim() reports progress itself
     control.label = "sim";
     control.unit_noun = "units";
@@ -439,6 +481,8 @@ void bind_sim(py::module_& m) {
         .def_property_readonly("boats",
                                [](const SimTrial& t) { return agent_list(t.culture, t.boats); })
         .def("runs", &runs)
+        .def("encounters", &encounters)
+        .def("scenario", &scenario_info)
         .def("boat_metrics", &boat_metrics)
         .def("pairs", &pairs)
         .def("path", &path, py::arg("run"), py::arg("boat"))
@@ -447,7 +491,7 @@ void bind_sim(py::module_& m) {
         .def("svg", [](const SimTrial& t) { return sim::trajectories_svg(t.replay()); })
         .def("html", &replay_html);
     m.def("sim_trial", &simulate, py::arg("culture"), py::arg("seed"), py::arg("trial"),
-          py::arg("strategy"), py::arg("budget"), py::arg("step_limit"),
+          py::arg("strategy"), py::arg("budget"), py::arg("step_limit"), py::arg("scenario"),
           "Simulates trial `trial` of `seed` as `culture sim` does.");
     m.def("run_sim_study", &run_sim_study, py::arg("culture"), py::arg("options"),
           py::arg("progress") = py::none(),

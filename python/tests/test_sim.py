@@ -28,23 +28,41 @@ def printed(t):
         lines.append(f"{run:<10} {r.steps:>6} steps ({r.seconds:.0f} s), {r.arrived}/{n} "
                      f"arrived{limit}, collisions {r.collisions}, min separation "
                      f"{r.min_separation:.1f} m")
-    m = t.boats.mean()
+    m = t.boats.mean(numeric_only=True)
     lines.append(f"means per boat: |lat acc| {m.lat_accel_area:.2f} m/s, |yaw rate| "
                  f"{m.yaw_rate_area:.3f} rad, |lat jerk| {m.lat_jerk_area:.2f} m/s^2; Frechet "
                  f"N-O {m.objective_unfairness:.1f} m, N-S {m.subjective_unfairness:.1f} m, S-O "
                  f"{m.subjectivity_gap:.1f} m")
+    s, hits = t.scenario, " / ".join(str(h) for h in t.runs.obstacle_hits)
+    lines.append(f"scenario {s['name']} ({s['title']}, rules {s['rules']}): {len(s['fleets'])} "
+                 f"fleets, obstacle hits {hits}")
+    parts = []
+    for e in t.encounters.itertuples():
+        kind = e.Index
+        part = f" {kind} {e.pairs}"
+        if e.pairs > 0:
+            part += f" (collisions {e.collisions}, min separation {e.min_separation:.1f} m"
+            if kind != "head-on":
+                part += f", right of way to the COLREGs stand-on vessel {e.culture_agrees}"
+            part += ")"
+        parts.append(part)
+    lines.append("encounters (nominal):" + ";".join(parts))
     return "\n".join(lines) + "\n"
 
 
-def test_a_trial_is_culture_sim(cli, examples, boat, tmp_path):
-    t = culture.sim(boat, seed=3, trial=1, strategy="min_cost", budget=25)
+@pytest.mark.parametrize("scenario", [None, "crossing"])
+def test_a_trial_is_culture_sim(cli, examples, boat, tmp_path, scenario):
+    t = culture.sim(boat, seed=3, trial=1, strategy="min_cost", budget=25, scenario=scenario)
     done = cli("sim", examples / "boat.culture", "--seed", 3, "--trial", 1, "--strategy",
                "min_cost", "--budget", 25, "--svg", tmp_path / "t.svg", "--html",
-               tmp_path / "t.html")
-    # The scenario and encounter lines of `culture sim` (sim-scen's scenarios) are not in the
-    # binding yet: every other line is the same.
-    assert printed(t) == "".join(line for line in done.stdout.splitlines(True)
-                                 if not line.startswith(("scenario ", "encounters ")))
+               tmp_path / "t.html", "--trajectories", tmp_path / "t.csv",
+               *(["--scenario", scenario] if scenario else []))
+    assert printed(t) == done.stdout
+    # --trajectories' rows are the DataFrame's, rounded as the file rounds them
+    traj = t.trajectories
+    rows = [f"min_cost,1,{r.run},{r.boat},{r.fleet},{r.t:.2f},{r.x:.2f},{r.y:.2f},"
+            f"{r.heading:.4f},{r.speed:.2f}" for r in traj.itertuples()]
+    assert rows == (tmp_path / "t.csv").read_text().splitlines()[1:]
     assert t.svg() == (tmp_path / "t.svg").read_text()
     assert t.html() == (tmp_path / "t.html").read_text()
     assert len(t.pairs) == t.dialogues
@@ -55,7 +73,8 @@ def test_a_trial_is_culture_sim(cli, examples, boat, tmp_path):
 def test_trajectories_are_the_runs(boat):
     t = culture.sim(boat, budget=10, step_limit=6000)
     traj = t.trajectories
-    assert list(traj.columns) == ["run", "boat", "t", "x", "y", "heading", "speed"]
+    assert list(traj.columns) == ["run", "boat", "fleet", "t", "x", "y", "heading", "speed"]
+    assert list(traj.fleet.cat.categories) == t.scenario["fleets"]
     assert traj.attrs["units"]["speed"] == "m/s"
     assert list(traj.run.cat.categories) == ["nominal", "subjective", "objective"]
     for run, r in t.runs.iterrows():
@@ -64,7 +83,7 @@ def test_trajectories_are_the_runs(boat):
         assert ends.max() == pytest.approx(r.seconds)
         assert (ends <= r.seconds + 1e-9).all()
     p = t.path("objective", 5)
-    assert p.shape[1] == 5 and p[0, 0] == 0.0
+    assert p.shape[1] == 5 and p[0, 0] == t.boats.depart[5]
     mine = traj[(traj.run == "objective") & (traj.boat == 5)][["t", "x", "y", "heading", "speed"]]
     assert (mine.to_numpy() == p).all()
     s = t.series("nominal", 5)
@@ -72,13 +91,17 @@ def test_trajectories_are_the_runs(boat):
     assert len(t.agents) == len(t.boats) == 16
 
 
-def test_the_boat_study_is_culture_sim_trials(cli, examples, boat, tmp_path):
+@pytest.mark.parametrize("scenario", [None, "crossing"])
+def test_the_boat_study_is_culture_sim_trials(cli, examples, boat, tmp_path, scenario):
     calls = []
-    r = culture.sim(boat, out=tmp_path / "py", threads=2,
+    r = culture.sim(boat, out=tmp_path / "py", threads=2, scenario=scenario,
                     progress=lambda done, total: calls.append((done, total)), **STUDY)
     assert r.kind == "sim" and calls[0] == (0, 8) and calls[-1] == (8, 8)
-    cli("sim", examples / "boat.culture", "--out", tmp_path / "cli", *STUDY_ARGS)
+    cli("sim", examples / "boat.culture", "--out", tmp_path / "cli", *STUDY_ARGS,
+        *(["--scenario", scenario] if scenario else []))
     assert r.digest == cli("export-results", tmp_path / "cli", "--digest").stdout.strip()
+    assert r.fact("scenario") == f"{scenario or 'parade'}.toml"
+    assert r.fact("scenario_name") == (scenario or "parade")
 
 
 class Stop(Exception):
@@ -96,6 +119,16 @@ def test_a_stopped_boat_study_resumes(cli, examples, boat, tmp_path):
     assert len(r.units_done) == 8
     cli("sim", examples / "boat.culture", "--out", tmp_path / "cli", *STUDY_ARGS)
     assert r.digest == cli("export-results", tmp_path / "cli", "--digest").stdout.strip()
+
+
+def test_a_scenario_file_with_an_error_is_refused_at_its_line(boat, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "bad"\ntitle = "bad"\nwobble = 3\n')
+    with pytest.raises(ValueError, match=r"bad.toml:3:1: error: .*wobble"):
+        culture.sim(boat, scenario=bad)
+    with pytest.raises(ValueError, match="scenario 'nowhere': no such file, nor a shipped "
+                                         "scenario \\(known: crossing, intersection"):
+        culture.sim(boat, scenario="nowhere")
 
 
 def test_options_of_the_other_mode_are_refused(boat, tmp_path):

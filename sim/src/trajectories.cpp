@@ -30,6 +30,15 @@ std::string csv_field(std::string_view text) {
 
 } // namespace
 
+double path_sample_seconds(const RunRecord& run, const BoatTrack& track, std::size_t k,
+                           const RunParams& p) {
+    const std::uint32_t end = track.done_step == kNever ? run.steps : track.done_step;
+    const double step = k + 1 == track.path.size()
+                            ? end
+                            : track.depart_step + static_cast<double>(k) * p.path_every;
+    return step / p.hz;
+}
+
 void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
                          const Scenario& scenario, const RunParams& p, std::string_view strategy,
                          std::uint64_t trial) {
@@ -41,16 +50,12 @@ void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
                 continue; // never in the water
             }
             const std::string fleet = csv_field(scenario.fleet_names[scenario.boats[i].fleet]);
-            const std::uint32_t end = t.done_step == kNever ? run.steps : t.done_step;
             for (std::size_t k = 0; k < t.path.size(); ++k) {
                 const PathSample& s = t.path[k];
-                // Sample k is at k path_every steps after the departure; the last at the end.
-                const double step = k + 1 == t.path.size()
-                                        ? end
-                                        : t.depart_step + static_cast<double>(k) * p.path_every;
                 fmt::format_to(std::back_inserter(out),
                                "{},{},{},{},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.2f}\n", strategy,
-                               trial, kind, i, fleet, step / p.hz, s.x, s.y, s.heading, s.speed);
+                               trial, kind, i, fleet, path_sample_seconds(run, t, k, p), s.x, s.y,
+                               s.heading, s.speed);
             }
         }
     }

@@ -14,13 +14,6 @@ double thread_seconds() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Steps from the boat's departure to its arrival (or the end of the run).
-std::uint32_t under_way(const RunRecord& run, std::uint32_t boat) {
-    const BoatTrack& t = run.boats[boat];
-    const std::uint32_t end = t.done_step == kNever ? run.steps : t.done_step;
-    return t.depart_step < end ? end - t.depart_step : 0;
-}
-
 // The boat's path at 1 Hz (every frechet_every-th sample, and its last position).
 void resample(const BoatTrack& track, std::uint32_t every, std::vector<Eigen::Vector2d>& out) {
     out.clear();
@@ -33,6 +26,12 @@ void resample(const BoatTrack& track, std::uint32_t every, std::vector<Eigen::Ve
 }
 
 } // namespace
+
+std::uint32_t under_way(const RunRecord& run, std::uint32_t boat) {
+    const BoatTrack& t = run.boats[boat];
+    const std::uint32_t end = t.done_step == kNever ? run.steps : t.done_step;
+    return t.depart_step < end ? end - t.depart_step : 0;
+}
 
 ComfortAreas comfort_areas(const BoatTrack& track, std::uint32_t steps, const RunParams& p) {
     ComfortAreas areas;

@@ -27,6 +27,12 @@ namespace culture::sim {
 inline constexpr std::string_view kTrajectoryHeader =
     "strategy,trial,run,boat,fleet,t,x,y,heading,speed\n";
 
+// The time of sample k of a boat's path (s from the start of the run): k path_every steps after
+// its departure, the last sample at its end (arrived, or the run's last step). The one rule, for
+// this file and the Python module's arrays.
+double path_sample_seconds(const RunRecord& run, const BoatTrack& track, std::size_t k,
+                           const RunParams& params);
+
 // Appends the rows of one trial's three runs to `out`.
 void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
                          const Scenario& scenario, const RunParams& params,

@@ -56,6 +56,10 @@ struct TrialResult {
     std::array<EncounterSummary, 3> encounters; // by Encounter
 };
 
+// Steps from the boat's departure to its arrival (or the end of the run): the entries of its
+// track's per-step series (lat_accel, yaw_rate), indexed from its departure.
+std::uint32_t under_way(const RunRecord& run, std::uint32_t boat);
+
 // The comfort areas of one boat's track over the middle of its `under_way` steps.
 struct ComfortAreas {
     double lat_accel = 0.0, yaw_rate = 0.0, lat_jerk = 0.0;
