@@ -37,10 +37,18 @@ SIM_ARGS = ["--trials", "2", "--strategies", "min_cost,defensive", "--privacy-ag
 
 
 def cpu_of(fn) -> float:
-    """CPU seconds of fn() in this process (every thread)."""
-    start = time.process_time()
-    fn()
-    return time.process_time() - start
+    """CPU seconds of fn() in this process (every thread); the runner's summary line on
+    stderr is dropped, as the CLI's --quiet runs keep only theirs off the terminal."""
+    saved = os.dup(2)
+    with open(os.devnull, "w") as null:
+        os.dup2(null.fileno(), 2)
+        try:
+            start = time.process_time()
+            fn()
+            return time.process_time() - start
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
 
 
 def child_cpu_of(args) -> float:
