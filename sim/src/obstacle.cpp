@@ -70,17 +70,19 @@ double signed_area2(const Polygon& poly) {
 }
 
 void add_obstacle_field(Eigen::Vector2d& field, const BoatState& boat, const Eigen::Vector2d& goal,
-                        const Water& w, const FieldParams& f) {
+                        const Water& w, const FieldParams& f, std::int8_t* circulation) {
     const double range = w.obstacle_range;
     const Eigen::Vector2d& position = boat.position;
     const Eigen::Vector2d to_goal = goal - position;
     const double goal_distance = to_goal.norm();
-    for (const Polygon& o : w.obstacles) {
+    for (std::size_t k = 0; k < w.obstacles.size(); ++k) {
+        const Polygon& o = w.obstacles[k];
         const Eigen::Vector2d q = nearest_on_outline(o, position);
         const Eigen::Vector2d offset = position - q;
         const double d = offset.norm();
         const bool in = inside(o, position);
         if ((d >= range && !in) || d <= 0.0) {
+            circulation[k] = 0; // out of its reach: the next approach chooses its side afresh
             continue;
         }
         // The boats' profile on the obstacle's range: zero at the range, the cap at the outline.
@@ -90,16 +92,17 @@ void add_obstacle_field(Eigen::Vector2d& field, const BoatState& boat, const Eig
         const Eigen::Vector2d away = (in ? -offset : offset) / d;
         field += strength * away;
         if (goal_distance > 0.0 && to_goal.dot(away) < 0.0) { // the goal lies beyond it
-            const Eigen::Vector2d g = to_goal / goal_distance;
-            Eigen::Vector2d along(-away.y(), away.x());
-            const double side = along.dot(g);
-            if (std::abs(side) < 0.05) { // dead behind: to the boat's starboard
+            const Eigen::Vector2d ccw(-away.y(), away.x());   // round it counter-clockwise
+            if (circulation[k] == 0) {
+                // The side of the goal, kept until the boat is out of reach (chosen afresh at
+                // every step, it flips where the goal is dead behind and the boat circles); dead
+                // behind, the boat's starboard.
+                const double side = ccw.dot(to_goal / goal_distance);
                 const Eigen::Vector2d starboard(std::sin(boat.heading), -std::cos(boat.heading));
-                along = along.dot(starboard) >= 0.0 ? along : Eigen::Vector2d(-along);
-            } else if (side < 0.0) {
-                along = -along;
+                const double choice = std::abs(side) < 0.05 ? ccw.dot(starboard) : side;
+                circulation[k] = choice >= 0.0 ? 1 : -1;
             }
-            field += strength * along;
+            field += strength * static_cast<double>(circulation[k]) * ccw;
         }
     }
 }

@@ -133,6 +133,7 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     w.rules.resize(verdicts.size());
     w.in_collision.assign(verdicts.size(), 0);
     w.in_obstacle.assign(n, 0);
+    w.circulation.assign(std::size_t{n} * scenario.water.obstacles.size(), 0);
     w.step = 0;
     w.remaining = n;
     w.waiting = n;
@@ -203,7 +204,8 @@ bool step_world(World& w, RunRecord& record) {
         }
         const Eigen::Vector2d& goal = w.scenario->boats[i].goal;
         if (obstacles) {
-            add_obstacle_field(w.field[i], s, goal, water, params.field);
+            add_obstacle_field(w.field[i], s, goal, water, params.field,
+                               &w.circulation[std::size_t{i} * water.obstacles.size()]);
         }
         const Eigen::Vector2d field = w.field[i] + goal_attraction(s.position, goal, params.field);
         step_boat(s, control(s, field, w.control[i]), params.boat, rp.dt());

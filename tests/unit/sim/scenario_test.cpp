@@ -233,3 +233,30 @@ TEST_CASE("trajectory rows: SI units from the boat's departure, a fleet's name q
                            "0.0000,0.00\ndefensive,4,nominal,0,\"north, \"\"fast\"\"\",2.50,"));
     CHECK(ws->runs[0].arrived == 1);
 }
+
+TEST_CASE("a boat whose goal is dead behind an island goes round it and arrives") {
+    // Without the kept side, the push along the outline flipped with the boat's heading where the
+    // goal is dead behind, and the boat circled there until the step limit (open_water, seed 1).
+    for (const char* island : {"[[4500.0, 4500.0], [5500.0, 4500.0], [5500.0, 5500.0], "
+                               "[4500.0, 5500.0]]",
+                               "[[4400.0, 4200.0], [5300.0, 4000.0], [5900.0, 4700.0], "
+                               "[5600.0, 5700.0], [4700.0, 5900.0], [4100.0, 5200.0]]"}) {
+        INFO(island);
+        const sim::ScenarioSpec spec = sim::parse_scenario(
+            "[water]\nx = [0.0, 10000.0]\ny = [0.0, 10000.0]\n[[water.obstacle]]\npoints = " +
+                std::string(island) +
+                "\n[[fleet]]\nstart = [5000.0, 1000.0]\ngoal = [5000.0, 9000.0]\n",
+            "island.toml");
+        const sim::Scenario s = sim::draw_scenario(spec, 1);
+        const sim::SimParams params;
+        auto ws = std::make_unique<sim::TrialWorkspace>();
+        const sim::TrialResult r = sim::evaluate_trial(s, {}, params, *ws);
+        CHECK(r.runs[0].arrived == 1);
+        CHECK(r.runs[0].obstacle_hits == 0);
+        float widest = 0; // it went round: at some point well to one side of x = 5000
+        for (const sim::PathSample& p : ws->runs[0].boats[0].path) {
+            widest = std::max(widest, std::abs(p.x - 5000.0F));
+        }
+        CHECK(widest > 500);
+    }
+}

@@ -3,7 +3,8 @@
 // within the water's obstacle_range of it, with the strength profile of the boats' field (field.h:
 // (range - d)^2 growing to the cap at the edge), pointing away from the nearest point of the
 // obstacle's outline; when the boat's goal lies beyond the obstacle it is also pushed as strongly
-// along the outline, on the side of the goal (to its own starboard when the goal is dead behind),
+// along the outline, on the side of the goal (to its own starboard when the goal is dead behind;
+// the side is kept until the boat is out of the obstacle's reach),
 // so that it slides round an obstacle in its way instead of stopping where the push balances the
 // goal's pull (the local minimum of plain potential fields); entering an obstacle is a
 // collision (run.h counts them). The field is one
@@ -15,6 +16,7 @@
 #include "culture/sim/scenario.h"
 
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace culture::sim {
 
@@ -32,8 +34,10 @@ double signed_area2(const Polygon& polygon);
 
 // The obstacles' repulsion on `boat`, added to `field`. Inside an obstacle it is the cap,
 // pointing out through the nearest edge.
+// `circulation` is the boat's side round each obstacle (one per obstacle, 0 before the first
+// call): +1 counter-clockwise, -1 clockwise, 0 out of reach.
 void add_obstacle_field(Eigen::Vector2d& field, const BoatState& boat, const Eigen::Vector2d& goal,
-                        const Water& water, const FieldParams& params);
+                        const Water& water, const FieldParams& params, std::int8_t* circulation);
 // The obstacle p is inside, or -1.
 int obstacle_at(const Water& water, const Eigen::Vector2d& p);
 

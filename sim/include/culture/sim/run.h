@@ -95,6 +95,7 @@ struct World {
     std::vector<PairRule> rules;        // by pair_index
     std::vector<std::uint8_t> in_collision;
     std::vector<std::uint8_t> in_obstacle; // by boat
+    std::vector<std::int8_t> circulation;  // by boat x obstacle: the side it passes (obstacle.h)
     std::uint32_t step = 0, remaining = 0;
     std::uint32_t waiting = 0; // boats not yet departed
 };
