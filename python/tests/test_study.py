@@ -117,7 +117,8 @@ def test_an_interrupted_study_stops_cleanly_and_resumes(cli, tmp_path, how):
             culture.study("random", out=out, **options)
         sender.join()
     done = culture.Results(out).units_done
-    assert 1 <= len(done) < 200 and done == list(range(len(done)))
+    # Stopped early (under load the signal may even come before the first trial: none done).
+    assert len(done) < 200 and done == list(range(len(done)))
     r = culture.study("random", out=out, resume=True, **options)
     assert r.units_done == list(range(200))
     cli("study", "random", "--out", tmp_path / "cli", "--trials", 200, "--agents", 12,
