@@ -1,7 +1,9 @@
 # Front door for people: every target installs what is missing, configures and builds.
 #   make demo   compile the example cultures and print their expansions
 #   make test   all tests, then all tests again under AddressSanitizer + UBSan, then the tests
-#               labelled `threaded` under ThreadSanitizer
+#               labelled `threaded` under ThreadSanitizer, then the playground (WebAssembly)
+#               and its tests when Emscripten is installed
+#   make playground  the playground page build-wasm/playground.html (needs Emscripten and npm)
 #   make bench  benchmarks (Release build), figures for the README
 #   make figures  rebuild every figure of the README from full runs (tests/bench/figures.sh)
 #   make package  the Debian package build/culture_VERSION_ARCH.deb, VS Code extension included
@@ -9,8 +11,11 @@ JOBS ?= $(shell nproc)
 BUILD ?= build
 SAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
+WASM_BUILD ?= build-wasm
+# Debian's Emscripten runs its JavaScript parts on the system Node with Debian's node modules.
+EMENV = NODE_PATH=/usr/share/nodejs
 
-.PHONY: deps build demo package test test-release test-sanitize test-tsan bench figures fuzz format golden-update
+.PHONY: deps build demo package test test-release test-sanitize test-tsan test-wasm playground bench figures fuzz format golden-update
 
 deps:
 	@./.ci/install-deps
@@ -28,7 +33,7 @@ package: build
 	cmake --build $(BUILD) --target vsix
 	cd $(BUILD) && cpack -G DEB
 
-test: test-release test-sanitize test-tsan
+test: test-release test-sanitize test-tsan test-wasm
 
 test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -43,6 +48,20 @@ test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCULTURE_WERROR=ON -DCULTURE_TSAN=ON
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target threaded_tests
 	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -L threaded
+
+# The playground (README "Playground"): the WebAssembly module and the page, then their tests
+# against the native build's answers. Skipped with a notice where Emscripten is not installed.
+playground: build
+	@command -v emcmake >/dev/null || { echo "make playground: Emscripten is needed (apt-get install emscripten)"; exit 1; }
+	$(EMENV) emcmake cmake -S . -B $(WASM_BUILD) -G Ninja -DCULTURE_WASM=ON -DCMAKE_BUILD_TYPE=MinSizeRel \
+	  -DCULTURE_WERROR=ON -DCULTURE_NATIVE=$(abspath $(BUILD))/culture
+	$(EMENV) cmake --build $(WASM_BUILD) -j $(JOBS)
+	@echo "open $(abspath $(WASM_BUILD))/playground.html"
+
+test-wasm: build
+	@if command -v emcmake >/dev/null; then $(MAKE) --no-print-directory playground && \
+	  ctest --test-dir $(WASM_BUILD) --output-on-failure; \
+	else echo "test-wasm: Emscripten is not installed (apt-get install emscripten): skipped"; fi
 
 bench: build
 	@./tests/bench/run.sh $(BUILD)

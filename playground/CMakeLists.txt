@@ -13,3 +13,16 @@ target_link_options(culture_wasm PRIVATE
   "-sEXPORTED_RUNTIME_METHODS=['ccall','cwrap']" -sINVOKE_RUN=0
   --embed-file ${CMAKE_SOURCE_DIR}/stdlib@/share/culture/stdlib)
 set_property(TARGET culture_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/stdlib)
+
+# The page: one HTML file, everything inlined (page/build.mjs).
+file(GLOB culture_page_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page/src/*.js
+  ${CMAKE_SOURCE_DIR}/examples/*.culture ${CMAKE_SOURCE_DIR}/stdlib/*/*.culture)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/playground.html
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/page/build.sh ${CMAKE_CURRENT_SOURCE_DIR}/page
+    ${CMAKE_BINARY_DIR}/playground-page ${CMAKE_SOURCE_DIR} $<TARGET_FILE:culture_wasm>
+    ${CMAKE_BINARY_DIR}/playground.html
+  DEPENDS culture_wasm ${culture_page_inputs} page/build.sh page/build.mjs page/template.html
+    page/style.css page/package.json page/package-lock.json
+  COMMENT "Building the playground page (playground.html)"
+  VERBATIM)
+add_custom_target(playground ALL DEPENDS ${CMAKE_BINARY_DIR}/playground.html)

@@ -18,10 +18,7 @@ mkdir -p "$work/shots"
 cp "$src/tests/browser/package.json" "$src/tests/browser/package-lock.json" \
    "$src/tests/browser/replay_test.mjs" "$work/"
 cd "$work"
-if ! cmp -s package-lock.json node_modules/.installed-lock 2>/dev/null; then
-  npm ci --no-audit --no-fund --loglevel=error
-  cp package-lock.json node_modules/.installed-lock
-fi
+sh "$src/tests/support/npm_ci.sh"
 "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
   --html trial.html
 node replay_test.mjs trial.html shots

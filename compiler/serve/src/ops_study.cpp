@@ -58,7 +58,7 @@ model::Agent drawn(const model::Culture& c, std::string name, std::uint64_t seed
 } // namespace
 
 // {"draw": N, "seed": S}: the features, the sample agents and N agents drawn from the
-// population (agent k as `culture study` draws agent k of trial 0).
+// population (agent k as `culture study` draws agent k of trial 0), and the strategies.
 Json op_agents(Server::State& s, const Json& request) {
     const model::Culture& c = s.culture().culture;
     const auto count = static_cast<std::size_t>(integer_field(request, "draw", 0, kMaxDrawn, 0));
@@ -82,7 +82,13 @@ Json op_agents(Server::State& s, const Json& request) {
     for (std::size_t k = 0; k < count; ++k) {
         draws.push_back(agent_json(c, drawn(c, fmt::format("agent{}", k), seed, 0, k)));
     }
-    return {{"features", features}, {"samples", samples}, {"drawn", draws}};
+    Json strategies = Json::array();
+    for (const std::string& name : dialogue::strategy_names()) {
+        strategies.push_back(
+            {{"name", name}, {"description", dialogue::strategy_description(name)}});
+    }
+    return {
+        {"features", features}, {"samples", samples}, {"drawn", draws}, {"strategies", strategies}};
 }
 
 // {"pairs": N, "from": A, "to": B, "seed", "budgets": G, "strategies": [...]}: pairs A..B-1 of

@@ -1,0 +1,215 @@
+// Browser test of the playground (build-wasm/playground.html) in headless Chromium, driven by
+// playwright-core: the page loads from file:// with no console error and no network request,
+// an edit typed into the editor produces the compiler's diagnostic (with its "did you mean"),
+// the expectations are checked, a dialogue plays and shows its explanation step by step, the
+// study runs in its worker, and a shared link restores the culture. It prints the page's
+// figures (size, time to interactive, re-check of boat.culture, dialogues per second) and,
+// given a native `culture`, the dialogues per second of `culture serve` on the same requests.
+//
+//   node page_test.mjs PLAYGROUND.html [SCREENSHOT_DIR] [NATIVE_CULTURE SOURCE_DIR]
+import { chromium } from "playwright-core";
+import { spawn } from "node:child_process";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+
+const [pageFile, shots, native, sourceDir] = process.argv.slice(2);
+if (!pageFile) {
+  console.error("usage: node page_test.mjs PLAYGROUND.html [SCREENSHOT_DIR] [NATIVE_CULTURE]");
+  process.exit(2);
+}
+const failures = [];
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (!ok) failures.push(what);
+}
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const url = "file://" + path.resolve(pageFile);
+const size = fs.statSync(pageFile).size;
+check(size < 4e6, `the page is ${(size / 1e6).toFixed(2)} MB (bar: under 4 MB)`);
+
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), "culture-playground-"));
+const browser = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  headless: true,
+  viewport: { width: 1440, height: 900 },
+  args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
+});
+const errors = [];
+const requests = [];
+function watch(page) {
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  // The page itself (file:) and the blobs it makes (its worker, a download) are not network.
+  page.on("request", (r) => { if (!/^(file|blob|data):/.test(r.url())) requests.push(r.url()); });
+  page.on("worker", (w) => w.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); }));
+}
+async function open(page, address) {
+  await page.goto(address);
+  await page.waitForFunction(() => window.playground?.ready, null, { timeout: 20000 });
+}
+const diagnosticsText = (page) => page.locator("#diagnostics").innerText();
+
+try {
+  const page = browser.pages()[0] || await browser.newPage();
+  watch(page);
+  // Time to interactive: from the navigation's start to the first check's diagnostics shown,
+  // the editor live (the page's own mark; median of 3 loads).
+  const ready = [];
+  for (let i = 0; i < 3; i++) {
+    await open(page, url);
+    ready.push(await page.evaluate(() => window.playground.readyAt));
+  }
+  const tti = median(ready);
+  check(tti < 1000, `interactive in ${tti.toFixed(0)} ms (median of 3; bar: under 1 s)`);
+  check((await page.locator("#status").innerText()).includes("0 errors"), "seat.culture checks without errors");
+  check(await page.locator("#culture-graph svg g.node").count() === 3, "the culture is drawn: 3 arguments");
+  check((await page.locator("#expectations li").count()) > 0 &&
+        (await page.locator("#expectations li.fail").count()) === 0, "its expectations are listed, all hold");
+
+  // An edit typed as a person types it: an attack on a misspelt argument.
+  await page.locator(".cm-content").click();
+  await page.keyboard.press("Control+End");
+  const typedAt = Date.now();
+  await page.keyboard.type('\nargument Taller "I am taller." cost 1 {\n    attacks Olderr\n}\n', { delay: 5 });
+  const typed = Date.now();
+  await page.waitForFunction(() => document.getElementById("diagnostics").innerText.includes("Olderr"), null, { timeout: 5000 });
+  const shown = Date.now() - typed;
+  const text = await diagnosticsText(page);
+  check(/did you mean .?Older/i.test(text), `the edit's diagnostic names the argument and suggests Older: ${text.split("\n")[0]}`);
+  check(shown < 1000, `the diagnostic is shown ${shown} ms after the last keystroke (typing took ${typed - typedAt} ms; bound 1 s, 120 ms of it the debounce)`);
+  check(await page.locator(".cm-lintRange-error").count() > 0, "the editor underlines it");
+  await page.keyboard.press("Control+z");
+  for (let i = 0; i < 40 && (await page.locator(".cm-lintRange-error").count()) > 0; i++) {
+    await page.keyboard.press("Control+z");
+  }
+  await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"), null, { timeout: 5000 });
+  check(true, "undo brings the culture back to no errors");
+
+  // Hover over an argument's name.
+  const older = page.locator(".cm-line", { hasText: "argument Older" }).first();
+  await older.hover({ position: { x: 80, y: 6 } });
+  const hover = await page.waitForSelector(".cm-tooltip-hover", { timeout: 4000 }).then(() => true, () => false);
+  check(hover, "hovering over an argument shows the language server's hover");
+
+  // A dialogue, step by step.
+  await page.locator("nav.tabs button[data-panel=p-dialogue]").click();
+  await page.locator("#pro").selectOption("belle");
+  await page.locator("#opp").selectOption("cadence");
+  await page.locator("#pro-budget").fill("10");
+  await page.locator("#opp-budget").fill("10");
+  await page.locator("#play").click();
+  await page.waitForSelector("#moves li");
+  const explanation = await page.locator("#explanation").textContent();
+  check(explanation.includes("Outcome: Cadence (opponent) wins"), "the dialogue plays and shows its explanation");
+  check(await page.locator("#dialogue-graph g.node.played").count() === 2, "its two moves light up two nodes");
+  await page.locator("#prev").click();
+  check(await page.locator("#dialogue-graph g.node.played").count() === 1 &&
+        (await page.locator("#step-label").innerText()) === "move 1 of 2", "stepping back unlights the last move");
+  if (shots) await page.screenshot({ path: path.join(shots, "playground-dialogue.png") });
+
+  // Agents and the omega table; the study.
+  await page.locator("nav.tabs button[data-panel=p-agents]").click();
+  check(await page.locator("#omega td.fair, #omega td.unfair").count() >= 2, "the ω table has every ordered pair");
+  await page.locator("nav.tabs button[data-panel=p-study]").click();
+  await page.locator("#run-study").click();
+  await page.waitForFunction(() => document.body.dataset.study === "done", null, { timeout: 60000 });
+  check(await page.locator("#study-curves polyline").count() >= 1, "the study in its worker draws its curves");
+  if (shots) await page.screenshot({ path: path.join(shots, "playground-study.png") });
+
+  // Sharing: the link restores the culture (boat.culture, edited) in a fresh page.
+  await page.locator("#example").selectOption("examples/boat.culture");
+  await page.waitForFunction(() => window.playground.getText().startsWith("// ") && document.getElementById("status").innerText.includes("0 errors"));
+  const edited = (await page.evaluate(() => window.playground.getText())) + "\n// shared from a test\n";
+  await page.evaluate((t) => window.playground.setText(t), edited);
+  await page.locator("#share").click();
+  await page.waitForFunction(() => document.getElementById("share-link").value.includes("#c="));
+  const link = await page.locator("#share-link").inputValue();
+  const second = await browser.newPage();
+  watch(second);
+  await open(second, link);
+  check(await second.evaluate(() => window.playground.getText()) === edited,
+        `a shared link (${(link.length / 1024).toFixed(1)} KiB) restores the culture exactly`);
+
+  // Re-check of boat.culture after an edit: what the compiler takes in the page (median of 15).
+  const recheck = await page.evaluate(async () => {
+    const base = window.playground.getText();
+    const times = [];
+    for (let i = 0; i < 15; i++) {
+      window.playground.setText(base + `\n// edit ${i}\n`);
+      await new Promise((r) => setTimeout(r, 200));
+      times.push(window.playground.lastCheck().ms);
+    }
+    return times;
+  });
+  const recheckMs = median(recheck);
+  check(recheckMs < 50, `re-check of boat.culture after an edit: ${recheckMs.toFixed(1)} ms (median of 15; bar: under 50 ms)`);
+
+  // Dialogues per second in the page: the serve request of a boat dialogue, for 2 s.
+  const requestOf = { op: "play", pro: "ferry", opp: "yacht", budget: 20 };
+  const pageRate = await page.evaluate((r) => {
+    window.playground.request({ op: "compile", source: window.playground.getText(), name: "boat.culture" });
+    const t0 = performance.now();
+    let n = 0;
+    while (performance.now() - t0 < 2000) { window.playground.request(r); n++; }
+    return n / ((performance.now() - t0) / 1000);
+  }, requestOf);
+  console.log(`dialogues per second in the page: ${pageRate.toFixed(0)}`);
+  if (native && sourceDir) {
+    const nativeRate = await serveRate(native, path.join(sourceDir, "examples", "boat.culture"), requestOf);
+    console.log(`dialogues per second in culture serve: ${nativeRate.toFixed(0)} (page/native ${(pageRate / nativeRate).toFixed(2)})`);
+    check(pageRate >= nativeRate / 10, `the page plays at ${(pageRate / nativeRate).toFixed(2)} of native speed (bar: at least 1/10)`);
+  }
+
+  // Two window sizes, for a person to look at.
+  if (shots) {
+    await page.locator("nav.tabs button[data-panel=p-culture]").click();
+    await page.screenshot({ path: path.join(shots, "playground-wide.png") });
+    await page.setViewportSize({ width: 820, height: 1100 });
+    await page.screenshot({ path: path.join(shots, "playground-narrow.png"), fullPage: false });
+  }
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  check(requests.length === 0, `no network request${requests.length ? ": " + requests.join(" ") : ""}`);
+} finally {
+  await browser.close();
+  fs.rmSync(profile, { recursive: true, force: true });
+}
+
+// `culture serve` answering the same play request as fast as it can, for 2 s of requests sent
+// in batches (one process, the culture loaded once, as the page has it).
+async function serveRate(binary, culture, request) {
+  const child = spawn(binary, ["serve"], { stdio: ["pipe", "pipe", "inherit"] });
+  let buffered = "";
+  let answered = 0;
+  const waiters = [];
+  child.stdout.on("data", (d) => {
+    buffered += d;
+    let nl;
+    while ((nl = buffered.indexOf("\n")) >= 0) {
+      buffered = buffered.slice(nl + 1);
+      answered++;
+      while (waiters.length && waiters[0].n <= answered) waiters.shift().resolve();
+    }
+  });
+  const until = (n) => new Promise((resolve) => (answered >= n ? resolve() : waiters.push({ n, resolve })));
+  child.stdin.write(JSON.stringify({ op: "compile", file: culture }) + "\n");
+  await until(1);
+  const line = JSON.stringify(request) + "\n";
+  const batch = 2000;
+  const t0 = performance.now();
+  let sent = 1;
+  while (performance.now() - t0 < 2000) {
+    child.stdin.write(line.repeat(batch));
+    sent += batch;
+    await until(sent);
+  }
+  const rate = (sent - 1) / ((performance.now() - t0) / 1000);
+  child.stdin.end();
+  return rate;
+}
+
+if (failures.length) {
+  console.error(`${failures.length} check(s) failed`);
+  process.exit(1);
+}
