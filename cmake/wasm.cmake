@@ -12,6 +12,15 @@ if(NOT EMSCRIPTEN)
   message(FATAL_ERROR "CULTURE_WASM needs the Emscripten toolchain: emcmake cmake -S . -B build-wasm "
     "-DCULTURE_WASM=ON (Debian package emscripten; .ci/install-deps installs it)")
 endif()
+# For every target, the ANTLR runtime and CaDiCaL included (ANTLR parses by throwing and
+# catching: compiled without exceptions, its catch clauses would be dropped). Small code first:
+# the page carries the module (playground/CMakeLists.txt sets the link flags). Exceptions are
+# WebAssembly exceptions (Chromium and Node 20 have them), which cost far less code and time
+# than Emscripten's JavaScript ones.
+add_compile_options(-Os -fwasm-exceptions)
+add_link_options(-fwasm-exceptions)
+set(culture_link_shared 0) # cmake/archives.cmake's choice: always the static libraries here
+
 set(CULTURE_WASM_SOURCES /var/cache/culture-wasm CACHE PATH
   "Where .ci/install-deps unpacked the Debian sources of antlr4-cpp-runtime and cadical")
 foreach(dir antlr4/runtime/src cadical/src)
@@ -51,7 +60,8 @@ file(GLOB culture_antlr_sources CONFIGURE_DEPENDS
 add_library(antlr4_static STATIC ${culture_antlr_sources})
 target_include_directories(antlr4_static SYSTEM PUBLIC ${culture_antlr}
   PRIVATE ${culture_host_headers}/utf8cpp)
-target_compile_options(antlr4_static PRIVATE -w)
+# -O2: its prediction loops are most of a re-check as you type (the rest stays -Os).
+target_compile_options(antlr4_static PRIVATE -w -O2)
 # C++11, as Debian builds it: under C++17 its sources declare string_view overloads its
 # (patched) headers do not have.
 set_target_properties(antlr4_static PROPERTIES CXX_STANDARD 11)
@@ -69,9 +79,3 @@ target_compile_options(culture_cadical PRIVATE -w)
 set(CADICAL_LIBRARY culture_cadical)
 set(CADICAL_INCLUDE_DIR ${culture_cadical})
 
-# Small code first: the page carries the module (playground/CMakeLists.txt sets the link flags).
-# Exceptions are WebAssembly exceptions (Chromium and Node 20 have them), which cost far less
-# code and time than Emscripten's JavaScript ones.
-add_compile_options(-Os -fwasm-exceptions)
-set(culture_link_shared 0) # cmake/archives.cmake's choice: always the static libraries here
-add_link_options(-fwasm-exceptions)

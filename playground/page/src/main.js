@@ -274,7 +274,7 @@ function fillDialogueChoices() {
     box.dataset.filled = "1";
     for (const s of state.agents.strategies) {
       if (id === "study-strategies") {
-        const checked = s.name === "defensive" || s.name === "greedy" ? { checked: "" } : {};
+        const checked = ["defensive", "offensive", "min_cost"].includes(s.name) ? { checked: "" } : {};
         box.append(h("label", { title: s.description }, h("input", { type: "checkbox", value: s.name, ...checked }), s.name));
       } else {
         box.append(h("option", { value: s.name, title: s.description }, s.name));
@@ -396,7 +396,7 @@ function runStudy() {
 
 const COLORS = ["#1b6ca8", "#d1495b", "#2a9d8f", "#e9a03b", "#6a4c93", "#555"];
 function drawCurves(strategies, totals, done, budgets) {
-  const W = 640, H = 300, L = 46, B = 34, T = 12, R = 120;
+  const W = 640, H = 310, L = 46, B = 34, T = 28, R = 120;
   const sx = (g) => L + (g / Math.max(1, budgets)) * (W - L - R);
   const sy = (f) => T + (1 - f) * (H - T - B);
   let svg = `<svg viewBox="0 0 ${W} ${H}" width="100%" class="curves" xmlns="http://www.w3.org/2000/svg">`;
@@ -414,7 +414,7 @@ function drawCurves(strategies, totals, done, budgets) {
     svg += `<polyline points="${pts}" fill="none" stroke="${c}" stroke-width="2.2"/>`;
     svg += `<text x="${W - R + 8}" y="${sy(totals[i][budgets] / done) + 4}" fill="${c}">${s}</text>`;
   });
-  svg += `<text x="${L}" y="${T - 2}" class="axis">dialogues won by ω's winner (${done} pairs)</text></svg>`;
+  svg += `<text x="${L}" y="${T - 12}" class="axis">dialogues won by ω's winner (${done} pairs)</text></svg>`;
   $("study-curves").innerHTML = svg;
 }
 
