@@ -34,6 +34,10 @@ add_library(culture_sim
 )
 target_include_directories(culture_sim PUBLIC include)
 target_include_directories(culture_sim SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
+# The step's kernels (kernel.h, inline, so compiled where they are used: hence PUBLIC) are plain
+# arithmetic, and no build may fuse a multiply and an add (as -march=native with FMA could): that
+# would change the pinned results (model_test) from one build to another.
+target_compile_options(culture_sim PUBLIC -ffp-contract=off)
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_experiment culture_model
   culture_dialogue culture_vm culture_explain culture_base
   PRIVATE culture_agents culture_io culture_fmt culture_warnings)

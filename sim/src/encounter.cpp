@@ -47,7 +47,8 @@ EncounterClass classify_encounter(const Eigen::Vector2d& pa, double ha, const Ei
 }
 
 Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, double d,
-                             Encounter type, const FieldParams& p) {
+                             Encounter type, const Repulsion& repulsion) {
+    const FieldParams& p = repulsion.params();
     const double strength = repulsion_strength(d, p);
     if (strength <= 0.0) {
         return Eigen::Vector2d::Zero();
@@ -55,9 +56,7 @@ Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, doub
     const Eigen::Vector2d away = (self.position - other.position) / d;
     switch (type) {
     case Encounter::HeadOn: {
-        // Turning the backward push counter-clockwise sends it to this boat's starboard.
-        const double c = std::cos(p.starboard_turn), s = std::sin(p.starboard_turn);
-        return strength * Eigen::Vector2d(c * away.x() - s * away.y(), s * away.x() + c * away.y());
+        return strength * repulsion.to_starboard(away);
     }
     case Encounter::Crossing: {
         // Away from where the other will be at the closest approach: this boat slows and turns
@@ -72,10 +71,10 @@ Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, doub
     }
     case Encounter::Overtaking: {
         // Off the other's track, to the side this boat is on (its own starboard when dead astern).
-        const Eigen::Vector2d bow(std::cos(other.heading), std::sin(other.heading));
+        const Eigen::Vector2d& bow = other.bow;
         Eigen::Vector2d side = away - away.dot(bow) * bow;
         if (side.norm() < 0.2) {
-            side = Eigen::Vector2d(std::sin(self.heading), -std::cos(self.heading));
+            side = Eigen::Vector2d(self.bow.y(), -self.bow.x());
         }
         return strength * side.normalized();
     }

@@ -1,5 +1,7 @@
 #include "culture/sim/field.h"
 
+#include "culture/sim/kernel.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,12 +9,10 @@ namespace culture::sim {
 
 Eigen::Vector2d goal_attraction(const Eigen::Vector2d& position, const Eigen::Vector2d& goal,
                                 const FieldParams& p) {
-    const Eigen::Vector2d to_goal = goal - position;
-    const double d = to_goal.norm();
-    if (d <= 0.0) {
-        return Eigen::Vector2d::Zero();
-    }
-    return to_goal / d * std::min(d / p.goal_slow_radius, 1.0);
+    double fx = 0.0, fy = 0.0;
+    kernel::add_goal_attraction(position.x(), position.y(), goal.x(), goal.y(),
+                                kernel::Constants<double>(BoatModel{}, ControlParams{}, p), fx, fy);
+    return {fx, fy};
 }
 
 double repulsion_strength(double d, const FieldParams& p) {
@@ -26,23 +26,32 @@ double repulsion_strength(double d, const FieldParams& p) {
     return std::min(p.repulsion_gain * depth * depth, p.repulsion_cap);
 }
 
-Eigen::Vector2d repulsion(const BoatState& self, const BoatState& other, double d,
-                          const FieldParams& p) {
-    const double strength = repulsion_strength(d, p);
+Repulsion::Repulsion(const FieldParams& p)
+    : p_(p), cone_cos_(std::cos(p.head_on_cone)), turn_cos_(std::cos(p.starboard_turn)),
+      turn_sin_(std::sin(p.starboard_turn)) {}
+
+Eigen::Vector2d Repulsion::operator()(const BoatState& self, const BoatState& other,
+                                      double d) const {
+    const double strength = repulsion_strength(d, p_);
     if (strength <= 0.0) {
         return Eigen::Vector2d::Zero();
     }
     Eigen::Vector2d away = (self.position - other.position) / d;
     // Head-on: the other boat is ahead within the cone and steers a nearly reciprocal course.
-    const Eigen::Vector2d bow(std::cos(self.heading), std::sin(self.heading));
-    const Eigen::Vector2d other_bow(std::cos(other.heading), std::sin(other.heading));
-    const double cone = std::cos(p.head_on_cone);
-    if (-away.dot(bow) > cone && -bow.dot(other_bow) > cone) {
-        // Turning the backward push counter-clockwise sends it to this boat's right (starboard).
-        const double c = std::cos(p.starboard_turn), s = std::sin(p.starboard_turn);
-        away = Eigen::Vector2d(c * away.x() - s * away.y(), s * away.x() + c * away.y());
+    if (-away.dot(self.bow) > cone_cos_ && -self.bow.dot(other.bow) > cone_cos_) {
+        away = to_starboard(away);
     }
     return strength * away;
+}
+
+Eigen::Vector2d Repulsion::to_starboard(const Eigen::Vector2d& away) const {
+    const double c = turn_cos_, s = turn_sin_;
+    return {c * away.x() - s * away.y(), s * away.x() + c * away.y()};
+}
+
+Eigen::Vector2d repulsion(const BoatState& self, const BoatState& other, double d,
+                          const FieldParams& p) {
+    return Repulsion(p)(self, other, d);
 }
 
 } // namespace culture::sim

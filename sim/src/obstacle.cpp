@@ -98,7 +98,7 @@ void add_obstacle_field(Eigen::Vector2d& field, const BoatState& boat, const Eig
                 // every step, it flips where the goal is dead behind and the boat circles); dead
                 // behind, the boat's starboard.
                 const double side = ccw.dot(to_goal / goal_distance);
-                const Eigen::Vector2d starboard(std::sin(boat.heading), -std::cos(boat.heading));
+                const Eigen::Vector2d starboard(boat.bow.y(), -boat.bow.x());
                 const double choice = std::abs(side) < 0.05 ? ccw.dot(starboard) : side;
                 circulation[k] = choice >= 0.0 ? 1 : -1;
             }

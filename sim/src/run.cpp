@@ -5,6 +5,7 @@
 #include "culture/sim/field.h"
 #include "culture/sim/obstacle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -39,14 +40,15 @@ PairRule rule_for(const PairVerdict& v, std::uint32_t a, std::uint32_t b, RunKin
 
 PathSample sample_of(const BoatState& s) {
     return {static_cast<float>(s.position.x()), static_cast<float>(s.position.y()),
-            static_cast<float>(s.heading), static_cast<float>(s.velocity.norm())};
+            static_cast<float>(s.heading()), static_cast<float>(s.velocity.norm())};
 }
 
 // A pair's first meeting: its encounter, and under the colregs rules the overtaker keeps clear
 // whatever the dialogue said (encounter.h).
 void meet(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32_t a,
           std::uint32_t b, PairEvents& ev, PairRule& rule) {
-    const EncounterClass c = classify_encounter(sa.position, sa.heading, sb.position, sb.heading);
+    const EncounterClass c =
+        classify_encounter(sa.position, sa.heading(), sb.position, sb.heading());
     ev.encounter = static_cast<std::uint8_t>(c.type);
     ev.give_way = c.give_way;
     if (rules == RoadRules::Colregs && c.type == Encounter::Overtaking) {
@@ -56,66 +58,150 @@ void meet(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32
     }
 }
 
-// Encounters of one step: dialogues, activations, separations, collisions, and the avoidance
-// pushes into world.field.
-void encounters(World& w, RunRecord& record) {
+Lane& lane_of(std::vector<Lane>& by_chunk, std::uint32_t i) {
+    return by_chunk[i / kLanes];
+}
+
+// Adds a push to boat i's field.
+void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
+    w.field_x[i / kLanes][i % kLanes] += f.x();
+    w.field_y[i / kLanes][i % kLanes] += f.y();
+}
+
+// Pair p of boats a and b, at distance d (<= r_max): its events, and the avoidance pushes.
+void encounter(World& w, RunRecord& record, std::uint32_t a, std::uint32_t b, double d) {
     const RunParams& rp = w.params->run;
     const FieldParams& fp = w.params->field;
-    const double r_max2 = fp.r_max * fp.r_max;
-    const auto n = static_cast<std::uint32_t>(w.state.size());
-    std::size_t p = 0;
-    for (std::uint32_t a = 0; a < n; ++a) {
-        for (std::uint32_t b = a + 1; b < n; ++b, ++p) {
-            if (!w.active[a] || !w.active[b]) {
-                continue;
+    const std::size_t p = pair_index(a, b, w.boat_count);
+    PairEvents& ev = record.pairs[p];
+    PairRule& rule = w.rules[p];
+    if (ev.met == kNever) {
+        ev.met = w.step;
+        meet(w.scenario->rules, w.boat(a), w.boat(b), a, b, ev, rule);
+    }
+    ev.min_distance = std::min(ev.min_distance, static_cast<float>(d));
+    record.min_separation = std::min(record.min_separation, d);
+    if (d < rp.collision_radius && !w.in_collision[p]) {
+        w.in_collision[p] = 1;
+        ++ev.collisions;
+        ++record.collisions;
+    } else if (d > 2.0 * rp.collision_radius) {
+        w.in_collision[p] = 0;
+    }
+    if (d < fp.r_crit && ev.critical == kNever) {
+        ev.critical = w.step;
+    }
+    if (rule.loser_yields && ev.activated == kNever && d <= rule.r_act) {
+        ev.activated = w.step;
+    }
+    const bool loser_pushed = ev.activated != kNever;
+    if (d <= 0.0 || (!loser_pushed && d >= fp.r_crit)) {
+        return; // no direction to push in, or no push
+    }
+    const BoatState sa = w.boat(a), sb = w.boat(b);
+    const bool closing = (sa.position - sb.position).dot(sa.velocity - sb.velocity) < 0.0;
+    const BoatState& winner = rule.winner == a ? sa : sb;
+    const BoatState& loser = rule.winner == a ? sb : sa;
+    if (loser_pushed && (closing || d < fp.r_crit)) {
+        push(w, rule.loser,
+             give_way_push(loser, winner, d, static_cast<Encounter>(ev.encounter),
+                           w.scenario->rules, w.repulsion));
+    }
+    if (d < fp.r_crit) {
+        push(w, rule.winner, w.repulsion(winner, loser, d));
+    }
+}
+
+// Encounters of one step, pair by pair in pair_index order (the order the pushes add up in):
+// the distances of boat a to the boats after it, kLanes at a time, and the pairs within r_max.
+void encounters(World& w, RunRecord& record) {
+    const double r_max2 = w.params->field.r_max * w.params->field.r_max;
+    const std::uint32_t n = w.boat_count;
+    double* x = w.x.data();
+    double* y = w.y.data();
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const BoatLanes& b = w.boats[i / kLanes];
+        const bool under_way = w.active[i] != 0;
+        // A boat not under way is at x = +inf: out of range of every boat (inf, or NaN for two).
+        x[i] = under_way ? b.px[i % kLanes] : std::numeric_limits<double>::infinity();
+        y[i] = under_way ? b.py[i % kLanes] : 0.0;
+    }
+    for (std::uint32_t a = 0; a + 1 < n; ++a) {
+        if (!w.active[a]) {
+            continue;
+        }
+        const double xa = x[a], ya = y[a];
+        for (std::uint32_t b0 = a + 1; b0 < n; b0 += kLanes) {
+            const Lane dx = lanes::load(x + b0) - xa, dy = lanes::load(y + b0) - ya;
+            const Lane d2 = dx * dx + dy * dy;
+            const auto near = d2 <= r_max2; // x and y are padded with +inf past the last boat
+            for (std::uint32_t l = 0; l < static_cast<std::uint32_t>(kLanes); ++l) {
+                if (near[l]) {
+                    encounter(w, record, a, b0 + l, std::sqrt(d2[l]));
+                }
             }
-            const BoatState& sa = w.state[a];
-            const BoatState& sb = w.state[b];
-            const Eigen::Vector2d offset = sa.position - sb.position;
-            const double d2 = offset.squaredNorm();
-            if (d2 > r_max2) {
-                continue;
-            }
-            const double d = std::sqrt(d2);
-            PairEvents& ev = record.pairs[p];
-            PairRule& rule = w.rules[p];
-            if (ev.met == kNever) {
-                ev.met = w.step;
-                meet(w.scenario->rules, sa, sb, a, b, ev, rule);
-            }
-            ev.min_distance = std::min(ev.min_distance, static_cast<float>(d));
-            record.min_separation = std::min(record.min_separation, d);
-            if (d < rp.collision_radius && !w.in_collision[p]) {
-                w.in_collision[p] = 1;
-                ++ev.collisions;
-                ++record.collisions;
-            } else if (d > 2.0 * rp.collision_radius) {
-                w.in_collision[p] = 0;
-            }
-            if (d < fp.r_crit && ev.critical == kNever) {
-                ev.critical = w.step;
-            }
-            if (rule.loser_yields && ev.activated == kNever && d <= rule.r_act) {
-                ev.activated = w.step;
-            }
-            if (d <= 0.0) {
-                continue; // no direction to push in
-            }
-            const bool closing = offset.dot(sa.velocity - sb.velocity) < 0.0;
-            const BoatState& winner = w.state[rule.winner];
-            const BoatState& loser = w.state[rule.loser];
-            if (ev.activated != kNever && (closing || d < fp.r_crit)) {
-                w.field[rule.loser] += give_way_push(
-                    loser, winner, d, static_cast<Encounter>(ev.encounter), w.scenario->rules, fp);
-            }
-            if (d < fp.r_crit) {
-                w.field[rule.winner] += repulsion(winner, loser, d, fp);
+        }
+    }
+}
+
+// The obstacles' pushes on the boats under way (obstacle.h), into their fields.
+void obstacle_fields(World& w) {
+    const Water& water = w.scenario->water;
+    for (std::uint32_t i = 0; i < w.boat_count; ++i) {
+        if (w.active[i]) {
+            const std::uint32_t c = i / kLanes, l = i % kLanes;
+            Eigen::Vector2d f(w.field_x[c][l], w.field_y[c][l]);
+            add_obstacle_field(f, w.boat(i), w.scenario->boats[i].goal, water, w.params->field,
+                               &w.circulation[std::size_t{i} * water.obstacles.size()]);
+            w.field_x[c][l] = f.x();
+            w.field_y[c][l] = f.y();
+        }
+    }
+}
+
+// Every boat under way steers by its field (plus its goal's attraction) and moves, kLanes
+// boats at a time; the lanes of boats not under way keep their state. In two passes over the
+// chunks, the commands then the steps: a chunk's arithmetic is one long chain of dependent
+// operations, and the chunks of a pass are independent, so the CPU overlaps them.
+[[gnu::flatten]] void move_boats(World& w) {
+    const kernel::Constants<Lane>& k = w.constants;
+    const auto chunks = static_cast<std::uint32_t>(w.boats.size());
+    for (std::uint32_t c = 0; c < chunks; ++c) {
+        std::uint8_t under_way = 0;
+        for (std::uint32_t i = c * kLanes; i < std::min((c + 1) * kLanes, w.boat_count); ++i) {
+            under_way = static_cast<std::uint8_t>(under_way + w.active[i]);
+        }
+        w.lanes_under_way[c] = under_way;
+        if (under_way > 0) {
+            const BoatLanes& b = w.boats[c];
+            Lane fx = w.field_x[c], fy = w.field_y[c];
+            kernel::add_goal_attraction(b.px, b.py, w.goal_x[c], w.goal_y[c], k, fx, fy);
+            w.commands[c] = kernel::control(b, fx, fy, w.top_speed[c], k);
+        }
+    }
+    for (std::uint32_t c = 0; c < chunks; ++c) {
+        const std::uint8_t under_way = w.lanes_under_way[c];
+        if (under_way == kLanes) {
+            kernel::step(w.boats[c], w.commands[c], k);
+        } else if (under_way > 0) {
+            BoatLanes& b = w.boats[c];
+            const BoatLanes before = b;
+            kernel::step(b, w.commands[c], k);
+            for (int l = 0; l < kLanes; ++l) {
+                const std::uint32_t i = c * kLanes + static_cast<std::uint32_t>(l);
+                if (i >= w.boat_count || !w.active[i]) {
+                    kernel::put(b, l, kernel::get(before, l));
+                }
             }
         }
     }
 }
 
 } // namespace
+
+BoatState World::boat(std::uint32_t i) const {
+    return kernel::get(boats[i / kLanes], static_cast<int>(i % kLanes));
+}
 
 void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind,
                 const SimParams& params, World& w, RunRecord& record) {
@@ -124,12 +210,25 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
         throw std::invalid_argument("make_world: one verdict per pair of boats is needed");
     }
     const RunParams& rp = params.run;
+    const std::uint32_t chunks = (n + kLanes - 1) / kLanes;
     w.scenario = &scenario;
     w.params = &params;
-    w.state.assign(n, BoatState{});
-    w.field.assign(n, Eigen::Vector2d::Zero());
+    w.constants =
+        kernel::Constants<Lane>(BoatModel(params.boat, rp.dt()), params.control, params.field);
+    w.repulsion = Repulsion(params.field);
+    w.boat_count = n;
+    w.boats.resize(chunks);
+    w.goal_x.assign(chunks, Lane{});
+    w.goal_y.assign(chunks, Lane{});
+    w.top_speed.assign(chunks, Lane{});
+    w.commands.resize(chunks);
+    w.lanes_under_way.resize(chunks);
+    w.field_x.resize(chunks);
+    w.field_y.resize(chunks);
+    // Padded: encounters reads kLanes at a time (every pad at +inf: no boat).
+    w.x.assign(n + kLanes, std::numeric_limits<double>::infinity());
+    w.y.assign(n + kLanes, 0.0);
     w.active.assign(n, 0);
-    w.control.assign(n, params.control);
     w.rules.resize(verdicts.size());
     w.in_collision.assign(verdicts.size(), 0);
     w.in_obstacle.assign(n, 0);
@@ -147,6 +246,11 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     record.min_separation = std::numeric_limits<double>::infinity();
     record.boats.resize(n);
     record.pairs.assign(verdicts.size(), PairEvents{});
+    for (std::uint32_t c = 0; c < chunks; ++c) {
+        for (int l = 0; l < kLanes; ++l) {
+            kernel::put(w.boats[c], l, BoatState{});
+        }
+    }
     for (std::uint32_t i = 0; i < n; ++i) {
         BoatTrack& t = record.boats[i];
         t.path.clear();
@@ -155,12 +259,17 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
         t.yaw_rate.resize(rp.max_steps);
         t.done_step = kNever;
         t.obstacle_hits = 0;
-        BoatState& s = w.state[i];
         const BoatPlan& plan = scenario.boats[i];
+        BoatState s;
         s.position = plan.start;
         const Eigen::Vector2d to_goal = plan.goal - plan.start;
-        s.heading = std::atan2(to_goal.y(), to_goal.x());
-        w.control[i].top_speed = plan.speed;
+        if (to_goal.squaredNorm() > 0.0) { // else east, the heading 0
+            s.bow = to_goal.normalized();
+        }
+        kernel::put(w.boats[i / kLanes], static_cast<int>(i % kLanes), s);
+        lane_of(w.goal_x, i)[i % kLanes] = plan.goal.x();
+        lane_of(w.goal_y, i)[i % kLanes] = plan.goal.y();
+        lane_of(w.top_speed, i)[i % kLanes] = plan.speed;
         const double depart = std::round(plan.depart * rp.hz);
         t.depart_step = depart < rp.max_steps ? static_cast<std::uint32_t>(depart) : kNever;
     }
@@ -173,56 +282,56 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
 }
 
 bool step_world(World& w, RunRecord& record) {
-    const SimParams& params = *w.params;
-    const RunParams& rp = params.run;
+    const RunParams& rp = w.params->run;
     if (w.step >= rp.max_steps || w.remaining == 0) {
         return false;
     }
-    for (Eigen::Vector2d& f : w.field) {
-        f.setZero();
-    }
-    const auto n = static_cast<std::uint32_t>(w.state.size());
+    const std::uint32_t n = w.boat_count;
     for (std::uint32_t i = 0; w.waiting > 0 && i < n; ++i) {
         if (record.boats[i].depart_step == w.step) { // enters the water
             w.active[i] = 1;
             --w.waiting;
         }
     }
+    for (std::size_t c = 0; c < w.boats.size(); ++c) {
+        w.field_x[c] = Lane{};
+        w.field_y[c] = Lane{};
+    }
     encounters(w, record);
-    // Every boat under way steers by its field and moves.
     const Water& water = w.scenario->water;
-    const bool obstacles = !water.obstacles.empty();
+    if (!water.obstacles.empty()) {
+        obstacle_fields(w);
+    }
+    for (std::uint32_t i = 0; i < n; ++i) {
+        BoatTrack& t = record.boats[i];
+        if (w.active[i] && (w.step - t.depart_step) % rp.path_every == 0) {
+            t.path.push_back(sample_of(w.boat(i)));
+        }
+    }
+    move_boats(w);
     for (std::uint32_t i = 0; i < n; ++i) {
         if (!w.active[i]) {
             continue;
         }
-        BoatState& s = w.state[i];
+        const BoatLanes& b = w.boats[i / kLanes];
+        const std::uint32_t l = i % kLanes;
         BoatTrack& t = record.boats[i];
         const std::uint32_t own_step = w.step - t.depart_step;
-        if (own_step % rp.path_every == 0) {
-            t.path.push_back(sample_of(s));
-        }
-        const Eigen::Vector2d& goal = w.scenario->boats[i].goal;
-        if (obstacles) {
-            add_obstacle_field(w.field[i], s, goal, water, params.field,
-                               &w.circulation[std::size_t{i} * water.obstacles.size()]);
-        }
-        const Eigen::Vector2d field = w.field[i] + goal_attraction(s.position, goal, params.field);
-        step_boat(s, control(s, field, w.control[i]), params.boat, rp.dt());
-        t.lat_accel[own_step] = static_cast<float>(s.lat_accel);
-        t.yaw_rate[own_step] = static_cast<float>(s.yaw_rate);
-        if (obstacles) {
-            const bool in = obstacle_at(water, s.position) >= 0;
+        t.lat_accel[own_step] = static_cast<float>(b.lat_accel[l]);
+        t.yaw_rate[own_step] = static_cast<float>(b.yaw_rate[l]);
+        if (!water.obstacles.empty()) {
+            const bool in = obstacle_at(water, {b.px[l], b.py[l]}) >= 0;
             if (in && !w.in_obstacle[i]) {
                 ++t.obstacle_hits;
                 ++record.obstacle_hits;
             }
             w.in_obstacle[i] = in ? 1 : 0;
         }
-        if ((goal - s.position).squaredNorm() < rp.arrive_radius * rp.arrive_radius &&
-            s.velocity.squaredNorm() < rp.arrive_speed * rp.arrive_speed) {
+        const double dx = w.goal_x[i / kLanes][l] - b.px[l], dy = w.goal_y[i / kLanes][l] - b.py[l];
+        if (dx * dx + dy * dy < rp.arrive_radius * rp.arrive_radius &&
+            b.vx[l] * b.vx[l] + b.vy[l] * b.vy[l] < rp.arrive_speed * rp.arrive_speed) {
             t.done_step = w.step + 1;
-            t.path.push_back(sample_of(s));
+            t.path.push_back(sample_of(w.boat(i)));
             w.active[i] = 0;
             --w.remaining;
             ++record.arrived;
@@ -235,10 +344,10 @@ bool step_world(World& w, RunRecord& record) {
 void finish_world(const World& w, RunRecord& record) {
     record.steps = w.step;
     record.hit_step_limit = w.remaining > 0;
-    for (std::size_t i = 0; i < w.state.size(); ++i) {
+    for (std::uint32_t i = 0; i < w.boat_count; ++i) {
         // Under way at the end, or never departed (its start, so that every boat has a path).
         if (w.active[i] || record.boats[i].path.empty()) {
-            record.boats[i].path.push_back(sample_of(w.state[i]));
+            record.boats[i].path.push_back(sample_of(w.boat(i)));
         }
     }
 }

@@ -9,6 +9,7 @@ add_executable(sim_tests
   model_test.cpp
   scenario_test.cpp
   encounter_test.cpp
+  kernel_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE culture_sim culture_sim_study culture_study_gather culture_compiler culture_fmt doctest::doctest
   culture_warnings)

@@ -66,14 +66,14 @@ TEST_CASE("the repulsion: zero beyond r_max, capped inside r_crit, starboard whe
     CHECK(repulsion_strength(550.0, f) == doctest::Approx(2.0 * 0.25));
     BoatState self, other;
     self.position = {0.0, 0.0};
-    self.heading = 0.0; // east
+    self.bow = heading_vector(0.0); // east
     other.position = {500.0, 0.0};
-    other.heading = std::numbers::pi; // west, straight at us
+    other.bow = heading_vector(std::numbers::pi); // west, straight at us
     const Eigen::Vector2d push = repulsion(self, other, 500.0, f);
     CHECK(push.x() < 0.0);
     CHECK(push.y() < 0.0); // to the east-bound boat's right: south
     // Not head-on (same course, ahead): straight away.
-    other.heading = 0.0;
+    other.bow = heading_vector(0.0);
     const Eigen::Vector2d behind = repulsion(self, other, 500.0, f);
     CHECK(behind.y() == doctest::Approx(0.0));
     // Goal attraction slows down near the goal.

@@ -2,6 +2,9 @@
 // and the model version) and trial 0's result (steps, paths, metrics) are constants here, so a
 // change to the physics, the controller, the field, the parade's file or the metrics fails this
 // test until it is meant (then: bump sim::kModelVersion if the code changed, and update the pins).
+// boat-3 (the heading kept as a unit vector, Cephes' polynomial trigonometry, boats stepped two
+// at a time in SSE2 lanes) changed results in their last bits only: trial 0's digest, which
+// rounds to the store's resolution (0.1 m paths, 1e-6 areas), stayed the one of boat-2.
 
 #include "culture/base/seeds.h"
 #include "culture/compiler/compile.h"
@@ -24,8 +27,9 @@ namespace {
 
 // The identity moved from boat-2/197bc07d78a272d8 when the parade's six constants left params.h
 // for sim/scenarios/parade.toml (a study keys the scenario by its own content hash); the trial pin
-// below did not move: the parade file reproduces the trial bit for bit.
-const std::string kPinnedModel = "boat-2/e4586197a1a15522";
+// below did not move: the parade file reproduces the trial bit for bit. boat-3: the physics
+// above.
+const std::string kPinnedModel = "boat-3/e4586197a1a15522";
 constexpr std::uint64_t kPinnedTrial0 = 0x6a5f0cf5ebd21dd;
 
 struct Digest {

@@ -61,12 +61,12 @@ double relative_bearing(const Eigen::Vector2d& self, double heading, const Eigen
 // repulsion's strength, directed by the encounter (see above).
 // The colregs push (encounter.cpp).
 Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, double distance,
-                             Encounter type, const FieldParams& params);
-// Inline, so that the paper's rules cost the step nothing over calling repulsion() directly.
+                             Encounter type, const Repulsion& repulsion);
+// Inline, so that the paper's rules cost the step nothing over calling the repulsion directly.
 inline Eigen::Vector2d give_way_push(const BoatState& self, const BoatState& other, double distance,
-                                     Encounter type, RoadRules rules, const FieldParams& params) {
-    return rules == RoadRules::Paper ? repulsion(self, other, distance, params)
-                                     : colregs_push(self, other, distance, type, params);
+                                     Encounter type, RoadRules rules, const Repulsion& repulsion) {
+    return rules == RoadRules::Paper ? repulsion(self, other, distance)
+                                     : colregs_push(self, other, distance, type, repulsion);
 }
 
 } // namespace culture::sim

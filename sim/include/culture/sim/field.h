@@ -19,7 +19,25 @@ Eigen::Vector2d goal_attraction(const Eigen::Vector2d& position, const Eigen::Ve
 // Strength of the repulsion at distance d (before its direction is chosen).
 double repulsion_strength(double distance, const FieldParams& params);
 
-// Repulsion felt by `self` from `other` at distance `distance` (> 0), direction included.
+// The repulsion with the trigonometry of its head-on rule done once (a run builds one).
+class Repulsion {
+  public:
+    Repulsion() : Repulsion(FieldParams{}) {}
+    explicit Repulsion(const FieldParams& params);
+    // Felt by `self` from `other` at distance `distance` (> 0), direction included.
+    Eigen::Vector2d operator()(const BoatState& self, const BoatState& other,
+                               double distance) const;
+    // `away` turned by starboard_turn (counter-clockwise: a backward push goes to starboard).
+    Eigen::Vector2d to_starboard(const Eigen::Vector2d& away) const;
+    const FieldParams& params() const { return p_; }
+
+  private:
+    FieldParams p_;
+    double cone_cos_;            // cos(head_on_cone)
+    double turn_cos_, turn_sin_; // the starboard turn's rotation
+};
+
+// Repulsion(params)(self, other, distance).
 Eigen::Vector2d repulsion(const BoatState& self, const BoatState& other, double distance,
                           const FieldParams& params);
 

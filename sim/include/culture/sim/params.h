@@ -79,8 +79,8 @@ struct SimParams {
 // the code of the physics, the controller, the field or the metrics changes what a trial gives)
 // and a hash of every value above but run.max_steps (the study's step_limit parameter). A study
 // records it; --resume and merge refuse a store of another model, naming both.
-inline constexpr int kModelVersion = 2;
+inline constexpr int kModelVersion = 3;
 std::uint64_t params_hash(const SimParams& params);
-std::string model_identity(const SimParams& params); // "boat-2/<16 hex digits>"
+std::string model_identity(const SimParams& params); // "boat-3/<16 hex digits>"
 
 } // namespace culture::sim

@@ -21,6 +21,8 @@
 // reuse one of each per thread and a run allocates nothing.
 
 #include "culture/sim/boat.h"
+#include "culture/sim/field.h"
+#include "culture/sim/kernel.h"
 #include "culture/sim/params.h"
 #include "culture/sim/scenario.h"
 #include "culture/sim/verdict.h"
@@ -84,20 +86,35 @@ struct PairRule {
     double r_act = 0.0; // m, the loser's activation radius
 };
 
-// The state of one run under way.
+// The boats stepped together (kernel.h, lanes.h).
+inline constexpr int kLanes = lanes::kWidth;
+using Lane = lanes::Lane;
+using BoatLanes = kernel::Boats<Lane>;
+
+// The state of one run under way. Boat i is lane i % kLanes of chunk i / kLanes; lanes past the
+// last boat are never under way.
 struct World {
     const Scenario* scenario = nullptr;
     const SimParams* params = nullptr;
-    std::vector<BoatState> state;
-    std::vector<Eigen::Vector2d> field; // this step's repulsion, by boat
-    std::vector<std::uint8_t> active;   // under way
-    std::vector<ControlParams> control; // by boat: its top speed
-    std::vector<PairRule> rules;        // by pair_index
+    kernel::Constants<Lane> constants; // of params, the vessel's at the run's step
+    Repulsion repulsion;               // params->field's
+    std::uint32_t boat_count = 0;
+    std::vector<BoatLanes> boats;                 // by chunk
+    std::vector<Lane> goal_x, goal_y;             // by chunk
+    std::vector<Lane> top_speed;                  // by chunk: the boats' own (scenario.h)
+    std::vector<Lane> field_x, field_y;           // this step's pushes, by chunk
+    std::vector<kernel::Commands<Lane>> commands; // this step's, by chunk
+    std::vector<std::uint8_t> lanes_under_way;    // this step's, by chunk
+    std::vector<double> x, y;         // this step's positions by boat, x = +inf when not under way
+    std::vector<std::uint8_t> active; // under way, by boat
+    std::vector<PairRule> rules;      // by pair_index
     std::vector<std::uint8_t> in_collision;
     std::vector<std::uint8_t> in_obstacle; // by boat
     std::vector<std::int8_t> circulation;  // by boat x obstacle: the side it passes (obstacle.h)
     std::uint32_t step = 0, remaining = 0;
     std::uint32_t waiting = 0; // boats not yet departed
+
+    BoatState boat(std::uint32_t i) const; // boat i's state
 };
 
 // The world of run `kind` at step 0, and `record` emptied for it. Throws std::invalid_argument

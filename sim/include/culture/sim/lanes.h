@@ -1,0 +1,121 @@
+#pragma once
+// Arithmetic written once for one boat (a double) and for a lane vector of boats (Lane, one
+// boat per element): the step's kernels (kernel.h, trig.h) are templates over the two. Lane is
+// a GCC/Clang vector type: +, -, *, / and comparisons act per element, and `mask ? a : b` is a
+// per-element select (for a double, the plain conditional), so a branch of the kernel is a
+// select: every lane computes both sides and keeps its own. Each operation is the same IEEE
+// operation on a double and on a lane, so a boat gets the same bits alone or in a lane
+// (kernel_test checks it). (Eigen 3.4's array select is not vectorised: it runs per element.)
+
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace culture::sim::lanes {
+
+// Two doubles: SSE2's width, which every x86-64 has (and NEON's on arm64). (Four, as two SSE2
+// registers, measured slower: GCC lowers their selects element by element.)
+inline constexpr int kWidth = 2;
+using Lane = double __attribute__((vector_size(kWidth * sizeof(double))));
+
+template <class T> T abs(T x) {
+    return x < 0.0 ? -x : x;
+}
+// std::min and std::max, per lane (b a lane or a constant).
+template <class T, class U> T min(T a, U b) {
+    return b < a ? b : a;
+}
+template <class T, class U> T max(T a, U b) {
+    return a < b ? b : a;
+}
+// min(max(x, lo), hi): std::clamp for lo <= hi and x not NaN.
+template <class T, class U> T clamp(T x, U lo, U hi) {
+    return min(max(x, lo), hi);
+}
+// -1, 0 or 1.
+template <class T> T sign(T x) {
+    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
+
+inline double sqrt(double x) {
+    return std::sqrt(x);
+}
+inline Lane sqrt(Lane x) {
+#if defined(__SSE2__)
+    static_assert(kWidth == 2, "one SSE2 register per lane vector");
+    return _mm_sqrt_pd(x);
+#else
+    for (int i = 0; i < kWidth; ++i) {
+        x[i] = std::sqrt(x[i]);
+    }
+    return x;
+#endif
+}
+
+// v in every lane.
+template <class T> T splat(double v) {
+    if constexpr (std::is_same_v<T, double>) {
+        return v;
+    } else {
+        T r;
+        for (int i = 0; i < kWidth; ++i) {
+            r[i] = v;
+        }
+        return r;
+    }
+}
+
+// Whether the mask holds in some lane.
+inline bool any(bool mask) {
+    return mask;
+}
+template <class M> bool any(M mask) {
+    bool some = false;
+    for (int i = 0; i < kWidth; ++i) {
+        some = some || mask[i] != 0;
+    }
+    return some;
+}
+
+// f(x) per lane where the mask holds, else `otherwise` (a kernel's rare fallback; for a double
+// a plain branch).
+template <class F> double where(bool mask, double x, double otherwise, F f) {
+    return mask ? f(x) : otherwise;
+}
+template <class M, class F> Lane where(M mask, Lane x, Lane otherwise, F f) {
+    if (any(mask)) {
+        for (int i = 0; i < kWidth; ++i) {
+            if (mask[i]) {
+                otherwise[i] = f(x[i]);
+            }
+        }
+    }
+    return otherwise;
+}
+
+// kWidth doubles from memory.
+inline Lane load(const double* from) {
+    Lane v;
+    std::memcpy(&v, from, sizeof v);
+    return v;
+}
+
+// Lane i of a value (a double is its only lane).
+inline double& lane(double& v, int) {
+    return v;
+}
+inline double lane(const double& v, int) {
+    return v;
+}
+inline double& lane(Lane& v, int i) {
+    return v[i];
+}
+inline double lane(const Lane& v, int i) {
+    return v[i];
+}
+
+} // namespace culture::sim::lanes
