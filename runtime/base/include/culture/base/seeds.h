@@ -18,9 +18,10 @@
 // byte, the index below it (< 2^56). For a fixed parent, derive_seed is a bijection of the index
 // (an odd multiplier, an xor, the splitmix64 finaliser), so two different (stream, index) steps
 // from one parent never give one seed: streams are disjoint by construction
-// (tests/unit/runtime/seeds_test.cpp). A stream of one seed (Culture, Scenario, Spawn, PrivacyPairs)
-// takes the last index, kWhole. The tags of Trial and Agent are 0, so that trial t of a run is
-// derive_seed(run, t) and agent k of it derive_seed(trial, k): the rule the studies always had.
+// (tests/unit/runtime/seeds_test.cpp). A stream of one seed (Culture, Scenario, Spawn,
+// PrivacyPairs) takes the last index, kWhole. The tags of Trial and Agent are 0, so that trial t of
+// a run is derive_seed(run, t) and agent k of it derive_seed(trial, k): the rule the studies always
+// had.
 
 #include "culture/base/rng.h"
 
