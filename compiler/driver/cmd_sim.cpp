@@ -11,6 +11,7 @@
 #include "compile_support.h"
 #include "culture/base/error.h"
 #include "culture/base/seeds.h"
+#include "culture/base/suggest.h"
 #include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/sim/negotiate.h"
@@ -24,6 +25,7 @@
 #include "culture/study/study.h"
 #include "strict_options.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
@@ -157,15 +159,19 @@ std::string encounter_line(const sim::TrialResult& result) {
 sim::ScenarioSpec read_scenario(const fs::path& path) {
     std::error_code ec;
     if (!fs::exists(path, ec) && path.parent_path() == sim::scenarios_dir()) {
-        std::string known;
+        // Sorted: the directory's order is the file system's, not the same on every machine.
+        std::vector<std::string> known;
         for (const auto& entry : fs::directory_iterator(sim::scenarios_dir(), ec)) {
             if (entry.path().extension() == ".toml") {
-                known += (known.empty() ? "" : ", ") + entry.path().stem().string();
+                known.push_back(entry.path().stem().string());
             }
         }
+        std::sort(known.begin(), known.end());
+        const std::string name = path.stem().string();
         throw UsageError(fmt::format("--scenario {}: no such file, nor a scenario of {} (known: "
-                                     "{})",
-                                     path.stem().string(), sim::scenarios_dir().string(), known));
+                                     "{}){}",
+                                     name, sim::scenarios_dir().string(), fmt::join(known, ", "),
+                                     base::did_you_mean(name, known)));
     }
     return sim::load_scenario(path);
 }

@@ -84,12 +84,9 @@ std::string trajectories_svg(const ReplayInput& in) {
                     "Objective.{}</text>\n",
                     base::xml_text(view_title(in)), in.trial, in.seed, base::xml_text(in.strategy),
                     in.budget, exaggerate ? fmt::format(" Lateral scale x{:.1f}.", sy / sx) : "");
-    // The water's edges (where they are in view) and a grid.
+    // A grid, then the water's edges inside the plot's clip (a water larger than the view
+    // would draw its edges over the title and the axes).
     const Water& water = in.scenario.water;
-    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
-                       "fill=\"none\" stroke=\"#7fa9c6\" stroke-width=\"2\"/>\n",
-                       X(water.min.x()), Y(water.max.y()), X(water.max.x()) - X(water.min.x()),
-                       Y(water.min.y()) - Y(water.max.y()));
     const double grid = std::max(w, h) > 4000.0 ? 1000.0 : 100.0;
     for (double x = std::ceil(box.x0 / grid) * grid; x <= box.x1; x += grid) {
         out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
@@ -108,6 +105,10 @@ std::string trajectories_svg(const ReplayInput& in) {
     out += fmt::format("<clipPath id=\"plot\"><rect x=\"0\" y=\"{:.0f}\" width=\"{:.0f}\" "
                        "height=\"{:.0f}\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n",
                        top, plot_width, plot_height);
+    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+                       "fill=\"none\" stroke=\"#7fa9c6\" stroke-width=\"2\"/>\n",
+                       X(water.min.x()), Y(water.max.y()), X(water.max.x()) - X(water.min.x()),
+                       Y(water.min.y()) - Y(water.max.y()));
     for (const Polygon& o : water.obstacles) {
         std::string points;
         for (const Eigen::Vector2d& v : o.points) {
