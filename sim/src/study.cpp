@@ -20,6 +20,7 @@
 #include <ctime>
 #include <fmt/format.h>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -198,7 +199,7 @@ class BoatWork final : public study::UnitWork {
         const double start = thread_seconds();
         const std::uint64_t seed = privacy_seed();
         base::Rng rng(base::stream_seed(seed, base::TrialStream::PrivacyPairs));
-        std::vector<std::int64_t> histogram;
+        std::map<std::int32_t, std::int64_t> histogram; // sparse: z may reach 2^31 - 1
         const std::vector<model::Agent>& agents = privacy_agents_;
         for (std::uint32_t k = 0; k < o_.privacy_dialogues; ++k) {
             const auto a = static_cast<std::size_t>(rng.below(agents.size()));
@@ -208,20 +209,15 @@ class BoatWork final : public study::UnitWork {
             negotiators_[s]->play(agents[a], agents[b], dialogue::kUnlimitedBudget,
                                   base::stream_seed(seed, base::TrialStream::Dialogue, k),
                                   *w.dialogue, &z, false);
-            if (histogram.size() <= static_cast<std::size_t>(z)) {
-                histogram.resize(static_cast<std::size_t>(z) + 1, 0);
-            }
-            ++histogram[static_cast<std::size_t>(z)];
+            ++histogram[z];
         }
         results::UnitRows rows(info_, unit);
-        for (std::size_t z = 0; z < histogram.size(); ++z) {
-            if (histogram[z] > 0) {
-                rows.row("privacy")
-                    .set("unit", unit)
-                    .set("cost", static_cast<std::int64_t>(z))
-                    .set("strategy", static_cast<std::int64_t>(s))
-                    .set("dialogues", histogram[z]);
-            }
+        for (const auto& [z, n] : histogram) { // ascending z
+            rows.row("privacy")
+                .set("unit", unit)
+                .set("cost", z)
+                .set("strategy", static_cast<std::int64_t>(s))
+                .set("dialogues", n);
         }
         rows.finish();
         w.privacy_seconds += thread_seconds() - start;

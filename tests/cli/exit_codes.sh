@@ -122,6 +122,22 @@ sed -e 's/^feature age: int 0..120 cost 2 unit "year", "years"$/&\nfeature code:
 expect study-undrawable 1 "the population cannot be drawn" -- study culture "$work/rare.culture" $SMALL --out "$work/u1"
 [ ! -e "$work/u1" ] || { echo "FAIL: an undrawable study created its store"; failures=$((failures + 1)); }
 
+# Privacy costs near the largest a culture may have (2^31 - 1 in all): the histograms of the
+# dialogues' privacy costs are sparse (a dense one up to the largest cost took gigabytes, exit 3
+# under ulimit -v). Release only: the sanitizers' shadow memory needs more than the limit.
+sed 's/^argument Older "I am older than you." cost 2 {$/argument Older "I am older than you." cost 400000000 {/' \
+  "$SEAT" >"$work/costly.culture"
+sed 's/^argument UndercoverOps "I am on an undercover operation." cost 20 /argument UndercoverOps "I am on an undercover operation." cost 400000000 /' \
+  "$BOAT" >"$work/costly_boat.culture"
+grep -q 400000000 "$work/costly.culture" && grep -q 400000000 "$work/costly_boat.culture" ||
+  { echo "FAIL: the costly cultures were not made"; failures=$((failures + 1)); }
+for run in "study culture $work/costly.culture --trials 1 --agents 10 --budgets 0..3 --quiet --out $work/c1" \
+           "sim $work/costly_boat.culture --trials 1 --strategies defensive $SIM --out $work/c2"; do
+  status=0
+  (ulimit -v 1500000 && $CULTURE $run) >/dev/null 2>"$work/err" || status=$?
+  [ "$status" -eq 0 ] || { echo "FAIL costly privacy: exit $status: $run"; sed 's/^/  /' "$work/err" | head -3; failures=$((failures + 1)); }
+done
+
 # No output over the input, nor over another output; both outputs or neither.
 cp "$SRC/examples/corridor.culture" "$work/corridor.culture"
 expect sim-html-over-input 2 "is the input culture" -- sim "$work/corridor.culture" --budget 6 --html "$work/corridor.culture"

@@ -26,6 +26,7 @@
 
 #include <chrono>
 #include <fmt/format.h>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -78,30 +79,22 @@ int arc(Role j_as_pro, Role k_as_pro) {
 // Per-thread counters of one trial.
 struct Tally {
     std::int64_t gt_pro = 0, gt_arcs = 0;
-    std::vector<std::int64_t> budgets;              // [strategy][row][Count]
-    std::vector<std::vector<std::int64_t>> privacy; // [strategy][cost]
-    std::vector<std::int64_t> audit;                // [strategy][row][argument][2]
-    std::vector<std::int64_t> matches;              // [pro][opp][MatchCount]
+    std::vector<std::int64_t> budgets; // [strategy][row][Count]
+    // [strategy]: dialogues per privacy cost. Sparse: a culture's costs may reach 2^31 - 1, and
+    // a dense histogram up to the largest cost seen took gigabytes (bad_alloc at cost 4e8).
+    std::vector<std::map<std::int32_t, std::int64_t>> privacy;
+    std::vector<std::int64_t> audit;   // [strategy][row][argument][2]
+    std::vector<std::int64_t> matches; // [pro][opp][MatchCount]
 
     void reset(std::size_t strategies, std::size_t rows, std::size_t arguments, bool audit_on,
                bool tournament) {
         gt_pro = gt_arcs = 0;
         budgets.assign(tournament ? 0 : strategies * rows * kCounts, 0);
-        privacy.resize(tournament ? 0 : strategies);
-        for (auto& h : privacy) {
-            std::fill(h.begin(), h.end(), 0);
-        }
+        privacy.assign(tournament ? 0 : strategies, {});
         audit.assign(audit_on ? strategies * rows * arguments * 2 : 0, 0);
         matches.assign(tournament ? strategies * strategies * kMatchCounts : 0, 0);
     }
-    void add_privacy(std::size_t s, std::int32_t cost) {
-        auto& h = privacy[s];
-        const auto c = static_cast<std::size_t>(std::max(cost, 0));
-        if (c >= h.size()) {
-            h.resize(c + 1, 0); // grows to the largest cost seen, then stays
-        }
-        ++h[c];
-    }
+    void add_privacy(std::size_t s, std::int32_t cost) { ++privacy[s][std::max(cost, 0)]; }
 };
 
 } // namespace
@@ -416,10 +409,8 @@ struct Engine::Impl {
                 total.matches[i] += t.matches[i];
             }
             for (std::size_t s = 0; s < t.privacy.size(); ++s) {
-                auto& sum = total.privacy[s];
-                sum.resize(std::max(sum.size(), t.privacy[s].size()), 0);
-                for (std::size_t cost = 0; cost < t.privacy[s].size(); ++cost) {
-                    sum[cost] += t.privacy[s][cost];
+                for (const auto& [cost, n] : t.privacy[s]) {
+                    total.privacy[s][cost] += n;
                 }
             }
         }
@@ -473,14 +464,12 @@ struct Engine::Impl {
                     .set("flips", cnt[kFlips])
                     .set("differs_unlimited", cnt[kDiffersUnlimited]);
             }
-            for (std::size_t cost = 0; cost < total.privacy[s].size(); ++cost) {
-                if (total.privacy[s][cost] != 0) {
-                    out.row("privacy")
-                        .set("trial", trial)
-                        .set("strategy", size(s))
-                        .set("cost", size(cost))
-                        .set("dialogues", total.privacy[s][cost]);
-                }
+            for (const auto& [cost, dialogues] : total.privacy[s]) { // ascending cost, none empty
+                out.row("privacy")
+                    .set("trial", trial)
+                    .set("strategy", size(s))
+                    .set("cost", cost)
+                    .set("dialogues", dialogues);
             }
         }
         if (audit_on) {
