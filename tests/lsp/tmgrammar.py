@@ -283,7 +283,7 @@ def check_file(grammar, path, keywords, failures, seen):
                     failures.append(f"{where(start)}: contextual keyword `{word}` acts as a "
                                     f"{'keyword' if acts else 'name'} but is scoped "
                                     f"{innermost[0] or 'nothing'}")
-            elif word not in reserved and innermost[0].startswith("keyword.") and word not in ("label", "unit"):
+            elif word not in reserved and innermost[0].startswith("keyword.") and word not in ("label", "unit", "phrase"):
                 failures.append(f"{where(start)}: name `{word}` scoped as keyword {innermost[0]}")
         elif kind == "number":
             if not innermost[0].startswith("constant.numeric"):

@@ -71,6 +71,8 @@ model::Culture generate(const ir::Culture& c, const diagnostics::SourceManager& 
         m.label = f.label;
         m.unit = f.unit;
         m.unit_plural = f.unit_plural;
+        m.phrase_true = f.phrase_true;
+        m.phrase_false = f.phrase_false;
         m.default_value = f.default_value;
         m.location = emitter.location(f.range, {});
     }

@@ -161,6 +161,9 @@ std::string feature_hover(const Analysis& a, const Symbol& s) {
         out += fmt::format("unit: \"{}\", \"{}\"\n\n", decl.unit,
                            decl.unit_plural.empty() ? decl.unit : decl.unit_plural);
     }
+    if (!decl.phrase_true.empty()) {
+        out += fmt::format("phrase: \"{}\", \"{}\"\n\n", decl.phrase_true, decl.phrase_false);
+    }
     out += decl.default_value
                ? fmt::format("default: `{}`\n\n", source_text(a, decl.default_value->range))
                : std::string("default: none (every agent must give it)\n\n");

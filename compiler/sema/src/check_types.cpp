@@ -321,6 +321,15 @@ void Checker::check_features(const syntax::Module& main) {
         feature.label = f.label;
         feature.unit = f.unit;
         feature.unit_plural = f.unit_plural;
+        if (!f.phrase_true.empty() && type && type->kind != Type::Kind::Bool) {
+            report(Code::E064, f.phrase_range,
+                   fmt::format("`phrase` is for bool features, and `{}` is {}: its values are "
+                               "disclosed as \"my {} is VALUE\" (give a `label` to name it)",
+                               f.name.text, type_name(*type), f.name.text));
+        } else {
+            feature.phrase_true = f.phrase_true;
+            feature.phrase_false = f.phrase_false;
+        }
         out.features.push_back(std::move(feature));
         if (f.default_value && type) {
             out.features.back().default_value =

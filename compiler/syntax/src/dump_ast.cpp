@@ -197,6 +197,9 @@ class AstPrinter {
                     out += ", " + quote(f.unit_plural);
                 }
             }
+            if (!f.phrase_true.empty()) {
+                out += " phrase " + quote(f.phrase_true) + ", " + quote(f.phrase_false);
+            }
             out += fmt::format(" {}\n", pos(f.range));
         }
         for (const TemplateDecl& t : m.templates) {

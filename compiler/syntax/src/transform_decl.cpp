@@ -221,7 +221,8 @@ FeatureDecl Transformer::transformFeature(P::FeatureDeclContext& ctx) {
     return out;
 }
 
-// `label "..."` or `unit "..." [, "..."]`: words only this position gives a meaning.
+// `label "..."`, `unit "..." [, "..."]` or `phrase "...", "..."`: words only this position
+// gives a meaning.
 void Transformer::transformTextOption(P::TextOptionContext& ctx, FeatureDecl& out,
                                       SourceRange& label_range, SourceRange& unit_range) {
     const std::string_view word = text(ctx.IDENT());
@@ -251,10 +252,24 @@ void Transformer::transformTextOption(P::TextOptionContext& ctx, FeatureDecl& ou
         out.unit = transformString(strings.at(0));
         out.unit_plural = strings.size() > 1 ? transformString(strings[1]) : out.unit;
         unit_range = where;
+    } else if (word == "phrase") {
+        if (strings.size() < 2) {
+            diags_.report(Code::E001, where,
+                          "a `phrase` is two strings: what disclosing true says, then false "
+                          "(`phrase \"I have an emergency flag\", \"I have no emergency flag\"`)");
+            return;
+        }
+        if (!out.phrase_true.empty()) {
+            twice("phrase", out.phrase_range);
+        }
+        out.phrase_true = transformString(strings[0]);
+        out.phrase_false = transformString(strings[1]);
+        out.phrase_range = where;
     } else {
         diags_.report(Code::E001, range(ctx.IDENT()),
                       fmt::format("unknown feature option `{}`: a feature takes `cost N`, "
-                                  "`default VALUE`, `label \"...\"` and `unit \"...\"`",
+                                  "`default VALUE`, `label \"...\"`, `unit \"...\"` and (a bool) "
+                                  "`phrase \"...\", \"...\"`",
                                   word));
     }
 }

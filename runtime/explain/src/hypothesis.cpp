@@ -321,21 +321,10 @@ std::string join_semicolons(std::string_view s) {
     return out;
 }
 
-// "Intensive" -> "intensive" after "Perhaps": a capitalised word that is not "I" and not an
-// acronym. Sentences of a culture are generic norms, so a leading proper noun is rare.
-bool lower_after_perhaps(std::string_view word) {
-    if (word.size() < 2 || word == "I" || word.substr(0, 2) == "I'") {
-        return false;
-    }
-    return std::isupper(static_cast<unsigned char>(word[0])) != 0 &&
-           std::none_of(word.begin() + 1, word.end(),
-                        [](char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; });
-}
-
 // The neutral form of the whole sentence.
 std::string perhaps(std::string_view s, const std::vector<std::string_view>& words) {
     std::string out = fmt::format("Perhaps {}", join_semicolons(s));
-    if (lower_after_perhaps(words[0])) {
+    if (detail::lower_inside_sentence(words[0])) {
         out[8] = static_cast<char>(std::tolower(static_cast<unsigned char>(out[8])));
     }
     return out;

@@ -3,6 +3,7 @@
 
 #include "culture/explain/explain.h"
 #include "culture/explain/values.h"
+#include "sentence.h"
 
 #include <algorithm>
 #include <cctype>
@@ -96,15 +97,89 @@ std::string value_phrase(const model::Culture& culture, model::FeatureId feature
     return text;
 }
 
+namespace {
+
+bool plain_word(std::string_view w) {
+    return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+        return std::islower(static_cast<unsigned char>(c)) != 0;
+    });
+}
+
+bool singular(std::string_view w) {
+    return w.back() != 's' || w.ends_with("ss") || w.ends_with("us");
+}
+
+std::vector<std::string_view> name_words(std::string_view name) {
+    std::vector<std::string_view> words;
+    for (std::size_t at = 0; at <= name.size();) {
+        const std::size_t end = std::min(name.find('_', at), name.size());
+        words.push_back(name.substr(at, end - at));
+        at = end + 1;
+    }
+    return words;
+}
+
+// Whether "my NAME is VALUE" reads well without a label: a name that is one singular word
+// ("age"), or, for an enum, words of at least three letters ending in a singular noun
+// ("payload_class" -> "my payload class is medical"). Not "wait_ds", "passengers", nor an int's
+// "minutes_late" (an int's words are as often a measure as a noun).
+bool name_reads_as_noun(const model::Feature& f) {
+    const std::vector<std::string_view> words = name_words(f.name);
+    if (words.size() == 1) {
+        return plain_word(words[0]) && singular(words[0]);
+    }
+    return f.kind == model::FeatureKind::Enum &&
+           std::all_of(words.begin(), words.end(),
+                       [](std::string_view w) { return plain_word(w) && w.size() >= 3; }) &&
+           singular(words.back());
+}
+
+// A bool's natural phrase derived from its name, where the name's shape makes it certain:
+// `can_swim` -> "I can swim" / "I cannot swim", `siren_on` -> "my siren is on" / "my siren is
+// off". Empty otherwise (then the neutral "siren: yes").
+std::string bool_phrase_from_name(const model::Feature& f, bool value) {
+    const std::vector<std::string_view> words = name_words(f.name);
+    if (words.size() < 2 || !std::all_of(words.begin(), words.end(), plain_word)) {
+        return "";
+    }
+    auto join = [&](std::size_t from, std::size_t to) {
+        std::string out;
+        for (std::size_t i = from; i < to; ++i) {
+            if (i > from) {
+                out += ' ';
+            }
+            out.append(words[i]);
+        }
+        return out;
+    };
+    if (words[0] == "can") {
+        return fmt::format("I {} {}", value ? "can" : "cannot", join(1, words.size()));
+    }
+    if (words.back() == "on" && singular(words[words.size() - 2])) {
+        return fmt::format("my {} is {}", join(0, words.size() - 1), value ? "on" : "off");
+    }
+    return "";
+}
+
+} // namespace
+
 std::string disclosure_phrase(const model::Culture& culture, model::FeatureId feature,
                               model::Value value) {
     const model::Feature& f = culture.features.at(feature);
-    // "my number of passengers is 31" reads well for a noun phrase the author chose, and for a
-    // name that is one singular word ("age"); other names ("passengers", "wait_ds") and yes/no
-    // values get the neutral "label: value".
-    const bool one_singular_word = f.name.find('_') == std::string::npos && !f.name.empty() &&
-                                   f.name.back() != 's' && argument_phrase(f.name) == f.name;
-    if (f.kind != model::FeatureKind::Bool && (!f.label.empty() || one_singular_word)) {
+    if (f.kind == model::FeatureKind::Bool) {
+        // The author's phrase, else one the name makes certain, else the neutral form.
+        if (!f.phrase_true.empty()) {
+            return detail::inside_sentence(value != 0 ? f.phrase_true : f.phrase_false);
+        }
+        if (std::string derived = bool_phrase_from_name(f, value != 0); !derived.empty()) {
+            return derived;
+        }
+        return fmt::format("{}: {}", feature_label(f), value_phrase(culture, feature, value));
+    }
+    // "my number of passengers is 31" reads well for a noun phrase the author chose and for a
+    // name that reads as a noun; other names ("passengers", "wait_ds") get the neutral
+    // "label: value".
+    if (!f.label.empty() || name_reads_as_noun(f)) {
         return fmt::format("my {} is {}", feature_label(f), value_phrase(culture, feature, value));
     }
     return fmt::format("{}: {}", feature_label(f), value_phrase(culture, feature, value));

@@ -3,7 +3,7 @@
 //   "CULTBIN\0"  u32 format version
 //   header       name, description, source_path (strings), u8 accounting, optional budget
 //   features     count, then per feature: name, u8 kind, values, min, max, cost, label, unit,
-//                unit_plural, optional default, location
+//                unit_plural, phrase_true, phrase_false, optional default, location
 //   code         count, bytes
 //   chunks       count, then label, offset, size, max_stack, location      (each validated)
 //   lines        count, then code_offset, location                        (sorted)
@@ -217,6 +217,8 @@ void write_features(Writer& w, const std::vector<Feature>& features) {
         w.str(f.label);
         w.str(f.unit);
         w.str(f.unit_plural);
+        w.str(f.phrase_true);
+        w.str(f.phrase_false);
         w.u8(f.default_value ? 1 : 0);
         w.i32(f.default_value.value_or(0));
         w.location(f.location);
@@ -260,6 +262,8 @@ void read_features(Reader& r, Culture& c) {
         f.label = r.text("feature label");
         f.unit = r.text("feature unit");
         f.unit_plural = r.text("feature unit plural");
+        f.phrase_true = r.text("feature phrase (true)");
+        f.phrase_false = r.text("feature phrase (false)");
         const std::uint8_t has_default = r.u8("feature default flag");
         const std::int32_t default_value = r.i32("feature default");
         if (has_default > 1) {

@@ -172,10 +172,40 @@ TEST_CASE("disclosures: labels and units where given, the neutral form otherwise
     siren.max = 1;
     c.features.push_back(siren);
     const auto s = static_cast<model::FeatureId>(c.features.size() - 1);
-    CHECK(explain::disclosure_phrase(c, s, 1) == "siren on: yes");
-    c.features[s].label = "siren";
-    CHECK(explain::disclosure_phrase(c, s, 0) == "siren: no");
-    CHECK(explain::feature_label(c.features[s]) == "siren");
+    // A name of the shape NOUN_on reads as a sentence, whatever its label.
+    CHECK(explain::disclosure_phrase(c, s, 1) == "my siren is on");
+    CHECK(explain::disclosure_phrase(c, s, 0) == "my siren is off");
+    c.features[s].name = "lights_on"; // a plural noun: not certain, the neutral form
+    CHECK(explain::disclosure_phrase(c, s, 1) == "lights on: yes");
+    c.features[s].name = "can_hover";
+    CHECK(explain::disclosure_phrase(c, s, 1) == "I can hover");
+    CHECK(explain::disclosure_phrase(c, s, 0) == "I cannot hover");
+    c.features[s].name = "emergency";
+    c.features[s].label = "emergency flag";
+    CHECK(explain::disclosure_phrase(c, s, 0) == "emergency flag: no");
+    CHECK(explain::feature_label(c.features[s]) == "emergency flag");
+    // The author's phrase wins, inside the move's sentence: no full stop, "My" lower-cased.
+    c.features[s].phrase_true = "I have an emergency flag.";
+    c.features[s].phrase_false = "My flag is down.";
+    CHECK(explain::disclosure_phrase(c, s, 1) == "I have an emergency flag");
+    CHECK(explain::disclosure_phrase(c, s, 0) == "my flag is down");
+}
+
+TEST_CASE("enum disclosures read as sentences where the name is a noun phrase") {
+    model::Culture c = test::seat_culture();
+    const model::FeatureId health = *c.find_feature("health");
+    c.features[health].name = "payload_class";
+    CHECK(explain::disclosure_phrase(c, health, 3) == "my payload class is serious");
+    c.features[health].name = "altitude_band";
+    CHECK(explain::disclosure_phrase(c, health, 0) == "my altitude band is healthy");
+    c.features[health].name = "wait_ds"; // a word too short to be sure of
+    CHECK(explain::disclosure_phrase(c, health, 0) == "wait ds: healthy");
+    c.features[health].name = "accessible_needs"; // a plural
+    CHECK(explain::disclosure_phrase(c, health, 0) == "accessible needs: healthy");
+    // An int's words are as often a measure as a noun: "minutes late" stays neutral.
+    const model::FeatureId age = *c.find_feature("age");
+    c.features[age].name = "minutes_late";
+    CHECK(explain::disclosure_phrase(c, age, 12) == "minutes late: 12");
 }
 
 TEST_CASE("counts agree with their nouns") {

@@ -8,7 +8,7 @@ using namespace culture;
 using model::Opcode;
 
 TEST_CASE("opcode numbers are pinned (changing them must bump kFormatVersion)") {
-    CHECK(model::kFormatVersion == 4);
+    CHECK(model::kFormatVersion == 5);
     CHECK(model::kOpcodeCount == 23);
     CHECK(static_cast<int>(Opcode::PUSH_CONST) == 0);
     CHECK(static_cast<int>(Opcode::LOAD_SELF) == 1);

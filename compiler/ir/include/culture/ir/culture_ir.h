@@ -88,6 +88,7 @@ struct Feature {
     std::int32_t cost = 0;
     std::optional<std::int32_t> default_value;
     std::string label, unit, unit_plural; // for explanations; empty when not given
+    std::string phrase_true, phrase_false; // a bool's `phrase`; empty when not given
     SourceRange range;
 };
 

@@ -95,6 +95,10 @@ struct FeatureDecl {
     // How explanations name the feature and its values: `label "number of passengers"`,
     // `unit "passenger", "passengers"` (singular, plural; one string serves both).
     std::string label, unit, unit_plural;
+    // A bool's `phrase "I have an emergency flag", "I have no emergency flag"`: what disclosing
+    // true, then false, says. Empty when not given; phrase_range is where it was.
+    std::string phrase_true, phrase_false;
+    SourceRange phrase_range;
     SourceRange range;
 };
 

@@ -15,7 +15,7 @@ namespace culture::model {
 
 // Bumped whenever the .cbin layout or the opcode encoding changes.
 // 2: agent budgets; 3: Feature::default_value; 4: XXH64 checksum at the end.
-inline constexpr std::uint32_t kFormatVersion = 4;
+inline constexpr std::uint32_t kFormatVersion = 5;
 
 using FeatureId = std::uint32_t;  // index into Culture::features
 using ArgumentId = std::uint32_t; // index into Culture::arguments (base culture)
@@ -46,6 +46,9 @@ struct Feature {
     // How explanations name it: a noun phrase ("number of passengers") and the unit of its
     // values, singular and plural ("passenger", "passengers"). Empty when the author gave none.
     std::string label, unit, unit_plural;
+    // A bool's disclosure as the author phrased it: "I have an emergency flag" (true), "I have
+    // no emergency flag" (false). Empty when not given (explain then derives one).
+    std::string phrase_true, phrase_false;
 };
 
 // A verifier: a straight-line bytecode program in Culture::code[offset, offset + size).
