@@ -392,7 +392,7 @@ void register_sim(CLI::App& app, Context& ctx) {
     // The study.
     add_integer(cmd, "--trials", o.trials,
                 fmt::format("Run a study of this many trials per strategy (1..{}) into --out "
-                            "(then `culture report DIR`)",
+                            "(then `culture report DIR`); default: no study, one trial shown",
                             sim::kMaxTrials),
                 1U, sim::kMaxTrials);
     o.study_only = {

@@ -80,7 +80,10 @@ void add_common(CLI::App* cmd, StudyCli& cli) {
     cmd->add_option("--out", o.out, "Output folder (results.sqlite is written there)")->required();
     add_integer(cmd, "--seed", o.seed,
                 "Run seed: every culture, agent and dialogue seed derives from it (default 1)");
-    add_integer(cmd, "--trials", o.trials, "Trials (default 1; random: the paper ran 1900)");
+    // Each kind states its own default (set before this is called): random's is the paper's.
+    add_integer(cmd, "--trials", o.trials,
+                fmt::format("Trials (default {}{})", o.trials,
+                            o.kind == study::Kind::Random ? ", as the paper ran" : ""));
     add_integer(cmd, "--agents", o.agents, "Agents per trial (default 50)");
     add_list(cmd, "--strategies", o.strategies,
              "Strategies, comma-separated (default: random,min_cost,offensive,defensive)");

@@ -23,11 +23,8 @@ const model::Culture& usable(const model::Culture& culture) {
         throw CultureError("culture '" + culture.name +
                            "' has no motion: the boats need one to dispute right of way");
     }
-    if (!culture.population.declared) {
-        throw CultureError("culture '" + culture.name +
-                           "' declares no population: the simulator draws its boats from one "
-                           "(add a `population { ... }` block)");
-    }
+    // Without a `population` block boats are drawn as everywhere else: each feature at its
+    // default or else uniformly over its domain (runtime/SEMANTICS.md, section 6).
     return culture;
 }
 

@@ -28,8 +28,19 @@ expect_error "unknown strategy 'sneaky' (strategies: random, min_cost" \
     "$culture" study random --strategies random,sneaky --out "$work/bad"
 expect_error "--convention 'papers'" "$culture" study random --convention papers --out "$work/bad"
 expect_error "--shard '3/2'" "$culture" study random --shard 3/2 --out "$work/bad"
-expect_error "declares no population" \
-    "$culture" study culture "$src/tests/study/no_population.culture" --out "$work/bad"
+# --trials states each kind's own default.
+"$culture" study random --help | grep -q -- "--trials.*default 1900, as the paper ran" ||
+    fail "study random --help does not state its --trials default (1900)"
+for kind in culture tournament; do
+    "$culture" study $kind --help | grep -q -- "--trials.*Trials (default 1)" ||
+        fail "study $kind --help does not state its --trials default (1)"
+done
+
+# No population block: agents drawn as `play` draws them (uniform over each domain), as the
+# simulator does too.
+"$culture" study culture "$src/tests/study/no_population.culture" $small --out "$work/nopop" \
+    >"$work/out" 2>&1 || { cat "$work/out" >&2; fail "a culture without a population was refused"; }
+[ -s "$work/nopop/results.sqlite" ] || fail "no store for a culture without a population"
 expect_error "declares no motion" \
     "$culture" study culture "$src/tests/study/no_motion.culture" --out "$work/bad"
 expect_error "--budget-pro 'lots'" \

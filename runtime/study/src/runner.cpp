@@ -303,11 +303,8 @@ std::optional<std::string> check_culture(const model::Culture& culture, const st
                            "dialogues",
                            file);
     }
-    if (!culture.population.declared) {
-        return fmt::format("{}: the culture declares no population: `culture study` draws its "
-                           "agents from the culture's `population` block",
-                           file);
-    }
+    // No `population` block is fine: agents are drawn as play and the REPL draw them, each
+    // feature at its default or else uniformly over its domain (runtime/SEMANTICS.md, 6).
     return std::nullopt;
 }
 

@@ -155,10 +155,19 @@ TEST_CASE("another culture with a motion and a population drives the boats just 
 
 TEST_CASE("cultures the simulator cannot use are refused, saying what is missing") {
     model::Culture boat = load("boat.culture");
+    // No `population` block is not missing anything: boats are drawn as `play` draws agents
+    // (runtime/SEMANTICS.md, section 6), here uniformly over every feature's domain.
     model::Culture no_population = boat;
-    no_population.population.declared = false;
-    CHECK_THROWS_WITH_AS(sim::Negotiator(no_population, "defensive", 30),
-                         doctest::Contains("declares no population"), sim::CultureError);
+    no_population.population = {};
+    const sim::Negotiator uniform(no_population, "defensive", 30);
+    const std::vector<model::Agent> boats = uniform.draw_boats(7, 40);
+    REQUIRE(boats.size() == 40);
+    for (const model::Agent& b : boats) {
+        for (model::FeatureId f = 0; f < b.values.size(); ++f) {
+            CHECK(b.values[f] >= boat.features[f].min);
+            CHECK(b.values[f] <= boat.features[f].max);
+        }
+    }
     model::Culture no_motion = boat;
     for (model::Argument& a : no_motion.arguments) {
         a.motion = false;

@@ -6,7 +6,8 @@
 // and z / 2g. The simulator sees nothing else of the culture.
 //
 // A culture the simulator cannot use is refused with a CultureError saying what is missing: no
-// motion, no population, a population whose constraints reject every draw.
+// motion, or a population whose constraints reject every draw. A culture without a
+// `population` block is drawn as `play` draws it (defaults, else uniform over each domain).
 //
 // The dialogues are played through the runtime's experiment API (culture/experiment): a
 // Negotiator is a strategy and a budget on a shared, read-only experiment::Context, and each
@@ -25,7 +26,7 @@
 
 namespace culture::sim {
 
-// A culture the simulator cannot drive (no motion, no population): bad input, exit 1.
+// A culture the simulator cannot drive (no motion, an undrawable population): bad input, exit 1.
 struct CultureError : base::InputError {
     using base::InputError::InputError;
 };
