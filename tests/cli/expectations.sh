@@ -28,6 +28,17 @@ grep -q "note: \`[A-Za-z]*\` decided it" "$work/broken.txt" ||
 grep -q "why, under full information:" "$work/broken.txt" || fail "no explanation of why"
 grep -q "expectations, [0-9]* passed, [1-9][0-9]* failed" "$work/broken.txt" || fail "no summary of the failures"
 
+# exam_hall's rule order is pinned: without accessibility before resits, History's resit
+# decides against Chemistry, and the expectation says so.
+sed 's/attacks Hall, Resit, LargerCohort, BookedEarlier/attacks Hall, LargerCohort, BookedEarlier/' \
+    "$repo/examples/exam_hall.culture" > "$work/hall.culture"
+! cmp -s "$repo/examples/exam_hall.culture" "$work/hall.culture" || fail "exam_hall's rule was not found"
+status=0
+"$culture" test "$work/hall.culture" > "$work/hall.txt" 2>&1 || status=$?
+[ "$status" -eq 1 ] || { cat "$work/hall.txt"; fail "exam_hall without accessibility before resits: exit $status"; }
+grep -q "expected Chemistry (pro) wins by AccessibleSeating; History (opp) wins by Resit instead" \
+    "$work/hall.txt" || { cat "$work/hall.txt"; fail "the resit gap is not named"; }
+
 # A culture without expectations passes and says so; one that does not compile exits 1.
 printf 'culture bare\nmotion M "I go."\n' > "$work/bare.culture"
 "$culture" test "$work/bare.culture" | grep -q "no expectations" || fail "a culture without expectations"

@@ -66,6 +66,16 @@ def main():
     row = next(r for r in rows if r["pro"] == "belle" and r["opp"] == "cadence")
     if row["winner"] != by_id[2]["winner"] or row["omega"] != by_id["three"]["omega"]:
         fail(f"table: belle vs cadence {row} disagrees with play and omega")
+    # The witness of every row, and of omega, is the one `culture table --json` names.
+    one_table = json.loads(subprocess.run([culture, "table", seat, "--json"], capture_output=True,
+                                          text=True, check=True).stdout)
+    want = {(r["pro"], r["opp"]): (r["by"], r["by_node"]) for r in one_table["pairs"]}
+    for r in rows:
+        if (r["by"], r["by_node"]) != want[(r["pro"], r["opp"])]:
+            fail(f"table: {r['pro']} vs {r['opp']} decided by {r['by']} ({r['by_node']}), "
+                 f"`culture table` says {want[(r['pro'], r['opp'])]}")
+    if (by_id["three"]["by"], by_id["three"]["by_node"]) != want[("belle", "cadence")]:
+        fail(f"omega: witness {by_id['three']} differs from `culture table`'s")
     if by_id[5] != {"id": 5, "ok": True, "accepted": True}:
         fail(f"solve DS-PR: {by_id[5]}")
     if by_id[6]["extension"] != [1, 3]:

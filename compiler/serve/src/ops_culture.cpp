@@ -171,16 +171,30 @@ Json op_play(Server::State& s, const Json& request) {
     return out;
 }
 
+// omega and its witness, the argument that decides it (`culture table`'s `by`, the expanded node
+// as `by_node`; both null when no single node decides), into `row`.
+static void add_decision(const Loaded& l, const dialogue::Decision& d, Json& row) {
+    row["omega"] = std::string(model::role_name(d.winner));
+    if (d.witness) {
+        row["by"] = l.culture.arguments[l.culture.nodes[*d.witness].argument].name;
+        row["by_node"] = l.culture.node_name(*d.witness);
+    } else {
+        row["by"] = nullptr;
+        row["by_node"] = nullptr;
+    }
+}
+
 Json op_omega(Server::State& s, const Json& request) {
     Loaded& l = s.culture();
     const model::Agent pro = agent(l, request, "pro");
     const model::Agent opp = agent(l, request, "opp");
     const dialogue::NodeId open = opening(l, request);
-    return {
-        {"omega", std::string(model::role_name(l.oracle.outcome(pro.values, opp.values, open)))}};
+    Json out = Json::object();
+    add_decision(l, l.oracle.decide(pro.values, opp.values, open), out);
+    return out;
 }
 
-// omega and a dialogue for every ordered pair of the culture's agents.
+// omega with its witness and a dialogue for every ordered pair of the culture's agents.
 Json op_table(Server::State& s, const Json& request) {
     Loaded& l = s.culture();
     const std::string name = string_field(request, "strategy", false, "defensive");
@@ -200,11 +214,10 @@ Json op_table(Server::State& s, const Json& request) {
                                  dialogue::make_player(opp, ob, &st), config);
             d.run();
             const std::optional<model::Role> winner = d.winner();
-            rows.push_back({{"pro", pro.name},
-                            {"opp", opp.name},
-                            {"omega", std::string(model::role_name(
-                                          l.oracle.outcome(pro.values, opp.values, open)))},
-                            {"winner", winner ? std::string(model::role_name(*winner)) : "none"}});
+            Json row = {{"pro", pro.name}, {"opp", opp.name}};
+            add_decision(l, l.oracle.decide(pro.values, opp.values, open), row);
+            row["winner"] = winner ? std::string(model::role_name(*winner)) : "none";
+            rows.push_back(std::move(row));
         }
     }
     return {{"strategy", name}, {"rows", rows}};
