@@ -30,7 +30,7 @@ assert "..." not in dot, "a truncated label"
 for a in c["arguments"]:
     if not expanded:
         assert a["sentence"] in flat, a["sentence"]
-        cost = "motion, cost 0" if a.get("motion") else "cost %d" % a.get("fact_cost", 0)
+        cost = "cost 0" if a.get("motion") else "cost %d" % a.get("fact_cost", 0)
         assert ("%s (%s)" % (a["name"], cost)) in flat or "hypothesis cost" in flat, a["name"]
 assert ("MOTION " in dot) != expanded, "the motion is marked"
 ' "$2" "$3" || fail "$1: the drawing ($3) is not the one expected"
@@ -53,7 +53,7 @@ status=0
 
 "$culture" export "$src/examples/seat.culture" --format svg -o "$work/seat.svg"
 grep -q "<svg" "$work/seat.svg" || fail "no SVG written"
-grep -q "MOTION Seat (motion, cost 0)" "$work/seat.svg" || fail "the motion is marked"
+grep -q "MOTION Seat (cost 0)" "$work/seat.svg" || fail "the motion is marked"
 grep -q "I am older than you." "$work/seat.svg" || fail "node labels carry sentences"
 grep -q "legend" "$work/seat.svg" || fail "the drawing has a legend"
 "$culture" export "$src/examples/seat.culture" --format svg --expanded -o "$work/seat-x.svg"

@@ -74,7 +74,7 @@ std::string cost_text(const model::Culture& culture, const model::Argument& a) {
                            culture.features_cost(a.hypothesis_discloses));
     }
     if (a.motion || culture.accounting == model::Accounting::PerFeature) {
-        return a.motion ? "motion, cost 0" : "cost 0";
+        return "cost 0"; // the motion's label says MOTION already
     }
     return a.hypothesis_cost == a.fact_cost
                ? fmt::format("cost {}", a.fact_cost)
@@ -87,8 +87,9 @@ std::string legend(const std::vector<std::string>& lines) {
     for (const std::string& line : lines) {
         rows += fmt::format("<tr><td align=\"left\">{}</td></tr>", line);
     }
+    // labelloc=b: under rankdir=BT a cluster's bottom is drawn on top, so the title heads the box.
     return fmt::format(
-        "  subgraph cluster_legend {{\n    label=\"legend\"; fontname=\"Helvetica\"; "
+        "  subgraph cluster_legend {{\n    label=\"legend\"; labelloc=b; fontname=\"Helvetica\"; "
         "fontsize=10; color=\"#999999\";\n    legend [shape=plaintext, "
         "fontsize=9, label=<<table border=\"0\" cellspacing=\"0\">{}</table>>];\n"
         "  }}\n",

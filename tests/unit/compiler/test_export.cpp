@@ -29,7 +29,7 @@ TEST_CASE("i23, apx and dot write the seat expansion") {
     const std::string drawing = exporter::write_dot(*out.culture);
     CHECK(drawing.find("\"Older\" -> \"Seat\"") != std::string::npos);
     CHECK(drawing.find("Older.H.pro") == std::string::npos);
-    CHECK(drawing.find("MOTION Seat (motion, cost 0)") != std::string::npos);
+    CHECK(drawing.find("MOTION Seat (cost 0)") != std::string::npos);
     const std::string json = exporter::write_json(*out.culture);
     CHECK(json.find("\"sentence\": \"I am older than you.\"") != std::string::npos);
     CHECK(json.find("\"label\": \"Older.fact\"") != std::string::npos);
