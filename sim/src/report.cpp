@@ -199,7 +199,8 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
     }
     md += "\nPaired tests, two-sided, per boat and trial (the trials are paired: every strategy "
           "sails the same boats, starts and goals): the paired t-test and Wilcoxon's signed-rank "
-          "test; the lower mean named, stars by the t-test.\n\n| metric | pair | lower | pairs | "
+          "test; the lower mean named (`equal` where the means are), stars by the t-test.\n\n| "
+          "metric | pair | lower | pairs | "
           "p (paired t) | p (Wilcoxon) | |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t m = 0; m < kMetrics.size(); ++m) {
         for (std::size_t a = 0; a < strategies.size(); ++a) {
@@ -219,8 +220,8 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
                                      number(t.w_plus), number(t.p_wilcoxon)});
                 md += fmt::format("| {} | {} vs {} | {} | {} | {:.2g} | {:.2g} | {} |\n",
                                   kMetrics[m].name, strategies[a], strategies[b],
-                                  ma <= mb ? strategies[a] : strategies[b], t.n, t.p_t,
-                                  t.p_wilcoxon, stars(t.p_t));
+                                  ma < mb ? strategies[a] : (mb < ma ? strategies[b] : "equal"),
+                                  t.n, t.p_t, t.p_wilcoxon, stars(t.p_t));
             }
         }
     }

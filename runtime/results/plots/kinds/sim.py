@@ -65,7 +65,12 @@ def global_results(data_dir, out_dir):
                     linewidth=0.8)
             ax.text((a + b) / 2, y, mark, ha="center", va="bottom", fontsize=8)
             level += 1
-        ax.set_ylim(top=top + span * (0.12 + 0.08 * level))
+        # Every metric is a non-negative area or distance: no negative axis below the boxes,
+        # and a panel that is zero throughout says so instead of showing a lone line.
+        ax.set_ylim(bottom=-span * 0.03, top=top + span * (0.12 + 0.08 * level))
+        if top == 0:
+            ax.text(0.5, 0.5, "0 for every boat", transform=ax.transAxes, ha="center",
+                    va="center", fontsize=9, color="#555555")
     fig.suptitle(f"{title(data_dir)}: per-boat ride quality (top) and trajectory disagreement "
                  "(bottom); paired t-test * p<0.05, ** p<0.01, *** p<0.001", fontsize=11)
     save(fig, out_dir, "global-results")
