@@ -22,9 +22,12 @@ study::StudyCulture replayable_culture(const results::Store& store,
     } else if (compiled = load_culture(file, Context{}, nullptr, false); !compiled) {
         source.missing = fmt::format("`{}` does not compile now", file);
     } else if (fmt::format("{:016x}", model::content_hash(*compiled)) != hash) {
-        source.missing = fmt::format("`{}` has changed since the study (its content hash is not "
-                                     "the store's {})",
-                                     file, hash);
+        // The hash is of the compiled culture: an unchanged file compiled by a newer `culture`
+        // can differ too (a sentence the compiler now writes otherwise).
+        source.missing =
+            fmt::format("`{}` has changed since the study, or compiles differently "
+                        "with this version of culture (its content hash is not the store's {})",
+                        file, hash);
     } else {
         source.culture = &*compiled;
     }

@@ -94,9 +94,9 @@ CUT = re.compile(
     r"^ Cutting its cost to (\d+) would make it that reason in ([\d.]+%) of the dialogues over "
     r"budgets \d+\.\.\d+ \(instead of ([\d.]+%)\) and in ([\d.]+%) at g = (\d+) \(instead of "
     r"([\d.]+%)\); the loss would be ([\d.]+%) at g = \d+ \(instead of ([\d.]+%)\) and under 1% "
-    r"from (.+?) \(instead of (.+?)\)\. Measured: (every dialogue of the study \(\d+ per "
-    r"budget\)|the \d+ dialogues per budget among the study's first (\d+) agents of trial 0) "
-    r"replayed")
+    r"from (.+?) \((?:instead of (.+?)|unchanged)\)\. Measured: (every dialogue of the study "
+    r"\(\d+ per budget\)|the \d+ dialogues per budget among the study's first (\d+) agents "
+    r"of trial 0) replayed")
 
 
 def expect(what, shown, computed):
@@ -155,8 +155,9 @@ def check_culture(culture, study, culture_file, cut_study, sample_study):
         if (c.group(12) is None) != (sample_study is None):
             fail(f"{strategy}: the cut's sample is not the one expected: {c.group(11)}")
         # "instead of": the study as it is, replayed on the sample (or whole), is the store.
-        expect_cut(f"{strategy}: before the cut", [c.group(i) for i in (3, 6, 8, 10)], before,
-                   strategy, g, arg)
+        # "(unchanged)": the threshold before the cut is the one after it.
+        shown = [c.group(3), c.group(6), c.group(8), c.group(10) or c.group(9)]
+        expect_cut(f"{strategy}: before the cut", shown, before, strategy, g, arg)
         if first is None:
             first = (strategy, name, c.group(1))
             if cut is not None:  # the measured numbers are the edited culture's own study

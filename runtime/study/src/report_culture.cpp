@@ -133,6 +133,13 @@ std::string from_text(const std::optional<std::int64_t>& from,
     return *from == budgets.front() ? "every budget studied" : fmt::format("g = {}", *from);
 }
 
+// "g = 25 (instead of g = 27)", or "g = 27 (unchanged)": "(instead of g = 27)" after the same
+// g read as if something had moved.
+std::string threshold_change(const std::string& after, const std::string& before) {
+    return after == before ? after + " (unchanged)"
+                           : fmt::format("{} (instead of {})", after, before);
+}
+
 // How often argument `arg` was an unaffordable reason, as a share of ALL dialogues: over the
 // finite budgets together (the ranking: each budget counts its dialogues once) and at the
 // budget where it is largest (the first such budget).
@@ -219,8 +226,8 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
     return fmt::format(
         " Cutting its cost to {} would make it that reason in {} of the dialogues over {} "
         "(instead of {}) and in {} at g = {} (instead of {}); the loss would be {} at g = {} "
-        "(instead of {}) and under 1% from {} (instead of {}). Measured: {} replayed with that "
-        "one cost changed and without, under the same seeds.",
+        "(instead of {}) and under 1% from {}. Measured: {} replayed with that one cost "
+        "changed and without, under the same seeds.",
         h == f ? std::to_string(f) : fmt::format("{} / {}", h, f),
         percent(after.unaffordable, after.dialogues), sweep_text(budgets),
         percent(before.unaffordable, before.dialogues),
@@ -228,9 +235,11 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
         percent(cut.before.unaffordable[row], cut.before.dialogues[row]),
         percent(cut.after.conceded[row], cut.after.dialogues[row]), peak,
         percent(cut.before.conceded[row], cut.before.dialogues[row]),
-        from_text(loss_under_1pct_from(budgets, cut.after.conceded, cut.after.dialogues), budgets),
-        from_text(loss_under_1pct_from(budgets, cut.before.conceded, cut.before.dialogues),
-                  budgets),
+        threshold_change(
+            from_text(loss_under_1pct_from(budgets, cut.after.conceded, cut.after.dialogues),
+                      budgets),
+            from_text(loss_under_1pct_from(budgets, cut.before.conceded, cut.before.dialogues),
+                      budgets)),
         sample);
 }
 
