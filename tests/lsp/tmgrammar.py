@@ -310,6 +310,7 @@ def main():
     files = sorted((REPO / "examples").glob("*.culture")) + sorted((REPO / "stdlib").glob("**/*.culture"))
     files += sorted((REPO / "tests" / "lsp" / "data").glob("*.culture"))
     files += [REPO / "tests" / "golden" / "good" / "contextual_keywords.culture",
+              REPO / "tests" / "golden" / "good" / "disclosure_phrases.culture",
               REPO / "tests" / "golden" / "good" / "lib" / "module" / "type.culture"]
     seen = set()
     for path in files:
