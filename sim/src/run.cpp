@@ -68,8 +68,11 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
     w.field_y[i / kLanes][i % kLanes] += f.y();
 }
 
-// Pair p of boats a and b, at distance d (<= r_max): its events, and the avoidance pushes.
-void encounter(World& w, RunRecord& record, std::uint32_t a, std::uint32_t b, double d) {
+// Pair p of boats a and b, at distance d (<= r_max): its events, and the avoidance pushes. (Not
+// inlined, nor are encounters and move_boats into step_world: each loop then has the registers to
+// itself; 6% fewer instructions and about 3% less time, measured with bench_sim.)
+[[gnu::noinline]] void encounter(World& w, RunRecord& record, std::uint32_t a, std::uint32_t b,
+                                 double d) {
     const RunParams& rp = w.params->run;
     const FieldParams& fp = w.params->field;
     const std::size_t p = pair_index(a, b, w.boat_count);
@@ -114,7 +117,7 @@ void encounter(World& w, RunRecord& record, std::uint32_t a, std::uint32_t b, do
 
 // Encounters of one step, pair by pair in pair_index order (the order the pushes add up in):
 // the distances of boat a to the boats after it, kLanes at a time, and the pairs within r_max.
-void encounters(World& w, RunRecord& record) {
+[[gnu::noinline]] void encounters(World& w, RunRecord& record) {
     const double r_max2 = w.params->field.r_max * w.params->field.r_max;
     const std::uint32_t n = w.boat_count;
     double* x = w.x.data();
@@ -163,7 +166,7 @@ void obstacle_fields(World& w) {
 // boats at a time; the lanes of boats not under way keep their state. In two passes over the
 // chunks, the commands then the steps: a chunk's arithmetic is one long chain of dependent
 // operations, and the chunks of a pass are independent, so the CPU overlaps them.
-[[gnu::flatten]] void move_boats(World& w) {
+[[gnu::flatten, gnu::noinline]] void move_boats(World& w) {
     const kernel::Constants<Lane>& k = w.constants;
     const auto chunks = static_cast<std::uint32_t>(w.boats.size());
     for (std::uint32_t c = 0; c < chunks; ++c) {
