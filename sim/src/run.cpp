@@ -232,6 +232,7 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     w.x.assign(n + kLanes, std::numeric_limits<double>::infinity());
     w.y.assign(n + kLanes, 0.0);
     w.active.assign(n, 0);
+    w.sample_in.assign(n, 0);
     w.rules.resize(verdicts.size());
     w.in_collision.assign(verdicts.size(), 0);
     w.in_obstacle.assign(n, 0);
@@ -293,6 +294,7 @@ bool step_world(World& w, RunRecord& record) {
     for (std::uint32_t i = 0; w.waiting > 0 && i < n; ++i) {
         if (record.boats[i].depart_step == w.step) { // enters the water
             w.active[i] = 1;
+            w.sample_in[i] = 0;
             --w.waiting;
         }
     }
@@ -306,9 +308,10 @@ bool step_world(World& w, RunRecord& record) {
         obstacle_fields(w);
     }
     for (std::uint32_t i = 0; i < n; ++i) {
-        BoatTrack& t = record.boats[i];
-        if (w.active[i] && (w.step - t.depart_step) % rp.path_every == 0) {
-            t.path.push_back(sample_of(w.boat(i)));
+        // Every path_every steps of its own from its departure (a countdown: no division).
+        if (w.active[i] && w.sample_in[i]-- == 0) {
+            record.boats[i].path.push_back(sample_of(w.boat(i)));
+            w.sample_in[i] = rp.path_every - 1;
         }
     }
     move_boats(w);

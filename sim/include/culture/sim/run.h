@@ -107,7 +107,8 @@ struct World {
     std::vector<std::uint8_t> lanes_under_way;    // this step's, by chunk
     std::vector<double> x, y;         // this step's positions by boat, x = +inf when not under way
     std::vector<std::uint8_t> active; // under way, by boat
-    std::vector<PairRule> rules;      // by pair_index
+    std::vector<std::uint32_t> sample_in; // steps to its next path sample, by boat
+    std::vector<PairRule> rules;          // by pair_index
     std::vector<std::uint8_t> in_collision;
     std::vector<std::uint8_t> in_obstacle; // by boat
     std::vector<std::int8_t> circulation;  // by boat x obstacle: the side it passes (obstacle.h)
