@@ -13,6 +13,7 @@ privacy_efficiency  ECDF of the privacy cost z_max an unrestricted dialogue need
 import os
 
 import matplotlib.pyplot as plt
+from matplotlib.ticker import MaxNLocator
 
 from common import band, by, legend_beside, read_csv, save, style
 
@@ -39,6 +40,7 @@ def metric_panel(ax, rows, metric):
         group.sort(key=lambda r: r["budget"])
         band(ax, group, "budget", "mean", "low", "high", strategy, i)
     ax.set_xlabel("privacy budget $g$")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True, steps=[1, 2, 5, 10]))  # whole budgets
     ax.set_ylabel(LABELS.get(metric, metric))
     ax.grid(alpha=0.3)
     ax.set_ylim(bottom=0)
