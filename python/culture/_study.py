@@ -51,27 +51,25 @@ class _reporter:
     manager: the bar is closed however the run ends (Ctrl-C included)."""
 
     def __init__(self, progress: Progress, unit: str):
-        self._bar = None
-        self._call = None
+        self._tqdm = self._bar = self._call = None
+        self._unit = unit
         if progress is True:
             try:
                 from tqdm.auto import tqdm
             except ImportError:
                 return
-            self._bar = tqdm(unit=unit)
+            self._tqdm = tqdm
         elif callable(progress):
             self._call = progress
         elif progress not in (None, False):
             raise TypeError(f"progress: a callable(done, total), True or None, not {progress!r}")
 
     def __enter__(self):
-        if self._bar is not None:
-            return self._advance
-        return self._call
+        return self._advance if self._tqdm is not None else self._call
 
     def _advance(self, done: int, total: int) -> None:
-        if self._bar.total != total:
-            self._bar.total = total
+        if self._bar is None:  # at the run's first call, which knows the total
+            self._bar = self._tqdm(total=total, unit=self._unit)
         self._bar.update(done - self._bar.n)
 
     def __exit__(self, *exc) -> None:
