@@ -217,9 +217,10 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
                mean(result.boats, &sim::BoatMetrics::objective_unfairness),
                mean(result.boats, &sim::BoatMetrics::subjective_unfairness),
                mean(result.boats, &sim::BoatMetrics::subjectivity_gap));
-    fmt::print("scenario {} ({}, rules {}): {} fleets, obstacle hits {} / {} / {}\n",
+    const std::size_t fleets = scenario.fleet_names.size();
+    fmt::print("scenario {} ({}, rules {}): {} fleet{}, obstacle hits {} / {} / {}\n",
                base::printable(spec.name), base::printable(spec.title),
-               sim::road_rules_name(spec.rules), scenario.fleet_names.size(),
+               sim::road_rules_name(spec.rules), fleets, fleets == 1 ? "" : "s",
                result.runs[0].obstacle_hits, result.runs[1].obstacle_hits,
                result.runs[2].obstacle_hits);
     fmt::print("{}\n", encounter_line(result));

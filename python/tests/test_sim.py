@@ -35,7 +35,7 @@ def printed(t):
                  f"{m.subjectivity_gap:.1f} m")
     s, hits = t.scenario, " / ".join(str(h) for h in t.runs.obstacle_hits)
     lines.append(f"scenario {s['name']} ({s['title']}, rules {s['rules']}): {len(s['fleets'])} "
-                 f"fleets, obstacle hits {hits}")
+                 f"fleet{'' if len(s['fleets']) == 1 else 's'}, obstacle hits {hits}")
     parts = []
     for e in t.encounters.itertuples():
         kind = e.Index

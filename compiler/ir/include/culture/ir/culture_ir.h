@@ -87,7 +87,7 @@ struct Feature {
     std::int32_t min = 0, max = 0; // domain bounds (ranks for enums, 0..1 for bools)
     std::int32_t cost = 0;
     std::optional<std::int32_t> default_value;
-    std::string label, unit, unit_plural; // for explanations; empty when not given
+    std::string label, unit, unit_plural;  // for explanations; empty when not given
     std::string phrase_true, phrase_false; // a bool's `phrase`; empty when not given
     SourceRange range;
 };
