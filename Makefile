@@ -53,7 +53,7 @@ test-tsan: deps
 # against the native build's answers. Skipped with a notice where Emscripten is not installed.
 playground: build
 	@command -v emcmake >/dev/null || { echo "make playground: Emscripten is needed (apt-get install emscripten)"; exit 1; }
-	$(EMENV) emcmake cmake -S . -B $(WASM_BUILD) -G Ninja -DCULTURE_WASM=ON -DCMAKE_BUILD_TYPE=MinSizeRel \
+	$(EMENV) emcmake cmake -S . -B $(WASM_BUILD) -G Ninja -DCULTURE_WASM=ON -DCMAKE_BUILD_TYPE=Release \
 	  -DCULTURE_WERROR=ON -DCULTURE_NATIVE=$(abspath $(BUILD))/culture
 	$(EMENV) cmake --build $(WASM_BUILD) -j $(JOBS)
 	@echo "open $(abspath $(WASM_BUILD))/playground.html"

@@ -13,11 +13,15 @@ if(NOT EMSCRIPTEN)
     "-DCULTURE_WASM=ON (Debian package emscripten; .ci/install-deps installs it)")
 endif()
 # For every target, the ANTLR runtime and CaDiCaL included (ANTLR parses by throwing and
-# catching: compiled without exceptions, its catch clauses would be dropped). Small code first:
-# the page carries the module (playground/CMakeLists.txt sets the link flags). Exceptions are
+# catching: compiled without exceptions, its catch clauses would be dropped). Exceptions are
 # WebAssembly exceptions (Chromium and Node 20 have them), which cost far less code and time
-# than Emscripten's JavaScript ones.
-add_compile_options(-Os -fwasm-exceptions)
+# than Emscripten's JavaScript ones. -O2 whatever the build type: emcc's -Os (and -Oz) also
+# turns all inlining off (INLINING_LIMIT): at -Os a re-check of boat.culture took 70-84 ms in
+# the page, at -O2 19 ms, for a module of 2.9 MB instead of 2.0 (the page stays under 4 MB).
+foreach(config RELEASE MINSIZEREL RELWITHDEBINFO)
+  set(CMAKE_CXX_FLAGS_${config} "-O2 -DNDEBUG")
+endforeach()
+add_compile_options(-fwasm-exceptions)
 add_link_options(-fwasm-exceptions)
 set(culture_link_shared 0) # cmake/archives.cmake's choice: always the static libraries here
 
@@ -60,8 +64,7 @@ file(GLOB culture_antlr_sources CONFIGURE_DEPENDS
 add_library(antlr4_static STATIC ${culture_antlr_sources})
 target_include_directories(antlr4_static SYSTEM PUBLIC ${culture_antlr}
   PRIVATE ${culture_host_headers}/utf8cpp)
-# -O2: its prediction loops are most of a re-check as you type (the rest stays -Os).
-target_compile_options(antlr4_static PRIVATE -w -O2)
+target_compile_options(antlr4_static PRIVATE -w)
 # C++11, as Debian builds it: under C++17 its sources declare string_view overloads its
 # (patched) headers do not have.
 set_target_properties(antlr4_static PROPERTIES CXX_STANDARD 11)

@@ -62,10 +62,10 @@ try {
   const ready = [];
   for (let i = 0; i < 3; i++) {
     await open(page, url);
-    ready.push(await page.evaluate(() => window.playground.readyAt));
+    ready.push(await page.evaluate(() => [window.playground.editorAt, window.playground.engineAt, window.playground.readyAt]));
   }
-  const tti = median(ready);
-  figure(`interactive (first diagnostics shown) ${tti.toFixed(0)} ms after navigation, median of 3 (target: under 1 s)`);
+  const mark = (i) => median(ready.map((r) => r[i])).toFixed(0);
+  figure(`after navigation (median of 3 loads): the editor takes keys at ${mark(0)} ms, the compiler answers at ${mark(1)} ms, the first diagnostics are shown at ${mark(2)} ms (target: interactive under 1 s)`);
   check((await page.locator("#status").innerText()).includes("0 errors"), "seat.culture checks without errors");
   check(await page.locator("#culture-graph svg g.node").count() === 3, "the culture is drawn: 3 arguments");
   check((await page.locator("#expectations li").count()) > 0 &&

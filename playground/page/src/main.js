@@ -135,6 +135,8 @@ const view = new EditorView({
   }),
 });
 
+const editorAt = performance.now();
+
 function currentName() {
   const name = $("example").value;
   return name.startsWith("examples/") ? name.slice("examples/".length) : "playground.culture";
@@ -453,7 +455,6 @@ function tabs() {
 }
 
 async function start() {
-  const t0 = performance.now();
   const select = $("example");
   for (const path of Object.keys(FILES).sort((a, b) => (a.startsWith("examples/") ? 0 : 1) - (b.startsWith("examples/") ? 0 : 1) || a.localeCompare(b))) {
     select.append(h("option", { value: path }, path));
@@ -462,6 +463,7 @@ async function start() {
   select.addEventListener("change", () => openFile(select.value));
   tabs();
   state.culture = await loadCulture();
+  const engineAt = performance.now();
   const fragment = location.hash.match(/^#c=([A-Za-z0-9_-]+)$/);
   let text = FILES["examples/seat.culture"];
   if (fragment) {
@@ -489,7 +491,9 @@ async function start() {
   $("run-study").addEventListener("click", runStudy);
   $("pro-strategy").addEventListener("change", showOmegaTable);
   window.playground = {
-    ready: true, readyAt: performance.now(), startMs: performance.now() - t0,
+    // Marks from the navigation's start: the editor takes keys, the compiler answers, the
+    // first diagnostics are shown.
+    ready: true, editorAt, engineAt, readyAt: performance.now(),
     getText: () => view.state.doc.toString(), setText,
     lastCheck: () => state.lastCheck, request: (r) => state.culture.request(r),
     dialogue: () => state.dialogue,
