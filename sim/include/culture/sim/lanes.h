@@ -112,7 +112,9 @@ inline double lane(const double& v, int) {
     return v;
 }
 inline double& lane(Lane& v, int i) {
-    return v[i];
+    // Through a pointer to the elements: clang binds no non-const reference to a vector
+    // element (GCC does); a vector type may alias its element type in both.
+    return reinterpret_cast<double*>(&v)[i];
 }
 inline double lane(const Lane& v, int i) {
     return v[i];
