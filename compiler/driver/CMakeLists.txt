@@ -74,3 +74,9 @@ if(CULTURE_HAVE_MPI)
   set_target_properties(culture-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   add_dependencies(culture culture-mpi) # built together: `culture study --mpi` execs it
 endif()
+# GCC 12 at -O2 with -fsanitize=thread reports a "potential null pointer dereference" inside
+# CLI11's CLI::detail::split (StringTools.hpp, a vector<string> reallocation) as inlined into
+# cmd_results.cpp: a false positive in a library header that stopped `make test-tsan`.
+if(CULTURE_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(cmd_results.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endif()
