@@ -276,6 +276,17 @@ int run_trials(const SimOptions& opt, const model::Culture& culture, std::int32_
                                      opt.resume ? "--resume" : "--mpi",
                                      opt.resume ? "before the interruption" : "by other ranks"));
     }
+    // Every trial of every strategy adds about 3.4 MB of paths (the parade, 16 boats): the file
+    // is bounded up front rather than filling a disk a million trials later.
+    constexpr std::uint64_t kMaxTrajectoryUnits = 1000;
+    const std::uint64_t units = std::uint64_t{opt.trials} * opt.strategies.size();
+    if (!opt.trajectories.empty() && units > kMaxTrajectoryUnits) {
+        throw UsageError(fmt::format("--trajectories with --trials {} and {} strategies: the file "
+                                     "would hold {} trials' paths (about 3.4 MB each for the "
+                                     "parade), at most {}; use fewer trials or strategies",
+                                     opt.trials, opt.strategies.size(), units,
+                                     kMaxTrajectoryUnits));
+    }
     sim::StudyOptions study;
     study.culture_label = fs::path(opt.file).filename().string();
     study.scenario = spec;

@@ -113,6 +113,11 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario "$work/bad.toml
   --trajectories "$work/bad.toml" > /dev/null 2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "is the input scenario" "$work/err.txt" ||
   fail "--trajectories over the scenario"
+# The paths of a study are bounded up front: 1000 trials x strategies at most (exit 2).
+status=0; "$culture" sim "$src/examples/boat.culture" --trials 251 --budget 30 --quiet \
+  --out "$work/huge" --trajectories "$work/huge.csv" > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 2 ] && grep -q "would hold 1004 trials' paths .*at most 1000" "$work/err.txt" &&
+  [ ! -e "$work/huge" ] && [ ! -e "$work/huge.csv" ] || fail "--trajectories bounded: $(cat "$work/err.txt")"
 # A study of a scenario writes every trial's paths; resuming with another scenario is refused.
 "$culture" sim "$src/examples/boat.culture" --scenario overtaking --trials 2 \
   --strategies defensive --budget 30 --privacy-dialogues 0 --quiet --out "$work/over" \
