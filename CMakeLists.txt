@@ -40,6 +40,14 @@ target_compile_options(culture_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(CULTURE_WERROR)
   target_compile_options(culture_warnings INTERFACE -Werror)
 endif()
+# GCC 12 at -O2 with -fsanitize=thread reports a "potential null pointer dereference" inside
+# CLI11's CLI::detail::split (StringTools.hpp, a vector<string> reallocation) wherever GCC
+# inlines it (cmd_results.cpp, cmd_completion.cpp, ... as inlining moves): a false positive in a
+# library header that stopped `make test-tsan`. The TSan build drops that one warning (it comes
+# after -Wnull-dereference, so it wins); the Release and ASan builds keep it for all our code.
+if(CULTURE_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(culture_warnings INTERFACE -Wno-null-dereference)
+endif()
 
 if(CULTURE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

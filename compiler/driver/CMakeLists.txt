@@ -74,12 +74,3 @@ if(CULTURE_HAVE_MPI)
   set_target_properties(culture-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   add_dependencies(culture culture-mpi) # built together: `culture study --mpi` execs it
 endif()
-# GCC 12 at -O2 with -fsanitize=thread reports a "potential null pointer dereference" inside
-# CLI11's CLI::detail::split (StringTools.hpp, a vector<string> reallocation) wherever it is
-# inlined into a command (cmd_results.cpp, cmd_completion.cpp, ...: which ones depends on GCC's
-# inlining): a false positive in a library header that stopped `make test-tsan`. Every driver
-# file includes CLI11, so the TSan build of the driver drops that one warning; the Release and
-# ASan builds keep it for the driver's own code.
-if(CULTURE_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(culture_driver PRIVATE -Wno-null-dereference)
-endif()
