@@ -130,19 +130,23 @@ void compare(const std::string& table, const Table& expected, const Table& store
     INFO(table << ": " << compared << " counts compared");
     CHECK(mismatches == 0);
     CHECK(compared > 0);
-    // Every column is exercised: a count that is zero everywhere would pass unchecked.
-    std::map<std::string, std::int64_t> totals;
+    // Every column is exercised: a count that is zero everywhere would pass unchecked. A column
+    // may hold hashes (culture_hash), whose sum overflows int64: the totals, printed for
+    // debugging, wrap as unsigned sums; whether a column is exercised is its own flag.
+    std::map<std::string, std::uint64_t> totals;
+    std::map<std::string, bool> nonzero;
     for (const auto& [k, row] : expected) {
         for (const auto& [c, v] : row) {
-            totals[c] += v;
+            totals[c] += static_cast<std::uint64_t>(v);
+            nonzero[c] = nonzero[c] || v != 0;
         }
     }
     for (const auto& [c, v] : totals) {
         if (std::getenv("ORACLE_TOTALS") != nullptr) {
-            fmt::print("{}.{}: {}\n", table, c, v);
+            fmt::print("{}.{}: {}\n", table, c, static_cast<std::int64_t>(v));
         }
         if (may_be_zero.count(c) == 0) {
-            CHECK_MESSAGE(v != 0, table << "." << c << " is zero in every row: not exercised");
+            CHECK_MESSAGE(nonzero[c], table << "." << c << " is zero in every row: not exercised");
         }
     }
 }
