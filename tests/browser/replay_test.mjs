@@ -6,10 +6,8 @@
 // the explanation shows it as text.
 //
 //   node replay_test.mjs REPLAY.html [SCREENSHOT_DIR [SHOT_PREFIX]]
-import { chromium } from "playwright-core";
-import fs from "node:fs";
-import os from "node:os";
 import path from "node:path";
+import { check, close, finish, launch } from "./support/browser.mjs";
 
 const [page_file, shots, prefix = "replay"] = process.argv.slice(2);
 const expectBoats = Number(process.env.EXPECT_BOATS || 16);
@@ -18,21 +16,7 @@ if (!page_file) {
   console.error("usage: node replay_test.mjs REPLAY.html [SCREENSHOT_DIR]");
   process.exit(2);
 }
-const failures = [];
-function check(ok, what) {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
-  if (!ok) failures.push(what);
-}
-
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), "culture-chromium-"));
-// A fresh profile (--user-data-dir) every run.
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  viewport: { width: 1500, height: 720 },
-  args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
-});
+const browser = await launch({ width: 1500, height: 720 }, "culture-chromium-");
 try {
   const page = browser.pages()[0] || await browser.newPage();
   const errors = [];
@@ -119,11 +103,7 @@ try {
   check(errors.length === 0, `no console errors (${errors.join(" | ")})`);
   check(requests.length === 0, `no network requests (${requests.join(" ")})`);
 } finally {
-  await browser.close();
-  fs.rmSync(profile, { recursive: true, force: true });
+  await close(browser);
 }
-if (failures.length) {
-  console.error(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
+finish();
 console.log("all replay checks passed");

@@ -9,16 +9,8 @@ set -eu
 culture=$1
 src=$2
 work=$3
-chromium=${CHROMIUM:-/usr/bin/chromium}
-if [ ! -x "$chromium" ]; then
-  echo "error: $chromium not found (Debian package chromium; .ci/install-deps installs it)" >&2
-  exit 1
-fi
-mkdir -p "$work/shots"
-cp "$src/tests/browser/package.json" "$src/tests/browser/package-lock.json" \
-   "$src/tests/browser/replay_test.mjs" "$work/"
+sh "$src/tests/support/browser_work.sh" "$src" "$work" "$src/tests/browser/replay_test.mjs"
 cd "$work"
-sh "$src/tests/support/npm_ci.sh"
 "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
   --html trial.html
 node replay_test.mjs trial.html shots

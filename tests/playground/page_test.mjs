@@ -8,21 +8,15 @@
 // against the issue's 4 MB.
 //
 //   node page_test.mjs PLAYGROUND.html [SCREENSHOT_DIR] [NATIVE_CULTURE SOURCE_DIR]
-import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import fs from "node:fs";
-import os from "node:os";
 import path from "node:path";
+import { check, close, finish, launch } from "./support/browser.mjs";
 
 const [pageFile, shots, native, sourceDir] = process.argv.slice(2);
 if (!pageFile) {
   console.error("usage: node page_test.mjs PLAYGROUND.html [SCREENSHOT_DIR] [NATIVE_CULTURE]");
   process.exit(2);
-}
-const failures = [];
-function check(ok, what) {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
-  if (!ok) failures.push(what);
 }
 // Speed is measured and printed, never asserted (the machine's load is not the page's).
 const figure = (what) => console.log(`figure: ${what}`);
@@ -31,14 +25,7 @@ const url = "file://" + path.resolve(pageFile);
 const size = fs.statSync(pageFile).size;
 check(size < 4e6, `the page is ${(size / 1e6).toFixed(2)} MB (bar: under 4 MB)`);
 
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), "culture-playground-"));
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  viewport: { width: 1440, height: 900 },
-  args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
-});
+const browser = await launch({ width: 1440, height: 900 }, "culture-playground-");
 const errors = [];
 const requests = [];
 function watch(page) {
@@ -178,8 +165,7 @@ try {
   check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
   check(requests.length === 0, `no network request${requests.length ? ": " + requests.join(" ") : ""}`);
 } finally {
-  await browser.close();
-  fs.rmSync(profile, { recursive: true, force: true });
+  await close(browser);
 }
 
 // `culture serve` answering the same play request as fast as it can, for 2 s of requests sent
@@ -239,7 +225,4 @@ async function serveCheck(binary, text) {
   return median(times);
 }
 
-if (failures.length) {
-  console.error(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
+finish();
