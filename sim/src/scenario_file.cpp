@@ -136,6 +136,17 @@ class Reader {
         return node == nullptr ? fallback : point(*node, key);
     }
 
+    // A spread: the half-widths of a uniform draw about a point, so neither is negative.
+    Eigen::Vector2d spread(const toml::table& t, std::string_view key) const {
+        const Eigen::Vector2d s = point(t, key, Eigen::Vector2d::Zero());
+        if (s.x() < 0.0 || s.y() < 0.0) {
+            fail(t.get(key)->source(), fmt::format("`{}` = [{}, {}]: a spread is the half-width "
+                                                   "in x and in y, at least 0",
+                                                   key, s.x(), s.y()));
+        }
+        return s;
+    }
+
     // The array of tables `key` (a [[key]] section), or none.
     std::vector<const toml::table*> tables(const toml::table& t, std::string_view key) const {
         std::vector<const toml::table*> out;
@@ -177,9 +188,6 @@ Polygon read_obstacle(const Reader& r, const toml::table& t, std::size_t index) 
     for (const toml::node& e : *a) {
         p.points.push_back(r.point(e, "points"));
     }
-    if (std::abs(signed_area2(p)) < 1e-6) {
-        r.fail(node->source(), fmt::format("obstacle `{}` has no area", p.name));
-    }
     const std::size_t n = p.points.size();
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 2; j < n; ++j) {
@@ -192,6 +200,11 @@ Polygon read_obstacle(const Reader& r, const toml::table& t, std::size_t index) 
                                                    p.name, i + 1, j + 1));
             }
         }
+    }
+    // After the crossing test: a symmetric bow tie's signed area is zero too, and "crosses
+    // itself" is what is wrong with it.
+    if (std::abs(signed_area2(p)) < 1e-6) {
+        r.fail(node->source(), fmt::format("obstacle `{}` has no area", p.name));
     }
     return p;
 }
@@ -246,8 +259,8 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
     f.goal = r.point(*r.required(t, "goal", "[[fleet]]"), "goal");
     f.step = r.point(t, "step", f.step);
     f.goal_step = r.point(t, "goal_step", f.goal_step);
-    f.start_spread = r.point(t, "start_spread", f.start_spread);
-    f.goal_spread = r.point(t, "goal_spread", f.goal_spread);
+    f.start_spread = r.spread(t, "start_spread");
+    f.goal_spread = r.spread(t, "goal_spread");
     f.speed = r.number(t, "speed", f.speed, 1.0, 100.0);
     f.depart = r.number(t, "depart", f.depart, 0.0, kMaxMagnitude);
     f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxMagnitude);
@@ -264,6 +277,67 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
         }
     }
     return f;
+}
+
+// Where a fleet's vessel k may start (or head for): a box about its place, half-widths the spread.
+struct Region {
+    Eigen::Vector2d centre, half;
+};
+Region start_region(const Fleet& f, std::uint32_t k) {
+    return {f.start + f.step * static_cast<double>(k), f.start_spread};
+}
+Region goal_region(const Fleet& f, std::uint32_t k) {
+    return {f.goal + f.goal_step * static_cast<double>(k), f.goal_spread};
+}
+// The least distance between a point of one box and a point of the other.
+double gap(const Region& a, const Region& b) {
+    const Eigen::Vector2d d =
+        ((a.centre - b.centre).cwiseAbs() - a.half - b.half).cwiseMax(Eigen::Vector2d::Zero());
+    return d.norm();
+}
+
+// A boat leaving from rest covers about 50 m in its first 5 s (1,200 N of thrust on 300 kg), so
+// one that leaves this much later from the same place finds the first one gone.
+constexpr double kDepartClearance = 5.0; // s
+
+// Starts that would be a collision or an arrival as the run begins: two vessels that may start
+// within the collision radius of each other and depart less than kDepartClearance apart, or a
+// vessel that may start within the arrival radius of its own goal. Refused at the `start` of the
+// (later) fleet. Arrivals come at random times and places and are not checked.
+void check_starts(const Reader& r, const std::vector<Fleet>& fleets,
+                  const std::vector<const toml::table*>& tables) {
+    const RunParams run;
+    for (std::size_t i = 0; i < fleets.size(); ++i) {
+        const Fleet& f = fleets[i];
+        const toml::source_region& at = tables[i]->get("start")->source();
+        for (std::uint32_t k = 0; k < f.count; ++k) {
+            if (gap(start_region(f, k), goal_region(f, k)) < run.arrive_radius) {
+                r.fail(at, fmt::format("fleet `{}`: vessel {} may start within {} m of its goal "
+                                       "(it would arrive at once)",
+                                       f.name, k, run.arrive_radius));
+            }
+            for (std::size_t j = 0; j <= i; ++j) {
+                const Fleet& g = fleets[j];
+                for (std::uint32_t l = 0; l < (j == i ? k : g.count); ++l) {
+                    const double apart =
+                        std::abs(f.depart + f.depart_step * k - (g.depart + g.depart_step * l));
+                    if (apart < kDepartClearance &&
+                        gap(start_region(f, k), start_region(g, l)) < run.collision_radius) {
+                        const std::string pair =
+                            j == i
+                                ? fmt::format("fleet `{}`: vessels {} and {}", f.name, l, k)
+                                : fmt::format("fleet `{}`'s vessel {} and fleet `{}`'s vessel {}",
+                                              g.name, l, f.name, k);
+                        r.fail(at, fmt::format("{} may start within {} m of each other less than "
+                                               "{} s apart (a collision as they leave): move the "
+                                               "starts (`step`) or the departures (`depart_step`) "
+                                               "apart",
+                                               pair, run.collision_radius, kDepartClearance));
+                    }
+                }
+            }
+        }
+    }
 }
 
 Arrivals read_arrivals(const Reader& r, const toml::table& t, const Water& w) {
@@ -358,7 +432,8 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
     s.water = read_water(r, *water);
     std::size_t k = 0;
     std::uint32_t vessels = 0;
-    for (const toml::table* f : r.tables(doc, "fleet")) {
+    const std::vector<const toml::table*> fleet_tables = r.tables(doc, "fleet");
+    for (const toml::table* f : fleet_tables) {
         s.fleets.push_back(read_fleet(r, *f, s.water, ++k));
         vessels += s.fleets.back().count;
         if (vessels > kMaxVessels) {
@@ -378,6 +453,7 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
     if (s.fleets.empty() && s.arrivals.max == 0) {
         r.fail(doc.source(), "the scenario has no vessels: give a [[fleet]] or [arrivals]");
     }
+    check_starts(r, s.fleets, fleet_tables);
     return s;
 }
 

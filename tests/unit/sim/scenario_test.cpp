@@ -138,6 +138,33 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
               .starts_with("5:10: `points` must be an array of 3 to 1000 points"));
     CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 20]]\n" +
                    kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
+    // A bow tie crosses itself, though its signed area is zero.
+    CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 10]]\n" +
+                   kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
+    // A spread is a half-width.
+    CHECK(error_of(kWater + kFleet + "start_spread = [0.0, -50.0]\n") ==
+          "8:16: `start_spread` = [0, -50]: a spread is the half-width in x and in y, at least 0");
+    // Starts on top of each other as the run begins (the shipped scenarios pass, above), or on
+    // the goal.
+    CHECK(error_of(kWater + kFleet + "count = 2\nstart_spread = [0.0, 4.0]\n") ==
+          "6:9: fleet `a`: vessels 0 and 1 may start within 10 m of each other less than 5 s "
+          "apart (a collision as they leave): move the starts (`step`) or the departures "
+          "(`depart_step`) apart");
+    CHECK(error_of(kWater + kFleet + "count = 2\nstep = [0.0, 29.5]\nstart_spread = [0.0, 10.0]\n")
+              .starts_with("6:9: fleet `a`: vessels 0 and 1 may start within 10 m"));
+    CHECK(error_of(kWater + kFleet +
+                   "count = 2\nstep = [0.0, 30.0]\nstart_spread = [0.0, 10.0]\n") == "no error");
+    CHECK(error_of(kWater + kFleet + "count = 2\ndepart_step = 4.9\n")
+              .starts_with("6:9: fleet `a`: vessels 0 and 1 may start"));
+    CHECK(error_of(kWater + kFleet + "count = 2\ndepart_step = 5.0\n") == "no error");
+    CHECK(error_of(kWater + kFleet + kFleet.substr(0, 10) +
+                   "name = \"b\"\nstart = [105.0, 2500.0]\n" + "goal = [4900.0, 2000.0]\n") ==
+          "10:9: fleet `a`'s vessel 0 and fleet `b`'s vessel 0 may start within 10 m of each "
+          "other less than 5 s apart (a collision as they leave): move the starts (`step`) or the "
+          "departures (`depart_step`) apart");
+    CHECK(error_of(kWater + "[[fleet]]\nstart = [100.0, 2500.0]\ngoal = [150.0, 2550.0]\n") ==
+          "5:9: fleet `fleet 1`: vessel 0 may start within 100 m of its goal (it would arrive at "
+          "once)");
     // Names are one line of text.
     CHECK(error_of("title = \"a\\u001bb\"\n" + kWater + kFleet) ==
           "1:9: `title` has a control character U+001B");
