@@ -26,6 +26,7 @@
 #include "strict_options.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
@@ -198,16 +199,22 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
     auto workspace = std::make_unique<sim::TrialWorkspace>();
     const sim::TrialResult result = sim::evaluate_trial(scenario, verdicts, params, *workspace);
 
-    fmt::print("trial {} (seed {}): {} boats, strategy {}, budget {} per boat (2g = {})\n",
-               opt.trial, opt.seed, count, opt.strategy, budget, 2 * std::int64_t{budget});
+    fmt::print("trial {} (seed {}): {} boat{}, strategy {}, budget {} per boat (2g = {})\n",
+               opt.trial, opt.seed, count, count == 1 ? "" : "s", opt.strategy, budget,
+               2 * std::int64_t{budget});
     fmt::print("dialogues {}, ended by concession {}, winner differs from omega {}\n",
                result.dialogues, result.conceded, result.unfair_winner);
     for (sim::RunKind kind : sim::kRunKinds) {
         const sim::RunSummary& r = result.runs[static_cast<std::size_t>(kind)];
+        // Infinite when no two boats were ever in the water together (one vessel, or departures
+        // far apart).
+        const std::string separation = std::isfinite(r.min_separation)
+                                           ? fmt::format("{:.1f} m", r.min_separation)
+                                           : "- (never two boats in the water)";
         fmt::print("{:<10} {:>6} steps ({:.0f} s), {}/{} arrived{}, collisions {}, min "
-                   "separation {:.1f} m\n",
+                   "separation {}\n",
                    sim::run_kind_name(kind), r.steps, r.steps / params.run.hz, r.arrived, count,
-                   r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, r.min_separation);
+                   r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, separation);
     }
     fmt::print("means per boat: |lat acc| {:.2f} m/s, |yaw rate| {:.3f} rad, |lat jerk| {:.2f} "
                "m/s^2; Frechet N-O {:.1f} m, N-S {:.1f} m, S-O {:.1f} m\n",

@@ -250,7 +250,7 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
     struct Totals {
         std::int64_t trials = 0, dialogues = 0, conceded = 0, unfair = 0;
         std::array<std::int64_t, 3> limit{}, collisions{}, steps{};
-        double min_separation = 1e18;
+        double min_separation = INFINITY; // none: no two boats were ever in the water together
     };
     std::vector<Totals> totals(strategies.size());
     // Every run that ended at the step limit, by name: such a trial is reported, not hidden.
@@ -296,12 +296,14 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
                               std::to_string(t.limit[0]), std::to_string(t.limit[1]),
                               std::to_string(t.limit[2]), std::to_string(t.collisions[0]),
                               std::to_string(t.collisions[1]), std::to_string(t.collisions[2])});
+        const std::string separation =
+            std::isfinite(t.min_separation) ? fmt::format("{:.1f}", t.min_separation) : "-";
         md += fmt::format("| {} | {} | {} | {} ({:.1f}%) | {} ({:.1f}%) | {}/{}/{} | {}/{}/{} | "
-                          "{:.1f} | {:.0f} |\n",
+                          "{} | {:.0f} |\n",
                           strategies[s], t.trials, t.dialogues, t.conceded,
                           percent(t.conceded, t.dialogues), t.unfair,
                           percent(t.unfair, t.dialogues), t.limit[0], t.limit[1], t.limit[2],
-                          t.collisions[0], t.collisions[1], t.collisions[2], t.min_separation,
+                          t.collisions[0], t.collisions[1], t.collisions[2], separation,
                           static_cast<double>(t.steps[0]) /
                               static_cast<double>(std::max<std::int64_t>(t.trials, 1)));
     }

@@ -148,11 +148,14 @@ std::string trajectories_svg(const ReplayInput& in) {
         encounters +=
             fmt::format("{}{} {}", encounters.empty() ? "" : ", ", encounter_name(type), e.pairs);
     }
+    // Infinite when no two boats were ever in the water together.
+    const std::string separation =
+        std::isfinite(n.min_separation) ? fmt::format("{:.0f} m", n.min_separation) : "-";
     out += fmt::format("<text x=\"8\" y=\"{:.0f}\">Nominal: {} steps, {}/{} arrived, {} "
-                       "collisions, {} obstacle hits, min separation {:.0f} m; {} dialogues, {} "
+                       "collisions, {} obstacle hits, min separation {}; {} dialogues, {} "
                        "conceded; encounters: {}.</text>\n",
                        height - 14, n.steps, n.arrived, in.scenario.boats.size(), n.collisions,
-                       n.obstacle_hits, n.min_separation, in.result.dialogues, in.result.conceded,
+                       n.obstacle_hits, separation, in.result.dialogues, in.result.conceded,
                        encounters);
     out += "</svg>\n";
     return out;

@@ -130,4 +130,19 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario crossing --tria
 [ "$status" -eq 1 ] && grep -q "scenario_digest" "$work/err.txt" || fail "resume with another scenario"
 "$culture" report "$work/over" > /dev/null 2>&1 || fail "culture report (overtaking)"
 grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the encounters"
+# One vessel: no two boats are ever in the water together, so there is no minimum separation
+# (the summary said "inf m", summary.md 1000000000000000000.0).
+printf '[water]\nx = [0.0, 5000.0]\ny = [0.0, 5000.0]\n[[fleet]]\nstart = [100.0, 2500.0]\ngoal = [4900.0, 2500.0]\n' \
+  > "$work/one.toml"
+"$culture" sim "$src/examples/boat.culture" --scenario "$work/one.toml" --svg "$work/one.svg" \
+  > "$work/one.txt"
+grep -q "^trial 0 (seed 1): 1 boat, .*" "$work/one.txt" &&
+  grep -q "^nominal .* 1/1 arrived, collisions 0, min separation - (never two boats in the water)$" \
+  "$work/one.txt" || fail "one vessel's summary: $(cat "$work/one.txt")"
+grep -q "min separation -;" "$work/one.svg" || fail "one vessel's SVG"
+"$culture" sim "$src/examples/boat.culture" --scenario "$work/one.toml" --trials 1 \
+  --strategies defensive --privacy-dialogues 0 --quiet --out "$work/one" > /dev/null
+"$culture" report "$work/one" > /dev/null 2>&1 || fail "culture report (one vessel)"
+grep -q "^| defensive | 1 | 0 | .* | 0/0/0 | - | " "$work/one/report/summary.md" ||
+  fail "summary.md: one vessel's min separation"
 echo "sim cli: ok"
