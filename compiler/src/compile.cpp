@@ -149,10 +149,11 @@ void run(CompileOutput& out, const CompileOptions& options) {
             timer.lap("population");
         } else if (checked && result.sound.population && !diags.saturated()) {
             // Errors elsewhere do not hide what the population's checks find in the sound
-            // parts (E058 beside an agent's E042); the culture itself is not kept.
+            // parts (E058 beside an agent's E042, E063 for the other agents); the culture
+            // itself is not kept.
             const model::Culture partial = codegen::generate(*checked, out.sources);
             check_population(*checked, partial, out.sources, diags,
-                             {options.warnings, result.sound.arguments, result.sound.agents});
+                             {options.warnings, result.sound.arguments});
             timer.lap("population");
         }
     }

@@ -194,9 +194,7 @@ void check_population(const ir::Culture& checked, const model::Culture& culture,
                       const diagnostics::SourceManager& sources, diagnostics::Diagnostics& diags,
                       const PopulationScope& scope) {
     const bool drawable = check_drawable(checked, culture, diags, scope.warnings);
-    if (scope.agents) {
-        check_sample_agents(checked, culture, sources, diags);
-    }
+    check_sample_agents(checked, culture, sources, diags);
     // Over a population that can hardly be drawn every argument would look unraisable; and
     // without a `population` block the author has not said which agents exist (drawing then
     // takes the defaults and uniform domains, which would make every defaulted flag "never").

@@ -25,11 +25,11 @@ namespace culture::compiler {
 inline constexpr double kNearlyImpossible = 0.002;
 
 // What the population checks may read: the sound parts of a culture that has errors
-// (sema::Soundness), and whether warnings are wanted.
+// (sema::Soundness), and whether warnings are wanted. E063 reads the sample agents, which the
+// checked culture holds only when sound (sema::CheckResult).
 struct PopulationScope {
     bool warnings = true;
     bool arguments = true; // W008, W009
-    bool agents = true;    // E063
 };
 
 // `checked` gives the places; `culture` is its codegen. The population must be sound.

@@ -88,7 +88,13 @@ CheckResult check_parts(const syntax::Module& main, diagnostics::SourceManager& 
             checker.out.attacks.clear();
         }
         if (!result.sound.agents) {
-            checker.out.agents.clear();
+            std::vector<ir::Agent> sound_agents;
+            for (std::size_t a = 0; a < checker.out.agents.size(); ++a) {
+                if (!checker.agent_has_error[a]) {
+                    sound_agents.push_back(std::move(checker.out.agents[a]));
+                }
+            }
+            checker.out.agents = std::move(sound_agents);
         }
         if (!result.sound.population) {
             checker.out.population = {};

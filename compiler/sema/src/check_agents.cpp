@@ -10,6 +10,7 @@ void Checker::check_agents(const syntax::Module& main) {
     std::unordered_map<std::string, SourceRange> names;
     const std::size_t nf = out.features.size();
     for (const syntax::AgentDecl& a : main.agents) {
+        const std::size_t errors = diags_.error_count();
         const std::size_t values = (out.agents.size() + 1) * nf;
         if (values > kMaxAgentValues) {
             report(Code::E061, a.name.range,
@@ -35,6 +36,7 @@ void Checker::check_agents(const syntax::Module& main) {
             }
         }
         agent.values = agent_values(a.values, fmt::format("agent `{}`", a.name.text), a.name.range);
+        agent_has_error.push_back(diags_.error_count() != errors || diags_.saturated());
     }
 }
 

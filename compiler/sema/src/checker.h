@@ -160,6 +160,7 @@ class Checker {
     std::unordered_map<std::string, std::vector<EnumValue>> enum_values;
     std::vector<SourceRange> argument_names; // the name of each argument, for notes
     std::vector<bool> default_written;       // per feature: the author wrote a `default`
+    std::vector<bool> agent_has_error;       // per sample agent: its own description has one
 
     // The keys of a symbol table, for "did you mean" (culture/base/suggest.h).
     template <typename Map> static std::vector<std::string> names_of(const Map& map) {

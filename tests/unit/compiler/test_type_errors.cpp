@@ -101,6 +101,25 @@ population {
     CHECK(codes(out) == std::vector<std::string>{"W003", "E038", "E038", "E041"});
 }
 
+TEST_CASE("an agent's own error stops only its own population check (E042 beside E063)") {
+    // `young` omits `health` (E042): its values are not all the author's, so it is not checked
+    // against the population (its age would break the `require`); `old` still is.
+    const auto out = with_prelude(R"(
+argument A "a" { fact: self.age > other.age and self.health > other.health  attacks Seat }
+agent young { age = 5 }
+agent old { age = 90, health = minor }
+agent fine { age = 40, health = healthy }
+population {
+    age ~ uniform 18..80
+    require self.age >= 18 and self.age <= 80
+})");
+    CHECK(codes(out) == std::vector<std::string>{"E042", "E063"});
+    const std::string text = out.render();
+    CHECK(text.find("agent `young` does not give `health`") != std::string::npos);
+    CHECK(text.find("sample agent `old` breaks") != std::string::npos);
+    CHECK(text.find("sample agent `young`") == std::string::npos);
+}
+
 TEST_CASE("several errors are all reported in source order") {
     const auto out = with_prelude(R"(
 argument A "a" { fact: self.nope > 1  attacks Seat }

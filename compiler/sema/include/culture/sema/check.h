@@ -36,19 +36,22 @@ std::optional<ir::Culture> check(const syntax::Module& main, diagnostics::Source
 // Which parts of a culture that has errors are still sound. A check that reads only sound parts
 // runs in the same pass, so that one run reports every independent finding (an agent's E042
 // does not hide an attack cycle or an impossible population); a check that reads a part with
-// errors does not run, so that one mistake is not reported again as a cascade.
+// errors does not run, so that one mistake is not reported again as a cascade. Sample agents
+// are sound one by one: an agent with an error of its own (E042, a bad value) is left out, and
+// the others are still checked against the population (E063).
 struct Soundness {
     bool features = false;   // the header, types and features (everything else reads them)
     bool arguments = false;  // motions, arguments, their costs and attacks
-    bool agents = false;     // the sample agents
+    bool agents = false;     // every sample agent
     bool population = false; // the population block
     bool all() const { return features && arguments && agents && population; }
 };
 
 struct CheckResult {
     // The IR, whole when there were no errors; with errors, present when the features are
-    // sound, its unsound parts emptied (no arguments and attacks, no agents or no population
-    // as `sound` says) and never its expectations: for the checks that read the sound parts.
+    // sound, its unsound parts emptied (no arguments and attacks or no population as `sound`
+    // says; only the sample agents without an error of their own) and never its expectations:
+    // for the checks that read the sound parts.
     std::optional<ir::Culture> culture;
     Soundness sound;
 };
