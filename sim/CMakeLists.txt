@@ -38,6 +38,10 @@ target_include_directories(culture_sim SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR
 # arithmetic, and no build may fuse a multiply and an add (as -march=native with FMA could): that
 # would change the pinned results (model_test) from one build to another.
 target_compile_options(culture_sim PUBLIC -ffp-contract=off)
+# run.cpp's wide path (AVX2, chosen at run time) instantiates the kernels on 256-bit vectors
+# outside an AVX function too: GCC then warns that passing them by value has another ABI without
+# AVX. Every such call is inlined into the AVX2 function (flatten), so no call crosses the ABIs.
+set_source_files_properties(src/run.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_link_libraries(culture_sim PUBLIC Eigen3::Eigen culture_experiment culture_model
   culture_dialogue culture_vm culture_explain culture_base
   PRIVATE culture_agents culture_io culture_fmt culture_warnings)

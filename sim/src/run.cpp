@@ -162,41 +162,173 @@ void obstacle_fields(World& w) {
     }
 }
 
+// Keeps the state of the lanes of chunk c not under way (past the last boat, or not in the water)
+// as it was before the step.
+template <class Chunk>
+void keep_idle(const World& w, std::uint32_t c, Chunk& b, const Chunk& before) {
+    for (int l = 0; l < kLanes; ++l) {
+        const std::uint32_t i = c * kLanes + static_cast<std::uint32_t>(l);
+        if (i >= w.boat_count || !w.active[i]) {
+            kernel::put(b, l, kernel::get(before, l));
+        }
+    }
+}
+
+// How many of chunk c's lanes are under way this step (into lanes_under_way).
+std::uint8_t count_under_way(World& w, std::uint32_t c) {
+    std::uint8_t under_way = 0;
+    for (std::uint32_t i = c * kLanes; i < std::min((c + 1) * kLanes, w.boat_count); ++i) {
+        under_way = static_cast<std::uint8_t>(under_way + w.active[i]);
+    }
+    w.lanes_under_way[c] = under_way;
+    return under_way;
+}
+
+// Chunk c's commands, then (second pass) its step: the narrow path's unit of work.
+void command_chunk(World& w, std::uint32_t c) {
+    const BoatLanes& b = w.boats[c];
+    Lane fx = w.field_x[c], fy = w.field_y[c];
+    kernel::add_goal_attraction(b.px, b.py, w.goal_x[c], w.goal_y[c], w.constants, fx, fy);
+    w.commands[c] = kernel::control(b, fx, fy, w.top_speed[c], w.constants);
+}
+void step_chunk(World& w, std::uint32_t c) {
+    const std::uint8_t under_way = w.lanes_under_way[c];
+    if (under_way == kLanes) {
+        kernel::step(w.boats[c], w.commands[c], w.constants);
+    } else if (under_way > 0) {
+        BoatLanes& b = w.boats[c];
+        const BoatLanes before = b;
+        kernel::step(b, w.commands[c], w.constants);
+        keep_idle(w, c, b, before);
+    }
+}
+
 // Every boat under way steers by its field (plus its goal's attraction) and moves, kLanes
 // boats at a time; the lanes of boats not under way keep their state. In two passes over the
 // chunks, the commands then the steps: a chunk's arithmetic is one long chain of dependent
 // operations, and the chunks of a pass are independent, so the CPU overlaps them.
-[[gnu::flatten, gnu::noinline]] void move_boats(World& w) {
-    const kernel::Constants<Lane>& k = w.constants;
+[[gnu::flatten, gnu::noinline]] void move_boats_narrow(World& w) {
     const auto chunks = static_cast<std::uint32_t>(w.boats.size());
     for (std::uint32_t c = 0; c < chunks; ++c) {
-        std::uint8_t under_way = 0;
-        for (std::uint32_t i = c * kLanes; i < std::min((c + 1) * kLanes, w.boat_count); ++i) {
-            under_way = static_cast<std::uint8_t>(under_way + w.active[i]);
-        }
-        w.lanes_under_way[c] = under_way;
-        if (under_way > 0) {
-            const BoatLanes& b = w.boats[c];
-            Lane fx = w.field_x[c], fy = w.field_y[c];
-            kernel::add_goal_attraction(b.px, b.py, w.goal_x[c], w.goal_y[c], k, fx, fy);
-            w.commands[c] = kernel::control(b, fx, fy, w.top_speed[c], k);
+        if (count_under_way(w, c) > 0) {
+            command_chunk(w, c);
         }
     }
     for (std::uint32_t c = 0; c < chunks; ++c) {
-        const std::uint8_t under_way = w.lanes_under_way[c];
-        if (under_way == kLanes) {
-            kernel::step(w.boats[c], w.commands[c], k);
-        } else if (under_way > 0) {
-            BoatLanes& b = w.boats[c];
-            const BoatLanes before = b;
-            kernel::step(b, w.commands[c], k);
-            for (int l = 0; l < kLanes; ++l) {
-                const std::uint32_t i = c * kLanes + static_cast<std::uint32_t>(l);
-                if (i >= w.boat_count || !w.active[i]) {
-                    kernel::put(b, l, kernel::get(before, l));
-                }
-            }
+        step_chunk(w, c);
+    }
+}
+
+#if defined(__x86_64__)
+// The wide path: two chunks (four boats) in one AVX register, the same kernels on lanes::Wide.
+// Every operation is the narrow path's IEEE operation on more lanes (and -ffp-contract=off holds
+// here too: no fused multiply-add), so each boat gets the same bits (trial_test runs both).
+using Wide = lanes::Wide;
+
+#define CULTURE_SIM_WIDE [[gnu::target("avx2"), gnu::always_inline]] inline
+
+CULTURE_SIM_WIDE Wide join(const Lane& lo, const Lane& hi) {
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+}
+CULTURE_SIM_WIDE void split(const Wide& v, Lane& lo, Lane& hi) {
+    lo = __builtin_shufflevector(v, v, 0, 1);
+    hi = __builtin_shufflevector(v, v, 2, 3);
+}
+CULTURE_SIM_WIDE kernel::Boats<Wide> join(const BoatLanes& lo, const BoatLanes& hi) {
+    return {join(lo.px, hi.px),
+            join(lo.py, hi.py),
+            join(lo.vx, hi.vx),
+            join(lo.vy, hi.vy),
+            join(lo.bx, hi.bx),
+            join(lo.by, hi.by),
+            join(lo.yaw_rate, hi.yaw_rate),
+            join(lo.rudder, hi.rudder),
+            join(lo.long_accel, hi.long_accel),
+            join(lo.lat_accel, hi.lat_accel)};
+}
+CULTURE_SIM_WIDE void split(const kernel::Boats<Wide>& v, BoatLanes& lo, BoatLanes& hi) {
+    split(v.px, lo.px, hi.px);
+    split(v.py, lo.py, hi.py);
+    split(v.vx, lo.vx, hi.vx);
+    split(v.vy, lo.vy, hi.vy);
+    split(v.bx, lo.bx, hi.bx);
+    split(v.by, lo.by, hi.by);
+    split(v.yaw_rate, lo.yaw_rate, hi.yaw_rate);
+    split(v.rudder, lo.rudder, hi.rudder);
+    split(v.long_accel, lo.long_accel, hi.long_accel);
+    split(v.lat_accel, lo.lat_accel, hi.lat_accel);
+}
+
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] void move_boats_wide(World& w) {
+    const kernel::Constants<Wide> k(w.model, w.params->control, w.params->field);
+    const auto chunks = static_cast<std::uint32_t>(w.boats.size());
+    const std::uint32_t pairs = chunks / 2;
+    for (std::uint32_t c = 0; c < chunks; ++c) {
+        count_under_way(w, c);
+    }
+    for (std::uint32_t q = 0; q < pairs; ++q) {
+        const std::uint32_t c = 2 * q;
+        if (w.lanes_under_way[c] + w.lanes_under_way[c + 1] > 0) {
+            const kernel::Boats<Wide> b = join(w.boats[c], w.boats[c + 1]);
+            Wide fx = join(w.field_x[c], w.field_x[c + 1]);
+            Wide fy = join(w.field_y[c], w.field_y[c + 1]);
+            kernel::add_goal_attraction(b.px, b.py, join(w.goal_x[c], w.goal_x[c + 1]),
+                                        join(w.goal_y[c], w.goal_y[c + 1]), k, fx, fy);
+            const kernel::Commands<Wide> cmd =
+                kernel::control(b, fx, fy, join(w.top_speed[c], w.top_speed[c + 1]), k);
+            split(cmd.throttle, w.commands[c].throttle, w.commands[c + 1].throttle);
+            split(cmd.brake, w.commands[c].brake, w.commands[c + 1].brake);
+            split(cmd.rudder, w.commands[c].rudder, w.commands[c + 1].rudder);
         }
+    }
+    if (chunks % 2 != 0 && w.lanes_under_way[chunks - 1] > 0) {
+        command_chunk(w, chunks - 1);
+    }
+    for (std::uint32_t q = 0; q < pairs; ++q) {
+        const std::uint32_t c = 2 * q;
+        const int under_way = w.lanes_under_way[c] + w.lanes_under_way[c + 1];
+        if (under_way == 0) {
+            continue;
+        }
+        kernel::Boats<Wide> b = join(w.boats[c], w.boats[c + 1]);
+        const kernel::Commands<Wide> cmd = {
+            join(w.commands[c].throttle, w.commands[c + 1].throttle),
+            join(w.commands[c].brake, w.commands[c + 1].brake),
+            join(w.commands[c].rudder, w.commands[c + 1].rudder)};
+        if (under_way == 2 * kLanes) {
+            kernel::step(b, cmd, k);
+            split(b, w.boats[c], w.boats[c + 1]);
+        } else {
+            const BoatLanes before_lo = w.boats[c], before_hi = w.boats[c + 1];
+            kernel::step(b, cmd, k);
+            split(b, w.boats[c], w.boats[c + 1]);
+            keep_idle(w, c, w.boats[c], before_lo);
+            keep_idle(w, c + 1, w.boats[c + 1], before_hi);
+        }
+    }
+    if (chunks % 2 != 0) {
+        step_chunk(w, chunks - 1);
+    }
+}
+#undef CULTURE_SIM_WIDE
+
+bool cpu_has_wide() {
+    return __builtin_cpu_supports("avx2");
+}
+#else
+void move_boats_wide(World& w) {
+    move_boats_narrow(w);
+}
+bool cpu_has_wide() {
+    return false;
+}
+#endif
+
+void move_boats(World& w) {
+    if (w.wide) {
+        move_boats_wide(w);
+    } else {
+        move_boats_narrow(w);
     }
 }
 
@@ -219,6 +351,8 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     w.constants =
         kernel::Constants<Lane>(BoatModel(params.boat, rp.dt()), params.control, params.field);
     w.repulsion = Repulsion(params.field);
+    w.model = BoatModel(params.boat, rp.dt());
+    w.wide = cpu_has_wide();
     w.boat_count = n;
     w.boats.resize(chunks);
     w.goal_x.assign(chunks, Lane{});

@@ -8,6 +8,7 @@
 #include "culture/sim/study.h"
 #include "culture/sim/trial.h"
 
+#include <cstring>
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <memory>
@@ -141,6 +142,64 @@ TEST_CASE("the loser gives way from the activation radius of the paper's definit
     v[0].conceded = true;
     sim::run_world(s, v, sim::RunKind::Subjective, params, ws->world, ws->runs[1]);
     CHECK(ws->runs[1].pairs[0].activated == sim::kNever);
+}
+
+namespace {
+
+// One run stepped by hand, the wide path (four boats per AVX2 register) on or off.
+void run_by_hand(const sim::Scenario& s, const sim::Verdicts& v, sim::RunKind kind, bool wide,
+                 sim::World& w, sim::RunRecord& r) {
+    const sim::SimParams params;
+    sim::make_world(s, v, kind, params, w, r);
+    w.wide = wide && w.wide; // where the CPU has no AVX2, both runs are narrow
+    while (sim::step_world(w, r)) {
+    }
+    sim::finish_world(w, r);
+}
+
+void check_same_run(const sim::RunRecord& a, const sim::RunRecord& b) {
+    REQUIRE(a.steps == b.steps);
+    CHECK(a.collisions == b.collisions);
+    CHECK(std::memcmp(&a.min_separation, &b.min_separation, sizeof(double)) == 0);
+    REQUIRE(a.pairs.size() == b.pairs.size());
+    for (std::size_t p = 0; p < a.pairs.size(); ++p) {
+        CHECK(a.pairs[p].met == b.pairs[p].met);
+        CHECK(a.pairs[p].activated == b.pairs[p].activated);
+        CHECK(a.pairs[p].critical == b.pairs[p].critical);
+        CHECK(std::memcmp(&a.pairs[p].min_distance, &b.pairs[p].min_distance, sizeof(float)) == 0);
+    }
+    REQUIRE(a.boats.size() == b.boats.size());
+    for (std::size_t i = 0; i < a.boats.size(); ++i) {
+        const sim::BoatTrack &x = a.boats[i], &y = b.boats[i];
+        CHECK(x.done_step == y.done_step);
+        REQUIRE(x.path.size() == y.path.size());
+        CHECK(std::memcmp(x.path.data(), y.path.data(), x.path.size() * sizeof(x.path[0])) == 0);
+        const std::size_t steps = std::min<std::size_t>(x.lat_accel.size(), a.steps);
+        CHECK(std::memcmp(x.lat_accel.data(), y.lat_accel.data(), steps * sizeof(float)) == 0);
+        CHECK(std::memcmp(x.yaw_rate.data(), y.yaw_rate.data(), steps * sizeof(float)) == 0);
+    }
+}
+
+} // namespace
+
+TEST_CASE("a run gets the same bits with its boats moved four or two at a time") {
+    const model::Culture boat = load("boat.culture");
+    const sim::Negotiator negotiator(boat, "defensive", 30);
+    sim::Negotiator::Worker worker(negotiator.context());
+    auto wide = std::make_unique<sim::TrialWorkspace>();
+    auto narrow = std::make_unique<sim::TrialWorkspace>();
+    // 16 boats (four wide registers), and 13 (a chunk left over, a lane past the last boat).
+    for (const std::uint32_t n : {16U, 13U}) {
+        const std::uint64_t seed = base::trial_seed(5, n);
+        sim::Scenario s = sim::draw_scenario(parade(), seed);
+        s.boats.resize(n);
+        const sim::Verdicts v = negotiator.negotiate(negotiator.draw_boats(seed, n), seed, worker);
+        for (const sim::RunKind kind : sim::kRunKinds) {
+            run_by_hand(s, v, kind, true, wide->world, wide->runs[0]);
+            run_by_hand(s, v, kind, false, narrow->world, narrow->runs[0]);
+            check_same_run(wide->runs[0], narrow->runs[0]);
+        }
+    }
 }
 
 TEST_CASE("another culture with a motion and a population drives the boats just as well") {

@@ -14,6 +14,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace culture::sim::lanes {
 
@@ -21,6 +24,14 @@ namespace culture::sim::lanes {
 // registers, measured slower: GCC lowers their selects element by element.)
 inline constexpr int kWidth = 2;
 using Lane = double __attribute__((vector_size(kWidth * sizeof(double))));
+// Four doubles: one AVX register, for the step's wide path (run.cpp), used only in functions
+// compiled for AVX2 on a CPU that has it: the same operations on more boats at once, so the
+// same bits.
+inline constexpr int kWideWidth = 4;
+using Wide = double __attribute__((vector_size(kWideWidth * sizeof(double))));
+
+// The number of lanes of a value (a double is one lane).
+template <class T> inline constexpr int kWidthOf = static_cast<int>(sizeof(T) / sizeof(double));
 
 template <class T> T abs(T x) {
     return x < 0.0 ? -x : x;
@@ -55,6 +66,12 @@ inline Lane sqrt(Lane x) {
     return x;
 #endif
 }
+#if defined(__x86_64__)
+// Only for the wide path's functions, which are compiled for AVX2 (run.cpp).
+[[gnu::target("avx2")]] inline Wide sqrt(Wide x) {
+    return _mm256_sqrt_pd(x);
+}
+#endif
 
 // v in every lane.
 template <class T> T splat(double v) {
@@ -62,7 +79,7 @@ template <class T> T splat(double v) {
         return v;
     } else {
         T r;
-        for (int i = 0; i < kWidth; ++i) {
+        for (int i = 0; i < kWidthOf<T>; ++i) {
             r[i] = v;
         }
         return r;
@@ -75,7 +92,7 @@ inline bool any(bool mask) {
 }
 template <class M> bool any(M mask) {
     bool some = false;
-    for (int i = 0; i < kWidth; ++i) {
+    for (int i = 0; i < kWidthOf<M>; ++i) {
         some = some || mask[i] != 0;
     }
     return some;
@@ -86,9 +103,9 @@ template <class M> bool any(M mask) {
 template <class F> double where(bool mask, double x, double otherwise, F f) {
     return mask ? f(x) : otherwise;
 }
-template <class M, class F> Lane where(M mask, Lane x, Lane otherwise, F f) {
+template <class M, class V, class F> V where(M mask, V x, V otherwise, F f) {
     if (any(mask)) {
-        for (int i = 0; i < kWidth; ++i) {
+        for (int i = 0; i < kWidthOf<V>; ++i) {
             if (mask[i]) {
                 otherwise[i] = f(x[i]);
             }
@@ -117,6 +134,12 @@ inline double& lane(Lane& v, int i) {
     return reinterpret_cast<double*>(&v)[i];
 }
 inline double lane(const Lane& v, int i) {
+    return v[i];
+}
+inline double& lane(Wide& v, int i) {
+    return reinterpret_cast<double*>(&v)[i];
+}
+inline double lane(const Wide& v, int i) {
     return v[i];
 }
 

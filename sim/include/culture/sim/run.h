@@ -98,6 +98,10 @@ struct World {
     const SimParams* params = nullptr;
     kernel::Constants<Lane> constants; // of params, the vessel's at the run's step
     Repulsion repulsion;               // params->field's
+    BoatModel model;                   // params->boat's at the run's step
+    // The boats moved four at a time (AVX2, where the CPU has it: make_world decides) or two at
+    // a time; the same bits either way.
+    bool wide = false;
     std::uint32_t boat_count = 0;
     std::vector<BoatLanes> boats;                 // by chunk
     std::vector<Lane> goal_x, goal_y;             // by chunk
