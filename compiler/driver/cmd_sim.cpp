@@ -5,7 +5,8 @@
 //
 // Options are read strictly (strict_options.h) and every option that does nothing in the chosen
 // mode is refused. Errors follow the one contract (culture/base/error.h): a culture without a
-// motion or a population exits 1, bad options and files that cannot be written exit 2.
+// motion or whose population cannot be drawn exits 1, bad options and files that cannot be written
+// exit 2.
 
 #include "commands.h"
 #include "compile_support.h"
@@ -377,10 +378,12 @@ void register_sim(CLI::App& app, Context& ctx) {
     auto opt = std::make_shared<SimOptions>();
     SimOptions& o = *opt;
     CLI::App* cmd = app.add_subcommand(
-        "sim", "Simulate speedboats negotiating right of way with the culture's dialogues");
+        "sim", "Simulate speedboats negotiating right of way with the culture's dialogues, in a "
+               "scenario's water (--scenario)");
     cmd->add_option("file", o.file,
-                    "The culture (.culture or .cbin): needs a motion and a "
-                    "population")
+                    "The culture (.culture or .cbin): the boats are drawn from its population "
+                    "(a feature without a distribution uniform over its domain) and argue its "
+                    "first motion")
         ->required();
     add_import_option(cmd, ctx);
     add_integer(cmd, "--seed", o.seed, "Seed of the trials (default 1)");

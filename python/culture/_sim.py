@@ -230,7 +230,7 @@ def sim(culture: _culture.Culture, *, seed: int = 1, budget: Optional[int] = Non
         privacy_agents: Optional[int] = None, privacy_dialogues: Optional[int] = None,
         progress: Progress = None) -> Union[SimTrial, Results]:
     """The speedboat simulator, as `culture sim` runs it: speedboats negotiating right of way
-    with the culture's dialogues (the culture needs a motion and a population).
+    with the culture's dialogues (the boats argue its first motion, drawn from its population).
 
     Without trials: one trial, as `culture sim FILE`; returns a SimTrial (its runs, metrics,
     dialogues and trajectories as DataFrames and NumPy arrays, its SVG and replay).
