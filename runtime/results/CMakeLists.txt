@@ -8,7 +8,12 @@ culture_prefer_archives(CULTURE_SQLITE3 PkgConfig::SQLITE3 sqlite3)
 culture_prefer_archives(CULTURE_XXHASH PkgConfig::XXHASH xxhash)
 
 add_library(culture_results
-  src/store.cpp
+  src/store_sqlite.cpp
+  src/store_open.cpp
+  src/store_schema.cpp
+  src/store_write.cpp
+  src/store_read.cpp
+  src/store_merge.cpp
   src/schema.cpp
   src/stats.cpp
   src/export.cpp
