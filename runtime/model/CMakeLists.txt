@@ -2,7 +2,9 @@
 add_library(culture_model
   src/culture.cpp
   src/expand.cpp
-  src/serialize.cpp
+  src/serialize_write.cpp
+  src/serialize_read.cpp
+  src/serialize_check.cpp
   src/disassemble.cpp
 )
 target_include_directories(culture_model PUBLIC include)
