@@ -15,6 +15,12 @@ grep -q "window.replay" "$work/trial.html" || fail "the replay page"
 # Another culture with a motion and a population drives the boats just as well.
 "$culture" sim "$src/examples/corridor.culture" --seed 2 --budget 6 > "$work/corridor.txt"
 grep -q "nominal .* 16/16 arrived" "$work/corridor.txt" || fail "the corridor culture's trial"
+# examples/drones.culture flies every shipped scenario: all arrive, none collides (seed 1).
+for scenario in parade crossing overtaking intersection open_water; do
+  "$culture" sim "$src/examples/drones.culture" --scenario "$scenario" > "$work/drones.txt"
+  grep -Eq "^nominal +[0-9]+ steps \([0-9]+ s\), ([0-9]+)/\1 arrived, collisions 0," \
+    "$work/drones.txt" || fail "drones.culture in $scenario: $(cat "$work/drones.txt")"
+done
 # Sentences and labels in the replay are clipped (base::kMaxShownChars, 200 characters, the last
 # an ellipsis): three 1 MB sentences and a 1 MB label gave a 118 MB page, now about the size of
 # boat.culture's (2.6 MB).

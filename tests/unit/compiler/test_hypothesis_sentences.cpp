@@ -51,6 +51,8 @@ const std::map<std::string, std::string> kDerived = {
     {"corridor/RunningLate", "I may be at least ten minutes further behind schedule than you"},
     {"corridor/StatOrder", "Perhaps my delivery is a STAT order and yours is not"},
     {"corridor/UrgentCargo", "My cargo may be more urgent than yours"},
+    {"drones/EmergencyLanding", "I may be making an emergency landing"},
+    {"drones/HigherPriority", "My mission may have a higher priority than yours"},
     {"exam_hall/AccessibleSeating",
      "Perhaps more of my students need the hall's accessible seating"},
     {"exam_hall/BelowTarget", "Perhaps my cohort's results fell further below target"},
@@ -84,6 +86,7 @@ TEST_CASE("derived hypothesis sentences of the example cultures keep their meani
          {CULTURE_EXAMPLES_DIR "/seat.culture", CULTURE_EXAMPLES_DIR "/boat.culture",
           CULTURE_EXAMPLES_DIR "/corridor.culture", CULTURE_EXAMPLES_DIR "/exam_hall.culture",
           CULTURE_EXAMPLES_DIR "/four_way_stop.culture", CULTURE_EXAMPLES_DIR "/icu_triage.culture",
+          CULTURE_EXAMPLES_DIR "/drones.culture",
           CULTURE_SIM_CULTURES_DIR "/boat_uniform.culture"}) {
         CAPTURE(path);
         const auto out = compiler::compile_file(path, test::test_options());
