@@ -49,6 +49,29 @@ std::string number(double v) {
     return fmt::format("{:.6g}", v);
 }
 
+// `v` to `digits` significant digits, never in exponent form: a half-width of 104.3 is "100", not
+// "1e+02" ({:.2g}), and a mean of 12345.6 to four digits "12350".
+std::string significant(double v, int digits) {
+    if (v == 0.0 || !std::isfinite(v)) {
+        return fmt::format("{}", v);
+    }
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    const int decimals = digits - 1 - exponent;
+    if (decimals > 0) { // as {:g}: no trailing zeros ("0.55", not "0.5500")
+        std::string out = fmt::format("{:.{}f}", v, decimals);
+        out.erase(out.find_last_not_of('0') + 1);
+        if (out.back() == '.') {
+            out.pop_back();
+        }
+        return out;
+    }
+    if (decimals == 0) {
+        return fmt::format("{:.0f}", v);
+    }
+    const double unit = std::pow(10.0, -decimals);
+    return fmt::format("{:.0f}", std::round(v / unit) * unit);
+}
+
 // The culture's name, and "boat: head-on parade" (the culture's and the scenario's): the titles of
 // every figure and of summary.md.
 std::string culture_name(const results::Store& store) {
@@ -193,7 +216,8 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
             const results::Summary sum = results::summarize(values[m][s], 0.99);
             summary_rows.push_back({kMetrics[m].name, strategies[s], std::to_string(sum.n),
                                     number(sum.mean), number(sum.low), number(sum.high)});
-            md += fmt::format(" {:.4g} ± {:.2g} |", sum.mean, sum.half_width());
+            md += fmt::format(" {} ± {} |", significant(sum.mean, 4),
+                              significant(sum.half_width(), 2));
         }
         md += "\n";
     }

@@ -136,6 +136,9 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario crossing --tria
 [ "$status" -eq 1 ] && grep -q "scenario_digest" "$work/err.txt" || fail "resume with another scenario"
 "$culture" report "$work/over" > /dev/null 2>&1 || fail "culture report (overtaking)"
 grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the encounters"
+# Means and half-widths are in plain digits: "579.7 ± 450", not "579.7 ± 4.5e+02".
+grep -q " ± [0-9.]* |" "$work/over/report/summary.md" &&
+  ! grep -h "±" "$work"/*/report/summary.md | grep -q "e[+-]" || fail "summary.md: exponents"
 # One vessel: no two boats are ever in the water together, so there is no minimum separation
 # (the summary said "inf m", summary.md 1000000000000000000.0).
 printf '[water]\nx = [0.0, 5000.0]\ny = [0.0, 5000.0]\n[[fleet]]\nstart = [100.0, 2500.0]\ngoal = [4900.0, 2500.0]\n' \
