@@ -28,7 +28,12 @@ T parse_integer(const std::string& option, const std::string& text, T low, T hig
                                    fmt::format("{}: out of range (give {}..{})", text, low, high));
     }
     if (ec != std::errc{} || ptr != end || text.empty()) {
-        throw CLI::ValidationError(option, fmt::format("{}: not an integer", text));
+        // `--seed -1` is an integer, only not one an unsigned option takes.
+        const bool negative = text.size() > 1 && text[0] == '-' &&
+                              text.find_first_not_of("0123456789", 1) == std::string::npos;
+        throw CLI::ValidationError(
+            option, negative ? fmt::format("{}: out of range (give {}..{})", text, low, high)
+                             : fmt::format("{}: not an integer", text));
     }
     return value;
 }

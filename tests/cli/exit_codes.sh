@@ -66,7 +66,8 @@ fi
 
 # Options read strictly (issue 21): never saturated, no empty list items, nothing ignored. These
 # also run under UBSan in CI (the 2g of the largest budget is computed without overflow).
-expect seed-negative 2 "--seed" -- study culture "$SEAT" $SMALL --seed -1 --out "$work/o1"
+expect seed-negative 2 "--seed: -1: out of range (give 0..18446744073709551615)" -- study culture "$SEAT" $SMALL --seed -1 --out "$work/o1"
+expect seed-not-integer 2 "--seed: 1x: not an integer" -- sim "$BOAT" --budget 30 --seed 1x
 expect seed-2-64 2 "out of range" -- study culture "$SEAT" $SMALL --seed 18446744073709551616 --out "$work/o2"
 expect seed-huge 2 "out of range" -- sim "$BOAT" --budget 30 --seed 99999999999999999999999
 expect trials-2-63 2 "out of range" -- study culture "$SEAT" --trials 9223372036854775808 --out "$work/o3"
