@@ -228,6 +228,19 @@ Water read_water(const Reader& r, const toml::table& t) {
     std::size_t k = 0;
     for (const toml::table* o : r.tables(t, "obstacle")) {
         w.obstacles.push_back(read_obstacle(r, *o, ++k));
+        // One that misses the water is a mistake in its coordinates (kilometres for metres, a
+        // lost minus sign), never an obstacle.
+        Eigen::Vector2d low = w.obstacles.back().points[0], high = low;
+        for (const Eigen::Vector2d& p : w.obstacles.back().points) {
+            low = low.cwiseMin(p);
+            high = high.cwiseMax(p);
+        }
+        if ((high.array() <= w.min.array()).any() || (low.array() >= w.max.array()).any()) {
+            r.fail(o->get("points")->source(),
+                   fmt::format("obstacle `{}` lies outside the water ({}..{} x {}..{} m)",
+                               w.obstacles.back().name, w.min.x(), w.max.x(), w.min.y(),
+                               w.max.y()));
+        }
     }
     return w;
 }

@@ -138,6 +138,14 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
               .starts_with("5:10: `points` must be an array of 3 to 1000 points"));
     CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 20]]\n" +
                    kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
+    // An obstacle that misses the water (here: kilometres for metres, 5 km east of it).
+    CHECK(error_of(kWater +
+                   "[[water.obstacle]]\npoints = [[10000, 0], [11000, 0], [11000, 1000]]\n" +
+                   kFleet) ==
+          "5:10: obstacle `obstacle 1` lies outside the water (0..5000 x 0..5000 m)");
+    CHECK(error_of(kWater +
+                   "[[water.obstacle]]\npoints = [[4900, -100], [6000, -100], [6000, 100]]\n" +
+                   kFleet) == "no error"); // a corner in the water
     // A bow tie crosses itself, though its signed area is zero.
     CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 10]]\n" +
                    kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
