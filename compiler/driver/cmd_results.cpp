@@ -306,7 +306,7 @@ void register_export_results(CLI::App& app, Context& ctx) {
         app.add_subcommand("export-results", "Export a table of a study's results store as CSV");
     cmd->add_option("dir", opt->dir, "The study's output folder (or its results.sqlite)")
         ->required();
-    cmd->add_option("--csv", opt->csv, "Write the table to this CSV file");
+    cmd->add_option("--csv", opt->csv, "Write the table to this CSV file (- for standard output)");
     cmd->add_option("--table", opt->table, "The table (default: the study's main table)");
     cmd->add_flag("--digest", opt->digest,
                   "Print the content digest (equal for runs that computed the same results)");
