@@ -382,7 +382,7 @@ void register_sim(CLI::App& app, Context& ctx) {
                "scenario's water (--scenario)");
     cmd->add_option("file", o.file,
                     "The culture (.culture or .cbin): the boats are drawn from its population "
-                    "(a feature without a distribution uniform over its domain) and argue its "
+                    "(a feature without a distribution: its default, else uniform) and argue its "
                     "first motion")
         ->required();
     add_import_option(cmd, ctx);
