@@ -13,8 +13,13 @@ grammar/Culture.g4: comments, strings, names, numbers) and requires:
     grammar's name slots (`feature cost: int 0..9 cost 2`: a name, then a keyword), and each
     one to be seen as a keyword somewhere in the files (so a new contextual keyword fails until
     the TextMate grammar has it and a file uses it);
+  - every feature option word (`label`, `unit`, `phrase`: read from the AST builder, which
+    checks them, so a new one fails here until the grammar has it) to be scoped as a keyword
+    exactly where a feature option's string follows it, its strings (one or two) scoped string,
+    and each to be seen as a keyword somewhere in the files;
   - no other name to be scoped as a keyword; every number to be constant.numeric.
-It also checks the package.json contributions point at files that exist.
+Some lines where option words are names and keywords side by side are checked word by word
+(OPTION_LINES). It also checks the package.json contributions point at files that exist.
 
   tmgrammar.py [REPO]
 """
@@ -159,12 +164,59 @@ NAME_AFTER_PUNCTUATION = {".", ",", "(", "=", ":", "~", "..", "==", "!=", "<", "
                           "+", "-", "*", "/", "%"}
 
 
+def option_words():
+    """The feature option words (`label "..."`): IDENT STRING in Culture.g4, whose word the AST
+    builder checks (compiler/syntax/src/transform_decl.cpp, transformTextOption)."""
+    source = (REPO / "compiler" / "syntax" / "src" / "transform_decl.cpp").read_text()
+    body = re.search(r"void Transformer::transformTextOption\(.*?\n}\n", source, re.S)
+    words = set(re.findall(r'word == "([a-z_]+)"', body.group(0) if body else ""))
+    if not {"label", "unit", "phrase"} <= words:
+        raise SystemExit(f"found the option words {sorted(words)} in transformTextOption: has "
+                         f"its layout changed?")
+    return words
+
+
+# Lines where option words are names and keywords side by side: each word with the scope it
+# must have (the innermost one), in order; words not listed are not checked.
+OPTION_LINES = [
+    ('feature phrase: bool default false phrase "I have a phrase.", "I have no phrase."',
+     [("phrase", "variable.other.property"), ("phrase", "keyword.other"),
+      ('"I have a phrase."', "string.quoted"), ('"I have no phrase."', "string.quoted")]),
+    ('feature unit: int 0..9 label "unit" unit "unit", "units"',
+     [("unit", "variable.other.property"), ("label", "keyword.other"), ('"unit"', "string.quoted"),
+      ("unit", "keyword.other"), ('"unit"', "string.quoted"), ('"units"', "string.quoted")]),
+    ('argument A "a" { fact: self.phrase and other.label attacks phrase }',
+     [("phrase", "variable.other.property"), ("label", "variable.other.property"),
+      ("phrase", "")]),
+    ('    phrase "I have an \\"emergency\\" flag.", "I have none."',
+     [("phrase", "keyword.other"), ('"I have an ', "string.quoted"),
+      ('"I have none."', "string.quoted")]),
+]
+
+
+def check_option_lines(grammar, failures):
+    for line, expected in OPTION_LINES:
+        scopes = grammar.tokenize(line)
+        pos = 0
+        for word, scope in expected:
+            at = line.find(word, pos)
+            if at < 0:
+                raise SystemExit(f"OPTION_LINES: `{word}` not in {line!r}")
+            pos = at + len(word)
+            got = [(s or [""])[-1] for s in scopes[at:pos]]
+            ok = all(g.startswith(scope) for g in got) if scope else \
+                all(g.startswith(("source.", "entity.", "variable.")) or g == "" for g in got)
+            if not ok:
+                failures.append(f"{line!r}: `{word}` at column {at + 1} scoped {got[0]}, not "
+                                f"{scope or 'a name'}")
+
+
 def role(tokens, i, reserved, contextual, memo):
     """Whether tokens[i] (a word) acts as a keyword: the grammar's name slots, read off the
-    neighbouring tokens. tokens are (kind, text, first_on_line)."""
+    neighbouring tokens. tokens are (kind, text, first_on_line, offset)."""
     if i in memo:
         return memo[i]
-    kind, w, first = tokens[i]
+    kind, w, first, _ = tokens[i]
     get = lambda j: tokens[j][1] if 0 <= j < len(tokens) else ""
     is_num = lambda t: t[:1].isdigit()
     is_word = lambda t: (t[:1].isalpha() or t[:1] == "_") and t not in OPERATOR_WORDS
@@ -227,7 +279,7 @@ def expect_spans(tokens):
     name, a string or `{`) to the next declaration's first word at the start of a line."""
     inside, out = False, set()
     starts = DECLARATIONS | {"population", "budget", "expect"}
-    for i, (kind, w, first) in enumerate(tokens):
+    for i, (kind, w, first, _) in enumerate(tokens):
         n = tokens[i + 1][1] if i + 1 < len(tokens) else ""
         if first and w in starts:
             inside = w == "expect" and (n[:1].isalpha() or n[:1] in ('"', "{", "_"))
@@ -244,7 +296,7 @@ TOKEN = re.compile(r'(?P<line_comment>//[^\n]*)|(?P<block_comment>/\*.*?(\*/|\Z)
 
 
 def check_file(grammar, path, keywords, failures, seen):
-    reserved, contextual = keywords
+    reserved, contextual, options = keywords
     text = path.read_text(encoding="utf-8")
     scopes = grammar.tokenize(text)
     where = lambda i: f"{path.relative_to(REPO)}:{text.count(chr(10), 0, i) + 1}"
@@ -255,10 +307,10 @@ def check_file(grammar, path, keywords, failures, seen):
             line_start = text.rfind("\n", 0, m.start()) + 1
             word = m.group()
             if m.lastgroup == "other" and tokens and tokens[-1][1] + word in ("==", "!=", "<=", ">=", ".."):
-                tokens[-1] = ("other", tokens[-1][1] + word, tokens[-1][2])
+                tokens[-1] = ("other", tokens[-1][1] + word, tokens[-1][2], tokens[-1][3])
                 continue
             index[m.start()] = len(tokens)
-            tokens.append((m.lastgroup, word, text[line_start:m.start()].strip() == ""))
+            tokens.append((m.lastgroup, word, text[line_start:m.start()].strip() == "", m.start()))
     memo = {"in_expect": expect_spans(tokens)}
     for m in matches:
         kind, start, end = m.lastgroup, m.start(), m.end()
@@ -283,11 +335,38 @@ def check_file(grammar, path, keywords, failures, seen):
                     failures.append(f"{where(start)}: contextual keyword `{word}` acts as a "
                                     f"{'keyword' if acts else 'name'} but is scoped "
                                     f"{innermost[0] or 'nothing'}")
-            elif word not in reserved and innermost[0].startswith("keyword.") and word not in ("label", "unit", "phrase"):
+            elif word in options:
+                i = index[start]
+                acts = i + 1 < len(tokens) and tokens[i + 1][0] == "string" and \
+                    (i == 0 or tokens[i - 1][1] != ".")
+                if acts:
+                    seen.add(word)
+                    option_strings(tokens, i, scopes, where, failures)
+                if acts != is_keyword:
+                    failures.append(f"{where(start)}: option word `{word}` acts as a "
+                                    f"{'keyword' if acts else 'name'} but is scoped "
+                                    f"{innermost[0] or 'nothing'}")
+            elif word not in reserved and innermost[0].startswith("keyword."):
                 failures.append(f"{where(start)}: name `{word}` scoped as keyword {innermost[0]}")
         elif kind == "number":
             if not innermost[0].startswith("constant.numeric"):
                 failures.append(f"{where(start)}: number {word} scoped {innermost[0] or 'nothing'}")
+
+
+def option_strings(tokens, i, scopes, where, failures):
+    """The strings of the option at tokens[i] (`phrase "...", "..."`), each scoped string
+    whole: tokens carry their offsets (positions) for this."""
+    j = i + 1
+    while j < len(tokens) and tokens[j][0] == "string":
+        start = tokens[j][3]
+        span = scopes[start:start + len(tokens[j][1])]
+        if not all(any(x.startswith("string.") for x in (s or [])) for s in span):
+            failures.append(f"{where(start)}: the string of `{tokens[i][1]}` "
+                            f"{tokens[j][1][:30]} is not scoped string")
+        if j + 2 < len(tokens) and tokens[j + 1][1] == "," and tokens[j + 2][0] == "string":
+            j += 2
+        else:
+            break
 
 
 def main():
@@ -299,8 +378,9 @@ def main():
                 failures.append(f"package.json: {entry[key]} does not exist")
     json.loads((EXT / "language-configuration.json").read_text())
     grammar = Grammar(json.loads((EXT / "syntaxes" / "culture.tmLanguage.json").read_text()))
-    keywords = culture_keywords()
-    reserved, contextual = keywords
+    reserved, contextual = culture_keywords()
+    options = option_words()
+    keywords = (reserved, contextual, options)
     # Each reserved word alone, then every example and module, and the golden case of the
     # contextual keywords used as names.
     for word in sorted(reserved):
@@ -318,10 +398,14 @@ def main():
     for word in sorted(contextual - seen):
         failures.append(f"contextual keyword `{word}` of Culture.g4 is never used as a keyword in "
                         f"the files checked: use it in tests/golden/good/contextual_keywords.culture")
+    for word in sorted(options - seen):
+        failures.append(f"feature option `{word}` is never used in the files checked: use it in "
+                        f"tests/golden/good/disclosure_phrases.culture")
+    check_option_lines(grammar, failures)
     for f in failures[:50]:
         print("FAIL", f)
     print(f"{grammar.count} regexes, {len(reserved)} reserved and {len(contextual)} contextual "
-          f"keywords, {len(files)} files: "
+          f"keywords, {len(options)} option words, {len(files)} files, {len(OPTION_LINES)} lines: "
           f"{len(failures)} failure(s)")
     return 1 if failures else 0
 
