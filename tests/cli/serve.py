@@ -11,6 +11,7 @@ its culture, and that it exits 0 at the end of input.
 """
 
 import json
+import pathlib
 import random
 import subprocess
 import sys
@@ -28,6 +29,65 @@ def exchange(culture, lines, timeout=120):
         fail(f"serve exited {p.returncode}: {p.stderr.decode(errors='replace')[:500]}")
     answers = [json.loads(line) for line in p.stdout.decode().splitlines()]
     return answers
+
+
+def check_audit(culture, examples):
+    """The audit op: chunks add up to the whole; every dialogue is decided by one argument (or
+    its opening was unaffordable); none is conceded without budgets; a conceded dialogue has a
+    reason the loser could not afford."""
+    boat = str(pathlib.Path(examples) / "boat.culture")
+    base = {"op": "audit", "pairs": 24, "budgets": 8, "strategies": ["defensive", "min_cost"],
+            "seed": 5}
+    whole, first, second = exchange(culture, [
+        json.dumps({"op": "compile", "file": boat}), json.dumps(base),
+        json.dumps({**base, "from": 0, "to": 10}), json.dumps({**base, "from": 10})])[1:]
+    for part in (whole, first, second):
+        if not part.get("ok"):
+            fail(f"audit: {part}")
+    motion = [a["name"] for a in whole["arguments"]].index("RightOfWay")
+    for s, (w, a, b) in enumerate(zip(whole["strategies"], first["strategies"],
+                                      second["strategies"])):
+        added = [x + y for x, y in zip(a["conceded"], b["conceded"])]
+        if added != w["conceded"]:
+            fail(f"audit: chunks' conceded {added} != the whole's {w['conceded']}")
+        for i, (wa, aa, ba) in enumerate(zip(w["arguments"], a["arguments"], b["arguments"])):
+            for key in ("unaffordable", "decided"):
+                if [x + y for x, y in zip(aa[key], ba[key])] != wa[key]:
+                    fail(f"audit: chunks of {key} of argument {i} do not add up")
+        rows = len(w["conceded"])
+        if rows != base["budgets"] + 2 or w["conceded"][-1] != 0:
+            fail(f"audit {w['strategy']}: conceded {w['conceded']} (rows 0..G then unlimited; "
+                 f"none conceded without budgets)")
+        for row in range(rows):
+            decided = sum(x["decided"][row] for x in w["arguments"])
+            unopened = base["pairs"] - decided
+            if unopened < 0 or unopened > w["arguments"][motion]["unaffordable"][row]:
+                fail(f"audit {w['strategy']} row {row}: {decided} decided of {base['pairs']}")
+            reasons = sum(x["unaffordable"][row] for x in w["arguments"])
+            if w["conceded"][row] and not reasons:
+                fail(f"audit {w['strategy']} row {row}: conceded without a reason")
+    if sum(w["conceded"][0] for w in whole["strategies"]) == 0:
+        fail("audit: nothing conceded at budget 0 on boat.culture (the audit measured nothing)")
+
+
+def check_completion(culture, seat):
+    """The complete op answers the language server's completion on the last check's text."""
+    text = pathlib.Path(seat).read_text().replace("fact: higher(health)", "fact: self.")
+    line = next(i for i, l in enumerate(text.split("\n")) if "fact: self." in l)
+    character = text.split("\n")[line].index("self.") + len("self.")
+    [before] = exchange(culture, [json.dumps({"op": "complete", "line": 0, "character": 0})])
+    member, general = exchange(culture, [
+        json.dumps({"op": "check", "source": text, "name": "seat.culture"}),
+        json.dumps({"op": "complete", "line": line, "character": character}),
+        json.dumps({"op": "complete", "line": 0, "character": 0})])[1:]
+    if before != {"id": None, "ok": True, "completion": None}:
+        fail(f"complete before any check: {before}")
+    labels = lambda a: {i["label"] for i in a["completion"]["items"]}
+    if labels(member) != {"age", "health"}:
+        fail(f"complete after `self.`: {labels(member)}")
+    for want in ("phrase", "feature", "Older", "higher", "healthy"):
+        if want not in labels(general):
+            fail(f"complete: `{want}` not offered at the start of the file: {sorted(labels(general))}")
 
 
 def main():
@@ -86,6 +146,9 @@ def main():
     if by_id[8]["ok"] or by_id[8]["error"]["code"] != "compile" or \
             "x.culture" not in by_id[8]["error"]["message"]:
         fail(f"broken source: {by_id[8]}")
+
+    check_audit(culture, examples)
+    check_completion(culture, seat)
 
     # Hostile input: every line is answered with an error, and the culture stays loaded.
     rng = random.Random(20)

@@ -19,7 +19,9 @@ grammar/Culture.g4: comments, strings, names, numbers) and requires:
     and each to be seen as a keyword somewhere in the files;
   - no other name to be scoped as a keyword; every number to be constant.numeric.
 Some lines where option words are names and keywords side by side are checked word by word
-(OPTION_LINES). It also checks the package.json contributions point at files that exist.
+(OPTION_LINES). It also checks the package.json contributions point at files that exist, and that the other
+editors' keyword lists (the language server's completion, the playground's highlighter) hold
+every keyword and option word.
 
   tmgrammar.py [REPO]
 """
@@ -369,6 +371,24 @@ def option_strings(tokens, i, scopes, where, failures):
             break
 
 
+# The other lists of the language's words: each must hold every keyword and option word.
+KEYWORD_LISTS = [
+    ("compiler/lsp/src/completion.cpp", r"kKeywords\[\] = \{(.*?)\};", r'"([a-z_]+)"'),
+    ("playground/page/src/language.js", r"keywords = new Set\(\((.*?)\)\.split", r"[a-z_]+"),
+]
+
+
+def check_keyword_lists(words, failures):
+    for rel, block, word in KEYWORD_LISTS:
+        found = re.search(block, (REPO / rel).read_text(), re.S)
+        if found is None:
+            failures.append(f"{rel}: no keyword list found: has its layout changed?")
+            continue
+        listed = set(re.findall(word, found.group(1)))
+        for missing in sorted(words - listed):
+            failures.append(f"{rel}: the keyword list lacks `{missing}`")
+
+
 def main():
     package = json.loads((EXT / "package.json").read_text())
     failures = []
@@ -402,6 +422,7 @@ def main():
         failures.append(f"feature option `{word}` is never used in the files checked: use it in "
                         f"tests/golden/good/disclosure_phrases.culture")
     check_option_lines(grammar, failures)
+    check_keyword_lists(reserved | contextual | options, failures)
     for f in failures[:50]:
         print("FAIL", f)
     print(f"{grammar.count} regexes, {len(reserved)} reserved and {len(contextual)} contextual "

@@ -23,14 +23,17 @@ enum ItemKind : int {
     kEvent = 23,
 };
 
-// grammar/Culture.g4's reserved words, and the contextual ones.
+// grammar/Culture.g4's reserved words and contextual ones, the feature options the AST builder
+// reads (label, unit, phrase) and the accounting modes (tests/lsp/tmgrammar.py checks that
+// every one of them is here).
 constexpr const char* kKeywords[] = {
-    "culture",    "module",     "import",  "accounting", "budget",       "type",       "feature",
-    "cost",       "default",    "int",     "bool",       "enum",         "motion",     "argument",
-    "hypothesis", "fact",       "attacks", "except",     "below",        "template",   "def",
-    "agent",      "population", "uniform", "require",    "if",           "then",       "else",
-    "implies",    "or",         "and",     "not",        "in",           "true",       "false",
-    "self",       "other",      "label",   "unit",       "per_argument", "per_feature"};
+    "culture",    "module",     "import",  "accounting", "budget", "type",         "feature",
+    "cost",       "default",    "int",     "bool",       "enum",   "motion",       "argument",
+    "hypothesis", "fact",       "attacks", "except",     "below",  "template",     "def",
+    "agent",      "population", "uniform", "require",    "if",     "then",         "else",
+    "implies",    "or",         "and",     "not",        "in",     "true",         "false",
+    "self",       "other",      "label",   "unit",       "phrase", "per_argument", "per_feature",
+    "expect",     "vs",         "under",   "wins",       "by",     "convinced",    "conceded"};
 constexpr const char* kBuiltins[] = {"min", "max", "abs", "lowest", "highest"};
 
 class Items {

@@ -27,6 +27,12 @@ nlohmann::json DocumentSession::hover(std::uint32_t line, std::uint32_t characte
     return analysis_ ? lsp::hover(*analysis_, Position{line, character}) : nlohmann::json(nullptr);
 }
 
+nlohmann::json DocumentSession::completion(std::uint32_t line, std::uint32_t character) const {
+    return analysis_
+               ? lsp::completion(*analysis_, Position{line, character}, workspace_->search_path())
+               : nlohmann::json(nullptr);
+}
+
 const compiler::CompileOutput* DocumentSession::output() const {
     return analysis_ ? &analysis_->output : nullptr;
 }

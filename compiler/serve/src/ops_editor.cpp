@@ -29,6 +29,13 @@ const compiler::CompileOutput& compiled(Server::State& s, const Json& request,
     return *out;
 }
 
+// A request's {"line", "character"}: 0-based, UTF-16.
+std::pair<std::uint32_t, std::uint32_t> position(const Json& request) {
+    constexpr std::int64_t kMax = std::int64_t{1} << 31;
+    return {static_cast<std::uint32_t>(integer_field(request, "line", 0, kMax, 0)),
+            static_cast<std::uint32_t>(integer_field(request, "character", 0, kMax, 0))};
+}
+
 } // namespace
 
 // {"source", "name"}: the diagnostics the language server publishes for that text, and, when
@@ -51,11 +58,15 @@ Json op_check(Server::State& s, const Json& request) {
 // {"line", "character"} (0-based, UTF-16) in the text of the last check: {"hover": LSP Hover
 // or null}.
 Json op_hover(Server::State& s, const Json& request) {
-    constexpr std::int64_t kMax = std::int64_t{1} << 31;
-    const auto line = static_cast<std::uint32_t>(integer_field(request, "line", 0, kMax, 0));
-    const auto character =
-        static_cast<std::uint32_t>(integer_field(request, "character", 0, kMax, 0));
+    const auto [line, character] = position(request);
     return {{"hover", Json(s.document.hover(line, character))}};
+}
+
+// {"line", "character"} as hover: {"completion": the language server's CompletionList at that
+// place of the text of the last check, or null before one}.
+Json op_complete(Server::State& s, const Json& request) {
+    const auto [line, character] = position(request);
+    return {{"completion", Json(s.document.completion(line, character))}};
 }
 
 // The expectations (`expect ...`) as `culture test` evaluates them.

@@ -55,6 +55,58 @@ model::Agent drawn(const model::Culture& c, std::string name, std::uint64_t seed
     return std::get<model::Agent>(std::move(a));
 }
 
+// The strategies a study request names (default defensive), each checked against the loaded
+// culture's ("did you mean" for a bad name).
+std::vector<std::string> strategies_field(Server::State& s, const Json& request) {
+    std::vector<std::string> names{"defensive"};
+    if (const Json* given = field(request, "strategies")) {
+        if (!given->is_array() || given->empty() || given->size() > 16) {
+            throw RequestError{"request", "\"strategies\" must be an array of 1..16 names"};
+        }
+        names.clear();
+        for (const Json& n : *given) {
+            if (!n.is_string()) {
+                throw RequestError{"request", "\"strategies\" must be an array of names"};
+            }
+            names.push_back(n.get<std::string>());
+            strategy(s.culture(), names.back());
+        }
+    }
+    return names;
+}
+
+// A chunk of a study's pairs: {"pairs": N, "from": A, "to": B, "budgets": G, "seed"}.
+struct Chunk {
+    std::uint64_t from = 0, to = 0;
+    std::size_t budgets = 0;
+    std::uint64_t seed = 1;
+};
+
+Chunk chunk_fields(const Json& request) {
+    const std::int64_t pairs = integer_field(request, "pairs", 1, kMaxPairs, 20);
+    Chunk chunk;
+    chunk.from = static_cast<std::uint64_t>(integer_field(request, "from", 0, pairs, 0));
+    chunk.to = static_cast<std::uint64_t>(
+        integer_field(request, "to", static_cast<std::int64_t>(chunk.from), pairs, pairs));
+    chunk.budgets =
+        static_cast<std::size_t>(integer_field(request, "budgets", 0, kMaxSweepBudget, 20));
+    chunk.seed = seed_field(request);
+    return chunk;
+}
+
+// Pair k of a study: its agents drawn as agents 0 and 1 of trial k of the run seed (`culture
+// study`'s rule), and the seed of its dialogues.
+struct Pair {
+    model::Agent pro, opp;
+    std::uint64_t dialogue_seed;
+};
+
+Pair study_pair(const model::Culture& c, std::uint64_t seed, std::uint64_t k) {
+    return {drawn(c, "pro", seed, k, 0), drawn(c, "opp", seed, k, 1),
+            base::stream_seed(base::trial_seed(seed, k),
+                              static_cast<std::uint8_t>(base::TrialStream::Dialogue), 0)};
+}
+
 } // namespace
 
 // {"draw": N, "seed": S}: the features, the sample agents and N agents drawn from the
@@ -98,27 +150,8 @@ Json op_agents(Server::State& s, const Json& request) {
 // up to the whole: a caller shows progress by asking for them in turn.
 Json op_study(Server::State& s, const Json& request) {
     const model::Culture& c = s.culture().culture;
-    const std::int64_t pairs = integer_field(request, "pairs", 1, kMaxPairs, 20);
-    const auto from = static_cast<std::uint64_t>(integer_field(request, "from", 0, pairs, 0));
-    const auto to = static_cast<std::uint64_t>(
-        integer_field(request, "to", static_cast<std::int64_t>(from), pairs, pairs));
-    const auto budgets =
-        static_cast<std::size_t>(integer_field(request, "budgets", 0, kMaxSweepBudget, 20));
-    const std::uint64_t seed = seed_field(request);
-    std::vector<std::string> names{"defensive"};
-    if (const Json* given = field(request, "strategies")) {
-        if (!given->is_array() || given->empty() || given->size() > 16) {
-            throw RequestError{"request", "\"strategies\" must be an array of 1..16 names"};
-        }
-        names.clear();
-        for (const Json& n : *given) {
-            if (!n.is_string()) {
-                throw RequestError{"request", "\"strategies\" must be an array of names"};
-            }
-            names.push_back(n.get<std::string>());
-            strategy(s.culture(), names.back()); // the "did you mean" error for a bad name
-        }
-    }
+    const auto [from, to, budgets, seed] = chunk_fields(request);
+    const std::vector<std::string> names = strategies_field(s, request);
     const dialogue::NodeId open = opening(s.culture(), request);
     const experiment::Context context(c, c.nodes[open].argument, names);
     experiment::Worker worker(context);
@@ -127,17 +160,16 @@ Json op_study(Server::State& s, const Json& request) {
     std::uint32_t omega_pro = 0;
     std::vector<dialogue::FastResult> results(budgets + 1);
     for (std::uint64_t k = from; k < to; ++k) {
-        const model::Agent pro = drawn(c, "pro", seed, k, 0);
-        const model::Agent opp = drawn(c, "opp", seed, k, 1);
-        const std::span<const base::Word> verdicts = worker.verdicts(pro.values, opp.values);
+        const Pair pair = study_pair(c, seed, k);
+        const std::span<const base::Word> verdicts =
+            worker.verdicts(pair.pro.values, pair.opp.values);
         std::vector<base::Word> bits(verdicts.begin(), verdicts.end()); // sweep reuses the buffer
         const dialogue::Role omega = worker.omega(bits);
         omega_pro += omega == dialogue::Role::Pro ? 1U : 0U;
-        const std::uint64_t dialogue_seed = base::stream_seed(
-            base::trial_seed(seed, k), static_cast<std::uint8_t>(base::TrialStream::Dialogue), 0);
         for (std::size_t i = 0; i < names.size(); ++i) {
             const dialogue::Strategy& st = context.strategy(names[i]);
-            worker.sweep(bits, st, st, dialogue_seed, results, {pro.values, opp.values});
+            worker.sweep(bits, st, st, pair.dialogue_seed, results,
+                         {pair.pro.values, pair.opp.values});
             for (std::size_t g = 0; g <= budgets; ++g) {
                 fair[i][g] += results[g].winner == omega ? 1U : 0U;
             }
@@ -151,6 +183,75 @@ Json op_study(Server::State& s, const Json& request) {
             {"to", to},
             {"budgets", budgets},
             {"omega_pro", omega_pro},
+            {"strategies", by_strategy}};
+}
+
+// {"pairs", "from", "to", "budgets": G, "strategies", "seed", "motion"}: the author's audit
+// (`culture study culture`'s, experiment::Worker::audit_last) of a chunk of the pairs of `study`:
+// each pair's dialogue played at every budget 0..G and without budgets. Answers, per strategy,
+// `conceded` (dialogues the loser conceded holding a valid reason it could not afford) and, per
+// argument, `unaffordable` (dialogues where it was such a reason) and `decided` (dialogues it
+// ended as the unanswered last move), each an array over the budgets 0..G then unlimited.
+Json op_audit(Server::State& s, const Json& request) {
+    const model::Culture& c = s.culture().culture;
+    const auto [from, to, budgets, seed] = chunk_fields(request);
+    const std::vector<std::string> names = strategies_field(s, request);
+    const dialogue::NodeId open = opening(s.culture(), request);
+    const experiment::Context context(c, c.nodes[open].argument, names);
+    experiment::Worker worker(context);
+    const std::size_t rows = budgets + 2; // 0..G, then unlimited
+    const std::size_t args = c.arguments.size();
+    // [strategy][row][argument][2] as audit_last counts, and [strategy][row] conceded.
+    std::vector<std::int64_t> counts(names.size() * rows * args * 2, 0);
+    std::vector<std::int64_t> conceded(names.size() * rows, 0);
+    for (std::uint64_t k = from; k < to; ++k) {
+        const Pair pair = study_pair(c, seed, k);
+        const std::span<const base::Word> bits = worker.verdicts(pair.pro.values, pair.opp.values);
+        const dialogue::Descriptions descriptions{pair.pro.values, pair.opp.values};
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            const dialogue::Strategy& st = context.strategy(names[i]);
+            for (std::size_t row = 0; row < rows; ++row) {
+                const dialogue::FastResult r =
+                    row + 1 == rows
+                        ? worker.play_unrestricted(bits, st, st, pair.dialogue_seed, descriptions)
+                        : worker.play(
+                              bits,
+                              {static_cast<std::int32_t>(row), static_cast<std::int32_t>(row)}, st,
+                              st, pair.dialogue_seed, descriptions);
+                worker.audit_last(r, bits.data(),
+                                  {&counts[((i * rows) + row) * args * 2], args * 2});
+                conceded[i * rows + row] += r.end == dialogue::EndKind::Conceded ? 1 : 0;
+            }
+        }
+    }
+    Json by_strategy = Json::array();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        Json arguments = Json::array();
+        for (std::size_t a = 0; a < args; ++a) {
+            std::vector<std::int64_t> unaffordable(rows), decided(rows);
+            for (std::size_t row = 0; row < rows; ++row) {
+                const std::int64_t* at = &counts[(((i * rows) + row) * args + a) * 2];
+                unaffordable[row] = at[0];
+                decided[row] = at[1];
+            }
+            arguments.push_back({{"unaffordable", unaffordable}, {"decided", decided}});
+        }
+        by_strategy.push_back(
+            {{"strategy", names[i]},
+             {"conceded", std::vector<std::int64_t>(
+                              conceded.begin() + static_cast<std::ptrdiff_t>(i * rows),
+                              conceded.begin() + static_cast<std::ptrdiff_t>((i + 1) * rows))},
+             {"arguments", arguments}});
+    }
+    Json arguments = Json::array();
+    for (const model::Argument& a : c.arguments) {
+        arguments.push_back(
+            {{"name", a.name}, {"hypothesis_cost", a.hypothesis_cost}, {"fact_cost", a.fact_cost}});
+    }
+    return {{"from", from},
+            {"to", to},
+            {"budgets", budgets},
+            {"arguments", arguments},
             {"strategies", by_strategy}};
 }
 

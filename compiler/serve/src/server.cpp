@@ -31,10 +31,12 @@ constexpr NamedOp kOps[] = {
     {"solve", [](Server::State&, const Json& r) { return op_solve(r); }},
     {"check", op_check},
     {"hover", op_hover},
+    {"complete", op_complete},
     {"test", op_test},
     {"export", op_export},
     {"agents", op_agents},
     {"study", op_study},
+    {"audit", op_audit},
 };
 
 Json answer(Server::State& state, const Json& request) {

@@ -5,7 +5,7 @@ import { StreamLanguage } from "@codemirror/language";
 const keywords = new Set(("culture module import accounting budget type feature cost default int " +
   "bool enum motion argument hypothesis fact attacks except below template def agent population " +
   "uniform require expect vs under wins by convinced conceded if then else implies or and not in " +
-  "true false self other label unit").split(" "));
+  "true false self other label unit phrase per_argument per_feature").split(" "));
 
 export const cultureLanguage = StreamLanguage.define({
   name: "culture",

@@ -42,7 +42,7 @@ const Strategy& Context::strategy(std::string_view name) const {
 
 Worker::Worker(const Context& context)
     : context_(&context), evaluator_(context.culture()), fast_(context.tables(), context.motion()),
-      oracle_(context.tables()), verdicts_(context.words()) {}
+      oracle_(context.tables()), verdicts_(context.words()), closed_(context.words()) {}
 
 std::span<const Word> Worker::verdicts(std::span<const model::Value> pro,
                                        std::span<const model::Value> opp) {
@@ -76,6 +76,43 @@ std::uint32_t Worker::sweep(std::span<const Word> verdicts, const Strategy& pro,
                             const Strategy& opp, std::uint64_t seed, std::span<FastResult> results,
                             Descriptions descriptions) {
     return fast_.sweep(verdicts, pro, opp, seed, results, descriptions);
+}
+
+void Worker::audit_last(const FastResult& result, const Word* verdicts,
+                        std::span<std::int64_t> counts) {
+    const model::Culture& c = context_->culture();
+    const std::span<const model::NodeId> moves = last_moves();
+    if (moves.empty()) { // the opening itself was unaffordable
+        counts[2 * c.nodes[context_->opening()].argument] += 1;
+        return;
+    }
+    counts[2 * c.nodes[moves.back()].argument + 1] += 1;
+    if (result.end != dialogue::EndKind::Conceded) {
+        return;
+    }
+    const dialogue::DialogueTables& t = context_->tables();
+    // Closed: uttered or attacked by an uttered move. The scratch set is all zero between
+    // calls, so this costs the moves' attacks, not the nodes.
+    Word* closed = closed_.data();
+    for (model::NodeId u : moves) {
+        base::set_bit(closed, u);
+        for (model::NodeId hit : t.targets(u)) {
+            base::set_bit(closed, hit);
+        }
+    }
+    const Word* own = t.role_nodes(moves.size() % 2 == 1 ? Role::Opp : Role::Pro);
+    for (model::NodeId n : t.attackers(moves.back())) {
+        if (base::test_bit(own, n) && base::test_bit(verdicts, n) &&
+            !base::test_bit(t.self_attacking(), n) && !base::test_bit(closed, n)) {
+            counts[2 * c.nodes[n].argument] += 1;
+        }
+    }
+    for (model::NodeId u : moves) {
+        base::clear_bit(closed, u);
+        for (model::NodeId hit : t.targets(u)) {
+            base::clear_bit(closed, hit);
+        }
+    }
 }
 
 } // namespace culture::experiment

@@ -122,7 +122,6 @@ struct Engine::Impl {
     std::vector<std::unique_ptr<experiment::Worker>> workers;
     std::vector<Tally> tallies;
     std::vector<std::vector<FastResult>> scratch; // [thread]: 2 sweeps
-    std::vector<std::vector<base::Word>> legal;   // [thread]: audit scratch
 
     Impl(const StudyOptions& options, const model::Culture* culture, Pool& p)
         : o(options), fixed(culture), pool(p), strategies(options.strategies.size()),
@@ -131,7 +130,7 @@ struct Engine::Impl {
                    : static_cast<std::size_t>(options.budget_hi - options.budget_lo + 2)),
           sweep_size(options.unrestricted ? 0 : static_cast<std::size_t>(options.budget_hi + 1)),
           audit_on(options.kind == Kind::Culture), tournament(options.kind == Kind::Tournament),
-          workers(p.size()), tallies(p.size()), scratch(p.size()), legal(p.size()) {
+          workers(p.size()), tallies(p.size()), scratch(p.size()) {
         schema.kind = kind_name(options.kind);
         schema.tables = study_tables(options.kind);
         for (const std::string& s : options.strategies) {
@@ -191,7 +190,6 @@ struct Engine::Impl {
             }
             tallies[th].reset(strategies, rows, args, audit_on, tournament);
             scratch[th].resize(2 * std::max<std::size_t>(sweep_size, 1));
-            legal[th].assign(words, 0);
         }
     }
 
@@ -233,45 +231,12 @@ struct Engine::Impl {
         }
     }
 
-    // The audit of one dialogue that ended after `moves` (opening first): the argument of the
-    // unanswered last move decided it; if it was conceded, every legal move the loser could
-    // not afford was a reason it could not give.
+    // The audit of the dialogue worker `th` played last (experiment::Worker::audit_last).
     void audit_dialogue(unsigned th, std::size_t s, std::size_t row, const FastResult& r,
-                        std::span<const model::NodeId> moves, const base::Word* bits) {
-        const model::Culture& c = context->culture();
-        const std::size_t args = c.arguments.size();
-        std::int64_t* at = &tallies[th].audit[(s * rows + row) * args * 2];
-        if (moves.empty()) { // the opening itself was unaffordable
-            at[2 * c.nodes[context->opening()].argument] += 1;
-            return;
-        }
-        at[2 * c.nodes[moves.back()].argument + 1] += 1;
-        if (r.end != EndKind::Conceded) {
-            return;
-        }
-        const dialogue::DialogueTables& t = context->tables();
-        // Closed: uttered or attacked by an uttered move. The scratch set is all zero between
-        // calls, so this costs the moves' attacks, not the nodes.
-        base::Word* closed = legal[th].data();
-        for (model::NodeId u : moves) {
-            base::set_bit(closed, u);
-            for (model::NodeId hit : t.targets(u)) {
-                base::set_bit(closed, hit);
-            }
-        }
-        const base::Word* own = t.role_nodes(moves.size() % 2 == 1 ? Role::Opp : Role::Pro);
-        for (model::NodeId n : t.attackers(moves.back())) {
-            if (base::test_bit(own, n) && base::test_bit(bits, n) &&
-                !base::test_bit(t.self_attacking(), n) && !base::test_bit(closed, n)) {
-                at[2 * c.nodes[n].argument] += 1;
-            }
-        }
-        for (model::NodeId u : moves) {
-            base::clear_bit(closed, u);
-            for (model::NodeId hit : t.targets(u)) {
-                base::clear_bit(closed, hit);
-            }
-        }
+                        const base::Word* bits) {
+        const std::size_t args = context->culture().arguments.size();
+        workers[th]->audit_last(r, bits,
+                                {&tallies[th].audit[(s * rows + row) * args * 2], args * 2});
     }
 
     void pair_dialogues(unsigned th, std::size_t j, std::size_t k, std::uint64_t trial_seed) {
@@ -293,11 +258,11 @@ struct Engine::Impl {
             // The unrestricted dialogues: the privacy cost each needs is the larger spending.
             const FastResult ua = w.play_unrestricted(bj, st, st, sj, dj);
             if (audit_on) {
-                audit_dialogue(th, s, rows - 1, ua, w.last_moves(), bj.data());
+                audit_dialogue(th, s, rows - 1, ua, bj.data());
             }
             const FastResult ub = w.play_unrestricted(bk, st, st, sk, dk);
             if (audit_on) {
-                audit_dialogue(th, s, rows - 1, ub, w.last_moves(), bk.data());
+                audit_dialogue(th, s, rows - 1, ub, bk.data());
             }
             tally.add_privacy(s, std::max(ua.spent[0], ua.spent[1]));
             tally.add_privacy(s, std::max(ub.spent[0], ub.spent[1]));
@@ -314,9 +279,9 @@ struct Engine::Impl {
                     // The audit needs each budget's own dialogue path: play them one by one.
                     const auto g = static_cast<std::int32_t>(lo + row);
                     ra[lo + row] = w.play(bj, {g, g}, st, st, sj, dj);
-                    audit_dialogue(th, s, row, ra[lo + row], w.last_moves(), bj.data());
+                    audit_dialogue(th, s, row, ra[lo + row], bj.data());
                     rb[lo + row] = w.play(bk, {g, g}, st, st, sk, dk);
-                    audit_dialogue(th, s, row, rb[lo + row], w.last_moves(), bk.data());
+                    audit_dialogue(th, s, row, rb[lo + row], bk.data());
                 }
                 const FastResult& a = unlimited ? ua : ra[lo + row];
                 const FastResult& b = unlimited ? ub : rb[lo + row];

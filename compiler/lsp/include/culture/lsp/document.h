@@ -30,6 +30,10 @@ class DocumentSession {
     // textDocument/hover at a 0-based line and UTF-16 column of the document: {contents, range}
     // or null. Null before the first update.
     nlohmann::json hover(std::uint32_t line, std::uint32_t character) const;
+    // textDocument/completion at a 0-based line and UTF-16 column of the document: the
+    // language server's CompletionList (keywords, the culture's names, modules to import).
+    // Null before the first update.
+    nlohmann::json completion(std::uint32_t line, std::uint32_t character) const;
     // The compilation of the last update (its culture when there were no errors); null before.
     const compiler::CompileOutput* output() const;
 

@@ -108,12 +108,21 @@ class Worker {
     // The nodes of the last dialogue played, opening first.
     std::span<const model::NodeId> last_moves() const { return fast_.last_moves(); }
 
+    // The author's audit of the last dialogue played (`culture study culture`, the playground's
+    // audit), `result` its result and `verdicts` its pair's bits, added to `counts`
+    // ([argument][2], culture().arguments.size() * 2): +1 at [a][1] for the argument of the
+    // unanswered last move, which decided it; if the dialogue was conceded, +1 at [a][0] for
+    // every legal move the loser could not afford (a reason it could not give). A dialogue
+    // whose opening itself was unaffordable counts the motion at [motion][0].
+    void audit_last(const FastResult& result, const Word* verdicts, std::span<std::int64_t> counts);
+
   private:
     const Context* context_;
     vm::VerdictEvaluator evaluator_;
     dialogue::FastDialogue fast_;
     dialogue::ObjectiveOracle oracle_;
     std::vector<Word> verdicts_;
+    std::vector<Word> closed_; // audit_last's scratch, all zero between calls
 };
 
 } // namespace culture::experiment
