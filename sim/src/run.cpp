@@ -115,8 +115,52 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
     }
 }
 
-// Encounters of one step, pair by pair in pair_index order (the order the pushes add up in):
-// the distances of boat a to the boats after it, kLanes at a time, and the pairs within r_max.
+// The pairs that may be within r_max until the boats have moved far: those within r_max + skin
+// now, in pair_index order (the order their pushes add up in), and where every boat is.
+void list_near_pairs(World& w) {
+    const double reach = w.params->field.r_max + w.skin;
+    const double reach2 = reach * reach;
+    const std::uint32_t n = w.boat_count;
+    const double* x = w.x.data();
+    const double* y = w.y.data();
+    w.near_pairs.clear();
+    for (std::uint32_t a = 0; a + 1 < n; ++a) {
+        if (!w.active[a]) {
+            continue;
+        }
+        const double xa = x[a], ya = y[a];
+        for (std::uint32_t b0 = a + 1; b0 < n; b0 += kLanes) {
+            const Lane dx = lanes::load(x + b0) - xa, dy = lanes::load(y + b0) - ya;
+            const auto near = dx * dx + dy * dy <= reach2; // padded with +inf: no boat
+            for (std::uint32_t l = 0; l < static_cast<std::uint32_t>(kLanes); ++l) {
+                if (near[l]) {
+                    w.near_pairs.push_back({a, b0 + l}); // reserved: at most every pair
+                }
+            }
+        }
+    }
+    std::copy(w.x.begin(), w.x.end(), w.listed_x.begin());
+    std::copy(w.y.begin(), w.y.end(), w.listed_y.begin());
+    w.near_stale = false;
+}
+
+// Whether some boat under way has moved skin/2 - 1 m from where it was when the pairs were
+// listed. Until then a pair left out (more than r_max + skin apart then) is still more than r_max
+// apart: each of its boats has moved less than skin/2 (the metre covers rounding).
+bool moved_far(const World& w) {
+    const double half = 0.5 * w.skin - 1.0;
+    const double half2 = half * half;
+    for (std::uint32_t i = 0; i < w.boat_count; ++i) {
+        const double dx = w.x[i] - w.listed_x[i], dy = w.y[i] - w.listed_y[i];
+        if (w.active[i] && dx * dx + dy * dy > half2) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Encounters of one step, pair by pair in pair_index order: the listed pairs (a Verlet list,
+// re-listed when a boat departs or has moved far) within r_max.
 [[gnu::noinline]] void encounters(World& w, RunRecord& record) {
     const double r_max2 = w.params->field.r_max * w.params->field.r_max;
     const std::uint32_t n = w.boat_count;
@@ -129,20 +173,14 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
         x[i] = under_way ? b.px[i % kLanes] : std::numeric_limits<double>::infinity();
         y[i] = under_way ? b.py[i % kLanes] : 0.0;
     }
-    for (std::uint32_t a = 0; a + 1 < n; ++a) {
-        if (!w.active[a]) {
-            continue;
-        }
-        const double xa = x[a], ya = y[a];
-        for (std::uint32_t b0 = a + 1; b0 < n; b0 += kLanes) {
-            const Lane dx = lanes::load(x + b0) - xa, dy = lanes::load(y + b0) - ya;
-            const Lane d2 = dx * dx + dy * dy;
-            const auto near = d2 <= r_max2; // x and y are padded with +inf past the last boat
-            for (std::uint32_t l = 0; l < static_cast<std::uint32_t>(kLanes); ++l) {
-                if (near[l]) {
-                    encounter(w, record, a, b0 + l, std::sqrt(d2[l]));
-                }
-            }
+    if (w.near_stale || moved_far(w)) {
+        list_near_pairs(w);
+    }
+    for (const auto& [a, b] : w.near_pairs) {
+        const double dx = x[b] - x[a], dy = y[b] - y[a];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 <= r_max2) {
+            encounter(w, record, a, b, std::sqrt(d2));
         }
     }
 }
@@ -366,6 +404,12 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     w.x.assign(n + kLanes, std::numeric_limits<double>::infinity());
     w.y.assign(n + kLanes, 0.0);
     w.active.assign(n, 0);
+    w.skin = kNearSkin;
+    w.near_pairs.clear();
+    w.near_pairs.reserve(pair_count(n));
+    w.listed_x.assign(n + kLanes, 0.0);
+    w.listed_y.assign(n + kLanes, 0.0);
+    w.near_stale = true;
     w.sample_in.assign(n, 0);
     w.rules.resize(verdicts.size());
     w.in_collision.assign(verdicts.size(), 0);
@@ -430,6 +474,7 @@ bool step_world(World& w, RunRecord& record) {
             w.active[i] = 1;
             w.sample_in[i] = 0;
             --w.waiting;
+            w.near_stale = true;
         }
     }
     for (std::size_t c = 0; c < w.boats.size(); ++c) {

@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace culture::sim {
@@ -91,6 +92,10 @@ inline constexpr int kLanes = lanes::kWidth;
 using Lane = lanes::Lane;
 using BoatLanes = kernel::Boats<Lane>;
 
+// m: the default skin of the near pairs' list (World). Boats make at most 1.7 m a step, so a
+// boat moves skin/2 in about 60 steps at the least.
+inline constexpr double kNearSkin = 100.0;
+
 // The state of one run under way. Boat i is lane i % kLanes of chunk i / kLanes; lanes past the
 // last boat are never under way.
 struct World {
@@ -111,6 +116,13 @@ struct World {
     std::vector<std::uint8_t> lanes_under_way;    // this step's, by chunk
     std::vector<double> x, y;         // this step's positions by boat, x = +inf when not under way
     std::vector<std::uint8_t> active; // under way, by boat
+    // The pairs whose distance is taken each step (run.cpp): those within r_max + skin when
+    // listed, with every boat's position then; listed again once a boat departs or has moved
+    // skin/2. Any skin gives the same encounters; +inf lists every pair.
+    double skin = kNearSkin;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> near_pairs; // in pair_index order
+    std::vector<double> listed_x, listed_y;
+    bool near_stale = true;
     std::vector<std::uint32_t> sample_in; // steps to its next path sample, by boat
     std::vector<PairRule> rules;          // by pair_index
     std::vector<std::uint8_t> in_collision;
