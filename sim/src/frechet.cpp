@@ -14,6 +14,35 @@ double dist2(const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
     return (p - q).squaredNorm();
 }
 
+// The squared cost of a greedy coupling: from (0, 0), each step to the nearest of the three
+// next cells (diagonal on ties). Any coupling's cost bounds the distance from above; boat paths
+// of one trial stay near each other, so this one is close to the optimum.
+double greedy_coupling(std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b) {
+    const std::size_t n = a.size(), m = b.size();
+    std::size_t i = 0, j = 0;
+    double cost = dist2(a[0], b[0]);
+    while (i + 1 < n || j + 1 < m) {
+        if (i + 1 == n) {
+            ++j;
+        } else if (j + 1 == m) {
+            ++i;
+        } else {
+            const double diagonal = dist2(a[i + 1], b[j + 1]);
+            const double along_b = dist2(a[i], b[j + 1]), along_a = dist2(a[i + 1], b[j]);
+            if (diagonal <= along_b && diagonal <= along_a) {
+                ++i;
+                ++j;
+            } else if (along_b < along_a) {
+                ++j;
+            } else {
+                ++i;
+            }
+        }
+        cost = std::max(cost, dist2(a[i], b[j]));
+    }
+    return cost;
+}
+
 } // namespace
 
 double FrechetSolver::reference(std::span<const Eigen::Vector2d> a,
@@ -44,52 +73,53 @@ double FrechetSolver::reference(std::span<const Eigen::Vector2d> a,
     return std::sqrt(at(a.size() - 1, b.size() - 1));
 }
 
-double FrechetSolver::banded(std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
-                             std::size_t width, bool& exact) {
+double FrechetSolver::below(std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
+                            double bound) {
     const std::size_t n = a.size(), m = b.size();
-    lo_.resize(n);
-    hi_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        // The band follows the diagonal from (0, 0) to (n-1, m-1).
-        const std::size_t centre = n == 1 ? m - 1 : (i * (m - 1) + (n - 1) / 2) / (n - 1);
-        lo_[i] = centre > width ? centre - width : 0;
-        hi_[i] = std::min(centre + width, m - 1);
+    prev_.resize(m);
+    cur_.resize(m);
+    // Row i's cells at most the bound lie in [lo, hi] (their values there, +inf for the cells
+    // between that are above it). Row 0 walks along b.
+    std::size_t lo = 0, hi = 0;
+    double left = dist2(a[0], b[0]);
+    cur_[0] = left;
+    for (std::size_t j = 1; j < m; ++j) {
+        left = std::max(left, dist2(a[0], b[j]));
+        if (left > bound) {
+            break;
+        }
+        cur_[j] = left;
+        hi = j;
     }
-    prev_.assign(m, kInf);
-    cur_.assign(m, kInf);
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = lo_[i]; j <= hi_[i]; ++j) {
-            double before = i == 0 && j == 0 ? 0.0 : prev_[j];
-            if (j > 0) {
-                before = std::min({before, cur_[j - 1], prev_[j - 1]});
+    for (std::size_t i = 1; i < n; ++i) {
+        std::swap(prev_, cur_);
+        const std::size_t above_lo = lo, above_hi = hi;
+        lo = m;
+        left = kInf;
+        // From the row above's first cell on, while some predecessor is at most the bound:
+        // above (j <= above_hi), diagonal (j - 1 in [above_lo, above_hi]) or left.
+        for (std::size_t j = above_lo; j < m && (j <= above_hi + 1 || left <= bound); ++j) {
+            double before = left;
+            if (j <= above_hi) {
+                before = std::min(before, prev_[j]);
             }
-            cur_[j] = std::max(before, dist2(a[i], b[j]));
-        }
-        if (i + 1 < n) {
-            if (i > 0) {
-                std::fill(prev_.begin() + static_cast<std::ptrdiff_t>(lo_[i - 1]),
-                          prev_.begin() + static_cast<std::ptrdiff_t>(hi_[i - 1]) + 1, kInf);
+            if (j > above_lo && j - 1 <= above_hi) {
+                before = std::min(before, prev_[j - 1]);
             }
-            std::swap(prev_, cur_);
-        }
-    }
-    const double answer = cur_[m - 1];
-    // The rim: cells outside the band one step from a band cell.
-    double rim = kInf;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (hi_[i] + 1 < m) {
-            rim = std::min(rim, dist2(a[i], b[hi_[i] + 1]));
-        }
-        if (i + 1 < n) {
-            for (std::size_t j = lo_[i]; j <= std::min(hi_[i] + 1, m - 1); ++j) {
-                if (j < lo_[i + 1] || j > hi_[i + 1]) {
-                    rim = std::min(rim, dist2(a[i + 1], b[j]));
-                }
+            const double v = before <= bound ? std::max(before, dist2(a[i], b[j])) : kInf;
+            left = v <= bound ? v : kInf;
+            cur_[j] = left;
+            if (left <= bound) {
+                lo = std::min(lo, j);
+                hi = j;
             }
         }
+        if (lo == m) {
+            return bound; // no coupling within the bound: it was not a coupling's cost
+        }
     }
-    exact = rim >= answer;
-    return answer;
+    // The last cell is in the last row's range: the bound is some coupling's cost.
+    return hi == m - 1 ? cur_[m - 1] : bound;
 }
 
 double FrechetSolver::distance(std::span<const Eigen::Vector2d> a,
@@ -97,17 +127,7 @@ double FrechetSolver::distance(std::span<const Eigen::Vector2d> a,
     if (a.empty() || b.empty()) {
         return 0.0;
     }
-    const std::size_t longer = std::max(a.size(), b.size());
-    const std::size_t shorter = std::min(a.size(), b.size());
-    std::size_t width = 8 + (longer + shorter - 1) / shorter;
-    for (;;) {
-        bool exact = false;
-        const double answer = banded(a, b, width, exact);
-        if (exact || width >= longer) {
-            return std::sqrt(answer);
-        }
-        width *= 4;
-    }
+    return std::sqrt(below(a, b, greedy_coupling(a, b)));
 }
 
 } // namespace culture::sim

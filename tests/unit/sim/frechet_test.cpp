@@ -30,22 +30,28 @@ TEST_CASE("known discrete Frechet distances") {
     CHECK(s.distance(a, a) == 0.0);
     const std::vector<Eigen::Vector2d> c{{0, 0}, {2, 0}};
     CHECK(s.distance(a, c) == doctest::Approx(1.0)); // the middle point waits
+    // Where the greedy coupling (the bound) is not the best: it first moves a's walker to the
+    // nearer (2, 0), then b's must pass (5, 2), sqrt(13) away; b's walker going first keeps the
+    // leash at 3.
+    const std::vector<Eigen::Vector2d> d{{4, 0}, {2, 0}};
+    const std::vector<Eigen::Vector2d> e{{4, 0}, {5, 2}, {2, 3}};
+    CHECK(s.distance(d, e) == 3.0);
 }
 
-TEST_CASE("the banded computation equals the full recurrence") {
+TEST_CASE("the pruned computation equals the full recurrence") {
     base::Rng rng(11);
     FrechetSolver s;
     for (int trial = 0; trial < 300; ++trial) {
-        const std::size_t n = 2 + rng.below(120), m = 2 + rng.below(120);
+        const std::size_t n = 1 + rng.below(120), m = 1 + rng.below(120);
         // Paths in step, out of step, and unrelated.
         const double wobble = trial % 3 == 0 ? 1.0 : 40.0;
         auto a = walk(rng, n, 30.0, wobble);
         auto b = walk(rng, m, 30.0 * static_cast<double>(n) / static_cast<double>(m), wobble);
         if (trial % 5 == 0) {
             for (auto& p : b) {
-                p.x() = 3000.0 - p.x(); // backwards: the band cannot hold the coupling
+                p.x() = 3000.0 - p.x(); // backwards: far from the diagonal
             }
         }
-        CHECK(s.distance(a, b) == doctest::Approx(FrechetSolver::reference(a, b)));
+        CHECK(s.distance(a, b) == FrechetSolver::reference(a, b)); // exact: the same cell
     }
 }

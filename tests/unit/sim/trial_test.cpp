@@ -11,6 +11,7 @@
 #include <cstring>
 #include <doctest/doctest.h>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unistd.h>
@@ -146,12 +147,14 @@ TEST_CASE("the loser gives way from the activation radius of the paper's definit
 
 namespace {
 
-// One run stepped by hand, the wide path (four boats per AVX2 register) on or off.
+// One run stepped by hand, the wide path (four boats per AVX2 register) on or off, with this
+// skin of the near pairs' list.
 void run_by_hand(const sim::Scenario& s, const sim::Verdicts& v, sim::RunKind kind, bool wide,
-                 sim::World& w, sim::RunRecord& r) {
+                 double skin, sim::World& w, sim::RunRecord& r) {
     const sim::SimParams params;
     sim::make_world(s, v, kind, params, w, r);
     w.wide = wide && w.wide; // where the CPU has no AVX2, both runs are narrow
+    w.skin = skin;
     while (sim::step_world(w, r)) {
     }
     sim::finish_world(w, r);
@@ -182,7 +185,8 @@ void check_same_run(const sim::RunRecord& a, const sim::RunRecord& b) {
 
 } // namespace
 
-TEST_CASE("a run gets the same bits with its boats moved four or two at a time") {
+TEST_CASE("a run gets the same bits with its boats moved four or two at a time, and whatever "
+          "the skin of its near pairs") {
     const model::Culture boat = load("boat.culture");
     const sim::Negotiator negotiator(boat, "defensive", 30);
     sim::Negotiator::Worker worker(negotiator.context());
@@ -195,8 +199,13 @@ TEST_CASE("a run gets the same bits with its boats moved four or two at a time")
         s.boats.resize(n);
         const sim::Verdicts v = negotiator.negotiate(negotiator.draw_boats(seed, n), seed, worker);
         for (const sim::RunKind kind : sim::kRunKinds) {
-            run_by_hand(s, v, kind, true, wide->world, wide->runs[0]);
-            run_by_hand(s, v, kind, false, narrow->world, narrow->runs[0]);
+            // Narrow, every pair's distance at every step: the plain computation.
+            run_by_hand(s, v, kind, false, std::numeric_limits<double>::infinity(), narrow->world,
+                        narrow->runs[0]);
+            run_by_hand(s, v, kind, true, sim::kNearSkin, wide->world, wide->runs[0]);
+            check_same_run(wide->runs[0], narrow->runs[0]);
+            // A skin of 6 m: listed again every other step or so.
+            run_by_hand(s, v, kind, true, 6.0, wide->world, wide->runs[0]);
             check_same_run(wide->runs[0], narrow->runs[0]);
         }
     }
