@@ -73,7 +73,7 @@ figures: build
 # Every fuzz target (tests/fuzz) for FUZZ_SECONDS each, with clang's libFuzzer, ASan and UBSan.
 fuzz: deps
 	cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCULTURE_FUZZ=ON
-	cmake --build build-fuzz -j $(JOBS) --target culture fuzz_compile fuzz_load fuzz_agents fuzz_iccma fuzz_repl fuzz_store
+	cmake --build build-fuzz -j $(JOBS) --target culture fuzz_compile fuzz_load fuzz_agents fuzz_iccma fuzz_repl fuzz_store fuzz_scenario
 	./tests/fuzz/run.sh build-fuzz $${FUZZ_SECONDS:-60}
 
 golden-update: build

@@ -12,7 +12,6 @@
 #include "compile_support.h"
 #include "culture/base/error.h"
 #include "culture/base/seeds.h"
-#include "culture/base/suggest.h"
 #include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/sim/negotiate.h"
@@ -155,27 +154,6 @@ std::string encounter_line(const sim::TrialResult& result) {
         line += type == sim::Encounter::Overtaking ? "" : ";";
     }
     return line;
-}
-
-// The scenario named by --scenario, read and checked (a ScenarioError names its line).
-sim::ScenarioSpec read_scenario(const fs::path& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec) && path.parent_path() == sim::scenarios_dir()) {
-        // Sorted: the directory's order is the file system's, not the same on every machine.
-        std::vector<std::string> known;
-        for (const auto& entry : fs::directory_iterator(sim::scenarios_dir(), ec)) {
-            if (entry.path().extension() == ".toml") {
-                known.push_back(entry.path().stem().string());
-            }
-        }
-        std::sort(known.begin(), known.end());
-        const std::string name = path.stem().string();
-        throw UsageError(fmt::format("--scenario {}: no such file, nor a scenario of {} (known: "
-                                     "{}){}",
-                                     name, sim::scenarios_dir().string(), fmt::join(known, ", "),
-                                     base::did_you_mean(name, known)));
-    }
-    return sim::load_scenario(path);
 }
 
 double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics::*field) {
@@ -358,11 +336,11 @@ int run_sim(const SimOptions& opt, const Context& ctx) {
         }
         budget = *loaded->default_budget;
     }
-    const fs::path scenario_file = sim::scenario_path(opt.scenario);
+    const fs::path scenario_file = sim::resolve_scenario(opt.scenario);
     check_outputs(opt, scenario_file);
     sim::ScenarioSpec spec;
     try {
-        spec = read_scenario(scenario_file);
+        spec = sim::load_scenario(scenario_file);
     } catch (const sim::ScenarioError& e) {
         // At its place, as the compiler reports a culture's errors.
         fmt::print(stderr, "{}\n", e.what());

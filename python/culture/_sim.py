@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from typing import Optional, Sequence, Union, overload
 
 from . import _culture
@@ -28,20 +27,13 @@ _STUDY_ONLY = ("out", "strategies", "threads", "shard", "resume", "privacy_agent
 
 
 def _scenario_file(scenario: Scenario) -> str:
-    """The file `culture sim --scenario ARG` reads: ARG itself when it is a path (a file, or a
-    name with a folder or an extension), else the shipped scenario ARG (culture/scenarios, or
-    the build tree's share/culture/scenarios). None is the paper's parade."""
+    """The file `culture sim --scenario ARG` reads (sim::resolve_scenario: a path, or the name of a
+    scenario shipped beside the package or in the build tree's share/culture/scenarios); a
+    pathlib.Path is always a path. None is the paper's parade."""
     from . import _packaged
-    name = "parade" if scenario is None else scenario
-    path = Path(name)
-    if isinstance(name, os.PathLike) or path.is_file() or path.parent != Path(".") or path.suffix:
-        return os.fspath(path)
-    folder = _packaged("scenarios")
-    known = sorted(p.stem for p in Path(folder).glob("*.toml")) if folder else []
-    if name not in known:
-        raise ValueError(f"scenario '{name}': no such file, nor a shipped scenario (known: "
-                         f"{', '.join(known) or 'none found beside the package'})")
-    return os.fspath(Path(folder) / f"{name}.toml")
+    if isinstance(scenario, os.PathLike):
+        return os.fspath(scenario)
+    return _culture.resolve_scenario(scenario, _packaged("scenarios") or "")
 
 
 def _frame(columns: dict, index: Optional[str] = None):

@@ -493,6 +493,15 @@ void bind_sim(py::module_& m) {
     m.def("sim_trial", &simulate, py::arg("culture"), py::arg("seed"), py::arg("trial"),
           py::arg("strategy"), py::arg("budget"), py::arg("step_limit"), py::arg("scenario"),
           "Simulates trial `trial` of `seed` as `culture sim` does.");
+    m.def(
+        "resolve_scenario",
+        [](const std::optional<std::string>& scenario, const std::string& folder) {
+            return sim::resolve_scenario(scenario.value_or(sim::kDefaultScenario), folder)
+                .string();
+        },
+        py::arg("scenario"), py::arg("folder"),
+        "The file `culture sim --scenario SCENARIO` reads, the shipped scenarios in `folder` "
+        "(sim::resolve_scenario); None is the paper's parade.");
     m.def("run_sim_study", &run_sim_study, py::arg("culture"), py::arg("options"),
           py::arg("progress") = py::none(),
           "Runs `culture sim --trials N --out DIR` with these options; returns the units in the "

@@ -129,6 +129,9 @@ def test_a_scenario_file_with_an_error_is_refused_at_its_line(boat, tmp_path):
     with pytest.raises(ValueError, match="scenario 'nowhere': no such file, nor a shipped "
                                          "scenario \\(known: crossing, intersection"):
         culture.sim(boat, scenario="nowhere")
+    # The one rule of the CLI (sim::resolve_scenario): a near name is suggested.
+    with pytest.raises(ValueError, match="did you mean `crossing`"):
+        culture.sim(boat, scenario="crosing")
 
 
 def test_options_of_the_other_mode_are_refused(boat, tmp_path):

@@ -5,15 +5,21 @@
 #include "culture/sim/scenario_file.h"
 
 #include "culture/base/resources.h"
+#include "culture/base/suggest.h"
 #include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/sim/obstacle.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 // Header-only: the culture binary links statically, and Debian ships toml++ as a shared library.
 #define TOML_HEADER_ONLY 1
+// Arrays and inline tables nest at most this deep (the format needs 2: `points`); toml++'s own
+// bound is 256, and its parser and destructors recurse per level.
+#define TOML_MAX_NESTED_VALUES 8
 #include <toml++/toml.h>
 
 namespace culture::sim {
@@ -25,11 +31,17 @@ ScenarioError::ScenarioError(std::string file_, std::uint32_t line_, std::uint32
 
 namespace {
 
-// The largest coordinate, speed or time accepted: far beyond any water, small enough that no sum
-// of them overflows or loses the metre.
-constexpr double kMaxMagnitude = 1e7;
+// The largest coordinate: 1,000 km from the origin, where a path's float samples (run.h) still
+// resolve an eighth of a metre, and farther than a boat at 100 m/s sails in the longest run.
+constexpr double kMaxCoordinate = 1e6;
 // The longest name, title or description.
 constexpr std::size_t kMaxTextBytes = 1000;
+// The most parts of a dotted key or table name (the format needs 2: `water.obstacle`): toml++
+// recurses per part, so `a.a.a...` 100,000 parts deep overflowed the stack.
+constexpr int kMaxKeyParts = 8;
+// The most obstacle points in a scenario: every boat under way measures its distance to every
+// edge at every step (obstacle.h), so they multiply the run's time.
+constexpr std::size_t kMaxObstaclePoints = 2000;
 
 class Reader {
   public:
@@ -127,8 +139,8 @@ class Reader {
         if (a == nullptr || a->size() != 2) {
             fail(node.source(), fmt::format("`{}` must be a point [x, y] in metres", key));
         }
-        return {number((*a)[0], key, -kMaxMagnitude, kMaxMagnitude),
-                number((*a)[1], key, -kMaxMagnitude, kMaxMagnitude)};
+        return {number((*a)[0], key, -kMaxCoordinate, kMaxCoordinate),
+                number((*a)[1], key, -kMaxCoordinate, kMaxCoordinate)};
     }
     Eigen::Vector2d point(const toml::table& t, std::string_view key,
                           const Eigen::Vector2d& fallback) const {
@@ -172,9 +184,81 @@ class Reader {
         return node == nullptr ? nullptr : node->as_table();
     }
 
+    [[noreturn]] void fail_at(std::uint32_t line, std::uint32_t column,
+                              const std::string& what) const {
+        throw ScenarioError(file_, line, column, what);
+    }
+
   private:
     std::string file_;
 };
+
+// Refuses a dotted key or table name of more than kMaxKeyParts parts before toml++ parses it.
+// Outside strings and comments, a dot is counted into the run of dots joined only by key
+// characters, blanks and quoted parts; anything else (`=`, brackets, commas, a line's end) ends the
+// run. A number has one dot in its run, so only keys reach the bound.
+void check_key_depth(const Reader& r, std::string_view text) {
+    std::uint32_t line = 1, column = 1;
+    int dots = 0;
+    std::size_t i = 0;
+    auto advance = [&] {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+            ++column; // columns count characters, as toml++'s do
+        }
+        ++i;
+    };
+    // Skips a string opened at i by `quote` (one or three of them); escapes in basic strings.
+    auto skip_string = [&](char quote) {
+        const bool multi = text.substr(i, 3) == std::string(3, quote);
+        for (int k = multi ? 3 : 1; k > 0; --k) {
+            advance();
+        }
+        while (i < text.size()) {
+            if (quote == '"' && text[i] == '\\') {
+                advance();
+                if (i < text.size()) {
+                    advance();
+                }
+                continue;
+            }
+            if (!multi && text[i] == '\n') {
+                return; // an unterminated string: toml++ refuses it at this line
+            }
+            if (text[i] == quote && (!multi || text.substr(i, 3) == std::string(3, quote))) {
+                for (int k = multi ? 3 : 1; k > 0; --k) {
+                    advance();
+                }
+                return;
+            }
+            advance();
+        }
+    };
+    while (i < text.size()) {
+        const char c = text[i];
+        if (c == '"' || c == '\'') {
+            skip_string(c);
+        } else if (c == '#') {
+            while (i < text.size() && text[i] != '\n') {
+                advance();
+            }
+        } else if (c == '.') {
+            if (++dots >= kMaxKeyParts) {
+                r.fail_at(
+                    line, column,
+                    fmt::format("a dotted key or table name of more than {} parts", kMaxKeyParts));
+            }
+            advance();
+        } else {
+            const bool joins = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' ||
+                               c == '-' || c == ' ' || c == '\t';
+            dots = joins ? dots : 0;
+            advance();
+        }
+    }
+}
 
 Polygon read_obstacle(const Reader& r, const toml::table& t, std::size_t index) {
     r.only(t, {"name", "points"}, "[[water.obstacle]]");
@@ -225,7 +309,7 @@ Water read_water(const Reader& r, const toml::table& t) {
     w.min = {x[0], y[0]};
     w.max = {x[1], y[1]};
     w.obstacle_range = r.number(t, "obstacle_range", w.obstacle_range, 1.0, 10000.0);
-    std::size_t k = 0;
+    std::size_t k = 0, points = 0;
     for (const toml::table* o : r.tables(t, "obstacle")) {
         w.obstacles.push_back(read_obstacle(r, *o, ++k));
         // One that misses the water is a mistake in its coordinates (kilometres for metres, a
@@ -240,6 +324,12 @@ Water read_water(const Reader& r, const toml::table& t) {
                    fmt::format("obstacle `{}` lies outside the water ({}..{} x {}..{} m)",
                                w.obstacles.back().name, w.min.x(), w.max.x(), w.min.y(),
                                w.max.y()));
+        }
+        points += w.obstacles.back().points.size();
+        if (points > kMaxObstaclePoints) {
+            r.fail(o->source(), fmt::format("the obstacles have more than {} points in all (every "
+                                            "boat measures every edge at every step)",
+                                            kMaxObstaclePoints));
         }
     }
     return w;
@@ -260,6 +350,23 @@ void check_place(const Reader& r, const Water& w, const Eigen::Vector2d& p,
     }
 }
 
+// A place drawn uniformly between centre - spread and centre + spread: its ends in the water
+// (a rectangle holds the segment between them), and the segment clear of every obstacle.
+void check_spread(const Reader& r, const Water& w, const Eigen::Vector2d& centre,
+                  const Eigen::Vector2d& spread, const toml::source_region& at,
+                  std::string_view what) {
+    const Eigen::Vector2d p = centre - spread, q = centre + spread;
+    check_place(r, w, p, at, what);
+    check_place(r, w, q, at, what);
+    for (const Polygon& o : w.obstacles) {
+        if (segment_meets(o, p, q)) {
+            r.fail(at, fmt::format("{} may fall inside obstacle `{}`: its spread from ({:.1f}, "
+                                   "{:.1f}) to ({:.1f}, {:.1f}) crosses it",
+                                   what, o.name, p.x(), p.y(), q.x(), q.y()));
+        }
+    }
+}
+
 Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::size_t index) {
     r.only(t,
            {"name", "count", "start", "step", "start_spread", "goal", "goal_step", "goal_spread",
@@ -275,19 +382,23 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
     f.start_spread = r.spread(t, "start_spread");
     f.goal_spread = r.spread(t, "goal_spread");
     f.speed = r.number(t, "speed", f.speed, 1.0, 100.0);
-    f.depart = r.number(t, "depart", f.depart, 0.0, kMaxMagnitude);
-    f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxMagnitude);
-    // Every vessel's start and goal, at both ends of its spread, is a place a vessel may be.
+    f.depart = r.number(t, "depart", f.depart, 0.0, kMaxScenarioSeconds);
+    f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxScenarioSeconds);
+    const double last = f.depart + f.depart_step * (f.count - 1.0);
+    if (last > kMaxScenarioSeconds) {
+        r.fail(t.get("depart_step")->source(),
+               fmt::format("fleet `{}`: vessel {} departs at {} s, after the longest run ({} s)",
+                           f.name, f.count - 1, last, kMaxScenarioSeconds));
+    }
+    // Every vessel's start and goal, anywhere along its spread, is a place a vessel may be.
     const toml::source_region& at = t.get("start")->source();
     const toml::source_region& goal_at = t.get("goal")->source();
     for (std::uint32_t k = 0; k < f.count; ++k) {
-        for (double u : {-1.0, 1.0}) {
-            const double kd = k;
-            check_place(r, w, f.start + f.step * kd + f.start_spread * u, at,
-                        fmt::format("fleet `{}`: vessel {}'s start", f.name, k));
-            check_place(r, w, f.goal + f.goal_step * kd + f.goal_spread * u, goal_at,
-                        fmt::format("fleet `{}`: vessel {}'s goal", f.name, k));
-        }
+        const double kd = k;
+        check_spread(r, w, f.start + f.step * kd, f.start_spread, at,
+                     fmt::format("fleet `{}`: vessel {}'s start", f.name, k));
+        check_spread(r, w, f.goal + f.goal_step * kd, f.goal_spread, goal_at,
+                     fmt::format("fleet `{}`: vessel {}'s goal", f.name, k));
     }
     return f;
 }
@@ -358,9 +469,9 @@ Arrivals read_arrivals(const Reader& r, const toml::table& t, const Water& w) {
     Arrivals a;
     a.name = r.text(t, "name", a.name);
     a.rate = r.number(*r.required(t, "rate", "[arrivals]"), "rate", 1e-6, 100.0);
-    a.until = r.number(*r.required(t, "until", "[arrivals]"), "until", 1.0, kMaxMagnitude);
+    a.until = r.number(*r.required(t, "until", "[arrivals]"), "until", 1.0, kMaxScenarioSeconds);
     a.max = r.count(t, "max", kMaxVessels, 1, kMaxVessels);
-    a.inset = r.number(t, "inset", a.inset, 0.0, kMaxMagnitude);
+    a.inset = r.number(t, "inset", a.inset, 0.0, kMaxCoordinate);
     if (2.0 * a.inset >= std::min(w.length(), w.width())) {
         r.fail(t.get("inset")->source(), "`inset` leaves no edge to arrive on: it must be less "
                                          "than half the water's length and width");
@@ -417,6 +528,10 @@ Arrivals read_arrivals(const Reader& r, const toml::table& t, const Water& w) {
 
 ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
     const Reader r(file);
+    if (text.size() > kMaxScenarioBytes) {
+        r.fail_at(1, 1, fmt::format("the scenario is larger than {} bytes", kMaxScenarioBytes));
+    }
+    check_key_depth(r, text);
     toml::table doc;
     try {
         doc = toml::parse(text, file);
@@ -471,7 +586,7 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
 }
 
 ScenarioSpec load_scenario(const std::filesystem::path& path) {
-    auto read = io::read_file(path);
+    auto read = io::read_file(path, kMaxScenarioBytes);
     if (auto* error = std::get_if<io::Error>(&read)) {
         throw base::IoError(error->message);
     }
@@ -482,13 +597,30 @@ std::filesystem::path scenarios_dir() {
     return base::resource_dir("scenarios");
 }
 
-std::filesystem::path scenario_path(const std::string& arg) {
+std::filesystem::path resolve_scenario(const std::string& arg,
+                                       const std::filesystem::path& folder) {
     const std::filesystem::path p(arg);
     std::error_code ec;
     if (std::filesystem::exists(p, ec) || p.has_parent_path() || p.has_extension()) {
         return p;
     }
-    return scenarios_dir() / (arg + ".toml");
+    const std::filesystem::path shipped = folder / (arg + ".toml");
+    if (std::filesystem::exists(shipped, ec)) {
+        return shipped;
+    }
+    // Sorted: the directory's order is the file system's, not the same on every machine.
+    std::vector<std::string> known;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        if (entry.path().extension() == ".toml") {
+            known.push_back(entry.path().stem().string());
+        }
+    }
+    std::sort(known.begin(), known.end());
+    throw base::UsageError(fmt::format(
+        "scenario '{}': no such file, nor a shipped scenario ({}){}", arg,
+        known.empty() ? fmt::format("none in {}", folder.string())
+                      : fmt::format("known: {}; in {}", fmt::join(known, ", "), folder.string()),
+        base::did_you_mean(arg, known)));
 }
 
 } // namespace culture::sim

@@ -27,6 +27,9 @@
 
 namespace culture::sim {
 
+// A scenario refuses departures the longest run could not reach (scenario.h).
+static_assert(kMaxStepLimit / RunParams{}.hz == kMaxScenarioSeconds);
+
 namespace {
 
 // "head_on", "crossing", "overtaking": the trial table's column names.

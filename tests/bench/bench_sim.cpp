@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     const sim::Negotiator negotiator(*out.culture, "defensive", 30);
     sim::Negotiator::Worker worker(negotiator.context());
     auto ws = std::make_unique<sim::TrialWorkspace>();
-    const sim::ScenarioSpec parade = sim::load_scenario(sim::scenario_path("parade"));
+    const sim::ScenarioSpec parade = sim::load_scenario(sim::resolve_scenario("parade"));
     std::vector<double> dialogue_ms, physics_ms, frechet_ms, total_ms, steps;
     for (int t = 0; t < trials; ++t) {
         const auto trial = static_cast<std::uint64_t>(t);

@@ -35,3 +35,9 @@ add_executable(fuzz_store fuzz_store.cpp)
 target_link_libraries(fuzz_store PRIVATE culture_results culture_study culture_study_gather
   culture_warnings)
 target_link_options(fuzz_store PRIVATE -fsanitize=fuzzer)
+
+# fuzz_scenario: scenario files (TOML), then the draws and a few steps of the world on what the
+# reader accepts.
+add_executable(fuzz_scenario fuzz_scenario.cpp)
+target_link_libraries(fuzz_scenario PRIVATE culture_sim culture_warnings)
+target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)

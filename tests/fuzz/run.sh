@@ -2,7 +2,7 @@
 # Runs every libFuzzer target for SECONDS each (`make fuzz`, FUZZ_SECONDS), from corpora seeded
 # with the repository's own inputs, and prints per target its run time, executions and coverage.
 # A finding stops the run with the crashing input under BUILD/artifacts/TARGET/.
-# Usage: tests/fuzz/run.sh BUILD SECONDS
+# Usage: tests/fuzz/run.sh BUILD SECONDS (FUZZ_TARGETS="scenario store" runs only those)
 set -eu
 build=$1
 seconds=$2
@@ -24,6 +24,7 @@ seed compile "$root"/examples/*.culture "$root"/stdlib/std/*.culture "$root"/tes
 seed agents "$root"/tests/play/*.json
 printf 'x:age=60,health=minor' >"$corpus/agents/spec"
 seed repl "$root"/tests/repl/cases/*.repl
+seed scenario "$root"/sim/scenarios/*.toml
 mkdir -p "$corpus/iccma" "$corpus/load"
 for f in "$root"/tests/conformance/data/small/*.apx; do
     # The first byte picks the format (fuzz_iccma.cpp): 1 is apx.
@@ -51,9 +52,10 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The timeout is 30 s because the compiler's work limits admit a culture that takes about a
 # second in Release (E060_culture_operations, at 2^21 verifier operations) and 8-15 s in this
 # ASan + coverage build on a loaded machine; a hang still shows as one.
-for target in compile load agents iccma repl store; do
+for target in ${FUZZ_TARGETS:-compile load agents iccma repl store scenario}; do
     dict=""
     [ "$target" = compile ] && dict="-dict=$root/tests/fuzz/culture.dict"
+    [ "$target" = scenario ] && dict="-dict=$root/tests/fuzz/scenario.dict"
     mkdir -p "$build/artifacts/$target"
     log="$build/fuzz_$target.log"
     start=$(date +%s)

@@ -115,6 +115,10 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario "$work/bad.toml
 status=0; "$culture" sim "$src/examples/boat.culture" --scenario atlantis --budget 30 \
   > /dev/null 2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "known: .*parade" "$work/err.txt" || fail "an unknown scenario"
+status=0; "$culture" sim "$src/examples/boat.culture" --scenario crosing --budget 30 \
+  > /dev/null 2> "$work/err.txt" || status=$?
+[ "$status" -eq 2 ] && grep -q "scenario 'crosing': no such file, nor a shipped scenario (known: crossing, .*did you mean \`crossing\`" "$work/err.txt" ||
+  fail "a misspelt scenario: $(cat "$work/err.txt")"
 status=0; "$culture" sim "$src/examples/boat.culture" --scenario "$work/bad.toml" --budget 30 \
   --trajectories "$work/bad.toml" > /dev/null 2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "is the input scenario" "$work/err.txt" ||

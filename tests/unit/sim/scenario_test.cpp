@@ -11,8 +11,10 @@
 #include "culture/sim/study.h"
 #include "culture/sim/trial.h"
 
+#include <cmath>
 #include <doctest/doctest.h>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -189,6 +191,70 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
           "7:18: edge \"west\" is listed twice");
     CHECK(error_of(kWater + kFleet + "count = 200\n" + arrivals + "edges = [\"west\"]\nmax = 100\n")
               .starts_with("9:1: fleets (200) and at most `max` = 100 arrivals exceed 256"));
+}
+
+// Found by tests/fuzz/fuzz_scenario or by hand while fuzzing it (tests/fuzz/FINDINGS.md): each
+// was a crash, undefined behaviour, a run away or a broken promise of the reader.
+TEST_CASE("what the scenario fuzzer found is refused at its place, or kept") {
+    // toml++ 3.3.0 reached __builtin_unreachable on a non-ASCII character where it looked for
+    // whitespace (UBSan; sim/CMakeLists.txt patches the headers): now its parse error.
+    CHECK(error_of(kWater + kFleet + "speed = 3.\xd0\x9b\n") ==
+          "8:11: Error while parsing floating-point: expected decimal digit, saw '\xd0\x9b'");
+    CHECK(error_of("s = \"\"\"\\\n\xc2\xa7\"\"\"\n" + kWater + kFleet)
+              .starts_with("1:1: unknown key `s`"));
+    CHECK(error_of("\xcc\xaa").starts_with("1:1: Error while parsing"));
+    // A dotted key 100,000 parts deep overflowed the stack in toml++'s recursion.
+    std::string deep = "a";
+    for (int k = 0; k < 100000; ++k) {
+        deep += ".a";
+    }
+    CHECK(error_of(deep + " = 1\n" + kWater + kFleet) ==
+          "1:16: a dotted key or table name of more than 8 parts");
+    CHECK(error_of("[" + deep + "]\n").starts_with("1:17: a dotted key"));
+    // ...but dots in strings, comments and numbers are not keys.
+    CHECK(error_of("title = \"a.b.c.d.e.f.g.h.i.j\" # k.l.m.n.o.p.q.r.s\n" + kWater + kFleet) ==
+          "no error");
+    CHECK(error_of("\"a\".\"b\".c.d.e.f.g.h = 1\n").starts_with("1:1: unknown key `a`"));
+    CHECK(error_of("\"a\".\"b\".c.d.e.f.g.h.i = 1\n") ==
+          "1:20: a dotted key or table name of more than 8 parts");
+    // Arrays and inline tables nest at most 8 deep (toml++ allowed 256).
+    CHECK(error_of("a = " + std::string(100, '[') + std::string(100, ']') + "\n")
+              .starts_with("1:13: Error while parsing value: exceeded maximum nested value depth"));
+    // The file: at most 1 MiB.
+    CHECK(error_of(kWater + kFleet + "#" + std::string(sim::kMaxScenarioBytes, 'x') + "\n") ==
+          "1:1: the scenario is larger than 1048576 bytes");
+    // Obstacles: 2,000 points in all (each boat measures every edge at every step: 300 islands
+    // of 1,000 points ran for minutes per trial).
+    std::string islands;
+    for (int o = 0; o < 3; ++o) {
+        islands += "[[water.obstacle]]\npoints = [";
+        for (int k = 0; k < 700; ++k) {
+            const double a = 2 * 3.141592653589793 * k / 700;
+            islands += fmt::format("[{:.3f}, {:.3f}], ", 1000 + 1500 * o + 300 * std::cos(a),
+                                   1000 + 300 * std::sin(a));
+        }
+        islands += "]\n";
+    }
+    CHECK(error_of(kWater + islands + kFleet) ==
+          "8:1: the obstacles have more than 2000 points in all (every boat measures every edge "
+          "at every step)");
+    // Water beyond 1,000 km, departures after the longest run (6000 s) never sail.
+    CHECK(error_of("[water]\nx = [-1e7, 1e7]\ny = [0.0, 5000.0]\n" + kFleet) ==
+          "2:6: `x` = -10000000 is out of range: give -1000000..1000000");
+    CHECK(error_of(kWater + kFleet + "depart = 1e7\n").starts_with("8:10: `depart` = 10000000 is"));
+    CHECK(error_of(kWater + kFleet + "count = 11\ndepart_step = 600.0\n") == "no error");
+    CHECK(error_of(kWater + kFleet + "count = 12\ndepart_step = 600.0\n") ==
+          "9:15: fleet `a`: vessel 11 departs at 6600 s, after the longest run (6000 s)");
+    CHECK(error_of(kWater + "[arrivals]\nrate = 100\nuntil = 1e9\nedges = [\"west\"]\n")
+              .starts_with("6:9: `until` = 1000000000 is out of range: give 1..6000"));
+    // A start's spread whose ends are clear but whose middle is in an obstacle: a boat was
+    // placed inside the rock (the fuzzer's check of the draws).
+    CHECK(error_of(kWater +
+                   "[[water.obstacle]]\nname = \"rock\"\npoints = [[2400.0, 2400.0], [2600.0, "
+                   "2400.0], [2500.0, 2600.0]]\n[[fleet]]\nstart = [2500.0, 2500.0]\n"
+                   "start_spread = [0.0, 1000.0]\ngoal = [4900.0, 2500.0]\n") ==
+          "8:9: fleet `fleet 1`: vessel 0's start may fall inside obstacle `rock`: its spread "
+          "from (2500.0, 1500.0) to (2500.0, 3500.0) crosses it");
 }
 
 TEST_CASE("a study keys its scenario by content and writes trajectories in trial order") {

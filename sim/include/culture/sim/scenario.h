@@ -76,6 +76,9 @@ struct ScenarioSpec {
 
 // Every vessel a scenario may have (fleets and arrivals): the pairs' dialogues grow as its square.
 inline constexpr std::uint32_t kMaxVessels = 256;
+// The latest departure or arrival, s: the longest run (study.h's kMaxStepLimit at 20 Hz). A
+// vessel that would enter the water later never sails.
+inline constexpr double kMaxScenarioSeconds = 6000.0;
 
 // The content's identity: every value that changes a trial (not the name, title or description),
 // so a study resumes and merges by it.

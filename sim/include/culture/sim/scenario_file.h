@@ -16,6 +16,10 @@
 
 namespace culture::sim {
 
+// The largest scenario file: far above any scenario's few kilobytes, far below what toml++'s tree
+// of it would make of memory.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+
 struct ScenarioError : base::InputError {
     ScenarioError(std::string file, std::uint32_t line, std::uint32_t column, std::string what);
     std::string file;
@@ -30,9 +34,12 @@ ScenarioSpec load_scenario(const std::filesystem::path& path);
 
 // The shipped scenarios' folder, share/culture/scenarios.
 std::filesystem::path scenarios_dir();
-// What `--scenario ARG` names: ARG itself when it is a file or has a folder or an extension,
-// else the shipped scenario ARG (share/culture/scenarios/ARG.toml).
-std::filesystem::path scenario_path(const std::string& arg);
+// The one rule of what `culture sim --scenario ARG` and Python's `culture.sim(scenario=ARG)` name:
+// ARG itself when it is a file or has a folder or an extension, else the scenario ARG.toml of
+// `folder` (the shipped ones: the driver's scenarios_dir(), the Python package's own). An unknown
+// name is a base::UsageError that lists the scenarios of `folder` and suggests the nearest.
+std::filesystem::path resolve_scenario(const std::string& arg,
+                                       const std::filesystem::path& folder = scenarios_dir());
 inline constexpr const char* kDefaultScenario = "parade";
 
 } // namespace culture::sim
