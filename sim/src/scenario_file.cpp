@@ -160,7 +160,9 @@ class Reader {
     }
 
     // The array of tables `key` (a [[key]] section), or none.
-    std::vector<const toml::table*> tables(const toml::table& t, std::string_view key) const {
+    // `header` is how the file writes the section ("water.obstacle" for [[water.obstacle]]).
+    std::vector<const toml::table*> tables(const toml::table& t, std::string_view key,
+                                           std::string_view header) const {
         std::vector<const toml::table*> out;
         const toml::node* node = t.get(key);
         if (node == nullptr) {
@@ -168,7 +170,8 @@ class Reader {
         }
         const auto* a = node->as_array();
         if (a == nullptr || !a->is_array_of_tables()) {
-            fail(node->source(), fmt::format("`{}` must be an array of tables ([[{}]])", key, key));
+            fail(node->source(),
+                 fmt::format("`{}` must be an array of tables ([[{}]])", key, header));
         }
         for (const toml::node& e : *a) {
             out.push_back(e.as_table());
@@ -310,7 +313,7 @@ Water read_water(const Reader& r, const toml::table& t) {
     w.max = {x[1], y[1]};
     w.obstacle_range = r.number(t, "obstacle_range", w.obstacle_range, 1.0, 10000.0);
     std::size_t k = 0, points = 0;
-    for (const toml::table* o : r.tables(t, "obstacle")) {
+    for (const toml::table* o : r.tables(t, "obstacle", "water.obstacle")) {
         w.obstacles.push_back(read_obstacle(r, *o, ++k));
         // One that misses the water is a mistake in its coordinates (kilometres for metres, a
         // lost minus sign), never an obstacle.
@@ -560,7 +563,7 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& file) {
     s.water = read_water(r, *water);
     std::size_t k = 0;
     std::uint32_t vessels = 0;
-    const std::vector<const toml::table*> fleet_tables = r.tables(doc, "fleet");
+    const std::vector<const toml::table*> fleet_tables = r.tables(doc, "fleet", "fleet");
     for (const toml::table* f : fleet_tables) {
         s.fleets.push_back(read_fleet(r, *f, s.water, ++k));
         vessels += s.fleets.back().count;

@@ -148,6 +148,9 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
     CHECK(error_of(kWater +
                    "[[water.obstacle]]\npoints = [[4900, -100], [6000, -100], [6000, 100]]\n" +
                    kFleet) == "no error"); // a corner in the water
+    // A section that must repeat, written once: named as the file writes it.
+    CHECK(error_of(kWater + "[water.obstacle]\npoints = [[1, 1], [2, 1], [2, 2]]\n" + kFleet) ==
+          "4:1: `obstacle` must be an array of tables ([[water.obstacle]])");
     // A bow tie crosses itself, though its signed area is zero.
     CHECK(error_of(kWater + "[[water.obstacle]]\npoints = [[0, 0], [10, 10], [10, 0], [0, 10]]\n" +
                    kFleet) == "5:10: obstacle `obstacle 1` crosses itself (edges 1 and 3)");
