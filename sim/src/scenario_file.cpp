@@ -43,6 +43,17 @@ constexpr int kMaxKeyParts = 8;
 // edge at every step (obstacle.h), so they multiply the run's time.
 constexpr std::size_t kMaxObstaclePoints = 2000;
 
+// The fastest a vessel goes (sim/README.md, Model and constants): full thrust against the water's
+// resistance, linear_drag v + water_drag v^2 = engine_force, 32.7 m/s. A `speed` above it would be
+// silently this; rounded up to the 0.1 m/s, as the message and sim/README.md say it.
+double hull_speed() {
+    const BoatParams b;
+    const double v = (-b.linear_drag + std::sqrt(b.linear_drag * b.linear_drag +
+                                                 4.0 * b.water_drag * b.engine_force)) /
+                     (2.0 * b.water_drag);
+    return std::ceil(v * 10.0) / 10.0;
+}
+
 class Reader {
   public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -91,6 +102,18 @@ class Reader {
         }
         return *v;
     }
+    // A speed in m/s: 1 to the vessel's top speed.
+    double speed(const toml::node& node) const {
+        const double v = number(node, "speed", 1.0, 100.0);
+        if (v > hull_speed()) {
+            fail(node.source(), fmt::format("`speed` = {} m/s is more than the vessels' top speed, "
+                                            "{} m/s (full thrust against the water's resistance; "
+                                            "sim/README.md, Model and constants)",
+                                            v, hull_speed()));
+        }
+        return v;
+    }
+
     double number(const toml::table& t, std::string_view key, double fallback, double min,
                   double max) const {
         const toml::node* node = t.get(key);
@@ -384,7 +407,9 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
     f.goal_step = r.point(t, "goal_step", f.goal_step);
     f.start_spread = r.spread(t, "start_spread");
     f.goal_spread = r.spread(t, "goal_spread");
-    f.speed = r.number(t, "speed", f.speed, 1.0, 100.0);
+    if (const toml::node* speed = t.get("speed")) {
+        f.speed = r.speed(*speed);
+    }
     f.depart = r.number(t, "depart", f.depart, 0.0, kMaxScenarioSeconds);
     f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxScenarioSeconds);
     const double last = f.depart + f.depart_step * (f.count - 1.0);
@@ -503,14 +528,18 @@ Arrivals read_arrivals(const Reader& r, const toml::table& t, const Water& w) {
     }
     if (const toml::node* speed = t.get("speed")) {
         if (speed->is_number()) {
-            a.speed_min = a.speed_max = r.number(*speed, "speed", 1.0, 100.0);
+            a.speed_min = a.speed_max = r.speed(*speed);
         } else {
             const auto* range = speed->as_array();
             if (range == nullptr || range->size() != 2) {
                 r.fail(speed->source(), "`speed` is a speed in m/s or a range [low, high]");
             }
-            a.speed_min = r.number((*range)[0], "speed", 1.0, 100.0);
-            a.speed_max = r.number((*range)[1], "speed", a.speed_min, 100.0);
+            a.speed_min = r.speed((*range)[0]);
+            a.speed_max = r.speed((*range)[1]);
+            if (a.speed_max < a.speed_min) {
+                r.fail(speed->source(), fmt::format("`speed` = [{}, {}]: the range is [low, high]",
+                                                    a.speed_min, a.speed_max));
+            }
         }
     }
     for (Edge e : a.edges) { // the arrivals' start and goal lines stay clear of the obstacles

@@ -124,6 +124,12 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
     CHECK(
         error_of(kWater + kFleet + "count = 0\n").starts_with("8:9: `count` = 0 is out of range"));
     CHECK(error_of(kWater + kFleet + "speed = 500\n").starts_with("8:9: `speed` = 500 is out of"));
+    // Above the vessels' top speed (full thrust against the water: 32.7 m/s) a speed would be
+    // silently that.
+    CHECK(error_of(kWater + kFleet + "speed = 32.7\n") == "no error");
+    CHECK(error_of(kWater + kFleet + "speed = 40\n") ==
+          "8:9: `speed` = 40 m/s is more than the vessels' top speed, 32.7 m/s (full thrust "
+          "against the water's resistance; sim/README.md, Model and constants)");
     CHECK(error_of(kWater + kFleet + "step = [1.0]\n") ==
           "8:8: `step` must be a point [x, y] in metres");
     CHECK(error_of("rules = \"sail\"\n" + kWater + kFleet).starts_with("1:9: `rules` = \"sail\""));
@@ -190,6 +196,10 @@ TEST_CASE("a scenario file with an error is refused at its line and column") {
     const std::string arrivals = "[arrivals]\nrate = 0.1\nuntil = 100\n";
     CHECK(error_of(kWater + arrivals + "edges = [\"up\"]\n") ==
           "7:10: an edge is one of \"west\", \"east\", \"south\", \"north\"");
+    CHECK(error_of(kWater + arrivals + "edges = [\"west\"]\nspeed = [30.0, 20.0]\n") ==
+          "8:9: `speed` = [30, 20]: the range is [low, high]");
+    CHECK(error_of(kWater + arrivals + "edges = [\"west\"]\nspeed = [20.0, 35.0]\n")
+              .starts_with("8:16: `speed` = 35 m/s is more than the vessels' top speed"));
     CHECK(error_of(kWater + arrivals + "edges = [\"west\", \"west\"]\n") ==
           "7:18: edge \"west\" is listed twice");
     CHECK(error_of(kWater + kFleet + "count = 200\n" + arrivals + "edges = [\"west\"]\nmax = 100\n")
