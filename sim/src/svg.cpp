@@ -37,7 +37,10 @@ struct Box {
 } // namespace
 
 std::string trajectories_svg(const ReplayInput& in) {
-    // What is drawn: every path, start, goal and obstacle, with a margin.
+    // What is drawn: every path, start, goal and obstacle, and the whole water unless they are
+    // a long narrow band (the parade's: 20 km of paths a few hundred metres wide, drawn with
+    // its short axis exaggerated), with a margin.
+    const Water& water = in.scenario.water;
     Box box;
     for (const RunRecord& run : in.workspace.runs) {
         for (const BoatTrack& t : run.boats) {
@@ -55,17 +58,32 @@ std::string trajectories_svg(const ReplayInput& in) {
             box.add(v.x(), v.y());
         }
     }
-    const double pad = std::max(50.0, 0.05 * std::max(box.x1 - box.x0, box.y1 - box.y0));
-    box = {box.x0 - pad, box.y0 - pad, box.x1 + pad, box.y1 + pad};
+    auto padded = [](const Box& b) {
+        const double pad = std::max(50.0, 0.05 * std::max(b.x1 - b.x0, b.y1 - b.y0));
+        return Box{b.x0 - pad, b.y0 - pad, b.x1 + pad, b.y1 + pad};
+    };
+    // A band drawn 1600 x 340 px (so exaggerated at least x1); anything else at one scale, as
+    // large as fits 1600 x 900 px, the picture as wide as its plot (at least the 900 px its two
+    // lines of text take).
+    constexpr double max_width = 1600.0, max_height = 900.0, band_height = 340.0;
+    constexpr double min_width = 900.0, top = 58.0, bottom = 62.0;
+    const Box outline = padded(box);
+    const bool exaggerate =
+        outline.x1 - outline.x0 > max_width / band_height * (outline.y1 - outline.y0);
+    if (exaggerate) { // the band's margin across it is a tenth of its own width
+        const double pad_y = std::max(50.0, 0.1 * (box.y1 - box.y0));
+        box = {outline.x0, box.y0 - pad_y, outline.x1, box.y1 + pad_y};
+    } else {
+        box.add(water.min.x(), water.min.y());
+        box.add(water.max.x(), water.max.y());
+        box = padded(box);
+    }
     const double w = box.x1 - box.x0, h = box.y1 - box.y0;
-    // A long, narrow water (the parade: 20 km, paths within a few hundred metres) is drawn with
-    // its short axis exaggerated; otherwise at one scale.
-    constexpr double width = 1600.0, top = 40.0, bottom = 50.0;
-    const bool exaggerate = w / h > 4.0;
-    const double sx = exaggerate ? width / w : std::min(width / w, 900.0 / h);
-    const double plot_height = exaggerate ? 340.0 : h * sx;
+    const double sx = exaggerate ? max_width / w : std::min(max_width / w, max_height / h);
+    const double plot_height = exaggerate ? band_height : h * sx;
     const double sy = exaggerate ? plot_height / h : sx;
     const double plot_width = w * sx;
+    const double width = std::max(min_width, plot_width);
     const double height = top + plot_height + bottom;
     auto X = [&](double x) { return (x - box.x0) * sx; };
     auto Y = [&](double y) { return top + (box.y1 - y) * sy; };
@@ -76,18 +94,23 @@ std::string trajectories_svg(const ReplayInput& in) {
                     "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
                     "<rect x=\"0\" y=\"{:.0f}\" width=\"{:.0f}\" height=\"{:.0f}\" "
                     "fill=\"#eef5fa\"/>\n",
-                    std::max(width, plot_width), height, std::max(width, plot_width), height, top,
-                    plot_width, plot_height);
+                    width, height, width, height, top, plot_width, plot_height);
     out +=
-        fmt::format("<text x=\"8\" y=\"18\" font-size=\"14\">{}: trial {} (seed {}), strategy "
-                    "{}, budget {} per boat. Solid Nominal, dashed Subjective, dotted "
+        fmt::format("<text x=\"8\" y=\"20\" font-size=\"14\">{}: trial {} (seed {}), "
+                    "strategy {}, budget {} per boat.</text>\n"
+                    "<text x=\"8\" y=\"40\">Solid Nominal, dashed Subjective, dotted "
                     "Objective.{}</text>\n",
                     base::xml_text(view_title(in)), in.trial, in.seed, base::xml_text(in.strategy),
                     in.budget, exaggerate ? fmt::format(" Lateral scale x{:.1f}.", sy / sx) : "");
     // A grid, then the water's edges inside the plot's clip (a water larger than the view
     // would draw its edges over the title and the axes).
-    const Water& water = in.scenario.water;
     const double grid = std::max(w, h) > 4000.0 ? 1000.0 : 100.0;
+    double grid_y = grid; // the exaggerated axis: lines at least 30 px apart
+    for (double step : {100.0, 200.0, 500.0}) {
+        if (exaggerate && step * sy >= 30.0 && grid_y == grid) {
+            grid_y = step;
+        }
+    }
     for (double x = std::ceil(box.x0 / grid) * grid; x <= box.x1; x += grid) {
         out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
                            "stroke=\"#d5e3ee\"/><text x=\"{0:.1f}\" y=\"{3:.0f}\" "
@@ -95,7 +118,7 @@ std::string trajectories_svg(const ReplayInput& in) {
                            X(x), top, top + plot_height, top + plot_height + 14,
                            x / 1000.0 + 0.0); // + 0.0: no "-0 km"
     }
-    for (double y = std::ceil(box.y0 / grid) * grid; y <= box.y1; y += grid) {
+    for (double y = std::ceil(box.y0 / grid_y) * grid_y; y <= box.y1; y += grid_y) {
         out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.0f}\" y2=\"{0:.1f}\" "
                            "stroke=\"#d5e3ee\"/><text x=\"2\" y=\"{2:.1f}\" fill=\"#678\" "
                            "font-size=\"10\">{3:g} km</text>\n",
@@ -152,11 +175,12 @@ std::string trajectories_svg(const ReplayInput& in) {
     const std::string separation =
         std::isfinite(n.min_separation) ? fmt::format("{:.0f} m", n.min_separation) : "-";
     out += fmt::format("<text x=\"8\" y=\"{:.0f}\">Nominal: {} steps, {}/{} arrived, {} "
-                       "collisions, {} obstacle hits, min separation {}; {} dialogues, {} "
-                       "conceded; encounters: {}.</text>\n",
-                       height - 14, n.steps, n.arrived, in.scenario.boats.size(), n.collisions,
-                       n.obstacle_hits, separation, in.result.dialogues, in.result.conceded,
-                       encounters);
+                       "collisions, {} obstacle hits, min separation {};</text>\n"
+                       "<text x=\"8\" y=\"{:.0f}\">{} dialogues, {} conceded; encounters: "
+                       "{}.</text>\n",
+                       height - 30, n.steps, n.arrived, in.scenario.boats.size(), n.collisions,
+                       n.obstacle_hits, separation, height - 12, in.result.dialogues,
+                       in.result.conceded, encounters);
     out += "</svg>\n";
     return out;
 }
