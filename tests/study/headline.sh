@@ -17,13 +17,53 @@ params="--trials 3 --agents 12 --budgets 0..8 --seed 5 --quiet"
 "$culture" study culture "$work/seat.culture" $params --out "$work/seat"
 "$culture" report "$work/seat" 2>/dev/null
 grep -q "^## Headline" "$work/seat/report/summary.md" || fail "no headline section"
+# cut_copy CULTURE OUT ARGUMENT COST: a copy of CULTURE whose ARGUMENT costs COST ("1", or "1/3"
+# for hypothesis / fact), as the headline's cut says.
+cut_copy() {
+    case $4 in
+    */*) cost="cost hypothesis ${4%/*}, fact ${4#*/}" ;;
+    *) cost="cost $4" ;;
+    esac
+    sed "s/^\(argument $3 .*\) cost [^{]*{/\1 $cost {/" "$1" >"$2"
+    cmp -s "$1" "$2" && fail "the cost of $3 was not changed"
+    return 0
+}
 # The first headline's argument, with the cost the cut gives it, in a copy of the culture.
 set -- $("$python" "$check" culture "$culture" "$work/seat" "$work/seat.culture")
 [ $# -eq 3 ] || fail "headline_check.py printed no strategy, argument and cost"
-sed "s/^\(argument $2 .*\) cost [0-9][0-9]*/\1 cost $3/" "$work/seat.culture" >"$work/cut.culture"
-cmp -s "$work/seat.culture" "$work/cut.culture" && fail "the cost of $2 was not changed"
+cut_copy "$work/seat.culture" "$work/cut.culture" "$2" "$3"
 "$culture" study culture "$work/cut.culture" $params --out "$work/cut"
 "$python" "$check" culture "$culture" "$work/seat" "$work/seat.culture" "$work/cut" >/dev/null
+# Seat's arguments peak at g = 0, where nothing that costs is affordable, cut or not: the cut is
+# shown at the first budget affording it (the check recomputes which), and says so.
+grep -q "at g = 0 (instead of\|at g = 0 (unchanged)" "$work/seat/report/summary.md" \
+    && fail "the cut is measured at a g = 0 peak"
+grep -q "At its peak, g = 0, the cut changes nothing" "$work/seat/report/summary.md" \
+    || fail "the cut moved off the g = 0 peak without saying why"
+
+# A number the cut does not move reads "(unchanged)", never "(instead of" the same number:
+# exam_hall's AccessibleSeating at g = 2 (its cut cost), 13.3% of the dialogues either way.
+cp "$src/examples/exam_hall.culture" "$work/exam.culture"
+exam="--trials 1 --agents 6 --budgets 0..8 --seed 1 --quiet"
+"$culture" study culture "$work/exam.culture" $exam --out "$work/exam"
+"$culture" report "$work/exam" 2>/dev/null
+grep -q "[0-9]% at g = [0-9]* (unchanged)" "$work/exam/report/summary.md" \
+    || fail "no unchanged share at the cut's budget"
+set -- $("$python" "$check" culture "$culture" "$work/exam" "$work/exam.culture")
+cut_copy "$work/exam.culture" "$work/exam_cut.culture" "$2" "$3"
+"$culture" study culture "$work/exam_cut.culture" $exam --out "$work/exam_cut"
+"$python" "$check" culture "$culture" "$work/exam" "$work/exam.culture" "$work/exam_cut" \
+    >/dev/null
+
+# No budget studied affords the cut cost (WorseHealth at 8, cut to 4, budgets 0..3): the
+# headline says the cut changes nothing there rather than quote equal numbers.
+sed "s/^\(argument WorseHealth .*\) cost 3/\1 cost 8/" "$work/seat.culture" >"$work/dear.culture"
+"$culture" study culture "$work/dear.culture" --trials 3 --agents 12 --budgets 0..3 --seed 5 \
+    --quiet --out "$work/dear"
+"$culture" report "$work/dear" 2>/dev/null
+grep -q "would change nothing the study can show" "$work/dear/report/summary.md" \
+    || fail "a cut no budget affords was measured"
+"$python" "$check" culture "$culture" "$work/dear" "$work/dear.culture" >/dev/null
 
 # A larger study is replayed on a sample, its first 200 agents (39,800 ordered pairs): the
 # "instead of" numbers are those of the study of those 200 agents, the cut's the same for the
@@ -34,7 +74,7 @@ cmp -s "$work/seat.culture" "$work/cut.culture" && fail "the cost of $2 was not 
 sample="--trials 1 --agents 200 --budgets 0..8 --seed 5 --quiet"
 "$culture" study culture "$work/seat.culture" $sample --out "$work/sample"
 set -- $("$python" "$check" culture "$culture" "$work/big" "$work/seat.culture" "" "$work/sample")
-sed "s/^\(argument $2 .*\) cost [0-9][0-9]*/\1 cost $3/" "$work/seat.culture" >"$work/cut2.culture"
+cut_copy "$work/seat.culture" "$work/cut2.culture" "$2" "$3"
 "$culture" study culture "$work/cut2.culture" $sample --out "$work/sample_cut"
 "$python" "$check" culture "$culture" "$work/big" "$work/seat.culture" "$work/sample_cut" \
     "$work/sample" >/dev/null

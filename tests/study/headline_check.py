@@ -8,8 +8,12 @@ from `culture export-results` CSV (tests/study/headline.sh runs it).
       share and budget it quotes is the store's. With CUT_STUDY_DIR (the same study of a copy
       of the culture whose named argument costs what the headline's cut says), the measured
       counterfactual's numbers are that study's, and its "instead of" numbers this one's (or,
-      for a study replayed on a sample, SAMPLE_DIR's: the same study of the sample's agents).
-      Prints the strategy and argument of the first headline (for the shell to build the copy).
+      for a study replayed on a sample, SAMPLE_DIR's: the same study of the sample's agents);
+      "(unchanged)" stands for an equal number, never "instead of" it. The cut is shown at the
+      peak, or at the first budget affording a form it makes cheaper when the peak affords none
+      (a g = 0 peak), or said to change nothing when no budget studied affords one.
+      Prints the strategy, argument and cut cost ("1", or "1/3" for hypothesis/fact) of the
+      first headline (for the shell to build the copy).
   headline_check.py tournament CULTURE_BIN STUDY_DIR
       the takeaway line: the opponent's best reply and the l_SL ranges, from the matches table.
 """
@@ -90,13 +94,21 @@ HEADLINE = re.compile(
     r"argument, and in ([\d.]+%) at g = (\d+) \(it decides ([\d.]+%) of the dialogues at "
     r"unlimited budget\); the loss \(l_SL\) is under 1% from ([^(]+) \(([\d.]+%) at g = (\d+)\)\."
     r"(.*)$")
+# "(instead of X)" names what a number was before the cut; "(unchanged)" when it was the same.
+WAS = r" \((?:instead of (.+?)|unchanged)\)"
 CUT = re.compile(
-    r"^ Cutting its cost to (\d+) would make it that reason in ([\d.]+%) of the dialogues over "
-    r"budgets \d+\.\.\d+ \(instead of ([\d.]+%)\) and in ([\d.]+%) at g = (\d+) \(instead of "
-    r"([\d.]+%)\); the loss would be ([\d.]+%) at g = \d+ \(instead of ([\d.]+%)\) and under 1% "
-    r"from (.+?) \((?:instead of (.+?)|unchanged)\)\. Measured: (every dialogue of the study "
-    r"\(\d+ per budget\)|the \d+ dialogues per budget among the study's first (\d+) agents "
-    r"of trial 0) replayed")
+    r"^ Cutting its cost to (\d+(?: / \d+)?) would make it that reason in ([\d.]+%) of the "
+    r"dialogues over budgets \d+\.\.\d+" + WAS + r" and in ([\d.]+%) at g = (\d+)" + WAS +
+    r"; the loss would be ([\d.]+%) at g = (\d+)" + WAS + r" and under 1% from (.+?)" + WAS +
+    r"\.(?: At its peak, g = (\d+), the cut changes nothing \(the forms it makes cheaper are "
+    r"still unaffordable there\); g = (\d+) is the smallest budget studied that affords one of "
+    r"them\.)? Measured: (every dialogue of the study \(\d+ per budget\)|the \d+ dialogues per "
+    r"budget among the study's first (\d+) agents of trial 0) replayed")
+# No budget studied affords a form the cut makes cheaper: nothing measured.
+NOTHING = re.compile(
+    r"^ Cutting its cost to (\d+(?: / \d+)?) would change nothing the study can show: every "
+    r"budget studied is below (\d+) \(the largest is g = (\d+)\), so the forms it makes cheaper "
+    r"are still unaffordable at all of them\.$")
 
 
 def expect(what, shown, computed):
@@ -114,10 +126,39 @@ def expect_cut(what, shown, audit, strategy, g, arg):
         expect(f"{what}, {label}", a, b)
 
 
+def the_cut(argument):
+    """What the headline's cut is: its text ("1" or "1 / 3") and the new cost of the cheapest
+    form it changes (below that no form it changes is affordable, cut or not), or None."""
+    h, f = argument["hypothesis_cost"] // 2, argument["fact_cost"] // 2
+    changed = [h] if h < argument["hypothesis_cost"] else []
+    changed += [f] if not argument["motion"] and f < argument["fact_cost"] else []
+    return (str(h) if h == f else f"{h} / {f}"), min(changed) if changed else None
+
+
+def measured_at(budgets, peak, cheapest):
+    """The budget the cut is measured at: the peak if it affords the cheapest changed form, else
+    the first budget that does (None when none does)."""
+    if peak >= cheapest:
+        return peak
+    return next((b for b in budgets if b >= cheapest), None)
+
+
+def before_and_after(c, groups):
+    """The four (after, before) pairs of a cut sentence; "(unchanged)" means before == after,
+    and "(instead of X)" must name another X."""
+    pairs = []
+    for after, before in groups:
+        if before is not None and before == after:
+            fail(f"the cut says {after} (instead of {before}): the same value as if it moved")
+        pairs.append((after, after if before is None else before))
+    return pairs
+
+
 def check_culture(culture, study, culture_file, cut_study, sample_study):
-    names = [a["name"] for a in json.loads(subprocess.run(
+    arguments = json.loads(subprocess.run(
         [culture, "export", culture_file, "--format", "json"], check=True, capture_output=True,
-        text=True).stdout)["arguments"]]
+        text=True).stdout)["arguments"]
+    names = [a["name"] for a in arguments]
     audit = Audit(culture, study)
     cut = Audit(culture, cut_study) if cut_study else None
     # A large study's cut is measured on a sample: its "instead of" numbers are those of the
@@ -149,20 +190,39 @@ def check_culture(culture, study, culture_file, cut_study, sample_study):
                audit.under_1pct_from(strategy))
         expect(f"{strategy}: the loss at the peak", m.group(11),
                pct(audit.conceded[(strategy, g)], audit.dialogues[(strategy, g)]))
+        cost, cheapest = the_cut(arguments[arg])
+        at = measured_at(audit.budgets, g, cheapest)
+        if at is None:
+            n = NOTHING.match(m.group(13))
+            if not n:
+                fail(f"{strategy}: no budget affords the cut, yet the headline says: "
+                     f"{m.group(13)}")
+            expect(f"{strategy}: the cut", n.group(1), cost)
+            expect(f"{strategy}: the cheapest cut form", int(n.group(2)), cheapest)
+            expect(f"{strategy}: the largest budget", int(n.group(3)), audit.budgets[-1])
+            first = first or (strategy, name, cost.replace(" ", ""))
+            continue
         c = CUT.match(m.group(13))
         if not c:
             fail(f"{strategy}: no measured counterfactual: {m.group(13)}")
-        if (c.group(12) is None) != (sample_study is None):
-            fail(f"{strategy}: the cut's sample is not the one expected: {c.group(11)}")
+        expect(f"{strategy}: the cut", c.group(1), cost)
+        expect(f"{strategy}: the budget the cut is shown at", (int(c.group(5)), int(c.group(8))),
+               (at, at))
+        # Moved off the peak exactly when the peak affords no form the cut makes cheaper.
+        moved = (int(c.group(12)), int(c.group(13))) if c.group(12) else None
+        expect(f"{strategy}: the sentence moving the cut off the peak", moved,
+               None if at == g else (g, at))
+        if (c.group(15) is None) != (sample_study is None):
+            fail(f"{strategy}: the cut's sample is not the one expected: {c.group(14)}")
+        pairs = before_and_after(c, [(c.group(2), c.group(3)), (c.group(4), c.group(6)),
+                                     (c.group(7), c.group(9)), (c.group(10), c.group(11))])
         # "instead of": the study as it is, replayed on the sample (or whole), is the store.
-        # "(unchanged)": the threshold before the cut is the one after it.
-        shown = [c.group(3), c.group(6), c.group(8), c.group(10) or c.group(9)]
-        expect_cut(f"{strategy}: before the cut", shown, before, strategy, g, arg)
-        if first is None:
-            first = (strategy, name, c.group(1))
-            if cut is not None:  # the measured numbers are the edited culture's own study
-                expect_cut(f"{strategy}: after the cut", [c.group(i) for i in (2, 4, 7, 9)],
-                           cut, strategy, g, arg)
+        expect_cut(f"{strategy}: before the cut", [b for _, b in pairs], before, strategy, at,
+                   arg)
+        first = first or (strategy, name, cost.replace(" ", ""))
+        if cut is not None and name == first[1]:  # the edited culture's own study
+            expect_cut(f"{strategy}: after the cut", [a for a, _ in pairs], cut, strategy, at,
+                       arg)
     print(*first)
 
 

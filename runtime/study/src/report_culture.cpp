@@ -133,11 +133,10 @@ std::string from_text(const std::optional<std::int64_t>& from,
     return *from == budgets.front() ? "every budget studied" : fmt::format("g = {}", *from);
 }
 
-// "g = 25 (instead of g = 27)", or "g = 27 (unchanged)": "(instead of g = 27)" after the same
-// g read as if something had moved.
-std::string threshold_change(const std::string& after, const std::string& before) {
-    return after == before ? after + " (unchanged)"
-                           : fmt::format("{} (instead of {})", after, before);
+// What a measured number was before the cut: "(instead of 27.4%)", or "(unchanged)" when the
+// text is the same ("58.3% (instead of 58.3%)" reads as if something had moved).
+std::string versus(const std::string& after, const std::string& before) {
+    return after == before ? std::string("(unchanged)") : fmt::format("(instead of {})", before);
 }
 
 // How often argument `arg` was an unaffordable reason, as a share of ALL dialogues: over the
@@ -184,8 +183,11 @@ std::string sweep_text(const std::vector<std::int64_t>& budgets) {
 }
 
 // The counterfactual clause of a headline: the argument's costs halved, replayed (cost_cut.h).
+// `studied` are the study's budgets (finite ascending, then -1 for unlimited), `peak` the budget
+// the headline names.
 std::string cost_cut_clause(const results::Store& store, const StudyCulture& source,
-                            const std::string& strategy, std::size_t arg, std::int64_t peak) {
+                            const std::string& strategy, std::size_t arg,
+                            const std::vector<std::int64_t>& studied, std::int64_t peak) {
     if (source.culture == nullptr) {
         return fmt::format(" What cutting its cost would do is not measured: {}.",
                            base::markdown_text(source.missing));
@@ -197,8 +199,36 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
     }
     const model::Argument& argument = c.arguments.at(arg);
     const std::int32_t h = argument.hypothesis_cost / 2, f = argument.fact_cost / 2;
-    if (h == argument.hypothesis_cost && f == argument.fact_cost) {
+    // The cut changes the cost of a form only where it halves a positive one (a motion has no
+    // fact form). Below the cheapest such form's new cost that form is unaffordable with the cut
+    // or without, and the others cost what they did, so the two replays agree by construction
+    // there: at a g = 0 peak the cut would read "100.0% (unchanged)". Its effect is shown at the
+    // peak when that form is affordable there, else at the first budget studied that affords it.
+    std::optional<std::int64_t> cheapest;
+    if (h < argument.hypothesis_cost) {
+        cheapest = h;
+    }
+    if (!argument.motion && f < argument.fact_cost) {
+        cheapest = std::min<std::int64_t>(cheapest.value_or(f), f);
+    }
+    if (!cheapest) {
         return " Its cost is 0: no cut to measure.";
+    }
+    std::optional<std::int64_t> at;
+    if (peak >= *cheapest) {
+        at = peak;
+    } else if (auto g = std::find_if(studied.begin(), studied.end(),
+                                     [&](std::int64_t b) { return b >= *cheapest; });
+               g != studied.end()) { // -1 (unlimited) is never >= a cost
+        at = *g;
+    }
+    const std::string cost = h == f ? std::to_string(f) : fmt::format("{} / {}", h, f);
+    if (!at) {
+        const std::int64_t largest = *std::max_element(studied.begin(), studied.end());
+        return fmt::format(" Cutting its cost to {} would change nothing the study can show: "
+                           "every budget studied is below {} (the largest is g = {}), so the "
+                           "forms it makes cheaper are still unaffordable at all of them.",
+                           cost, *cheapest, largest);
     }
     const CostCut cut =
         measure_cost_cut(store, c, strategy, static_cast<model::ArgumentId>(arg), h, f);
@@ -210,7 +240,7 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
         budgets.push_back(lo + static_cast<std::int64_t>(r));
     }
     budgets.push_back(-1);
-    const auto row = static_cast<std::size_t>(peak - lo);
+    const auto row = static_cast<std::size_t>(*at - lo);
     const Reason before = reason_of(budgets, cut.before.dialogues, cut.before.unaffordable);
     const Reason after = reason_of(budgets, cut.after.dialogues, cut.after.unaffordable);
     const bool whole = cut.agents == static_cast<std::int64_t>(store.require_number("agents")) &&
@@ -223,24 +253,31 @@ std::string cost_cut_clause(const results::Store& store, const StudyCulture& sou
                           cut.before.dialogues[row], cut.agents,
                           cut.trials == 1 ? std::string("trial 0")
                                           : fmt::format("trials 0..{}", cut.trials - 1));
+    const std::string moved =
+        *at == peak ? ""
+                    : fmt::format(" At its peak, g = {}, the cut changes nothing (the forms it "
+                                  "makes cheaper are still unaffordable there); g = {} is the "
+                                  "smallest budget studied that affords one of them.",
+                                  peak, *at);
+    const std::string sweep_after = percent(after.unaffordable, after.dialogues);
+    const std::string at_after = percent(cut.after.unaffordable[row], cut.after.dialogues[row]);
+    const std::string loss_after = percent(cut.after.conceded[row], cut.after.dialogues[row]);
+    const std::string from_after =
+        from_text(loss_under_1pct_from(budgets, cut.after.conceded, cut.after.dialogues), budgets);
     return fmt::format(
-        " Cutting its cost to {} would make it that reason in {} of the dialogues over {} "
-        "(instead of {}) and in {} at g = {} (instead of {}); the loss would be {} at g = {} "
-        "(instead of {}) and under 1% from {}. Measured: {} replayed with that one cost "
-        "changed and without, under the same seeds.",
-        h == f ? std::to_string(f) : fmt::format("{} / {}", h, f),
-        percent(after.unaffordable, after.dialogues), sweep_text(budgets),
-        percent(before.unaffordable, before.dialogues),
-        percent(cut.after.unaffordable[row], cut.after.dialogues[row]), peak,
-        percent(cut.before.unaffordable[row], cut.before.dialogues[row]),
-        percent(cut.after.conceded[row], cut.after.dialogues[row]), peak,
-        percent(cut.before.conceded[row], cut.before.dialogues[row]),
-        threshold_change(
-            from_text(loss_under_1pct_from(budgets, cut.after.conceded, cut.after.dialogues),
-                      budgets),
-            from_text(loss_under_1pct_from(budgets, cut.before.conceded, cut.before.dialogues),
-                      budgets)),
-        sample);
+        " Cutting its cost to {} would make it that reason in {} of the dialogues over {} {} and "
+        "in {} at g = {} {}; the loss would be {} at g = {} {} and under 1% from {} {}.{} "
+        "Measured: {} replayed with that one cost changed and without, under the same seeds.",
+        cost, sweep_after, sweep_text(budgets),
+        versus(sweep_after, percent(before.unaffordable, before.dialogues)), at_after, *at,
+        versus(at_after, percent(cut.before.unaffordable[row], cut.before.dialogues[row])),
+        loss_after, *at,
+        versus(loss_after, percent(cut.before.conceded[row], cut.before.dialogues[row])),
+        from_after,
+        versus(from_after,
+               from_text(loss_under_1pct_from(budgets, cut.before.conceded, cut.before.dialogues),
+                         budgets)),
+        moved, sample);
 }
 
 // What an argument costs, as the headline and the ranking say it: its own costs, or under
@@ -297,7 +334,7 @@ std::string headline(const results::Store& store, const Audit& a,
                           percent(a.decided[st][unlimited][*top], a.dialogues[st][unlimited]))
             : "",
         loss, percent(a.conceded[st][best.peak], a.dialogues[st][best.peak]), g);
-    out += cost_cut_clause(store, source, strategy, *top, g);
+    out += cost_cut_clause(store, source, strategy, *top, a.budgets, g);
     return out + "\n";
 }
 
