@@ -195,14 +195,25 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
 
     std::vector<std::vector<std::string>> summary_rows, test_rows;
     out.table("study", {"title", "culture"}, {{study_title(store), culture_name(store)}});
+    // A shard's store, or an interrupted run's, holds fewer trials than the study has: say so
+    // where the study's size is stated, so that a part is not read as the whole.
+    const auto trials = static_cast<std::size_t>(store.require_number("trials"));
+    std::size_t stored = 0; // (strategy, trial) units: a trial row each, whatever its boats
+    store.for_each_row("trial", [&](const results::RowView&) { ++stored; });
+    const std::string partial =
+        stored < trials * strategies.size()
+            ? fmt::format(" ({} of the {} trials x strategies in this store: a shard or an "
+                          "unfinished run; `culture merge` the shards or `--resume`)",
+                          stored, trials * strategies.size())
+            : "";
     std::string md = fmt::format(
-        "# {} ({}, {}): {} trials per strategy, budget g = {} per boat (2g = {}), seed {}\n\n"
+        "# {} ({}, {}): {} trials per strategy{}, budget g = {} per boat (2g = {}), seed {}\n\n"
         "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
         base::markdown_text(study_title(store)),
         base::markdown_text(store.fact("culture").value_or("the culture")),
         base::markdown_text(store.fact("scenario").value_or("parade.toml")),
-        store.require("trials").value, store.require("budget").value, two_g,
+        store.require("trials").value, partial, store.require("budget").value, two_g,
         store.require("seed").value, results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {

@@ -140,6 +140,12 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario crossing --tria
 [ "$status" -eq 1 ] && grep -q "scenario_digest" "$work/err.txt" || fail "resume with another scenario"
 "$culture" report "$work/over" > /dev/null 2>&1 || fail "culture report (overtaking)"
 grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the encounters"
+# A shard's report says that it is a part of the study, the whole study's does not.
+"$culture" sim "$src/examples/drones.culture" --scenario crossing --trials 2 \
+  --strategies defensive --privacy-dialogues 0 --quiet --shard 1/2 --out "$work/shard" > /dev/null
+"$culture" report "$work/shard" > /dev/null 2>&1 || fail "culture report (a shard)"
+head -1 "$work/shard/report/summary.md" | grep -q "2 trials per strategy (1 of the 2 trials x strategies in this store: a shard" &&
+  ! grep -q "in this store" "$work/over/report/summary.md" || fail "summary.md of a shard"
 # Means and half-widths are in plain digits: "579.7 ± 450", not "579.7 ± 4.5e+02".
 grep -q " ± [0-9.]* |" "$work/over/report/summary.md" &&
   ! grep -h "±" "$work"/*/report/summary.md | grep -q "e[+-]" || fail "summary.md: exponents"
