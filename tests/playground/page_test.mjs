@@ -1,8 +1,10 @@
 // Browser test of the playground (build-wasm/playground.html) in headless Chromium, driven by
 // playwright-core: the page loads from file:// with no console error and no network request,
 // an edit typed into the editor produces the compiler's diagnostic (with its "did you mean"),
-// the expectations are checked, a dialogue plays and shows its explanation step by step, the
-// study runs in its worker, and a shared link restores the culture. It prints the page's
+// the expectations are checked, completion offers the language server's names (keywords, the
+// culture's, the imported stdlib's) and inserts one, a stdlib module opens read-only, a
+// dialogue plays and shows its explanation step by step, the study and the audit run in their
+// worker, and a shared link restores the culture. It prints the page's
 // figures (time to interactive, re-check of boat.culture, dialogues per second) and, given a
 // native `culture`, the same figures of `culture serve` side by side; the page's size is checked
 // against the issue's 4 MB.
@@ -62,7 +64,12 @@ try {
   await page.locator(".cm-content").click();
   await page.keyboard.press("Control+End");
   const typedAt = Date.now();
-  await page.keyboard.type('\nargument Taller "I am taller." cost 1 {\n    attacks Olderr\n}\n', { delay: 5 });
+  // Each line ends as a person ends it with completion on: Escape (no suggestion taken), Enter.
+  for (const line of ["", 'argument Taller "I am taller." cost 1 {', "    attacks Olderr", "}"]) {
+    await page.keyboard.type(line, { delay: 5 });
+    await page.keyboard.press("Escape");
+    await page.keyboard.press("Enter");
+  }
   const typed = Date.now();
   // The bound: the diagnostic within 5 s of the last keystroke, or the test fails.
   await page.waitForFunction(() => document.getElementById("diagnostics").innerText.includes("Olderr"), null, { timeout: 5000 });
@@ -83,6 +90,65 @@ try {
   await older.hover({ position: { x: 80, y: 6 } });
   const hover = await page.waitForSelector(".cm-tooltip-hover", { timeout: 4000 }).then(() => true, () => false);
   check(hover, "hovering over an argument shows the language server's hover");
+
+  // Completion, as the language server offers it: typed as a person types.
+  const options = async () => {
+    await page.waitForSelector(".cm-tooltip-autocomplete li", { timeout: 4000 }).catch(() => {});
+    return page.locator(".cm-tooltip-autocomplete li .cm-completionLabel").allInnerTexts();
+  };
+  const factLine = page.locator(".cm-line", { hasText: "fact: higher(age)" }).first();
+  await factLine.click();
+  await page.keyboard.press("End");
+  await page.keyboard.type(" and self.", { delay: 20 });
+  const members = await options();
+  check(members.includes("age") && members.includes("health") && !members.includes("argument"),
+        `after \`self.\` completion offers the culture's features only: ${members.join(", ")}`);
+  await page.keyboard.type("hea", { delay: 20 });
+  await page.waitForFunction(() => [...document.querySelectorAll(".cm-tooltip-autocomplete li")].length === 1, null, { timeout: 4000 }).catch(() => {});
+  await page.keyboard.press("Enter");
+  await page.waitForFunction(() => window.playground.getText().includes("fact: higher(age) and self.health"), null, { timeout: 4000 }).catch(() => {});
+  check((await page.evaluate(() => window.playground.getText())).includes("fact: higher(age) and self.health\n"),
+        "Enter inserts the chosen completion (self.health)");
+  await page.keyboard.press("Escape");
+  await page.keyboard.press("Control+End");
+  await page.keyboard.type("\nph", { delay: 20 });
+  await page.keyboard.press("Control+Space");
+  const keywords = await options();
+  check(keywords.includes("phrase"), `completion offers the keyword phrase: ${keywords.join(", ")}`);
+  await page.keyboard.press("Escape");
+  for (let i = 0; i < 3; i++) await page.keyboard.press("Backspace");
+  await page.keyboard.type("\nhig", { delay: 20 });
+  await page.keyboard.press("Control+Space");
+  const stdlibNames = await options();
+  const detail = await page.locator(".cm-tooltip-autocomplete li", { hasText: "higher" }).first().innerText().catch(() => "");
+  check(stdlibNames.includes("higher"), `completion offers the imported std.compare's helper higher: ${stdlibNames.join(", ")} (${detail.replace(/\s+/g, " ")})`);
+  if (shots) await page.screenshot({ path: path.join(shots, "playground-completion.png") });
+  await page.keyboard.press("Escape");
+  const seat = await page.evaluate(() => window.playground.getText());
+  const restored = seat.replace(" and self.health", "").replace(/\nhig$/, "");
+  await page.evaluate((t) => window.playground.setText(t), restored);
+  await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"), null, { timeout: 5000 });
+
+  // A stdlib module opens read-only: typing changes nothing; an example is editable again.
+  await page.locator("#example").selectOption("stdlib/std/compare.culture");
+  await page.waitForFunction(() => window.playground.getText().includes("module std.compare"));
+  const module = await page.evaluate(() => window.playground.getText());
+  await page.locator(".cm-content").click();
+  await page.keyboard.type("typed into the stdlib", { delay: 5 });
+  await page.keyboard.press("Enter");
+  check(await page.evaluate(() => window.playground.getText()) === module &&
+        await page.locator("#readonly-note").isVisible(), "a stdlib module opens read-only: typing does not change it");
+  check(await page.locator(".cm-tooltip-hover, .cm-lintRange-error").count() === 0 &&
+        (await diagnosticsText(page)).includes("No diagnostics"), "the module is checked alone, without diagnostics");
+  if (shots) await page.screenshot({ path: path.join(shots, "playground-stdlib.png") });
+  await page.locator("#example").selectOption("examples/seat.culture");
+  await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"));
+  await page.locator(".cm-content").click();
+  await page.keyboard.press("Control+End");
+  await page.keyboard.type("\n// editable", { delay: 5 });
+  check((await page.evaluate(() => window.playground.getText())).endsWith("\n// editable") &&
+        await page.locator("#readonly-note").isHidden(), "an example is editable again");
+  await page.evaluate((t) => window.playground.setText(t), restored);
 
   // A dialogue, step by step.
   await page.locator("nav.tabs button[data-panel=p-dialogue]").click();
@@ -108,6 +174,44 @@ try {
   await page.waitForFunction(() => document.body.dataset.study === "done", null, { timeout: 60000 });
   check(await page.locator("#study-curves polyline").count() >= 1, "the study in its worker draws its curves");
   if (shots) await page.screenshot({ path: path.join(shots, "playground-study.png") });
+
+  // The audit (`culture study culture`'s) in the worker: a heat map and a headline per
+  // strategy; its counts are the audit op's (the same module, whatever the chunks).
+  await page.locator("#example").selectOption("examples/boat.culture");
+  await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"));
+  await page.locator("#study-kind").selectOption("audit");
+  await page.locator("#study-budgets").fill("20");
+  await page.locator("#run-study").click();
+  await page.waitForFunction(() => document.body.dataset.study === "done", null, { timeout: 60000 });
+  const chosen = await page.locator("#study-strategies input:checked").count();
+  const headlines = await page.locator("#audit .headline").allInnerTexts();
+  check(await page.locator("#audit svg.audit-map").count() === chosen && headlines.length === chosen,
+        `the audit draws a heat map and a headline per strategy (${chosen})`);
+  check(/is the reason the loser could not afford in [0-9.]+% of the dialogues over budgets 0..20/.test(headlines[0]),
+        `the audit's headline: ${headlines[0]}`);
+  const whole = await page.evaluate(() => {
+    const strategies = [...document.querySelectorAll("#study-strategies input:checked")].map((i) => i.value);
+    return window.playground.request({ op: "audit", pairs: 60, budgets: 20, strategies, seed: 1 });
+  });
+  const top = whole.strategies[0].arguments.map((a, k) => [a.unaffordable.slice(0, 21).reduce((x, y) => x + y, 0), k])
+    .sort((x, y) => y[0] - x[0] || x[1] - y[1])[0];
+  const share = `${(100 * top[0] / (60 * 21)).toFixed(1)}%`;
+  check(headlines[0].includes(`${whole.arguments[top[1]].name} (`) && headlines[0].includes(share),
+        `the headline's argument and share (${whole.arguments[top[1]].name}, ${share}) are the audit op's over all 60 pairs`);
+  if (shots) {
+    await page.screenshot({ path: path.join(shots, "playground-audit.png") });
+    // The README's picture (playground/screenshot.png): the audit, and completion in the editor.
+    const boat = await page.evaluate(() => window.playground.getText());
+    await page.locator(".cm-line", { hasText: "budget 60" }).first().click();
+    await page.keyboard.press("End");
+    await page.keyboard.press("Enter");
+    await page.keyboard.type('argument Mayday "I have an emergency." { fact: self.em', { delay: 5 });
+    await options();
+    await page.screenshot({ path: path.join(shots, "playground-readme.png") });
+    await page.keyboard.press("Escape");
+    await page.evaluate((t) => window.playground.setText(t), boat);
+  }
+  await page.locator("#study-kind").selectOption("sweep");
 
   // Sharing: the link restores the culture (boat.culture, edited) in a fresh page.
   await page.locator("#example").selectOption("examples/boat.culture");

@@ -9,7 +9,9 @@
 //   - dialogues: `play` transcripts of every ordered pair of sample agents, under several
 //     strategies and budgets, against native `culture serve` and `culture play --json`;
 //   - omega: every pair of the sample agents and of drawn ones against `culture table --json`
-//     (the same drawn agents: `agents` against the table's), and the study chunks against native.
+//     (the same drawn agents: `agents` against the table's), and the study and audit chunks
+//     against native;
+//   - completion: `complete` at a few places of each culture against native `culture serve`.
 //
 //   node same_answers.mjs CULTURE_WASM_JS NATIVE_CULTURE SOURCE_DIR WORK_DIR
 import { createRequire } from "node:module";
@@ -154,6 +156,20 @@ for (const file of [...cultures, ...broken]) {
   same(wtab, ntab, `${file}: table`);
   const [ws, ns] = await both({ op: "study", pairs: 12, from: 3, to: 9, budgets: 8, strategies: strategies.slice(0, 3), seed: 5 });
   same(ws, ns, `${file}: study chunk`);
+  const [wa, na] = await both({ op: "audit", pairs: 12, from: 3, to: 9, budgets: 8, strategies: strategies.slice(0, 3), seed: 5 });
+  same(wa, na, `${file}: audit chunk`);
+  // Completion in the text of the file's check: at its start, after the first `self.` and at
+  // the end of its first import line (module names, from each side's stdlib).
+  const lines = text.split("\n");
+  const places = [[0, 0]];
+  for (const needle of ["self.", "import "]) {
+    const line = lines.findIndex((l) => l.includes(needle));
+    if (line >= 0) places.push([line, needle === "self." ? lines[line].indexOf(needle) + needle.length : lines[line].length]);
+  }
+  for (const [line, character] of places) {
+    const [wk, nk] = await both({ op: "complete", line, character });
+    same(wk, nk, `${file}: complete at ${line + 1}:${character + 1}`);
+  }
 }
 serve.stdin.end();
 for (const file of broken) fs.rmSync(path.join(source, file));

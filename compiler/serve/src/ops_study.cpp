@@ -94,6 +94,21 @@ Chunk chunk_fields(const Json& request) {
     return chunk;
 }
 
+// What a study request sets up: its chunk and strategies, the loaded culture's experiment
+// context for its motion, and a worker.
+struct StudyRun {
+    StudyRun(Server::State& s, const Json& request)
+        : culture(s.culture().culture), chunk(chunk_fields(request)),
+          names(strategies_field(s, request)),
+          context(culture, culture.nodes[opening(s.culture(), request)].argument, names),
+          worker(context) {}
+    const model::Culture& culture;
+    Chunk chunk;
+    std::vector<std::string> names;
+    experiment::Context context;
+    experiment::Worker worker;
+};
+
 // Pair k of a study: its agents drawn as agents 0 and 1 of trial k of the run seed (`culture
 // study`'s rule), and the seed of its dialogues.
 struct Pair {
@@ -149,35 +164,32 @@ Json op_agents(Server::State& s, const Json& request) {
 // budget, how many dialogues gave the objectively fair winner (omega). Chunks of one study add
 // up to the whole: a caller shows progress by asking for them in turn.
 Json op_study(Server::State& s, const Json& request) {
-    const model::Culture& c = s.culture().culture;
-    const auto [from, to, budgets, seed] = chunk_fields(request);
-    const std::vector<std::string> names = strategies_field(s, request);
-    const dialogue::NodeId open = opening(s.culture(), request);
-    const experiment::Context context(c, c.nodes[open].argument, names);
-    experiment::Worker worker(context);
-    std::vector<std::vector<std::uint32_t>> fair(names.size(),
+    StudyRun run(s, request);
+    const model::Culture& c = run.culture;
+    const auto [from, to, budgets, seed] = run.chunk;
+    std::vector<std::vector<std::uint32_t>> fair(run.names.size(),
                                                  std::vector<std::uint32_t>(budgets + 1, 0));
     std::uint32_t omega_pro = 0;
     std::vector<dialogue::FastResult> results(budgets + 1);
     for (std::uint64_t k = from; k < to; ++k) {
         const Pair pair = study_pair(c, seed, k);
         const std::span<const base::Word> verdicts =
-            worker.verdicts(pair.pro.values, pair.opp.values);
+            run.worker.verdicts(pair.pro.values, pair.opp.values);
         std::vector<base::Word> bits(verdicts.begin(), verdicts.end()); // sweep reuses the buffer
-        const dialogue::Role omega = worker.omega(bits);
+        const dialogue::Role omega = run.worker.omega(bits);
         omega_pro += omega == dialogue::Role::Pro ? 1U : 0U;
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            const dialogue::Strategy& st = context.strategy(names[i]);
-            worker.sweep(bits, st, st, pair.dialogue_seed, results,
-                         {pair.pro.values, pair.opp.values});
+        for (std::size_t i = 0; i < run.names.size(); ++i) {
+            const dialogue::Strategy& st = run.context.strategy(run.names[i]);
+            run.worker.sweep(bits, st, st, pair.dialogue_seed, results,
+                             {pair.pro.values, pair.opp.values});
             for (std::size_t g = 0; g <= budgets; ++g) {
                 fair[i][g] += results[g].winner == omega ? 1U : 0U;
             }
         }
     }
     Json by_strategy = Json::array();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        by_strategy.push_back({{"strategy", names[i]}, {"fair", fair[i]}});
+    for (std::size_t i = 0; i < run.names.size(); ++i) {
+        by_strategy.push_back({{"strategy", run.names[i]}, {"fair", fair[i]}});
     }
     return {{"from", from},
             {"to", to},
@@ -193,39 +205,37 @@ Json op_study(Server::State& s, const Json& request) {
 // argument, `unaffordable` (dialogues where it was such a reason) and `decided` (dialogues it
 // ended as the unanswered last move), each an array over the budgets 0..G then unlimited.
 Json op_audit(Server::State& s, const Json& request) {
-    const model::Culture& c = s.culture().culture;
-    const auto [from, to, budgets, seed] = chunk_fields(request);
-    const std::vector<std::string> names = strategies_field(s, request);
-    const dialogue::NodeId open = opening(s.culture(), request);
-    const experiment::Context context(c, c.nodes[open].argument, names);
-    experiment::Worker worker(context);
+    StudyRun run(s, request);
+    const model::Culture& c = run.culture;
+    const auto [from, to, budgets, seed] = run.chunk;
     const std::size_t rows = budgets + 2; // 0..G, then unlimited
     const std::size_t args = c.arguments.size();
     // [strategy][row][argument][2] as audit_last counts, and [strategy][row] conceded.
-    std::vector<std::int64_t> counts(names.size() * rows * args * 2, 0);
-    std::vector<std::int64_t> conceded(names.size() * rows, 0);
+    std::vector<std::int64_t> counts(run.names.size() * rows * args * 2, 0);
+    std::vector<std::int64_t> conceded(run.names.size() * rows, 0);
     for (std::uint64_t k = from; k < to; ++k) {
         const Pair pair = study_pair(c, seed, k);
-        const std::span<const base::Word> bits = worker.verdicts(pair.pro.values, pair.opp.values);
+        const std::span<const base::Word> bits =
+            run.worker.verdicts(pair.pro.values, pair.opp.values);
         const dialogue::Descriptions descriptions{pair.pro.values, pair.opp.values};
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            const dialogue::Strategy& st = context.strategy(names[i]);
+        for (std::size_t i = 0; i < run.names.size(); ++i) {
+            const dialogue::Strategy& st = run.context.strategy(run.names[i]);
             for (std::size_t row = 0; row < rows; ++row) {
                 const dialogue::FastResult r =
-                    row + 1 == rows
-                        ? worker.play_unrestricted(bits, st, st, pair.dialogue_seed, descriptions)
-                        : worker.play(
-                              bits,
-                              {static_cast<std::int32_t>(row), static_cast<std::int32_t>(row)}, st,
-                              st, pair.dialogue_seed, descriptions);
-                worker.audit_last(r, bits.data(),
-                                  {&counts[((i * rows) + row) * args * 2], args * 2});
+                    row + 1 == rows ? run.worker.play_unrestricted(bits, st, st, pair.dialogue_seed,
+                                                                   descriptions)
+                                    : run.worker.play(bits,
+                                                      {static_cast<std::int32_t>(row),
+                                                       static_cast<std::int32_t>(row)},
+                                                      st, st, pair.dialogue_seed, descriptions);
+                run.worker.audit_last(r, bits.data(),
+                                      {&counts[((i * rows) + row) * args * 2], args * 2});
                 conceded[i * rows + row] += r.end == dialogue::EndKind::Conceded ? 1 : 0;
             }
         }
     }
     Json by_strategy = Json::array();
-    for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t i = 0; i < run.names.size(); ++i) {
         Json arguments = Json::array();
         for (std::size_t a = 0; a < args; ++a) {
             std::vector<std::int64_t> unaffordable(rows), decided(rows);
@@ -237,7 +247,7 @@ Json op_audit(Server::State& s, const Json& request) {
             arguments.push_back({{"unaffordable", unaffordable}, {"decided", decided}});
         }
         by_strategy.push_back(
-            {{"strategy", names[i]},
+            {{"strategy", run.names[i]},
              {"conceded", std::vector<std::int64_t>(
                               conceded.begin() + static_cast<std::ptrdiff_t>(i * rows),
                               conceded.begin() + static_cast<std::ptrdiff_t>((i + 1) * rows))},

@@ -1,13 +1,16 @@
 // The culture playground: an editor checked by the real compiler (WebAssembly), the culture
-// drawn, its agents and ω table, a dialogue explorer and a small fairness study. Every answer
+// drawn, its agents and ω table, a dialogue explorer, a small fairness study and the author's
+// audit; completion and hover as the language server gives them. Every answer
 // comes from one call, request(json), the protocol of `culture serve` (compiler/driver/SERVE.md).
 import { EditorView, keymap, hoverTooltip, lineNumbers, highlightActiveLine, drawSelection } from "@codemirror/view";
-import { EditorState } from "@codemirror/state";
+import { EditorState, Compartment } from "@codemirror/state";
 import { defaultKeymap, history, historyKeymap } from "@codemirror/commands";
 import { syntaxHighlighting, defaultHighlightStyle, bracketMatching } from "@codemirror/language";
 import { setDiagnostics, lintGutter } from "@codemirror/lint";
 import { loadCulture } from "./culture.js";
 import { cultureLanguage } from "./language.js";
+import { cultureCompletion } from "./completion.js";
+import { auditTotals, addAudit, summarise, headline, heatMap, rankingTable } from "./audit.js";
 import { drawGraph, light } from "./graph.js";
 import { encode, decode } from "./share.js";
 
@@ -35,6 +38,7 @@ const state = {
   edited: new Map(), // name -> spec of agents edited in the page
   drawSeed: 1,
   lastCheck: null, // {ms, diagnostics, loaded}
+  checkedText: null, // the text of the last check (hover and completion read it)
   dialogue: null,  // the last play answer
   step: 0,
   readOnly: false,
@@ -57,6 +61,7 @@ const SEVERITY = { 1: "error", 2: "warning", 3: "info", 4: "info" };
 
 function check() {
   const text = view.state.doc.toString();
+  state.checkedText = text;
   const t0 = performance.now();
   const answer = state.culture.request({ op: "check", source: text, name: currentName() });
   const ms = performance.now() - t0;
@@ -121,6 +126,20 @@ const hover = hoverTooltip((v, pos) => {
   };
 });
 
+// Completion at a place of the current text: checked first when the debounced check has not
+// run on it yet, since the server completes in the text of the last check.
+function completeAt(line, character) {
+  if (!state.culture) return null;
+  if (state.checkedText !== view.state.doc.toString()) {
+    clearTimeout(checkTimer);
+    check();
+  }
+  return state.culture.request({ op: "complete", line, character });
+}
+
+// A stdlib module is shown read-only (the editor takes no edits); the examples are editable.
+const editable = new Compartment();
+
 const view = new EditorView({
   parent: $("editor"),
   state: EditorState.create({
@@ -128,7 +147,8 @@ const view = new EditorView({
     extensions: [
       lineNumbers(), history(), drawSelection(), highlightActiveLine(), bracketMatching(),
       keymap.of([...defaultKeymap, ...historyKeymap]), cultureLanguage,
-      syntaxHighlighting(defaultHighlightStyle), lintGutter(), hover,
+      syntaxHighlighting(defaultHighlightStyle), lintGutter(), hover, cultureCompletion(completeAt),
+      editable.of(EditorState.readOnly.of(false)),
       EditorView.updateListener.of((u) => { if (u.docChanged) scheduleCheck(); }),
       EditorView.theme({ "&": { height: "100%" }, ".cm-scroller": { fontFamily: "ui-monospace, monospace" } }),
     ],
@@ -370,30 +390,59 @@ function showStep(k) {
 // ---------- the study (Web Worker) ----------
 
 let worker = null;
+// The budget sweep (op study: how often a dialogue gives ω's winner) or the author's audit (op
+// audit, `culture study culture`'s), in chunks from the worker, drawn as they come.
 function runStudy() {
   if (worker) worker.terminate();
   worker = new Worker(WORKER_URL);
+  const audit = $("study-kind").value === "audit";
   const strategies = [...$("study-strategies").querySelectorAll("input:checked")].map((i) => i.value);
   const pairs = Number($("study-pairs").value), budgets = Number($("study-budgets").value);
-  const totals = strategies.map(() => new Array(budgets + 1).fill(0));
+  const sweep = strategies.map(() => new Array(budgets + 1).fill(0));
+  let totals = null;
   const t0 = performance.now();
   $("study-status").textContent = "starting…";
-  drawCurves(strategies, totals, 0, budgets);
+  $("study-curves").hidden = audit;
+  $("audit").hidden = !audit;
+  if (audit) $("audit").replaceChildren();
+  else drawCurves(strategies, sweep, 0, budgets);
   worker.onmessage = ({ data }) => {
-    if (data.error) { $("study-status").textContent = data.error; return; }
+    if (data.error) { $("study-status").textContent = data.error; document.body.dataset.study = "failed"; return; }
     if (data.finished) {
       $("study-status").textContent = `${pairs} pairs × ${budgets + 1} budgets × ${strategies.length} strategies in ${((performance.now() - t0) / 1000).toFixed(2)} s`;
       document.body.dataset.study = "done";
       return;
     }
-    data.chunk.strategies.forEach((s, i) => s.fair.forEach((n, g) => { totals[i][g] += n; }));
     $("study-progress").value = data.done / data.pairs;
     $("study-status").textContent = `${data.done} of ${data.pairs} pairs`;
-    drawCurves(strategies, totals, data.done, budgets);
+    if (audit) {
+      totals ||= auditTotals(strategies, data.chunk.arguments.length, budgets);
+      addAudit(totals, data.chunk);
+      drawAudit(totals, data.chunk.arguments, data.done, budgets);
+    } else {
+      data.chunk.strategies.forEach((s, i) => s.fair.forEach((n, g) => { sweep[i][g] += n; }));
+      drawCurves(strategies, sweep, data.done, budgets);
+    }
   };
   document.body.dataset.study = "running";
-  worker.postMessage({ source: view.state.doc.toString(), pairs, budgets, strategies,
+  worker.postMessage({ op: audit ? "audit" : "study", source: view.state.doc.toString(), pairs, budgets, strategies,
     seed: Number($("study-seed").value || 1), chunk: Math.max(1, Math.ceil(pairs / 20)) });
+}
+
+// Per strategy: its headline, its heat map and the ranking table (audit.js).
+function drawAudit(totals, names, done, budgets) {
+  const box = $("audit");
+  box.replaceChildren();
+  for (const total of totals) {
+    const summary = summarise(total, names, done, budgets);
+    const section = h("div", { class: "audit-strategy" }, h("p", { class: "headline" }, headline(total.strategy, summary, budgets)));
+    const map = h("div");
+    map.innerHTML = heatMap(total.strategy, summary, done, budgets);
+    const table = h("table", { class: "audit-table" });
+    table.innerHTML = rankingTable(summary);
+    section.append(map, h("details", {}, h("summary", {}, "The arguments, ranked"), table));
+    box.append(section);
+  }
 }
 
 const COLORS = ["#1b6ca8", "#d1495b", "#2a9d8f", "#e9a03b", "#6a4c93", "#555"];
@@ -441,7 +490,9 @@ function download() {
 function openFile(path) {
   state.readOnly = !path.startsWith("examples/");
   setText(FILES[path]);
+  view.dispatch({ effects: editable.reconfigure(EditorState.readOnly.of(state.readOnly)) });
   $("readonly-note").hidden = !state.readOnly;
+  document.body.dataset.readonly = state.readOnly ? "1" : "";
 }
 
 function tabs() {

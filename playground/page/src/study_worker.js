@@ -1,13 +1,13 @@
-// The fairness study in a Web Worker: its own WebAssembly module, the culture compiled there,
-// the pairs asked for in chunks (the study op adds up over chunks) and each chunk's counts
-// posted back, so the page draws the curves as they grow.
+// The studies in a Web Worker: its own WebAssembly module, the culture compiled there, the pairs
+// asked for in chunks (the study and audit ops add up over chunks) and each chunk's counts
+// posted back, so the page draws the curves or the audit as they grow.
 import { loadCulture } from "./culture.js";
 
 const engine = loadCulture();
 
 self.onmessage = async ({ data }) => {
   const culture = await engine;
-  const { source, pairs, budgets, strategies, seed, chunk } = data;
+  const { op, source, pairs, budgets, strategies, seed, chunk } = data;
   const compiled = culture.request({ op: "compile", source, name: "playground.culture" });
   if (!compiled.ok) {
     self.postMessage({ error: compiled.error.message });
@@ -15,7 +15,7 @@ self.onmessage = async ({ data }) => {
   }
   for (let from = 0; from < pairs; from += chunk) {
     const to = Math.min(pairs, from + chunk);
-    const answer = culture.request({ op: "study", pairs, from, to, budgets, strategies, seed });
+    const answer = culture.request({ op, pairs, from, to, budgets, strategies, seed });
     if (!answer.ok) {
       self.postMessage({ error: answer.error.message });
       return;
