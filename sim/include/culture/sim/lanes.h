@@ -7,6 +7,7 @@
 // operation on a double and on a lane, so a boat gets the same bits alone or in a lane
 // (kernel_test checks it). (Eigen 3.4's array select is not vectorised: it runs per element.)
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -97,6 +98,19 @@ template <class M> bool any(M mask) {
     }
     return some;
 }
+#if defined(__SSE2__)
+// The masks' sign bits in one instruction (movmskpd) instead of a lane at a time.
+using LaneMask = decltype(Lane{} < Lane{});
+inline bool any(LaneMask mask) {
+    return _mm_movemask_pd(std::bit_cast<__m128d>(mask)) != 0;
+}
+#endif
+#if defined(__x86_64__)
+using WideMask = decltype(Wide{} < Wide{});
+[[gnu::target("avx2")]] inline bool any(WideMask mask) {
+    return _mm256_movemask_pd(std::bit_cast<__m256d>(mask)) != 0;
+}
+#endif
 
 // f(x) per lane where the mask holds, else `otherwise` (a kernel's rare fallback; for a double
 // a plain branch).
