@@ -257,7 +257,7 @@ void step_chunk(World& w, std::uint32_t c) {
     }
 }
 
-#if defined(__x86_64__)
+#if CULTURE_SIM_WIDE_PATH
 // The wide path: two chunks (four boats) in one AVX register, the same kernels on lanes::Wide.
 // Every operation is the narrow path's IEEE operation on more lanes (and -ffp-contract=off holds
 // here too: no fused multiply-add), so each boat gets the same bits (trial_test runs both).

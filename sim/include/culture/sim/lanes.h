@@ -15,8 +15,14 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__)
+// The wide path (four boats per AVX register, run.cpp) is GCC's on x86-64: it relies on GCC
+// inlining the kernels' templates into one function compiled for AVX2 (clang refuses the calls
+// before inlining them: another vector ABI), so other compilers build the narrow path only.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define CULTURE_SIM_WIDE_PATH 1
 #include <immintrin.h>
+#else
+#define CULTURE_SIM_WIDE_PATH 0
 #endif
 
 namespace culture::sim::lanes {
@@ -67,7 +73,7 @@ inline Lane sqrt(Lane x) {
     return x;
 #endif
 }
-#if defined(__x86_64__)
+#if CULTURE_SIM_WIDE_PATH
 // Only for the wide path's functions, which are compiled for AVX2 (run.cpp).
 [[gnu::target("avx2")]] inline Wide sqrt(Wide x) {
     return _mm256_sqrt_pd(x);
@@ -105,7 +111,7 @@ inline bool any(LaneMask mask) {
     return _mm_movemask_pd(std::bit_cast<__m128d>(mask)) != 0;
 }
 #endif
-#if defined(__x86_64__)
+#if CULTURE_SIM_WIDE_PATH
 using WideMask = decltype(Wide{} < Wide{});
 [[gnu::target("avx2")]] inline bool any(WideMask mask) {
     return _mm256_movemask_pd(std::bit_cast<__m256d>(mask)) != 0;
