@@ -69,6 +69,10 @@ TrajectoryFile::TrajectoryFile(std::filesystem::path target) : target_(std::move
     if (spool_ == nullptr) {
         throw base::IoError(fmt::format("{}: cannot write: {}", target_.string(), reason()));
     }
+    // Unlinked at once, read and written through spool_ only: a run killed or interrupted
+    // (Ctrl-C, kill -9) leaves no spool behind, where a study's could be gigabytes.
+    std::error_code ignored;
+    std::filesystem::remove(spool_path_, ignored);
 }
 
 TrajectoryFile::~TrajectoryFile() {

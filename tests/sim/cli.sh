@@ -128,6 +128,19 @@ status=0; "$culture" sim "$src/examples/boat.culture" --trials 251 --budget 30 -
   --out "$work/huge" --trajectories "$work/huge.csv" > /dev/null 2> "$work/err.txt" || status=$?
 [ "$status" -eq 2 ] && grep -q "would hold 1004 trials' paths .*at most 1000" "$work/err.txt" &&
   [ ! -e "$work/huge" ] && [ ! -e "$work/huge.csv" ] || fail "--trajectories bounded: $(cat "$work/err.txt")"
+# A study killed while it runs leaves neither its trajectories nor their spool (which grows by
+# 3 MB a trial) behind.
+"$culture" sim "$src/examples/boat.culture" --budget 30 --trials 300 --strategies defensive \
+  --privacy-dialogues 0 --quiet --threads 1 --out "$work/killed" \
+  --trajectories "$work/killed.csv" > /dev/null 2>&1 &
+pid=$!
+i=0
+while [ ! -e "$work/killed/results.sqlite" ] && [ "$i" -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+sleep 0.5
+kill -9 "$pid" 2> /dev/null || true
+wait "$pid" 2> /dev/null || true
+[ ! -e "$work/killed.csv" ] && ! ls "$work" | grep -q "^killed.csv." ||
+  fail "a killed study left its trajectories: $(ls "$work" | grep killed)"
 # A study of a scenario writes every trial's paths; resuming with another scenario is refused.
 "$culture" sim "$src/examples/boat.culture" --scenario overtaking --trials 2 \
   --strategies defensive --budget 30 --privacy-dialogues 0 --quiet --out "$work/over" \
