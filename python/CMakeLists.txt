@@ -34,11 +34,24 @@ foreach(file IN LISTS culture_python_files)
 endforeach()
 add_custom_target(culture_python ALL DEPENDS _culture ${culture_python_outputs})
 
-# The pytest suite (python/tests), against this build's package and driver.
-add_test(NAME python_module
-  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python_module PROPERTIES LABELS python ENVIRONMENT
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CULTURE_BIN=$<TARGET_FILE:culture>;PYTHONDONTWRITEBYTECODE=1")
+# The pytest suite (python/tests), against this build's package and driver, in two tests: the
+# tests marked `slow` (they draw every report's figures with matplotlib, most of the suite's
+# time) are python_module_figures, labelled slow; the rest is python_module. Both run in
+# `make test` (test-release runs every label; the sanitizer builds have no module).
+foreach(part IN ITEMS module module_figures)
+  if(part STREQUAL module)
+    set(marks "not slow")
+    set(labels python)
+  else()
+    set(marks slow)
+    set(labels "python;slow")
+  endif()
+  add_test(NAME python_${part}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -m "${marks}"
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_${part} PROPERTIES LABELS "${labels}" ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CULTURE_BIN=$<TARGET_FILE:culture>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
 
 # The C++ half of python/bench/bench_play.py (the Python overhead figures in python/README.md).
 add_executable(bench_python_play bench/bench_play.cpp)

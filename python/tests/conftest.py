@@ -1,7 +1,7 @@
 """Fixtures shared by the module's tests: the repository's examples and the `culture` driver.
 
 ctest runs these with PYTHONPATH=<build>/python and CULTURE_BIN=<build>/culture
-(python/CMakeLists.txt); run by hand the same way:
+(python/CMakeLists.txt), the tests marked slow apart; run by hand the same way:
     PYTHONPATH=build/python CULTURE_BIN=build/culture python3 -m pytest python/tests
 """
 
@@ -14,6 +14,11 @@ import pytest
 import culture
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def pytest_configure(config):
+    # `-m "not slow"` is ctest's python_module, `-m slow` its python_module_figures (label slow).
+    config.addinivalue_line("markers", "slow: draws report figures (matplotlib): tens of seconds")
 EXAMPLES = ROOT / "examples"
 
 

@@ -21,6 +21,7 @@ def stores(examples, tmp_path):
                              privacy_dialogues=200)
 
 
+@pytest.mark.slow  # four `culture report` runs drawing their figures
 def test_report_tables_are_culture_report(cli, examples, tmp_path):
     pandas = pytest.importorskip("pandas")
     expected_tables = {"random": {"curves", "privacy"}, "culture": {"curves", "privacy", "audit"},

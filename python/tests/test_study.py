@@ -96,7 +96,8 @@ def test_an_interrupted_study_stops_cleanly_and_resumes(cli, tmp_path, how):
     import signal
     import threading
     import time
-    options = dict(trials=200, agents=12, budgets="0..6", seed=4, threads=1)
+    trials = 200
+    options = dict(trials=trials, agents=12, budgets="0..6", seed=4, threads=1)
     out = tmp_path / "s"
 
     def stop(done, total):
@@ -106,10 +107,18 @@ def test_an_interrupted_study_stops_cleanly_and_resumes(cli, tmp_path, how):
         with pytest.raises(Stop):
             culture.study("random", out=out, progress=stop, **options)
     else:
-        def ctrl_c():  # once the store exists and the first trials run
-            while not (out / "results.sqlite").exists():
-                time.sleep(0.005)
-            time.sleep(0.05)
+        def ctrl_c():
+            # Not before a trial is committed. The hook always looks at the signals at its first
+            # call (0 done) and then at most every 100 ms (python/src/progress.cpp): a signal
+            # sent once the store merely exists could arrive before that first call, under load,
+            # and stop the run with nothing done (the flake the old test admitted). A committed
+            # trial is past that call, so the signal is seen at a later one, between trials,
+            # with at least that trial kept. The first commit comes after 32 trials (or 500 ms:
+            # runtime/study's kCommitUnits), with 168 more (a quarter of a second of CPU) to run;
+            # the signal is seen within 100 ms, wall time: the run stopped at trial 36-55 of 200
+            # (23-44 beside three busy processes, which slow the trials, not the 100 ms).
+            while not (out / "results.sqlite").exists() or not culture.Results(out).units_done:
+                time.sleep(0.002)
             os.kill(os.getpid(), signal.SIGINT)
         sender = threading.Thread(target=ctrl_c)
         sender.start()
@@ -117,11 +126,10 @@ def test_an_interrupted_study_stops_cleanly_and_resumes(cli, tmp_path, how):
             culture.study("random", out=out, **options)
         sender.join()
     done = culture.Results(out).units_done
-    # Stopped early (under load the signal may even come before the first trial: none done).
-    assert len(done) < 200 and done == list(range(len(done)))
+    assert 1 <= len(done) < trials and done == list(range(len(done)))
     r = culture.study("random", out=out, resume=True, **options)
-    assert r.units_done == list(range(200))
-    cli("study", "random", "--out", tmp_path / "cli", "--trials", 200, "--agents", 12,
+    assert r.units_done == list(range(trials))
+    cli("study", "random", "--out", tmp_path / "cli", "--trials", trials, "--agents", 12,
         "--budgets", "0..6", "--seed", 4, "--quiet")
     assert r.digest == cli("export-results", tmp_path / "cli", "--digest").stdout.strip()
 
