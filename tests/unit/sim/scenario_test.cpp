@@ -70,6 +70,24 @@ TEST_CASE("every shipped scenario reads and draws inside its water") {
     CHECK(sim::load_scenario(shipped("intersection")).water.obstacles.size() == 4);
 }
 
+TEST_CASE("the format's example in sim/README.md is a scenario that reads and draws") {
+    std::ifstream in(std::string(CULTURE_SCENARIOS_DIR) + "/../README.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string readme = text.str();
+    const std::size_t begin = readme.find("```toml\n");
+    REQUIRE(begin != std::string::npos);
+    const std::size_t end = readme.find("```", begin + 8);
+    REQUIRE(end != std::string::npos);
+    const sim::ScenarioSpec spec =
+        sim::parse_scenario(readme.substr(begin + 8, end - begin - 8), "README.toml");
+    CHECK(spec.name == "crossing");
+    CHECK(spec.water.obstacles.size() == 1);
+    CHECK(spec.fleets.size() == 1);
+    CHECK(spec.arrivals.max == 20);
+    CHECK(sim::draw_scenario(spec, base::trial_seed(1, 0)).boats.size() > 6);
+}
+
 TEST_CASE("a scenario's draws: the trial seed decides every one, arrivals by their own stream") {
     const sim::ScenarioSpec spec = sim::load_scenario(shipped("open_water"));
     const sim::Scenario a = sim::draw_scenario(spec, base::trial_seed(1, 0));
