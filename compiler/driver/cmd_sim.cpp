@@ -117,6 +117,12 @@ void check_outputs(const SimOptions& opt, const fs::path& scenario) {
         if (out.empty()) {
             continue;
         }
+        // Elsewhere (`export -o -`, `export-results --csv -`) "-" is standard output; here that
+        // carries the summary, and a file named "-" is not what was meant.
+        if (out == "-") {
+            throw UsageError(fmt::format("{} -: standard output carries the summary; give a file",
+                                         outputs[i].first));
+        }
         if (same_path(out, opt.file)) {
             throw UsageError(fmt::format("{} is the input culture; give another file", out));
         }

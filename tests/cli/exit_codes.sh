@@ -75,6 +75,7 @@ expect study-trials-limit 2 "--trials 2000000: at most 1000000" -- study culture
 expect sim-trials-2-63 2 "out of range" -- sim "$BOAT" --budget 30 --trials 9223372036854775808 --out "$work/o5"
 expect study-empty-item 2 "empty item" -- study culture "$SEAT" $SMALL --strategies defensive, --out "$work/o6"
 expect sim-empty-item 2 "empty item" -- sim "$BOAT" $SIM --trials 1 --strategies defensive, --out "$work/o7"
+expect sim-trajectories-stdout 2 "--trajectories -: standard output carries the summary" -- sim "$BOAT" --budget 30 --trajectories -
 expect sim-out-without-trials 2 "--out is an option of the study" -- sim "$BOAT" --budget 30 --out "$work/o8"
 expect sim-resume-without-trials 2 "--resume is an option of the study" -- sim "$BOAT" --budget 30 --resume
 expect sim-strategies-without-trials 2 "--strategies is an option of the study" -- sim "$BOAT" --budget 30 --strategies bogus
