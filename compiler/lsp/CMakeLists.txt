@@ -15,5 +15,5 @@ add_library(culture_lsp
   src/document.cpp
 )
 target_include_directories(culture_lsp PUBLIC include PRIVATE src)
-target_link_libraries(culture_lsp PUBLIC culture_compiler nlohmann_json::nlohmann_json PRIVATE culture_expect culture_sema culture_syntax
+target_link_libraries(culture_lsp PUBLIC culture_compiler nlohmann_json::nlohmann_json PRIVATE culture_expect culture_sema culture_syntax culture_io
   culture_diagnostics culture_model nlohmann_json::nlohmann_json culture_fmt culture_warnings)

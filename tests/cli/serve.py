@@ -85,9 +85,21 @@ def check_completion(culture, seat):
     labels = lambda a: {i["label"] for i in a["completion"]["items"]}
     if labels(member) != {"age", "health"}:
         fail(f"complete after `self.`: {labels(member)}")
-    for want in ("phrase", "feature", "Older", "higher", "healthy"):
+    for want in ("phrase", "feature", "Older", "higher", "healthy", "ranked"):
         if want not in labels(general):
             fail(f"complete: `{want}` not offered at the start of the file: {sorted(labels(general))}")
+    # A template of a module seat does not import comes with the import it needs, placed after
+    # seat's own `import std.compare`.
+    ranked = next(i for i in general["completion"]["items"] if i["label"] == "ranked")
+    import_line = text.split("\n").index("import std.compare")
+    edit = {"newText": "import std.priority\n",
+            "range": {"start": {"line": import_line + 1, "character": 0},
+                      "end": {"line": import_line + 1, "character": 0}}}
+    if ranked.get("additionalTextEdits") != [edit] or "std.priority" not in ranked["detail"]:
+        fail(f"complete: the unimported template `ranked`: {ranked}")
+    higher = next(i for i in general["completion"]["items"] if i["label"] == "higher")
+    if "additionalTextEdits" in higher:
+        fail(f"complete: `higher` is imported already, yet brings an import: {higher}")
 
 
 def main():

@@ -92,6 +92,7 @@ try {
   check(hover, "hovering over an argument shows the language server's hover");
 
   // Completion, as the language server offers it: typed as a person types.
+  const original = await page.evaluate(() => window.playground.getText());
   const options = async () => {
     await page.waitForSelector(".cm-tooltip-autocomplete li", { timeout: 4000 }).catch(() => {});
     return page.locator(".cm-tooltip-autocomplete li .cm-completionLabel").allInnerTexts();
@@ -124,8 +125,19 @@ try {
   check(stdlibNames.includes("higher"), `completion offers the imported std.compare's helper higher: ${stdlibNames.join(", ")} (${detail.replace(/\s+/g, " ")})`);
   if (shots) await page.screenshot({ path: path.join(shots, "playground-completion.png") });
   await page.keyboard.press("Escape");
-  const seat = await page.evaluate(() => window.playground.getText());
-  const restored = seat.replace(" and self.health", "").replace(/\nhig$/, "");
+  // A template of a stdlib module seat does not import: accepting it adds the import too.
+  for (let i = 0; i < 3; i++) await page.keyboard.press("Backspace");
+  await page.keyboard.type('argument Ranked "I rank higher." = rank', { delay: 20 });
+  await page.keyboard.press("Control+Space");
+  const templates = await options();
+  const rankedDetail = await page.locator(".cm-tooltip-autocomplete li", { hasText: "ranked" }).first().innerText().catch(() => "");
+  check(templates.includes("ranked") && rankedDetail.includes("std.priority"),
+        `after \`=\` completion offers std.priority's template ranked: ${rankedDetail.replace(/\s+/g, " ")}`);
+  await page.keyboard.press("Enter");
+  const withImport = await page.evaluate(() => window.playground.getText());
+  check(withImport.includes("import std.compare\nimport std.priority\n") && withImport.includes('= ranked'),
+        "accepting it inserts ranked and adds `import std.priority` after seat's import");
+  const restored = original;
   await page.evaluate((t) => window.playground.setText(t), restored);
   await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"), null, { timeout: 5000 });
 

@@ -1,5 +1,7 @@
 // textDocument/completion: names that fit where the cursor is, judged cheaply from the text
 // before it on its line and from the declaration it is inside; elsewhere every name and keyword.
+#include "culture/io/file.h"
+#include "culture/syntax/parse.h"
 #include "language_features.h"
 
 #include <algorithm>
@@ -38,10 +40,13 @@ constexpr const char* kBuiltins[] = {"min", "max", "abs", "lowest", "highest"};
 
 class Items {
   public:
-    void add(std::string label, int kind, std::string detail) {
+    // `extra`: more fields of the CompletionItem (additionalTextEdits).
+    void add(std::string label, int kind, std::string detail,
+             nlohmann::json extra = nlohmann::json::object()) {
         if (seen_.insert(label).second) {
-            items_.push_back(
+            extra.update(
                 {{"label", std::move(label)}, {"kind", kind}, {"detail", std::move(detail)}});
+            items_.push_back(std::move(extra));
         }
     }
     nlohmann::json done() {
@@ -100,8 +105,9 @@ void add_values(const Analysis& a, Items& items, const std::string& feature) {
     }
 }
 
-// The modules on the search path, as dotted names (std.compare), a few folders deep.
-void add_modules(Items& items, const std::vector<std::filesystem::path>& search_path) {
+// Every module file on the search path, a few folders deep: fn(dotted name, path).
+template <typename Fn>
+void for_each_module(const std::vector<std::filesystem::path>& search_path, Fn fn) {
     for (const std::filesystem::path& folder : search_path) {
         std::error_code ec;
         auto it = std::filesystem::recursive_directory_iterator(folder, ec);
@@ -115,9 +121,61 @@ void add_modules(Items& items, const std::vector<std::filesystem::path>& search_
             }
             std::string dotted = p.lexically_relative(folder).replace_extension().generic_string();
             std::replace(dotted.begin(), dotted.end(), '/', '.');
-            items.add(dotted, kModule, "module");
+            fn(dotted, p);
         }
     }
+}
+
+// The modules on the search path, as dotted names (std.compare).
+void add_modules(Items& items, const std::vector<std::filesystem::path>& search_path) {
+    for_each_module(search_path, [&](const std::string& dotted, const std::filesystem::path&) {
+        items.add(dotted, kModule, "module");
+    });
+}
+
+// The helpers and templates of the modules on the search path that the document does not
+// import, each with the `import` it needs, which accepting it adds (after the last import, else
+// after the header). Bounded like the compiler's hint (sema's stdlib_hint): a search path
+// pointing at a large tree must not stall a completion.
+void add_unimported(const Analysis& a, Items& items,
+                    const std::vector<std::filesystem::path>& search_path, bool helpers) {
+    constexpr std::size_t kMaxModules = 64;
+    const Unit& doc = a.units[0];
+    const syntax::Module& ast = doc.ast;
+    const SourceRange after = ast.imports.empty() ? ast.header_range : ast.imports.back().range;
+    const std::uint32_t line =
+        ast.kind == syntax::Module::Kind::Missing ? 0 : doc.lines->position(after.end).line + 1;
+    std::set<std::string> imported;
+    for (const syntax::ImportDecl& i : ast.imports) {
+        imported.insert(i.module);
+    }
+    std::size_t seen = 0;
+    for_each_module(search_path, [&](const std::string& dotted, const std::filesystem::path& p) {
+        if (imported.count(dotted) != 0 || ++seen > kMaxModules) {
+            return;
+        }
+        auto text = io::read_file(p);
+        if (std::holds_alternative<io::Error>(text)) {
+            return;
+        }
+        const diagnostics::SourceFile file(p.string(), std::get<std::string>(std::move(text)));
+        diagnostics::Diagnostics ignored;
+        const syntax::Module module = syntax::parse(file, 0, ignored);
+        if (module.kind != syntax::Module::Kind::Module || module.name.text != dotted) {
+            return;
+        }
+        const nlohmann::json at = {{"line", line}, {"character", 0}};
+        const nlohmann::json edit = {
+            {"additionalTextEdits",
+             {{{"range", {{"start", at}, {"end", at}}}, {"newText", "import " + dotted + "\n"}}}}};
+        for (std::size_t i = 0; helpers && i < module.defs.size(); ++i) {
+            items.add(module.defs[i].name.text, kFunction,
+                      "helper in " + dotted + " (adds its import)", edit);
+        }
+        for (const syntax::TemplateDecl& t : module.templates) {
+            items.add(t.name.text, kSnippet, "template in " + dotted + " (adds its import)", edit);
+        }
+    });
 }
 
 template <typename Decl> bool inside(const std::vector<Decl>& decls, std::uint32_t offset) {
@@ -168,6 +226,7 @@ nlohmann::json completion(const Analysis& a, Position at,
     }
     if (std::regex_search(before, template_use)) {
         add_kind(a, items, SymbolKind::Template);
+        add_unimported(a, items, search_path, false);
         return items.done();
     }
     if (std::regex_search(before, attacks)) {
@@ -197,6 +256,7 @@ nlohmann::json completion(const Analysis& a, Position at,
     for (const char* builtin : kBuiltins) {
         items.add(builtin, kFunction, "builtin");
     }
+    add_unimported(a, items, search_path, true);
     for (const char* keyword : kKeywords) {
         items.add(keyword, kKeyword, "keyword");
     }

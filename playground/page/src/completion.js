@@ -1,7 +1,8 @@
 // Completion in the editor: the language server's own (compiler/lsp/src/completion.cpp), asked
 // through the serve op `complete` at the cursor: keywords, the culture's names (features,
-// arguments, motions, values, helpers, templates), those of the modules it imports (the stdlib)
-// and, after `import`, the modules there are. Nothing is decided here but where the word
+// arguments, motions, values, helpers, templates), those of the modules it imports (the stdlib),
+// those of the modules it does not import with the `import` they need, and, after `import`,
+// the modules there are. Nothing is decided here but where the word
 // being typed starts.
 import { autocompletion } from "@codemirror/autocomplete";
 
@@ -22,6 +23,22 @@ function inTextOrComment(before) {
   return quoted;
 }
 
+// A completion that brings its LSP additionalTextEdits (a stdlib helper's `import` line): the
+// name and the edits in one change, one undo step.
+function withEdits(edits) {
+  return (view, completion, from, to) => {
+    const doc = view.state.doc;
+    const at = (p) => { const l = doc.line(Math.min(doc.lines, p.line + 1)); return Math.min(l.to, l.from + p.character); };
+    const extra = edits.map((e) => ({ from: at(e.range.start), to: at(e.range.end), insert: e.newText }));
+    const before = extra.filter((e) => e.to <= from).reduce((n, e) => n + e.insert.length - (e.to - e.from), 0);
+    view.dispatch({
+      changes: [...extra, { from, to, insert: completion.label }],
+      selection: { anchor: from + before + completion.label.length },
+      scrollIntoView: true, userEvent: "input.complete",
+    });
+  };
+}
+
 // `request(line, character)` answers the op for the current text (the page checks it first).
 export function cultureCompletion(request) {
   const source = (context) => {
@@ -38,7 +55,8 @@ export function cultureCompletion(request) {
     if (!answer?.ok || !answer.completion) return null;
     return {
       from,
-      options: answer.completion.items.map((i) => ({ label: i.label, type: TYPES[i.kind] || "text", detail: i.detail })),
+      options: answer.completion.items.map((i) => ({ label: i.label, type: TYPES[i.kind] || "text", detail: i.detail,
+        ...(i.additionalTextEdits ? { apply: withEdits(i.additionalTextEdits) } : {}) })),
       validFor: dotted ? /^[A-Za-z0-9_.]*$/ : /^[A-Za-z0-9_]*$/,
     };
   };
