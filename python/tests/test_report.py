@@ -27,7 +27,8 @@ def test_report_tables_are_culture_report(cli, examples, tmp_path):
     expected_tables = {"random": {"curves", "privacy"}, "culture": {"curves", "privacy", "audit"},
                        "tournament": {"matrix"},
                        "sim": {"boat_metrics", "summary", "paired_tests", "trials", "step_limit",
-                               "compare_path", "compare_meta", "privacy", "study", "encounters"}}
+                               "compare_path", "compare_meta", "water", "privacy", "study",
+                               "encounters"}}
     made = dict(stores(examples, tmp_path))
     # The four reports at once: each is mostly matplotlib drawing its figures.
     reports = {kind: subprocess.Popen([os.environ["CULTURE_BIN"], "report", tmp_path / kind,

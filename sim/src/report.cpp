@@ -9,6 +9,7 @@
 #include "culture/results/plot.h"
 #include "culture/results/stats.h"
 #include "culture/sim/encounter.h"
+#include "culture/sim/scenario.h"
 #include "culture/sim/study.h"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <stdexcept>
 
 namespace culture::sim {
 
@@ -396,6 +398,31 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
         });
     }
     out.table("compare_path", {"run", "sample", "x", "y"}, std::move(path_rows));
+    // The water and its obstacles under the paths: one row per vertex, in drawing order (a store
+    // written before the fact scenario_water has none; the figure then draws the paths alone).
+    std::vector<std::vector<std::string>> water_rows;
+    if (const auto text = store.fact("scenario_water")) {
+        Water water;
+        try {
+            water = water_from_text(*text);
+        } catch (const std::invalid_argument& e) {
+            throw results::StoreError(
+                fmt::format("{}: the fact scenario_water: {}", store.path().string(), e.what()));
+        }
+        for (const Eigen::Vector2d& corner :
+             {water.min, Eigen::Vector2d(water.max.x(), water.min.y()), water.max,
+              Eigen::Vector2d(water.min.x(), water.max.y())}) {
+            water_rows.push_back({"water", "0", "", number(corner.x()), number(corner.y())});
+        }
+        for (std::size_t k = 0; k < water.obstacles.size(); ++k) {
+            const Polygon& o = water.obstacles[k];
+            for (const Eigen::Vector2d& v : o.points) {
+                water_rows.push_back(
+                    {"obstacle", std::to_string(k), o.name, number(v.x()), number(v.y())});
+            }
+        }
+    }
+    out.table("water", {"shape", "index", "name", "x", "y"}, std::move(water_rows));
     out.table("compare_meta", {"strategy", "boat", "trial"},
               {{strategies[static_cast<std::size_t>(pick_s)], std::to_string(pick_boat), "0"}});
 

@@ -4,7 +4,11 @@
 #include "culture/base/seeds.h"
 #include "value_hash.h"
 
+#include <charconv>
 #include <cmath>
+#include <fmt/format.h>
+#include <optional>
+#include <stdexcept>
 
 namespace culture::sim {
 
@@ -73,6 +77,87 @@ std::uint64_t scenario_hash(const ScenarioSpec& s) {
     }
     h << a.inset << a.speed_min << a.speed_max;
     return h.h;
+}
+
+std::string water_text(const Water& w) {
+    std::string out =
+        fmt::format("water {} {} {} {}\n", w.min.x(), w.min.y(), w.max.x(), w.max.y());
+    for (const Polygon& o : w.obstacles) {
+        out += fmt::format("obstacle\t{}\t", o.name);
+        for (std::size_t k = 0; k < o.points.size(); ++k) {
+            out += fmt::format("{}{} {}", k == 0 ? "" : " ", o.points[k].x(), o.points[k].y());
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+namespace {
+
+// The numbers of `text`, separated by single spaces: all of them finite, or nothing.
+std::optional<std::vector<double>> numbers(std::string_view text) {
+    std::vector<double> out;
+    while (!text.empty()) {
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc{} || !std::isfinite(v)) {
+            return std::nullopt;
+        }
+        out.push_back(v);
+        text.remove_prefix(static_cast<std::size_t>(end - text.data()));
+        if (!text.empty()) {
+            if (text[0] != ' ' || text.size() == 1) {
+                return std::nullopt;
+            }
+            text.remove_prefix(1);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+Water water_from_text(std::string_view text) {
+    auto bad = [](const std::string& what) { return std::invalid_argument("the water: " + what); };
+    Water w;
+    bool seen_water = false;
+    std::size_t line_no = 0;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        if (end == std::string_view::npos) {
+            throw bad("the last line has no end");
+        }
+        const std::string_view line = text.substr(0, end);
+        text.remove_prefix(end + 1);
+        ++line_no;
+        if (line_no == 1) {
+            const auto v = line.starts_with("water ") ? numbers(line.substr(6)) : std::nullopt;
+            if (!v || v->size() != 4 || !((*v)[0] < (*v)[2]) || !((*v)[1] < (*v)[3])) {
+                throw bad("line 1 is not `water X0 Y0 X1 Y1`");
+            }
+            w.min = {(*v)[0], (*v)[1]};
+            w.max = {(*v)[2], (*v)[3]};
+            seen_water = true;
+            continue;
+        }
+        const std::size_t tab = line.find('\t', 9);
+        const auto v = line.starts_with("obstacle\t") && tab != std::string_view::npos
+                           ? numbers(line.substr(tab + 1))
+                           : std::nullopt;
+        if (!v || v->size() < 6 || v->size() % 2 != 0) {
+            throw bad(fmt::format("line {} is not `obstacle\tNAME\tX Y X Y X Y ...`", line_no));
+        }
+        Polygon p;
+        p.name = std::string(line.substr(9, tab - 9));
+        for (std::size_t k = 0; k < v->size(); k += 2) {
+            p.points.emplace_back((*v)[k], (*v)[k + 1]);
+        }
+        w.obstacles.push_back(std::move(p));
+    }
+    if (!seen_water) {
+        throw bad("it is empty");
+    }
+    return w;
 }
 
 Scenario draw_scenario(const ScenarioSpec& spec, std::uint64_t trial_seed) {

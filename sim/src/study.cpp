@@ -351,11 +351,9 @@ study::RunSummary run_study(const model::Culture& culture, const StudyOptions& o
 
 std::vector<std::pair<std::string, std::string>> study_facts(const model::Culture& culture,
                                                              const StudyOptions& o) {
-    return {{"culture", o.culture_label},
-            {"culture_name", culture.name},
-            {"scenario", o.scenario_label},
-            {"scenario_name", o.scenario.name},
-            {"scenario_title", o.scenario.title}};
+    return {{"culture", o.culture_label},         {"culture_name", culture.name},
+            {"scenario", o.scenario_label},       {"scenario_name", o.scenario.name},
+            {"scenario_title", o.scenario.title}, {"scenario_water", water_text(o.scenario.water)}};
 }
 
 } // namespace culture::sim

@@ -159,6 +159,9 @@ grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the enc
 "$culture" report "$work/shard" > /dev/null 2>&1 || fail "culture report (a shard)"
 head -1 "$work/shard/report/summary.md" | grep -q "2 trials per strategy (1 of the 2 trials x strategies in this store: a shard" &&
   ! grep -q "in this store" "$work/over/report/summary.md" || fail "summary.md of a shard"
+# The compare-trajectories figure draws the scenario's water and obstacles (data/water.csv).
+head -2 "$work/over/report/data/water.csv" | tr '\n' ' ' | grep -qx "shape,index,name,x,y water,0,,0,-1000 " ||
+  fail "the report's water: $(head -2 "$work/over/report/data/water.csv")"
 # Means and half-widths are in plain digits: "579.7 ± 450", not "579.7 ± 4.5e+02".
 grep -q " ± [0-9.]* |" "$work/over/report/summary.md" &&
   ! grep -h "±" "$work"/*/report/summary.md | grep -q "e[+-]" || fail "summary.md: exponents"

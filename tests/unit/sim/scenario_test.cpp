@@ -288,6 +288,33 @@ TEST_CASE("what the scenario fuzzer found is refused at its place, or kept") {
           "from (2500.0, 1500.0) to (2500.0, 3500.0) crosses it");
 }
 
+TEST_CASE("the water goes into a study's store as text and comes back exactly") {
+    for (const char* name : {"parade", "intersection", "open_water"}) {
+        INFO(name);
+        const sim::Water w = sim::load_scenario(shipped(name)).water;
+        const sim::Water back = sim::water_from_text(sim::water_text(w));
+        CHECK(back.min == w.min);
+        CHECK(back.max == w.max);
+        REQUIRE(back.obstacles.size() == w.obstacles.size());
+        for (std::size_t k = 0; k < w.obstacles.size(); ++k) {
+            CHECK(back.obstacles[k].name == w.obstacles[k].name);
+            CHECK(back.obstacles[k].points == w.obstacles[k].points);
+        }
+    }
+    CHECK(sim::water_text(sim::load_scenario(shipped("open_water")).water) ==
+          "water 0 0 10000 10000\nobstacle\tisland\t4400 4200 5300 4000 5900 4700 5600 5700 4700 "
+          "5900 4100 5200\n");
+    // A damaged fact is refused (the report turns it into a StoreError), never half read.
+    for (const char* bad :
+         {"", "water 0 0 10 10", "water 0 0 10\n", "water 10 0 0 10\n", "water 0 0 10 nan\n",
+          "water 0 0 10 10\nobstacle\tx\t1 2 3 4\n", "water 0 0 10 10\nobstacle\tx\t1 2 3 4 5\n",
+          "water 0 0 10 10\nisland\t1 2 3 4 5 6\n", "water 0 0 10 10\nobstacle\tx\t1 2  3 4 5 6\n",
+          "water 0 0 10 10\nobstacle\tx\t1 2 3 4 5 6 \n", "water  0 0 10 10\n"}) {
+        INFO(bad);
+        CHECK_THROWS_AS(sim::water_from_text(bad), std::invalid_argument);
+    }
+}
+
 TEST_CASE("a study keys its scenario by content and writes trajectories in trial order") {
     auto out = compiler::compile_file(std::string(CULTURE_EXAMPLES_DIR) + "/boat.culture");
     REQUIRE(out.culture.has_value());

@@ -6,6 +6,7 @@ privacy-efficiency  the ECDF of the privacy cost of unrestricted dialogues, per 
 import os
 
 import matplotlib.pyplot as plt
+from matplotlib.patches import Polygon
 
 from common import by, read_csv, save, style
 
@@ -76,13 +77,44 @@ def global_results(data_dir, out_dir):
     save(fig, out_dir, "global-results")
 
 
+def water_shapes(data_dir):
+    """The scenario's water and obstacles from data/water.csv, by (shape, index); none for a
+    store written before the study recorded them."""
+    path = os.path.join(data_dir, "water.csv")
+    shapes = {}
+    for r in read_csv(path) if os.path.exists(path) else []:
+        shapes.setdefault((r["shape"], r["index"]), []).append(r)
+    return shapes
+
+
+def draw_water(ax, shapes, y_unit):
+    """The water's edges and its obstacles in sand, as the SVG and the replay draw them."""
+    for (shape, _), group in shapes.items():
+        xy = [(r["x"] / 1000, r["y"] / y_unit) for r in group]
+        if shape == "water":
+            ax.add_patch(Polygon(xy, closed=True, fill=False, edgecolor="#7fa9c6", linewidth=1.5,
+                                 zorder=1))
+        else:
+            ax.add_patch(Polygon(xy, closed=True, facecolor="#c8b48a", edgecolor="#7a6a48",
+                                 linewidth=1.0, zorder=1))
+            ax.annotate(str(group[0]["name"]), (sum(x for x, _ in xy) / len(xy),
+                                           sum(y for _, y in xy) / len(xy)),
+                        ha="center", va="center", fontsize=8, color="#5a4a30", zorder=2,
+                        annotation_clip=True)
+
+
 def compare_trajec(data_dir, out_dir):
     rows = read_csv(os.path.join(data_dir, "compare_path.csv"))
     meta = read_csv(os.path.join(data_dir, "compare_meta.csv"))[0]
     xs = [r["x"] for r in rows] or [0.0]
     ys = [r["y"] for r in rows] or [0.0]
-    # A long straight passage (the parade's) is drawn with y in metres, exaggerated; any other
-    # path at one scale, both axes in km.
+    # A long narrow water (the parade's) is drawn around the paths with y in metres,
+    # exaggerated; any other at one scale, both axes in km, with all of the water. (Without the
+    # water, by the paths' own shape.)
+    shapes = water_shapes(data_dir)
+    edges = shapes.get(("water", 0), [])
+    if edges:
+        xs, ys = [r["x"] for r in edges], [r["y"] for r in edges]
     narrow = (max(xs) - min(xs)) > 4 * (max(ys) - min(ys))
     fig, ax = plt.subplots(figsize=(11, 3.6) if narrow else (7.5, 6.5))
     looks = {"nominal": ("-", 2.0, "Nominal"), "subjective": ("--", 1.5, "Subjective (hypothetical)"),
@@ -90,10 +122,16 @@ def compare_trajec(data_dir, out_dir):
     for run, group in by(rows, "run").items():
         line, width, label = looks[run]
         ax.plot([r["x"] / 1000 for r in group], [r["y"] / (1 if narrow else 1000) for r in group],
-                line, linewidth=width, label=label)
+                line, linewidth=width, label=label, zorder=3)
+    if narrow:  # the view stays on the paths; the water's edges and obstacles are cut to it
+        ax.autoscale_view()
+        ax.set_xlim(ax.get_xlim())
+        ax.set_ylim(ax.get_ylim())
+    draw_water(ax, shapes, 1 if narrow else 1000)
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (m)" if narrow else "y (km)")
     if not narrow:
+        ax.autoscale_view()
         ax.set_aspect("equal", adjustable="datalim")
     ax.set_title(f"{title(data_dir)}: boat {meta['boat']}, trial {meta['trial']}, strategy "
                  f"{meta['strategy']}: the three runs' paths", fontsize=10)

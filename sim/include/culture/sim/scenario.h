@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace culture::sim {
@@ -102,6 +103,13 @@ struct Scenario {
     std::vector<std::string> fleet_names; // the fleets', then the arrivals'
     std::vector<BoatPlan> boats;
 };
+
+// The water as text, for a study's store (the fact `scenario_water`, which `culture report` draws
+// under the paths): "water X0 Y0 X1 Y1", then one line per obstacle, "obstacle\tNAME\tX Y X Y ..."
+// (metres, shortest exact decimals; a name has no tab nor line break: scenario_file.h).
+std::string water_text(const Water& water);
+// Its inverse; std::invalid_argument for anything water_text does not write.
+Water water_from_text(std::string_view text);
 
 // A point of an arrival's line on `edge`: `inset` inside the edge and from the corners, at u in
 // [0, 1] along it (from the south or west end).
