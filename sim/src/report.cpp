@@ -305,9 +305,9 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
             if (row[c.limit] != 0) {
                 limited_rows.push_back({strategies[s], std::to_string(row["trial"]), kRunNames[k],
                                         std::to_string(row[c.arrived])});
-                limited.push_back(fmt::format("{} trial {} ({} run: {} boats arrived)",
+                limited.push_back(fmt::format("{} trial {} ({} run: {} boat{} arrived)",
                                               strategies[s], row["trial"], kRunNames[k],
-                                              row[c.arrived]));
+                                              row[c.arrived], row[c.arrived] == 1 ? "" : "s"));
             }
         }
         if (row[nominal_separation] >= 0) {

@@ -153,6 +153,14 @@ status=0; "$culture" sim "$src/examples/boat.culture" --scenario crossing --tria
 [ "$status" -eq 1 ] && grep -q "scenario_digest" "$work/err.txt" || fail "resume with another scenario"
 "$culture" report "$work/over" > /dev/null 2>&1 || fail "culture report (overtaking)"
 grep -q "overtaking" "$work/over/report/summary.md" || fail "summary.md: the encounters"
+# One boat arrives, the other departs after the step limit: "1 boat arrived".
+printf '[water]\nx = [0.0, 5000.0]\ny = [0.0, 5000.0]\n[[fleet]]\nstart = [100.0, 2500.0]\ngoal = [4900.0, 2500.0]\n[[fleet]]\nstart = [100.0, 1500.0]\ngoal = [4900.0, 1500.0]\ndepart = 5000.0\n' \
+  > "$work/late.toml"
+"$culture" sim "$src/examples/boat.culture" --scenario "$work/late.toml" --trials 1 --step-limit 4000 \
+  --strategies defensive --privacy-dialogues 0 --quiet --out "$work/late" > /dev/null
+"$culture" report "$work/late" > /dev/null 2>&1 || fail "culture report (late)"
+grep -q "defensive trial 0 (Nominal run: 1 boat arrived)" "$work/late/report/summary.md" ||
+  fail "summary.md: one boat arrived"
 # A shard's report says that it is a part of the study, the whole study's does not.
 "$culture" sim "$src/examples/drones.culture" --scenario crossing --trials 2 \
   --strategies defensive --privacy-dialogues 0 --quiet --shard 1/2 --out "$work/shard" > /dev/null
