@@ -1,4 +1,5 @@
 #include "checker.h"
+#include "culture/base/suggest.h"
 #include "culture/model/culture.h"
 
 #include <algorithm>
@@ -384,9 +385,13 @@ std::optional<std::int32_t> Checker::literal_value(const syntax::Literal& l, Fea
         for (std::size_t i = 0; i < e.values.size() && i < 12; ++i) {
             values += (i ? ", " : "") + e.values[i];
         }
+        // A misspelt value is the common case: suggest the nearest, as E023 does in expressions.
+        const std::string hint = l.kind == syntax::Literal::Kind::Name
+                                     ? base::did_you_mean(l.name.text, e.values)
+                                     : std::string{};
         report(Code::E038, l.range,
-               fmt::format("{} of `{}` must be one of its values: {}{}", what, f.name, values,
-                           e.values.size() > 12 ? ", ..." : ""));
+               fmt::format("{} of `{}` must be one of its values: {}{}{}", what, f.name, values,
+                           e.values.size() > 12 ? ", ..." : "", hint));
         note(fmt::format("`{}` is declared here", f.name), f.range);
         return std::nullopt;
     }
