@@ -15,10 +15,12 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-// The wide path (four boats per AVX register, run.cpp) is GCC's on x86-64: it relies on GCC
-// inlining the kernels' templates into one function compiled for AVX2 (clang refuses the calls
-// before inlining them: another vector ABI), so other compilers build the narrow path only.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// The wide path (four boats per AVX register, run.cpp) is GCC's on x86-64 when optimising: it
+// relies on GCC inlining the kernels' templates into the one function compiled for AVX2 (its
+// flatten attribute), since a call between that function and one compiled for any x86-64 passes
+// a 256-bit vector another way (the "changes the ABI" warning, off for run.cpp). GCC at -O0
+// calls them instead, and clang refuses such calls before inlining: both build the narrow path.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__)
 #define CULTURE_SIM_WIDE_PATH 1
 #include <immintrin.h>
 #else
