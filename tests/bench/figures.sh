@@ -16,6 +16,7 @@
 #   sim/figures/global-results.png, compare-trajec.png, privacy-efficiency.png
 #       culture sim examples/boat.culture --trials 100 --strategies random,min_cost,offensive,defensive --budget 30 --seed 1
 #   sim/figures/replay.png                          the replay of trial seed 7 in headless Chromium (tests/browser)
+#   sim/figures/replay-intersection.png             the same of the intersection scenario
 # and under WORK_DIR each run's store and report; the README's tables quote these summary.md
 # files (listed at the end): the study fidelity tables, the boat study and its uniform control.
 # By the README's own figures the full runs take about 5 minutes of CPU (the two random studies
@@ -123,8 +124,12 @@ replay_shot() {
     "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
       --html trial.html >/dev/null
     node replay_test.mjs trial.html shots >/dev/null
+    "$culture" sim "$src/examples/boat.culture" --scenario intersection --seed 7 \
+      --html intersection.html >/dev/null
+    EXPECT_OBSTACLES=4 node replay_test.mjs intersection.html shots intersection >/dev/null
   )
   cp "$work/replay/shots/replay-dialogue.png" "$dest_sim/replay.png"
+  cp "$work/replay/shots/intersection-dialogue.png" "$dest_sim/replay-intersection.png"
 }
 step "replay screenshot" replay_shot
 

@@ -36,6 +36,15 @@ try {
     check(title.includes(process.env.EXPECT_TITLE), `the title names the scenario (${title})`);
   }
   const canvas = async () => page.evaluate(() => document.getElementById("water").toDataURL());
+  // A screenshot of the page down to the end of its content (a long narrow water's canvas is
+  // low: the window below it is empty).
+  const shot = async name => {
+    const main = await page.locator("#main").boundingBox();
+    const size = page.viewportSize();
+    await page.screenshot({ path: path.join(shots, `${prefix}-${name}.png`),
+                            clip: { x: 0, y: 0, width: size.width,
+                                    height: Math.min(size.height, Math.ceil(main.y + main.height)) } });
+  };
 
   // Scrubbing: move the slider (as a user does) and compare the boats' screen positions.
   const scrub = page.locator("#scrub");
@@ -53,7 +62,7 @@ try {
   check(await page.evaluate(() => window.replay.time()) === 6000, "the slider sets the time");
   check(count > 0 && moved >= 0.75 * count,
         `scrubbing moves the boats (${moved} of the ${count} in the water moved)`);
-  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-nominal.png`) });
+  if (shots) await shot("nominal");
 
   // Toggles: the Subjective and Objective paths appear and disappear.
   const nominalOnly = await canvas();
@@ -67,7 +76,7 @@ try {
   const withoutNominal = await canvas();
   check(withoutNominal !== withObjective, "the Nominal toggle changes the drawing");
   await page.locator("#show-nominal").check();
-  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-all-runs.png`) });
+  if (shots) await shot("all-runs");
 
   // A click on a dialogue shows its explanation and jumps to when it started.
   const dialogues = await page.evaluate(() => window.replay.dialogues);
@@ -98,7 +107,7 @@ try {
   await page.waitForTimeout(600);
   await page.locator("#play").click();
   check(await page.evaluate(() => window.replay.time()) > before, "play advances the replay");
-  if (shots) await page.screenshot({ path: path.join(shots, `${prefix}-dialogue.png`) });
+  if (shots) await shot("dialogue");
 
   check(errors.length === 0, `no console errors (${errors.join(" | ")})`);
   check(requests.length === 0, `no network requests (${requests.join(" ")})`);
