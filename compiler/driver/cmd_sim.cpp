@@ -196,10 +196,13 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
         const std::string separation = std::isfinite(r.min_separation)
                                            ? fmt::format("{:.1f} m", r.min_separation)
                                            : "- (never two boats in the water)";
+        const std::uint32_t off =
+            sim::boats_off_water(workspace->runs[static_cast<std::size_t>(kind)], scenario.water);
         fmt::print("{:<10} {:>6} steps ({:.0f} s), {}/{} arrived{}, collisions {}, min "
-                   "separation {}\n",
+                   "separation {}, off the water {}{}\n",
                    sim::run_kind_name(kind), r.steps, r.steps / params.run.hz, r.arrived, count,
-                   r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, separation);
+                   r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, separation, off,
+                   off > 0 ? " (BOATS LEFT THE WATER)" : "");
     }
     fmt::print("means per boat: |lat acc| {:.2f} m/s, |yaw rate| {:.3f} rad, |lat jerk| {:.2f} "
                "m/s^2; Frechet N-O {:.1f} m, N-S {:.1f} m, S-O {:.1f} m\n",

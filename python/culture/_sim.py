@@ -130,7 +130,7 @@ class SimTrial:
     def runs(self):
         """One row per run (nominal, subjective, objective): steps, seconds,
         step_limit_reached, arrived, collisions, min_separation (m; inf with one boat),
-        obstacle_hits."""
+        obstacle_hits, off_water (boats whose path left the water)."""
         return _frame(self._trial.runs(), "run")
 
     @property

@@ -126,7 +126,7 @@ template <typename T> py::array_t<T> array_of(const std::vector<T>& values) {
 // The three runs: one entry per run, as `culture sim` prints them.
 py::dict runs(const SimTrial& t) {
     std::vector<std::string> names;
-    std::vector<std::uint32_t> steps, arrived, collisions, obstacle_hits;
+    std::vector<std::uint32_t> steps, arrived, collisions, obstacle_hits, off_water;
     std::vector<double> seconds, separation;
     std::vector<std::uint8_t> limit;
     for (sim::RunKind kind : sim::kRunKinds) {
@@ -139,6 +139,8 @@ py::dict runs(const SimTrial& t) {
         collisions.push_back(r.collisions);
         separation.push_back(r.min_separation);
         obstacle_hits.push_back(r.obstacle_hits);
+        off_water.push_back(sim::boats_off_water(t.workspace->runs[static_cast<std::size_t>(kind)],
+                                                 t.scenario.water));
     }
     py::dict out;
     out["run"] = names;
@@ -149,6 +151,7 @@ py::dict runs(const SimTrial& t) {
     out["collisions"] = array_of(collisions);
     out["min_separation"] = array_of(separation);
     out["obstacle_hits"] = array_of(obstacle_hits);
+    out["off_water"] = array_of(off_water); // boats whose path left the water
     return out;
 }
 
@@ -496,8 +499,7 @@ void bind_sim(py::module_& m) {
     m.def(
         "resolve_scenario",
         [](const std::optional<std::string>& scenario, const std::string& folder) {
-            return sim::resolve_scenario(scenario.value_or(sim::kDefaultScenario), folder)
-                .string();
+            return sim::resolve_scenario(scenario.value_or(sim::kDefaultScenario), folder).string();
         },
         py::arg("scenario"), py::arg("folder"),
         "The file `culture sim --scenario SCENARIO` reads, the shipped scenarios in `folder` "

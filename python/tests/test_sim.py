@@ -27,7 +27,7 @@ def printed(t):
         limit = " (STEP LIMIT REACHED)" if r.step_limit_reached else ""
         lines.append(f"{run:<10} {r.steps:>6} steps ({r.seconds:.0f} s), {r.arrived}/{n} "
                      f"arrived{limit}, collisions {r.collisions}, min separation "
-                     f"{r.min_separation:.1f} m")
+                     f"{r.min_separation:.1f} m, off the water {r.off_water}")
     m = t.boats.mean(numeric_only=True)
     lines.append(f"means per boat: |lat acc| {m.lat_accel_area:.2f} m/s, |yaw rate| "
                  f"{m.yaw_rate_area:.3f} rad, |lat jerk| {m.lat_jerk_area:.2f} m/s^2; Frechet "

@@ -2,6 +2,7 @@
 
 #include "culture/base/error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fmt/format.h>
@@ -37,6 +38,20 @@ double path_sample_seconds(const RunRecord& run, const BoatTrack& track, std::si
                             ? end
                             : track.depart_step + static_cast<double>(k) * p.path_every;
     return step / p.hz;
+}
+
+std::uint32_t boats_off_water(const RunRecord& run, const Water& water) {
+    std::uint32_t off = 0;
+    for (const BoatTrack& track : run.boats) {
+        const bool left =
+            std::any_of(track.path.begin(), track.path.end(), [&](const PathSample& s) {
+                const double x = s.x, y = s.y;
+                return x < water.min.x() || x > water.max.x() || y < water.min.y() ||
+                       y > water.max.y();
+            });
+        off += left ? 1 : 0;
+    }
+    return off;
 }
 
 void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,

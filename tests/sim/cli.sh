@@ -10,6 +10,7 @@ work=$3
 "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
   --html "$work/trial.html" --svg "$work/trial.svg" > "$work/trial.txt"
 grep -q "16/16 arrived" "$work/trial.txt" || fail "the trial summary"
+[ "$(grep -c ", off the water 0$" "$work/trial.txt")" -eq 3 ] || fail "boats off the water, per run"
 grep -q "<polyline" "$work/trial.svg" || fail "the SVG has no paths"
 grep -q "window.replay" "$work/trial.html" || fail "the replay page"
 # Another culture with a motion and a population drives the boats just as well.
@@ -180,7 +181,7 @@ printf '[water]\nx = [0.0, 5000.0]\ny = [0.0, 5000.0]\n[[fleet]]\nstart = [100.0
 "$culture" sim "$src/examples/boat.culture" --scenario "$work/one.toml" --svg "$work/one.svg" \
   > "$work/one.txt"
 grep -q "^trial 0 (seed 1): 1 boat, .*" "$work/one.txt" &&
-  grep -q "^nominal .* 1/1 arrived, collisions 0, min separation - (never two boats in the water)$" \
+  grep -q "^nominal .* 1/1 arrived, collisions 0, min separation - (never two boats in the water), off the water 0$" \
   "$work/one.txt" || fail "one vessel's summary: $(cat "$work/one.txt")"
 grep -q "min separation -;" "$work/one.svg" || fail "one vessel's SVG"
 "$culture" sim "$src/examples/boat.culture" --scenario "$work/one.toml" --trials 1 \

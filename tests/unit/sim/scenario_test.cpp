@@ -6,9 +6,11 @@
 #include "culture/base/seeds.h"
 #include "culture/compiler/compile.h"
 #include "culture/results/store.h"
+#include "culture/sim/negotiate.h"
 #include "culture/sim/obstacle.h"
 #include "culture/sim/scenario_file.h"
 #include "culture/sim/study.h"
+#include "culture/sim/trajectories.h"
 #include "culture/sim/trial.h"
 
 #include <cmath>
@@ -313,6 +315,39 @@ TEST_CASE("the water goes into a study's store as text and comes back exactly") 
         INFO(bad);
         CHECK_THROWS_AS(sim::water_from_text(bad), std::invalid_argument);
     }
+}
+
+// The water's edges are not a field: only the goals keep a boat on the water. Every shipped
+// scenario keeps every boat on it, in every run of a few trials (sim::boats_off_water, which
+// `culture sim` prints per run).
+TEST_CASE("the shipped scenarios keep every boat on the water") {
+    auto out = compiler::compile_file(std::string(CULTURE_EXAMPLES_DIR) + "/boat.culture");
+    REQUIRE(out.culture.has_value());
+    const sim::Negotiator negotiator(*out.culture, "defensive", 30);
+    auto workspace = std::make_unique<sim::TrialWorkspace>();
+    for (const char* name : {"parade", "crossing", "overtaking", "intersection", "open_water"}) {
+        const sim::ScenarioSpec spec = sim::load_scenario(shipped(name));
+        for (std::uint64_t trial = 0; trial < 3; ++trial) {
+            INFO(name << " trial " << trial);
+            const std::uint64_t seed = base::trial_seed(1, trial);
+            const sim::Scenario s = sim::draw_scenario(spec, seed);
+            const auto boats =
+                negotiator.draw_boats(seed, static_cast<std::uint32_t>(s.boats.size()));
+            sim::Negotiator::Worker worker(negotiator.context());
+            const sim::Verdicts verdicts = negotiator.negotiate(boats, seed, worker);
+            (void)sim::evaluate_trial(s, verdicts, sim::SimParams{}, *workspace);
+            for (const sim::RunRecord& run : workspace->runs) {
+                CHECK(sim::boats_off_water(run, s.water) == 0);
+            }
+        }
+    }
+    // ...and the count sees a boat that did leave: one path sample past the east edge.
+    sim::RunRecord run = workspace->runs[0];
+    const sim::Water water = sim::load_scenario(shipped("open_water")).water;
+    REQUIRE(run.boats.size() >= 2);
+    CHECK(sim::boats_off_water(run, water) == 0);
+    run.boats[1].path.push_back({10001.0F, 500.0F, 0.0F, 20.0F});
+    CHECK(sim::boats_off_water(run, water) == 1);
 }
 
 TEST_CASE("a study keys its scenario by content and writes trajectories in trial order") {

@@ -33,6 +33,11 @@ inline constexpr std::string_view kTrajectoryHeader =
 double path_sample_seconds(const RunRecord& run, const BoatTrack& track, std::size_t k,
                            const RunParams& params);
 
+// The boats of `run` whose path leaves the water (a sample outside its edges): the water's edges
+// are not a field (obstacle.h has the obstacles'), so nothing but the goals keeps a boat on it;
+// `culture sim` reports the count per run and scenario_test holds the shipped scenarios to 0.
+std::uint32_t boats_off_water(const RunRecord& run, const Water& water);
+
 // Appends the rows of one trial's three runs to `out`.
 void append_trajectories(std::string& out, const std::array<RunRecord, 3>& runs,
                          const Scenario& scenario, const RunParams& params,
