@@ -153,7 +153,7 @@ void run_by_hand(const sim::Scenario& s, const sim::Verdicts& v, sim::RunKind ki
                  double skin, sim::World& w, sim::RunRecord& r) {
     const sim::SimParams params;
     sim::make_world(s, v, kind, params, w, r);
-    w.wide = wide && w.wide; // where the CPU has no AVX2, both runs are narrow
+    w.wide = wide && w.wide; // without the wide path (CPU, build: lanes.h) both are narrow
     w.skin = skin;
     while (sim::step_world(w, r)) {
     }

@@ -104,8 +104,8 @@ struct World {
     kernel::Constants<Lane> constants; // of params, the vessel's at the run's step
     Repulsion repulsion;               // params->field's
     BoatModel model;                   // params->boat's at the run's step
-    // The boats moved four at a time (AVX2, where the CPU has it: make_world decides) or two at
-    // a time; the same bits either way.
+    // The boats moved four at a time (AVX2, where the build has the wide path, lanes.h, and the
+    // CPU has AVX2: make_world decides) or two at a time; the same bits either way.
     bool wide = false;
     std::uint32_t boat_count = 0;
     std::vector<BoatLanes> boats;                 // by chunk
