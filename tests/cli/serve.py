@@ -97,6 +97,18 @@ def check_completion(culture, seat):
                       "end": {"line": import_line + 1, "character": 0}}}
     if ranked.get("additionalTextEdits") != [edit] or "std.priority" not in ranked["detail"]:
         fail(f"complete: the unimported template `ranked`: {ranked}")
+    # Go to definition of `higher` (seat's `fact: higher(age)`): std.compare's file, at its def.
+    use = next(i for i, l in enumerate(text.split("\n")) if "fact: higher(age)" in l)
+    _, where = exchange(culture, [
+        json.dumps({"op": "check", "source": text, "name": "seat.culture"}),
+        json.dumps({"op": "definition", "line": use,
+                    "character": text.split("\n")[use].index("higher") + 1})])
+    target = where.get("definition") or {}
+    module = pathlib.Path(seat).parents[1] / "stdlib" / "std" / "compare.culture"
+    def_line = next(i for i, l in enumerate(module.read_text().split("\n")) if l.startswith("def higher"))
+    if not target.get("uri", "").endswith("/stdlib/std/compare.culture") or \
+            target["range"]["start"] != {"line": def_line, "character": 4}:
+        fail(f"definition of higher: {where} (want std/compare.culture line {def_line + 1})")
     higher = next(i for i in general["completion"]["items"] if i["label"] == "higher")
     if "additionalTextEdits" in higher:
         fail(f"complete: `higher` is imported already, yet brings an import: {higher}")

@@ -93,8 +93,11 @@ try {
 
   // Completion, as the language server offers it: typed as a person types.
   const original = await page.evaluate(() => window.playground.getText());
+  // The suggestions shown; then a pause past CodeMirror's interactionDelay (75 ms: Enter right
+  // after the list opens is taken as a new line, not a choice), as a person reads the list.
   const options = async () => {
     await page.waitForSelector(".cm-tooltip-autocomplete li", { timeout: 4000 }).catch(() => {});
+    await page.waitForTimeout(150);
     return page.locator(".cm-tooltip-autocomplete li .cm-completionLabel").allInnerTexts();
   };
   const factLine = page.locator(".cm-line", { hasText: "fact: higher(age)" }).first();
@@ -106,6 +109,7 @@ try {
         `after \`self.\` completion offers the culture's features only: ${members.join(", ")}`);
   await page.keyboard.type("hea", { delay: 20 });
   await page.waitForFunction(() => [...document.querySelectorAll(".cm-tooltip-autocomplete li")].length === 1, null, { timeout: 4000 }).catch(() => {});
+  await options();
   await page.keyboard.press("Enter");
   await page.waitForFunction(() => window.playground.getText().includes("fact: higher(age) and self.health"), null, { timeout: 4000 }).catch(() => {});
   check((await page.evaluate(() => window.playground.getText())).includes("fact: higher(age) and self.health\n"),
@@ -136,7 +140,7 @@ try {
   await page.keyboard.press("Enter");
   const withImport = await page.evaluate(() => window.playground.getText());
   check(withImport.includes("import std.compare\nimport std.priority\n") && withImport.includes('= ranked'),
-        "accepting it inserts ranked and adds `import std.priority` after seat's import");
+        `accepting it inserts ranked and adds \`import std.priority\` after seat's import${withImport.includes("= ranked") ? "" : ": " + JSON.stringify(withImport.slice(-80))}`);
   const restored = original;
   await page.evaluate((t) => window.playground.setText(t), restored);
   await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"), null, { timeout: 5000 });
@@ -160,6 +164,27 @@ try {
   await page.keyboard.type("\n// editable", { delay: 5 });
   check((await page.evaluate(() => window.playground.getText())).endsWith("\n// editable") &&
         await page.locator("#readonly-note").isHidden(), "an example is editable again");
+  await page.evaluate((t) => window.playground.setText(t), restored);
+
+  // Go to definition (F12) on a stdlib helper opens its module read-only at it; Back returns
+  // to the culture with its edits.
+  await page.waitForFunction(() => document.getElementById("status").innerText.includes("0 errors"), null, { timeout: 5000 });
+  const edit = restored + "// kept\n";
+  await page.evaluate((t) => window.playground.setText(t), edit);
+  await page.locator(".cm-line", { hasText: "fact: higher(age)" }).first().click();
+  await page.keyboard.press("End");
+  for (let i = 0; i < 8; i++) await page.keyboard.press("ArrowLeft"); // inside `higher`
+  await page.keyboard.press("F12");
+  await page.waitForFunction(() => window.playground.getText().includes("module std.compare"), null, { timeout: 4000 }).catch(() => {});
+  const inModule = await page.evaluate(() => window.playground.getText());
+  check(inModule.includes("module std.compare") && await page.locator("#readonly-note").isVisible() &&
+        await page.locator("#back").isVisible(),
+        "F12 on `higher` opens std.compare read-only, at its definition");
+  const at = await page.evaluate(() => window.playground.selection());
+  check(inModule.slice(at.from, at.to) === "higher", `the definition is selected: \`${inModule.slice(at.from, at.to)}\``);
+  await page.locator("#back").click();
+  check(await page.evaluate(() => window.playground.getText()) === edit && await page.locator("#readonly-note").isHidden(),
+        "Back returns to the culture with its edits, editable");
   await page.evaluate((t) => window.playground.setText(t), restored);
 
   // A dialogue, step by step.

@@ -11,7 +11,8 @@
 //   - omega: every pair of the sample agents and of drawn ones against `culture table --json`
 //     (the same drawn agents: `agents` against the table's), and the study and audit chunks
 //     against native;
-//   - completion: `complete` at a few places of each culture against native `culture serve`.
+//   - completion and go to definition: `complete` and `definition` at a few places of each
+//     culture against native `culture serve`.
 //
 //   node same_answers.mjs CULTURE_WASM_JS NATIVE_CULTURE SOURCE_DIR WORK_DIR
 import { createRequire } from "node:module";
@@ -169,6 +170,15 @@ for (const file of [...cultures, ...broken]) {
   for (const [line, character] of places) {
     const [wk, nk] = await both({ op: "complete", line, character });
     same(wk, nk, `${file}: complete at ${line + 1}:${character + 1}`);
+  }
+  // Go to definition: on the first import (the module's file) and on every name of the line
+  // after its first `fact:` (into the culture or a stdlib module).
+  const fact = lines.findIndex((l) => l.includes("fact:"));
+  const names = fact < 0 ? [] : [...lines[fact].matchAll(/[A-Za-z_]\w*/g)].map((m) => [fact, m.index + 1]);
+  const imported = lines.findIndex((l) => l.startsWith("import "));
+  for (const [line, character] of [...names, ...(imported >= 0 ? [[imported, 8]] : [])]) {
+    const [wd, nd] = await both({ op: "definition", line, character });
+    same(normalJson(wd), normalJson(nd), `${file}: definition at ${line + 1}:${character + 1}`);
   }
 }
 serve.stdin.end();

@@ -33,6 +33,12 @@ nlohmann::json DocumentSession::completion(std::uint32_t line, std::uint32_t cha
                : nlohmann::json(nullptr);
 }
 
+nlohmann::json DocumentSession::definition(std::uint32_t line, std::uint32_t character) const {
+    return analysis_
+               ? lsp::definition(*analysis_, Position{line, character}, workspace_->search_path())
+               : nlohmann::json(nullptr);
+}
+
 const compiler::CompileOutput* DocumentSession::output() const {
     return analysis_ ? &analysis_->output : nullptr;
 }

@@ -69,6 +69,13 @@ Json op_complete(Server::State& s, const Json& request) {
     return {{"completion", Json(s.document.completion(line, character))}};
 }
 
+// {"line", "character"} as hover: {"definition": the language server's Location of what is
+// named there (the document's uri "untitled:NAME", a module's file: URI), or null}.
+Json op_definition(Server::State& s, const Json& request) {
+    const auto [line, character] = position(request);
+    return {{"definition", Json(s.document.definition(line, character))}};
+}
+
 // The expectations (`expect ...`) as `culture test` evaluates them.
 Json op_test(Server::State& s, const Json& request) {
     std::optional<compiler::CompileOutput> storage;

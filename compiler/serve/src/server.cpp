@@ -32,6 +32,7 @@ constexpr NamedOp kOps[] = {
     {"check", op_check},
     {"hover", op_hover},
     {"complete", op_complete},
+    {"definition", op_definition},
     {"test", op_test},
     {"export", op_export},
     {"agents", op_agents},

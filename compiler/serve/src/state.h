@@ -74,6 +74,7 @@ Json op_solve(const Json& request);                   // ops_solve.cpp
 Json op_check(Server::State& s, const Json& request); // ops_editor.cpp
 Json op_hover(Server::State& s, const Json& request);
 Json op_complete(Server::State& s, const Json& request);
+Json op_definition(Server::State& s, const Json& request);
 Json op_test(Server::State& s, const Json& request);
 Json op_export(Server::State& s, const Json& request);
 Json op_agents(Server::State& s, const Json& request); // ops_study.cpp

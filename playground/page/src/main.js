@@ -42,6 +42,7 @@ const state = {
   dialogue: null,  // the last play answer
   step: 0,
   readOnly: false,
+  back: null,      // the culture left for a stdlib module by go to definition: {path, text, at}
 };
 
 // ---------- the editor and its live diagnostics ----------
@@ -140,13 +141,58 @@ function completeAt(line, character) {
 // A stdlib module is shown read-only (the editor takes no edits); the examples are editable.
 const editable = new Compartment();
 
+// Go to definition (F12, or Ctrl/Cmd+click): the language server's, through the serve op
+// `definition`. In the culture, the cursor moves there; into a stdlib module, the module opens
+// read-only at it, and "Back" returns to the culture as it was (edits kept).
+function goToDefinition(v, pos) {
+  if (!state.culture) return false;
+  if (state.checkedText !== v.state.doc.toString()) { clearTimeout(checkTimer); check(); }
+  const line = v.state.doc.lineAt(pos);
+  const answer = state.culture.request({ op: "definition", line: line.number - 1, character: pos - line.from });
+  const target = answer.ok ? answer.definition : null;
+  if (!target) return false;
+  const stdlib = target.uri.match(/\/stdlib\/(.+\.culture)$/);
+  if (!target.uri.startsWith("untitled:")) {
+    const file = stdlib && `stdlib/${decodeURIComponent(stdlib[1])}`;
+    if (!file || !(file in FILES)) return false;
+    if (!state.readOnly) state.back = { path: $("example").value, text: v.state.doc.toString(), at: pos };
+    $("example").value = file;
+    openFile(file);
+  }
+  const at = toOffset(view.state.doc, target.range.start);
+  view.dispatch({ selection: { anchor: at, head: toOffset(view.state.doc, target.range.end) }, scrollIntoView: true });
+  view.focus();
+  document.body.dataset.definitions = String(Number(document.body.dataset.definitions || 0) + 1);
+  return true;
+}
+
+function goBack() {
+  const back = state.back;
+  if (!back) return;
+  state.back = null;
+  $("example").value = back.path;
+  openFile(back.path, back.text);
+  view.dispatch({ selection: { anchor: Math.min(back.at, view.state.doc.length) }, scrollIntoView: true });
+  view.focus();
+}
+
 const view = new EditorView({
   parent: $("editor"),
   state: EditorState.create({
     doc: "",
     extensions: [
       lineNumbers(), history(), drawSelection(), highlightActiveLine(), bracketMatching(),
-      keymap.of([...defaultKeymap, ...historyKeymap]), cultureLanguage,
+      keymap.of([{ key: "F12", run: (v) => goToDefinition(v, v.state.selection.main.head) }, ...defaultKeymap, ...historyKeymap]),
+      EditorView.domEventHandlers({
+        mousedown: (e, v) => {
+          if (!(e.ctrlKey || e.metaKey)) return false;
+          const pos = v.posAtCoords({ x: e.clientX, y: e.clientY });
+          if (pos === null || !goToDefinition(v, pos)) return false;
+          e.preventDefault();
+          return true;
+        },
+      }),
+      cultureLanguage,
       syntaxHighlighting(defaultHighlightStyle), lintGutter(), hover, cultureCompletion(completeAt),
       editable.of(EditorState.readOnly.of(false)),
       EditorView.updateListener.of((u) => { if (u.docChanged) scheduleCheck(); }),
@@ -487,11 +533,14 @@ function download() {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-function openFile(path) {
-  state.readOnly = !path.startsWith("examples/");
-  setText(FILES[path]);
+// `text`: the culture as it was when left for a module (goBack), else the file's.
+function openFile(path, text = FILES[path]) {
+  state.readOnly = !path.startsWith("examples/") && path !== "";
+  setText(text);
   view.dispatch({ effects: editable.reconfigure(EditorState.readOnly.of(state.readOnly)) });
   $("readonly-note").hidden = !state.readOnly;
+  $("back").hidden = !state.back;
+  if (state.back) $("back").textContent = `Back to ${state.back.path ? state.back.path.replace("examples/", "") : "your culture"}`;
   document.body.dataset.readonly = state.readOnly ? "1" : "";
 }
 
@@ -511,7 +560,8 @@ async function start() {
     select.append(h("option", { value: path }, path));
   }
   select.value = "examples/seat.culture";
-  select.addEventListener("change", () => openFile(select.value));
+  select.addEventListener("change", () => { state.back = null; openFile(select.value); });
+  $("back").addEventListener("click", goBack);
   tabs();
   state.culture = await loadCulture();
   const engineAt = performance.now();
@@ -546,6 +596,7 @@ async function start() {
     // first diagnostics are shown.
     ready: true, editorAt, engineAt, readyAt: performance.now(),
     getText: () => view.state.doc.toString(), setText,
+    selection: () => ({ from: view.state.selection.main.from, to: view.state.selection.main.to }),
     lastCheck: () => state.lastCheck, request: (r) => state.culture.request(r),
     dialogue: () => state.dialogue,
   };

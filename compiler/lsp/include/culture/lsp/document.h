@@ -34,6 +34,9 @@ class DocumentSession {
     // language server's CompletionList (keywords, the culture's names, modules to import).
     // Null before the first update.
     nlohmann::json completion(std::uint32_t line, std::uint32_t character) const;
+    // textDocument/definition there: a Location ({uri, range}; the document's uri is
+    // "untitled:NAME", a module's a file: URI) or null.
+    nlohmann::json definition(std::uint32_t line, std::uint32_t character) const;
     // The compilation of the last update (its culture when there were no errors); null before.
     const compiler::CompileOutput* output() const;
 
