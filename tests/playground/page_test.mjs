@@ -149,7 +149,7 @@ try {
   await page.locator("#example").selectOption("stdlib/std/compare.culture");
   await page.waitForFunction(() => window.playground.getText().includes("module std.compare"));
   const module = await page.evaluate(() => window.playground.getText());
-  await page.locator(".cm-content").click();
+  await page.locator(".cm-line", { hasText: "def higher" }).first().click();
   await page.keyboard.type("typed into the stdlib", { delay: 5 });
   await page.keyboard.press("Enter");
   check(await page.evaluate(() => window.playground.getText()) === module &&
