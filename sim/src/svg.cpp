@@ -112,17 +112,20 @@ std::string trajectories_svg(const ReplayInput& in) {
         }
     }
     for (double x = std::ceil(box.x0 / grid) * grid; x <= box.x1; x += grid) {
+        // A label at the right edge ends there rather than running off the picture.
+        const char* anchor = X(x) > width - 40.0 ? " text-anchor=\"end\"" : "";
         out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
                            "stroke=\"#d5e3ee\"/><text x=\"{0:.1f}\" y=\"{3:.0f}\" "
-                           "fill=\"#678\" font-size=\"10\">{4:g} km</text>\n",
-                           X(x), top, top + plot_height, top + plot_height + 14,
-                           x / 1000.0 + 0.0); // + 0.0: no "-0 km"
+                           "fill=\"#678\" font-size=\"10\"{5}>{4:g} km</text>\n",
+                           X(x), top, top + plot_height, top + plot_height + 14, x / 1000.0 + 0.0,
+                           anchor); // + 0.0: no "-0 km"
     }
     for (double y = std::ceil(box.y0 / grid_y) * grid_y; y <= box.y1; y += grid_y) {
         out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.0f}\" y2=\"{0:.1f}\" "
                            "stroke=\"#d5e3ee\"/><text x=\"2\" y=\"{2:.1f}\" fill=\"#678\" "
                            "font-size=\"10\">{3:g} km</text>\n",
-                           Y(y), plot_width, Y(y) - 2, y / 1000.0 + 0.0);
+                           Y(y), plot_width, Y(y) < top + 12.0 ? Y(y) + 11 : Y(y) - 2,
+                           y / 1000.0 + 0.0); // at the top, below its line: not over the legend
     }
     // The clip keeps an exaggerated path inside the plot.
     out += fmt::format("<clipPath id=\"plot\"><rect x=\"0\" y=\"{:.0f}\" width=\"{:.0f}\" "

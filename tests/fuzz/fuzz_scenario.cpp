@@ -2,8 +2,8 @@
 // gives a ScenarioSpec or a ScenarioError at a line and column, never a crash, another exception,
 // a hang or unbounded memory. What it accepts must keep the reader's promises (scenario_file.h,
 // sim/README.md "Scenario files"): at most kMaxVessels vessels, every drawn start and goal in the
-// water and outside every obstacle; and the world must take a few steps of it with every boat's
-// position finite.
+// water and outside every obstacle; its water must come back exactly from the text a study's
+// store keeps of it; and the world must take a few steps of it with every position finite.
 
 #include "culture/base/seeds.h"
 #include "culture/sim/obstacle.h"
@@ -73,6 +73,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     (void)sim::scenario_hash(spec);
+    // The water as a study's store keeps it (the fact scenario_water) comes back exactly.
+    const sim::Water back = sim::water_from_text(sim::water_text(spec.water));
+    if (back.min != spec.water.min || back.max != spec.water.max ||
+        back.obstacles.size() != spec.water.obstacles.size()) {
+        __builtin_trap();
+    }
+    for (std::size_t k = 0; k < back.obstacles.size(); ++k) {
+        if (back.obstacles[k].name != spec.water.obstacles[k].name ||
+            back.obstacles[k].points != spec.water.obstacles[k].points) {
+            __builtin_trap();
+        }
+    }
     for (std::uint64_t trial : {std::uint64_t{0}, std::uint64_t{1}}) {
         const sim::Scenario s = sim::draw_scenario(spec, base::trial_seed(7, trial));
         check_draw(spec, s);
