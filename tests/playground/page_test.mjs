@@ -2,10 +2,11 @@
 // playwright-core: the page loads from file:// with no console error and no network request,
 // an edit typed into the editor produces the compiler's diagnostic (with its "did you mean"),
 // the expectations are checked, completion offers the language server's names (keywords, the
-// culture's, the imported stdlib's) and inserts one, a stdlib module opens read-only, a
+// culture's, the stdlib's, with the import a module not imported needs) and inserts one, a
+// stdlib module opens read-only, go to definition (F12) opens one at a helper and Back returns, a
 // dialogue plays and shows its explanation step by step, the study and the audit run in their
 // worker, and a shared link restores the culture. It prints the page's
-// figures (time to interactive, re-check of boat.culture, dialogues per second) and, given a
+// figures (time to interactive, re-check of boat.culture, a completion, dialogues per second) and, given a
 // native `culture`, the same figures of `culture serve` side by side; the page's size is checked
 // against the issue's 4 MB.
 //
@@ -277,6 +278,23 @@ try {
   });
   const recheckMs = median(recheck);
   figure(`re-check of boat.culture after an edit: ${recheckMs.toFixed(1)} ms in the page, median of 15 (target: under 50 ms)`);
+
+  // A completion's answer in the page: the complete op at the start of boat.culture's last line
+  // (every name, keyword and the unimported stdlib's), after its check (median of 15).
+  const completeMs = await page.evaluate(() => {
+    const text = window.playground.getText();
+    window.playground.request({ op: "check", source: text, name: "boat.culture" });
+    const line = text.split("\n").length - 1;
+    const times = [];
+    let items = 0;
+    for (let i = 0; i < 15; i++) {
+      const t0 = performance.now();
+      items = window.playground.request({ op: "complete", line, character: 0 }).completion.items.length;
+      times.push(performance.now() - t0);
+    }
+    return { ms: times.sort((a, b) => a - b)[7], items };
+  });
+  figure(`a completion in boat.culture (${completeMs.items} items) answers in ${completeMs.ms.toFixed(2)} ms in the page, median of 15`);
 
   // Dialogues per second in the page: the serve request of a boat dialogue, for 2 s.
   const requestOf = { op: "play", pro: "ferry", opp: "yacht", budget: 20 };
