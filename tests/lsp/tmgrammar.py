@@ -178,8 +178,9 @@ def option_words():
     return words
 
 
-# Lines where option words are names and keywords side by side: each word with the scope it
-# must have (the innermost one), in order; words not listed are not checked.
+# Lines where option words are names and keywords side by side, and options whose string is on
+# the next line: each word with the scope it must have (the innermost one), in order; words not
+# listed are not checked.
 OPTION_LINES = [
     ('feature phrase: bool default false phrase "I have a phrase.", "I have no phrase."',
      [("phrase", "variable.other.property"), ("phrase", "keyword.other"),
@@ -190,6 +191,13 @@ OPTION_LINES = [
     ('argument A "a" { fact: self.phrase and other.label attacks phrase }',
      [("phrase", "variable.other.property"), ("label", "variable.other.property"),
       ("phrase", "")]),
+    # The option's string on the next line: still the option (the grammar's feature block).
+    ('feature siren: bool default false phrase\n    "My siren is on.", "My siren is off."\nagent a { siren = true }',
+     [("phrase", "keyword.other"), ('"My siren is on."', "string.quoted"),
+      ('"My siren is off."', "string.quoted"), ("agent", "keyword.declaration")]),
+    ('feature phrase: bool\n// a comment\nargument A "a" { fact: self.phrase attacks M }\nfeature unit: int 0..3 unit\n  "unit", "units"',
+     [("phrase", "variable.other.property"), ("comment", "comment."), ("phrase", "variable.other.property"),
+      ("unit", "variable.other.property"), ("unit", "keyword.other"), ('"units"', "string.quoted")]),
     ('    phrase "I have an \\"emergency\\" flag.", "I have none."',
      [("phrase", "keyword.other"), ('"I have an ', "string.quoted"),
       ('"I have none."', "string.quoted")]),
