@@ -151,23 +151,28 @@ std::string encounter_line(const sim::TrialResult& result) {
         if (e.pairs > 0) {
             line += fmt::format(" (collisions {}, min separation {:.1f} m", e.collisions,
                                 e.min_separation);
-            if (type != sim::Encounter::HeadOn) {
+            if (sim::has_stand_on(type)) {
                 line += fmt::format(", right of way to the COLREGs stand-on vessel {}",
                                     e.culture_agrees);
             }
             line += ")";
         }
-        line += type == sim::Encounter::Overtaking ? "" : ";";
+        line += type == sim::kEncounters.back() ? "" : ";";
     }
     return line;
 }
 
+// Over the boats that sailed (a boat that never departed has no metrics, trial.h).
 double mean(const std::vector<sim::BoatMetrics>& boats, double sim::BoatMetrics::*field) {
     double sum = 0.0;
+    std::size_t n = 0;
     for (const sim::BoatMetrics& b : boats) {
-        sum += b.*field;
+        if (b.sailed) {
+            sum += b.*field;
+            ++n;
+        }
     }
-    return boats.empty() ? 0.0 : sum / static_cast<double>(boats.size());
+    return n == 0 ? 0.0 : sum / static_cast<double>(n);
 }
 
 int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_t budget,
@@ -204,8 +209,13 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
                    r.hit_step_limit ? " (STEP LIMIT REACHED)" : "", r.collisions, separation, off,
                    off > 0 ? " (BOATS LEFT THE WATER)" : "");
     }
-    fmt::print("means per boat: |lat acc| {:.2f} m/s, |yaw rate| {:.3f} rad, |lat jerk| {:.2f} "
+    fmt::print("means per boat{}: |lat acc| {:.2f} m/s, |yaw rate| {:.3f} rad, |lat jerk| {:.2f} "
                "m/s^2; Frechet N-O {:.1f} m, N-S {:.1f} m, S-O {:.1f} m\n",
+               result.not_departed == 0
+                   ? std::string()
+                   : fmt::format(" (of the {} that sailed: {} never departed before the step "
+                                 "limit)",
+                                 count - result.not_departed, result.not_departed),
                mean(result.boats, &sim::BoatMetrics::lat_accel_area),
                mean(result.boats, &sim::BoatMetrics::yaw_rate_area),
                mean(result.boats, &sim::BoatMetrics::lat_jerk_area),

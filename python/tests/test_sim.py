@@ -42,7 +42,7 @@ def printed(t):
         part = f" {kind} {e.pairs}"
         if e.pairs > 0:
             part += f" (collisions {e.collisions}, min separation {e.min_separation:.1f} m"
-            if kind != "head-on":
+            if kind in ("crossing", "overtaking"):  # a stand-on vessel
                 part += f", right of way to the COLREGs stand-on vessel {e.culture_agrees}"
             part += ")"
         parts.append(part)

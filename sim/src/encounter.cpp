@@ -13,6 +13,8 @@ std::string_view encounter_name(Encounter type) {
         return "crossing";
     case Encounter::Overtaking:
         return "overtaking";
+    case Encounter::Clear:
+        return "clear";
     }
     return "?";
 }
@@ -22,17 +24,36 @@ double relative_bearing(const Eigen::Vector2d& self, double heading, const Eigen
     return wrap_angle(std::atan2(to.y(), to.x()) - heading);
 }
 
-EncounterClass classify_encounter(const Eigen::Vector2d& pa, double ha, const Eigen::Vector2d& pb,
-                                  double hb) {
+bool at_risk(const BoatState& a, const BoatState& b, double cpa_limit) {
+    const Eigen::Vector2d dp = b.position - a.position;
+    const Eigen::Vector2d dv = b.velocity - a.velocity;
+    const double approach = -dp.dot(dv); // range x closing speed
+    const double range2 = dp.squaredNorm();
+    // Closing by kMinClosingSpeed: approach / range >= kMinClosingSpeed, without the root.
+    if (approach <= 0.0 || approach * approach < kMinClosingSpeed * kMinClosingSpeed * range2) {
+        return false;
+    }
+    // The closest approach, at t = approach / |dv|^2 > 0: |dp + t dv|^2 = range2 - approach t.
+    const double cpa2 = range2 - approach * approach / dv.squaredNorm();
+    return cpa2 <= cpa_limit * cpa_limit;
+}
+
+EncounterClass classify_encounter(const BoatState& a, const BoatState& b, double cpa_limit) {
+    if (!at_risk(a, b, cpa_limit)) {
+        return {Encounter::Clear, kNobodyGivesWay};
+    }
+    const Eigen::Vector2d &pa = a.position, &pb = b.position;
+    const double ha = a.heading(), hb = b.heading();
     const double b_from_a = relative_bearing(pa, ha, pb);
     const double a_from_b = relative_bearing(pb, hb, pa);
     const double course = std::abs(wrap_angle(hb - ha)); // 0: same course, pi: reciprocal
     constexpr double kSameCourse = std::numbers::pi - kAbaftBeam;
     if (course < kSameCourse) {
-        if (std::abs(b_from_a) > kAbaftBeam) {
-            return {Encounter::Overtaking, 1}; // b comes up on a from astern
+        // The overtaker comes up from abaft the other's beam, faster along the other's track.
+        if (std::abs(b_from_a) > kAbaftBeam && b.velocity.dot(a.bow) > a.velocity.dot(a.bow)) {
+            return {Encounter::Overtaking, 1};
         }
-        if (std::abs(a_from_b) > kAbaftBeam) {
+        if (std::abs(a_from_b) > kAbaftBeam && a.velocity.dot(b.bow) > b.velocity.dot(b.bow)) {
             return {Encounter::Overtaking, 0};
         }
     }
@@ -55,6 +76,8 @@ Eigen::Vector2d colregs_push(const BoatState& self, const BoatState& other, doub
     }
     const Eigen::Vector2d away = (self.position - other.position) / d;
     switch (type) {
+    case Encounter::Clear:
+        return Eigen::Vector2d::Zero(); // no risk: nobody gives way (run.cpp keeps r_crit safe)
     case Encounter::HeadOn: {
         return strength * repulsion.to_starboard(away);
     }

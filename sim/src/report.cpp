@@ -93,7 +93,7 @@ std::string encounter_section(const results::Store& store,
         std::int64_t pairs = 0, collisions = 0, agrees = 0;
         double min_separation = INFINITY;
     };
-    std::vector<std::array<Tally, 3>> tallies(strategies.size());
+    std::vector<std::array<Tally, kEncounters.size()>> tallies(strategies.size());
     std::vector<std::array<std::int64_t, 3>> hits(strategies.size());
     store.for_each_row("trial", [&](const results::RowView& row) {
         const auto s = static_cast<std::size_t>(row["strategy"]);
@@ -113,8 +113,9 @@ std::string encounter_section(const results::Store& store,
             hits[s][k] += row[std::string(run_kind_name(kRunKinds[k])) + "_obstacle_hits"];
         }
     });
-    std::string md = "\nEncounters of the Nominal runs by type (COLREGs sectors, classified when "
-                     "the pair first met; `right of way as COLREGs`: the dialogue's winner is "
+    std::string md = "\nEncounters of the Nominal runs by type (COLREGs sectors, classified once "
+                     "the pair within r_max is at risk of collision; `clear`: pairs that met but "
+                     "never were; `right of way as COLREGs`: the dialogue's winner is "
                      "the COLREGs stand-on vessel), and obstacle hits:\n\n| strategy | encounter "
                      "| pairs | collisions | min separation (m) | right of way as COLREGs |\n"
                      "|---|---|---|---|---|---|\n";
@@ -122,7 +123,7 @@ std::string encounter_section(const results::Store& store,
     for (std::size_t s = 0; s < strategies.size(); ++s) {
         for (std::size_t e = 0; e < kEncounters.size(); ++e) {
             const Tally& t = tallies[s][e];
-            const bool both = kEncounters[e] == Encounter::HeadOn; // both give way
+            const bool both = !has_stand_on(kEncounters[e]); // both or neither give way
             const std::string separation =
                 std::isfinite(t.min_separation) ? fmt::format("{:.1f}", t.min_separation) : "-";
             const std::string agrees = both || t.pairs == 0
@@ -200,8 +201,12 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
     // A shard's store, or an interrupted run's, holds fewer trials than the study has: say so
     // where the study's size is stated, so that a part is not read as the whole.
     const auto trials = static_cast<std::size_t>(store.require_number("trials"));
-    std::size_t stored = 0; // (strategy, trial) units: a trial row each, whatever its boats
-    store.for_each_row("trial", [&](const results::RowView&) { ++stored; });
+    std::size_t stored = 0;        // (strategy, trial) units: a trial row each, whatever its boats
+    std::int64_t not_departed = 0; // boats x trials x strategies without a boat row (trial.h)
+    store.for_each_row("trial", [&](const results::RowView& row) {
+        ++stored;
+        not_departed += row["not_departed"];
+    });
     const std::string partial =
         stored < trials * strategies.size()
             ? fmt::format(" ({} of the {} trials x strategies in this store: a shard or an "
@@ -210,13 +215,19 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
             : "";
     std::string md = fmt::format(
         "# {} ({}, {}): {} trials per strategy{}, budget g = {} per boat (2g = {}), seed {}\n\n"
-        "Per boat (n = boats x trials per strategy): mean with its 99% confidence interval. "
+        "Per boat (n = boats x trials per strategy{}): mean with its 99% confidence interval. "
         "Lower is better.\n\n| metric | {} |\n|---|{}\n",
         base::markdown_text(study_title(store)),
         base::markdown_text(store.fact("culture").value_or("the culture")),
         base::markdown_text(store.fact("scenario").value_or("parade.toml")),
         store.require("trials").value, partial, store.require("budget").value, two_g,
-        store.require("seed").value, results::join(strategies, " | "), [&] {
+        store.require("seed").value,
+        not_departed == 0
+            ? std::string()
+            : fmt::format(", less {} boat{} x trial x strategy that never departed before the "
+                          "step limit: no metrics, left out of the means and the tests",
+                          not_departed, not_departed == 1 ? "" : "s"),
+        results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
                 line += "---|";

@@ -43,12 +43,12 @@ PathSample sample_of(const BoatState& s) {
             static_cast<float>(s.heading()), static_cast<float>(s.velocity.norm())};
 }
 
-// A pair's first meeting: its encounter, and under the colregs rules the overtaker keeps clear
-// whatever the dialogue said (encounter.h).
-void meet(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32_t a,
-          std::uint32_t b, PairEvents& ev, PairRule& rule) {
-    const EncounterClass c =
-        classify_encounter(sa.position, sa.heading(), sb.position, sb.heading());
+// A pair within r_max not yet classified or still clear: its encounter, from the step it is at
+// risk of collision (encounter.h: closest approach within r_crit), and under the colregs rules
+// the overtaker keeps clear whatever the dialogue said.
+void classify(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32_t a,
+              std::uint32_t b, double r_crit, PairEvents& ev, PairRule& rule) {
+    const EncounterClass c = classify_encounter(sa, sb, r_crit);
     ev.encounter = static_cast<std::uint8_t>(c.type);
     ev.give_way = c.give_way;
     if (rules == RoadRules::Colregs && c.type == Encounter::Overtaking) {
@@ -80,7 +80,10 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
     PairRule& rule = w.rules[p];
     if (ev.met == kNever) {
         ev.met = w.step;
-        meet(w.scenario->rules, w.boat(a), w.boat(b), a, b, ev, rule);
+    }
+    if (ev.encounter == kNoEncounter ||
+        ev.encounter == static_cast<std::uint8_t>(Encounter::Clear)) {
+        classify(w.scenario->rules, w.boat(a), w.boat(b), a, b, fp.r_crit, ev, rule);
     }
     ev.min_distance = std::min(ev.min_distance, static_cast<float>(d));
     record.min_separation = std::min(record.min_separation, d);
@@ -105,7 +108,14 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
     const bool closing = (sa.position - sb.position).dot(sa.velocity - sb.velocity) < 0.0;
     const BoatState& winner = rule.winner == a ? sa : sb;
     const BoatState& loser = rule.winner == a ? sb : sa;
-    if (loser_pushed && (closing || d < fp.r_crit)) {
+    // Under the colregs rules a clear pair gives no way; inside r_crit both keep apart.
+    const bool colregs_clear = w.scenario->rules == RoadRules::Colregs &&
+                               ev.encounter == static_cast<std::uint8_t>(Encounter::Clear);
+    if (colregs_clear) {
+        if (d < fp.r_crit) {
+            push(w, rule.loser, w.repulsion(loser, winner, d));
+        }
+    } else if (loser_pushed && (closing || d < fp.r_crit)) {
         push(w, rule.loser,
              give_way_push(loser, winner, d, static_cast<Encounter>(ev.encounter),
                            w.scenario->rules, w.repulsion));

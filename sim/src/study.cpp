@@ -32,7 +32,7 @@ static_assert(kMaxStepLimit / RunParams{}.hz == kMaxScenarioSeconds);
 
 namespace {
 
-// "head_on", "crossing", "overtaking": the trial table's column names.
+// "head_on", "crossing", "overtaking", "clear": the trial table's column names.
 std::string encounter_column(Encounter type) {
     std::string name(encounter_name(type));
     std::replace(name.begin(), name.end(), '-', '_');
@@ -149,7 +149,7 @@ class BoatWork final : public study::UnitWork {
                 .set(name + "_obstacle_hits", run.obstacle_hits);
         }
         t.set("dialogues", r.dialogues).set("conceded", r.conceded);
-        t.set("unfair_winner", r.unfair_winner);
+        t.set("unfair_winner", r.unfair_winner).set("not_departed", r.not_departed);
         for (Encounter type : kEncounters) {
             const EncounterSummary& e = r.encounters[static_cast<std::size_t>(type)];
             const std::string name = encounter_column(type);
@@ -160,6 +160,9 @@ class BoatWork final : public study::UnitWork {
         }
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoatMetrics& m = r.boats[i];
+            if (!m.sailed) {
+                continue; // no metrics: counted in the trial's not_departed
+            }
             rows.row("boat")
                 .set("unit", unit)
                 .set("boat", i)
@@ -288,8 +291,8 @@ std::vector<results::TableSchema> study_tables() {
                              count(r + "_arrived"), count(r + "_collisions"),
                              metre(r + "_min_separation", 3), count(r + "_obstacle_hits")});
     }
-    trial.values.insert(trial.values.end(),
-                        {count("dialogues"), count("conceded"), count("unfair_winner")});
+    trial.values.insert(trial.values.end(), {count("dialogues"), count("conceded"),
+                                             count("unfair_winner"), count("not_departed")});
     for (Encounter type : kEncounters) { // the Nominal run's pairs by encounter
         const std::string e = encounter_column(type);
         trial.values.insert(trial.values.end(),

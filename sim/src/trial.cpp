@@ -78,7 +78,8 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
             ++e.pairs;
             e.collisions += ev.collisions;
             e.min_separation = std::min(e.min_separation, static_cast<double>(ev.min_distance));
-            e.culture_agrees += ev.give_way != kBothGiveWay && ev.give_way != verdicts[p].winner;
+            e.culture_agrees += has_stand_on(static_cast<Encounter>(ev.encounter)) &&
+                                ev.give_way != verdicts[p].winner;
         }
     }
 
@@ -92,6 +93,11 @@ TrialResult evaluate_trial(const Scenario& scenario, const Verdicts& verdicts,
     result.boats.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
         BoatMetrics& m = result.boats[i];
+        if (nominal.boats[i].depart_step == kNever) {
+            m.sailed = false; // no path to compare, no ride: no metrics
+            ++result.not_departed;
+            continue;
+        }
         const ComfortAreas c = comfort_areas(nominal.boats[i], under_way(nominal, i), params.run);
         m.lat_accel_area = c.lat_accel;
         m.yaw_rate_area = c.yaw_rate;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <doctest/doctest.h>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -19,8 +20,22 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kEast = 0.0, kNorth = kPi / 2, kWest = kPi, kSouth = -kPi / 2;
 
-sim::EncounterClass classify(double ax, double ay, double ha, double bx, double by, double hb) {
-    return sim::classify_encounter({ax, ay}, ha, {bx, by}, hb);
+// A vessel at (x, y) on heading h (rad) at speed v (m/s) along it.
+sim::BoatState vessel(double x, double y, double h, double v) {
+    sim::BoatState s;
+    s.position = {x, y};
+    s.bow = sim::heading_vector(h);
+    s.velocity = v * s.bow;
+    return s;
+}
+
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+// The COLREGs sectors of two vessels at risk of collision (no limit on the closest approach),
+// a at speed va and b at vb.
+sim::EncounterClass classify(double ax, double ay, double ha, double bx, double by, double hb,
+                             double va = 15, double vb = 15) {
+    return sim::classify_encounter(vessel(ax, ay, ha, va), vessel(bx, by, hb, vb), kNoLimit);
 }
 
 } // namespace
@@ -29,13 +44,14 @@ TEST_CASE("head-on: reciprocal courses within 6 degrees, each ahead of the other
     auto c = classify(0, 0, kEast, 800, 0, kWest);
     CHECK(c.type == sim::Encounter::HeadOn);
     CHECK(c.give_way == sim::kBothGiveWay);
-    // Offset laterally, still reciprocal: head-on (both to starboard).
+    // Offset laterally, still reciprocal and closing: head-on (both to starboard).
     CHECK(classify(0, 0, kEast, 800, 300, kWest).type == sim::Encounter::HeadOn);
     // 5 degrees off reciprocal is head-on, 7 degrees is crossing.
     CHECK(classify(0, 0, kEast, 800, 0, kWest + 5 * kDeg).type == sim::Encounter::HeadOn);
     CHECK(classify(0, 0, kEast, 800, 0, kWest + 7 * kDeg).type == sim::Encounter::Crossing);
-    // Reciprocal but already past each other (each abaft the other's beam): not head-on.
-    CHECK(classify(0, 0, kEast, -800, 100, kWest).type != sim::Encounter::HeadOn);
+    // Reciprocal but already past each other (opening): clear, no encounter.
+    CHECK(classify(0, 0, kEast, -800, 100, kWest).type == sim::Encounter::Clear);
+    CHECK(classify(0, 0, kEast, -800, 100, kWest).give_way == sim::kNobodyGivesWay);
 }
 
 TEST_CASE("crossing: the vessel that has the other on its starboard side gives way") {
@@ -55,25 +71,53 @@ TEST_CASE("crossing: the vessel that has the other on its starboard side gives w
     CHECK(sim::relative_bearing({0, 0}, kNorth, {-1, 0}) == doctest::Approx(kPi / 2));
 }
 
-TEST_CASE("overtaking: more than 22.5 degrees abaft the beam on a similar course") {
-    // b dead astern of a, same course: b overtakes and keeps clear.
-    auto c = classify(0, 0, kEast, -600, 0, kEast);
+TEST_CASE("overtaking: more than 22.5 degrees abaft the beam on a similar course, faster") {
+    // b dead astern of a, same course, faster: b overtakes and keeps clear.
+    auto c = classify(0, 0, kEast, -600, 0, kEast, 10, 20);
     CHECK(c.type == sim::Encounter::Overtaking);
     CHECK(c.give_way == 1);
-    c = classify(-600, 0, kEast, 0, 0, kEast);
+    c = classify(-600, 0, kEast, 0, 0, kEast, 20, 10);
     CHECK(c.type == sim::Encounter::Overtaking);
     CHECK(c.give_way == 0);
     // The sector's edge: 22.5 degrees abaft the beam is a bearing of 112.5 degrees.
     const double r = 600;
     auto at = [&](double bearing) {
         return classify(0, 0, kEast, r * std::cos(bearing * kDeg), r * std::sin(bearing * kDeg),
-                        kEast + 20 * kDeg);
+                        kEast + 20 * kDeg, 10, 20);
     };
     CHECK(at(-115).type == sim::Encounter::Overtaking);
     CHECK(at(-110).type == sim::Encounter::Crossing);
     CHECK(at(150).type == sim::Encounter::Overtaking);
     // From astern but on a crossing course (70 degrees off): crossing, not overtaking.
-    CHECK(classify(0, 0, kEast, -600, -50, kEast + 70 * kDeg).type == sim::Encounter::Crossing);
+    CHECK(classify(0, 0, kEast, -600, -50, kEast + 70 * kDeg, 10, 30).type ==
+          sim::Encounter::Crossing);
+}
+
+TEST_CASE("clear: no risk of collision, no encounter (COLREGs rule 7)") {
+    // A follower at the leader's speed on its line never closes: not overtaking.
+    CHECK(classify(0, 0, kEast, -600, 0, kEast, 30, 30).type == sim::Encounter::Clear);
+    // Nor a slower one, nor one faster by less than kMinClosingSpeed.
+    CHECK(classify(0, 0, kEast, -600, 0, kEast, 30, 20).type == sim::Encounter::Clear);
+    CHECK(classify(0, 0, kEast, -600, 0, kEast, 30, 30.4).type == sim::Encounter::Clear);
+    CHECK(classify(0, 0, kEast, -600, 0, kEast, 30, 31).type == sim::Encounter::Overtaking);
+    // Parallel neighbours abeam, same course and speed: not crossing.
+    CHECK(classify(0, 0, kEast, 0, 200, kEast, 30, 30).type == sim::Encounter::Clear);
+    CHECK(classify(0, 0, kEast, 0, -50, kEast, 30, 30).type == sim::Encounter::Clear);
+    // The closest approach decides under a limit: reciprocal courses 300 m apart pass clear of
+    // a 100 m limit, 50 m apart they are head-on; crossing courses likewise.
+    auto limited = [](sim::BoatState a, sim::BoatState b) {
+        return sim::classify_encounter(a, b, 100.0).type;
+    };
+    CHECK(limited(vessel(0, 0, kEast, 15), vessel(800, 300, kWest, 15)) == sim::Encounter::Clear);
+    CHECK(limited(vessel(0, 0, kEast, 15), vessel(800, 50, kWest, 15)) == sim::Encounter::HeadOn);
+    const sim::EncounterClass crossing =
+        sim::classify_encounter(vessel(0, 0, kEast, 15), vessel(520, -500, kNorth, 15), 100.0);
+    CHECK(crossing.type == sim::Encounter::Crossing);
+    CHECK(crossing.give_way == 0); // a has b on its starboard side
+    CHECK(limited(vessel(0, 0, kEast, 15), vessel(900, -500, kNorth, 15)) ==
+          sim::Encounter::Clear); // b crosses 400 m ahead of a: CPA about 280 m
+    CHECK(sim::at_risk(vessel(0, 0, kEast, 15), vessel(800, 50, kWest, 15), 100.0));
+    CHECK(!sim::at_risk(vessel(0, 0, kEast, 0), vessel(800, 50, kWest, 0), kNoLimit));
 }
 
 namespace {
@@ -187,4 +231,65 @@ TEST_CASE("head-on under the colregs rules: both turn to starboard and pass port
     const std::array<float, 3> e = extremes(early);
     CHECK(e[0] > -1);
     CHECK(e[2] > 40);
+}
+
+TEST_CASE("runs: a follower at the leader's speed and neighbours abeam meet clear") {
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    // Two vessels on one line at 30 m/s, the second 20 s behind (600 m): they meet (within
+    // r_max) but never close while cruising (the run ends before the leader brakes at its
+    // goal), so they are no encounter under either rules.
+    sim::BoatPlan lead{{-4000, 0}, {4000, 0}};
+    lead.speed = 30;
+    sim::BoatPlan follow = lead;
+    follow.depart = 20;
+    sim::SimParams cruise;
+    cruise.run.max_steps = 3000; // 150 s: the leader is 3500 m short of its goal
+    for (sim::RoadRules rules : {sim::RoadRules::Paper, sim::RoadRules::Colregs}) {
+        const sim::TrialResult t =
+            sim::evaluate_trial(pair(rules, lead, follow), sim::Verdicts(1), cruise, *ws);
+        const sim::PairEvents& ev = ws->runs[0].pairs[0];
+        REQUIRE(ev.met != sim::kNever);
+        CHECK(ev.encounter == static_cast<std::uint8_t>(sim::Encounter::Clear));
+        CHECK(t.encounters[static_cast<std::size_t>(sim::Encounter::Clear)].pairs == 1);
+        CHECK(t.encounters[static_cast<std::size_t>(sim::Encounter::Overtaking)].pairs == 0);
+        CHECK(t.encounters[static_cast<std::size_t>(sim::Encounter::Clear)].culture_agrees == 0);
+    }
+    // Faster by 5 m/s, the follower comes up on the leader: overtaking, the follower gives way.
+    follow.speed = 35;
+    sim::evaluate_trial(pair(sim::RoadRules::Colregs, lead, follow), sim::Verdicts(1), cruise, *ws);
+    CHECK(ws->runs[0].pairs[0].encounter == static_cast<std::uint8_t>(sim::Encounter::Overtaking));
+    CHECK(ws->runs[0].pairs[0].give_way == 1);
+    // Parallel neighbours abeam, 300 m apart, same course and speed: clear under colregs, and
+    // neither leaves its line (no give-way push outside r_crit).
+    const sim::RunRecord& abeam = two_boats(
+        pair(sim::RoadRules::Colregs, {{-3000, 0}, {3000, 0}}, {{-3000, 300}, {3000, 300}}), 0,
+        *ws);
+    CHECK(abeam.pairs[0].encounter == static_cast<std::uint8_t>(sim::Encounter::Clear));
+    float drift = 0;
+    for (const sim::PathSample& p : abeam.boats[0].path) {
+        drift = std::max(drift, std::abs(p.y));
+    }
+    CHECK(drift < 1);
+}
+
+TEST_CASE("a boat that never departs before the step limit has no metrics") {
+    auto ws = std::make_unique<sim::TrialWorkspace>();
+    sim::BoatPlan late{{3000, 50}, {-3000, 50}};
+    sim::SimParams params;
+    params.run.max_steps = 4000; // 200 s
+    late.depart = 250;           // s: after the limit
+    const sim::Scenario s = pair(sim::RoadRules::Paper, {{-3000, 0}, {3000, 0}}, late);
+    const sim::TrialResult t = sim::evaluate_trial(s, sim::Verdicts(1), params, *ws);
+    CHECK(t.not_departed == 1);
+    REQUIRE(t.boats.size() == 2);
+    CHECK(t.boats[0].sailed);
+    CHECK(!t.boats[1].sailed);
+    CHECK(t.dialogues == 0);
+    // Departing before the limit, it sails and has metrics.
+    sim::Scenario early = s;
+    early.boats[1].depart = 100;
+    const sim::TrialResult e = sim::evaluate_trial(early, sim::Verdicts(1), params, *ws);
+    CHECK(e.not_departed == 0);
+    CHECK(e.boats[1].sailed);
+    CHECK(e.boats[1].objective_unfairness >= 0);
 }

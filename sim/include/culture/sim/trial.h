@@ -19,7 +19,10 @@
 
 namespace culture::sim {
 
+// A boat that never departed before the step limit (every run's: departures are the scenario's)
+// has no metrics: sailed is false, the values are left at 0 and belong in no mean or test.
 struct BoatMetrics {
+    bool sailed = true;                 // departed in the run (all three runs alike)
     double lat_accel_area = 0.0;        // m/s (integral of |a_lat| dt)
     double yaw_rate_area = 0.0;         // rad
     double lat_jerk_area = 0.0;         // m/s^2
@@ -38,7 +41,8 @@ struct RunSummary {
     std::uint32_t obstacle_hits = 0;
 };
 
-// The pairs of one encounter type in the Nominal run (encounter.h).
+// The pairs of one encounter type in the Nominal run (encounter.h); clear: the pairs that met
+// (came within r_max) but never became an encounter.
 struct EncounterSummary {
     std::uint32_t pairs = 0;      // pairs that met in this encounter
     std::uint32_t collisions = 0; // entries into collision_radius among them
@@ -50,10 +54,11 @@ struct EncounterSummary {
 struct TrialResult {
     std::array<RunSummary, 3> runs; // by RunKind
     std::vector<BoatMetrics> boats;
-    std::uint32_t dialogues = 0;                // pairs that came within r_max in the Nominal run
-    std::uint32_t conceded = 0;                 // of those, dialogues ended by a concession
-    std::uint32_t unfair_winner = 0;            // of those, the dialogue's winner was not omega's
-    std::array<EncounterSummary, 3> encounters; // by Encounter
+    std::uint32_t dialogues = 0;     // pairs that came within r_max in the Nominal run
+    std::uint32_t conceded = 0;      // of those, dialogues ended by a concession
+    std::uint32_t unfair_winner = 0; // of those, the dialogue's winner was not omega's
+    std::uint32_t not_departed = 0;  // boats that never departed before the step limit
+    std::array<EncounterSummary, kEncounters.size()> encounters; // by Encounter
 };
 
 // Steps from the boat's departure to its arrival (or the end of the run): the entries of its
