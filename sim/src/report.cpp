@@ -224,9 +224,9 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
         store.require("seed").value,
         not_departed == 0
             ? std::string()
-            : fmt::format(", less {} boat{} x trial x strategy that never departed before the "
-                          "step limit: no metrics, left out of the means and the tests",
-                          not_departed, not_departed == 1 ? "" : "s"),
+            : fmt::format(", less {} (boat, trial, strategy) of boats that never departed "
+                          "before the step limit: no metrics, left out of the means and the tests",
+                          not_departed),
         results::join(strategies, " | "), [&] {
             std::string line;
             for (std::size_t s = 0; s < strategies.size(); ++s) {
