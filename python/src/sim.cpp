@@ -20,6 +20,7 @@
 
 #include <filesystem>
 #include <fmt/format.h>
+#include <limits>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -234,10 +235,15 @@ py::dict boat_metrics(const SimTrial& t) {
     out["goal_y"] = array_of(goal_y);
     out["speed"] = array_of(speed);
     out["depart"] = array_of(depart);
+    std::vector<std::uint8_t> sailed;
+    for (const sim::BoatMetrics& m : t.result.boats) {
+        sailed.push_back(m.sailed ? 1 : 0);
+    }
+    out["sailed"] = array_of(sailed).attr("astype")("bool");
     for (const auto& [name, field] : fields) {
-        std::vector<double> column;
+        std::vector<double> column; // NaN for a boat that never departed: no metrics (trial.h)
         for (const sim::BoatMetrics& m : t.result.boats) {
-            column.push_back(m.*field);
+            column.push_back(m.sailed ? m.*field : std::numeric_limits<double>::quiet_NaN());
         }
         out[name] = array_of(column);
     }
