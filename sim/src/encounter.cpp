@@ -25,8 +25,10 @@ double relative_bearing(const Eigen::Vector2d& self, double heading, const Eigen
 }
 
 bool at_risk(const BoatState& a, const BoatState& b, double cpa_limit) {
-    const Eigen::Vector2d dp = b.position - a.position;
-    const Eigen::Vector2d dv = b.velocity - a.velocity;
+    return at_risk(b.position - a.position, b.velocity - a.velocity, cpa_limit);
+}
+
+bool at_risk(const Eigen::Vector2d& dp, const Eigen::Vector2d& dv, double cpa_limit) {
     const double approach = -dp.dot(dv); // range x closing speed
     const double range2 = dp.squaredNorm();
     // Closing by kMinClosingSpeed: approach / range >= kMinClosingSpeed, without the root.

@@ -83,7 +83,17 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
     }
     if (ev.encounter == kNoEncounter ||
         ev.encounter == static_cast<std::uint8_t>(Encounter::Clear)) {
-        classify(w.scenario->rules, w.boat(a), w.boat(b), a, b, fp.r_crit, ev, rule);
+        // Most such pairs stay clear: the risk test on the lanes first, the sectors when at risk.
+        const BoatLanes &la = w.boats[a / kLanes], &lb = w.boats[b / kLanes];
+        const int ia = static_cast<int>(a % kLanes), ib = static_cast<int>(b % kLanes);
+        const Eigen::Vector2d dp(lb.px[ib] - la.px[ia], lb.py[ib] - la.py[ia]);
+        const Eigen::Vector2d dv(lb.vx[ib] - la.vx[ia], lb.vy[ib] - la.vy[ia]);
+        if (at_risk(dp, dv, fp.r_crit)) {
+            classify(w.scenario->rules, w.boat(a), w.boat(b), a, b, fp.r_crit, ev, rule);
+        } else {
+            ev.encounter = static_cast<std::uint8_t>(Encounter::Clear);
+            ev.give_way = kNobodyGivesWay;
+        }
     }
     ev.min_distance = std::min(ev.min_distance, static_cast<float>(d));
     record.min_separation = std::min(record.min_separation, d);

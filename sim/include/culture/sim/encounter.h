@@ -68,6 +68,8 @@ inline constexpr std::uint8_t kNobodyGivesWay = 3;
 // closest point of approach (present velocities) within cpa_limit (m). No trigonometry: run.cpp
 // asks it every step of a clear pair within r_max.
 bool at_risk(const BoatState& a, const BoatState& b, double cpa_limit);
+// The same from b's position and velocity relative to a's (b - a).
+bool at_risk(const Eigen::Vector2d& dp, const Eigen::Vector2d& dv, double cpa_limit);
 
 // The encounter of vessel a and vessel b from their positions (m), bows and velocities (m/s):
 // clear unless at_risk, else by the COLREGs sectors (above).
