@@ -44,11 +44,11 @@ PathSample sample_of(const BoatState& s) {
 }
 
 // A pair within r_max not yet classified or still clear: its encounter, from the step it is at
-// risk of collision (encounter.h: closest approach within r_crit), and under the colregs rules
-// the overtaker keeps clear whatever the dialogue said.
+// risk of collision (encounter.h: closest approach within risk_distance), and under the colregs
+// rules the overtaker keeps clear whatever the dialogue said.
 void classify(RoadRules rules, const BoatState& sa, const BoatState& sb, std::uint32_t a,
-              std::uint32_t b, double r_crit, PairEvents& ev, PairRule& rule) {
-    const EncounterClass c = classify_encounter(sa, sb, r_crit);
+              std::uint32_t b, double risk_distance, PairEvents& ev, PairRule& rule) {
+    const EncounterClass c = classify_encounter(sa, sb, risk_distance);
     ev.encounter = static_cast<std::uint8_t>(c.type);
     ev.give_way = c.give_way;
     if (rules == RoadRules::Colregs && c.type == Encounter::Overtaking) {
@@ -88,8 +88,8 @@ void push(World& w, std::uint32_t i, const Eigen::Vector2d& f) {
         const int ia = static_cast<int>(a % kLanes), ib = static_cast<int>(b % kLanes);
         const Eigen::Vector2d dp(lb.px[ib] - la.px[ia], lb.py[ib] - la.py[ia]);
         const Eigen::Vector2d dv(lb.vx[ib] - la.vx[ia], lb.vy[ib] - la.vy[ia]);
-        if (at_risk(dp, dv, fp.r_crit)) {
-            classify(w.scenario->rules, w.boat(a), w.boat(b), a, b, fp.r_crit, ev, rule);
+        if (at_risk(dp, dv, fp.risk_distance)) {
+            classify(w.scenario->rules, w.boat(a), w.boat(b), a, b, fp.risk_distance, ev, rule);
         } else {
             ev.encounter = static_cast<std::uint8_t>(Encounter::Clear);
             ev.give_way = kNobodyGivesWay;

@@ -112,15 +112,10 @@ done
 step "boat study, uniform control" sim_study boats_uniform sim/cultures/boat_uniform.culture
 
 replay_shot() {
-  mkdir -p "$work/replay/shots"
-  cp tests/browser/package.json tests/browser/package-lock.json tests/browser/replay_test.mjs \
-    "$work/replay/"
+  # The replay test's own work folder (Chromium, playwright-core, tests/support/browser.mjs).
+  sh "$src/tests/support/browser_work.sh" "$src" "$work/replay" "$src/tests/browser/replay_test.mjs"
   (
     cd "$work/replay"
-    if ! cmp -s package-lock.json node_modules/.installed-lock 2>/dev/null; then
-      npm ci --no-audit --no-fund --loglevel=error
-      cp package-lock.json node_modules/.installed-lock
-    fi
     "$culture" sim "$src/examples/boat.culture" --seed 7 --strategy defensive --budget 30 \
       --html trial.html >/dev/null
     node replay_test.mjs trial.html shots >/dev/null

@@ -28,8 +28,9 @@ namespace {
 // The identity moved from boat-2/197bc07d78a272d8 when the parade's six constants left params.h
 // for sim/scenarios/parade.toml (a study keys the scenario by its own content hash); the trial pin
 // below did not move: the parade file reproduces the trial bit for bit. boat-3: the physics
-// above.
-const std::string kPinnedModel = "boat-3/e4586197a1a15522";
+// above. boat-4: an encounter starts at a risk of collision (field.risk_distance, encounter.h);
+// under the parade's paper rules that changes only the report, so the trial pin stayed.
+const std::string kPinnedModel = "boat-4/9317b9974aeab166";
 constexpr std::uint64_t kPinnedTrial0 = 0x6a5f0cf5ebd21dd;
 
 struct Digest {
@@ -51,6 +52,9 @@ TEST_CASE("the model's identity names every constant of params.h") {
     CHECK(sim::model_identity(p) != kPinnedModel);
     p = defaults;
     p.field.r_crit = 99;
+    CHECK(sim::model_identity(p) != kPinnedModel);
+    p = defaults;
+    p.field.risk_distance = 150;
     CHECK(sim::model_identity(p) != kPinnedModel);
     p = defaults;
     p.run.frechet_every = 3;

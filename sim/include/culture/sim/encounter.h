@@ -12,9 +12,9 @@
 //               from where the other will be at their closest approach.
 //   clear       no risk of collision (rule 7): the range is not decreasing (by at least
 //               kMinClosingSpeed), or the closest point of approach on the present courses and
-//               speeds is farther than the limit given (run.cpp gives r_crit). Same-course
-//               neighbours abeam, or a follower no faster than the vessel ahead, are clear: no
-//               one is stand-on or give-way. Under the colregs rules a clear pair gets no
+//               speeds is farther than the limit given (run.cpp: field.risk_distance, 200 m).
+//               Same-course neighbours abeam, or a follower no faster than the vessel ahead, are
+//               clear: no one is stand-on or give-way. Under the colregs rules a clear pair gets no
 //               give-way push; inside r_crit both vessels get the paper's safety repulsion
 //               (field.h), as the dialogue's winner does in every encounter.
 // Overtaking needs the overtaker faster along the other's track. A pair is classified from the

@@ -50,6 +50,8 @@ struct FieldParams {
     double goal_slow_radius = 200.0; // m, attraction min(d / this, 1): slows down at the goal
     double repulsion_gain = 2.0;     // repulsion gain (r_max - d)^2 / (r_max - r_crit)^2 * this
     double repulsion_cap = 1.5;      // largest repulsion; the value inside r_crit
+    double risk_distance = 200.0;    // m, a closest approach (present courses) within this is a
+                                     // risk of collision (COLREGs rule 7): the encounter starts
     double starboard_turn = std::numbers::pi / 3.0; // rad, the push is turned to starboard...
     double head_on_cone = std::numbers::pi / 4.0;   // ...when the other boat is ahead within this
                                                     // and on a reciprocal course within this
@@ -79,8 +81,8 @@ struct SimParams {
 // the code of the physics, the controller, the field or the metrics changes what a trial gives)
 // and a hash of every value above but run.max_steps (the study's step_limit parameter). A study
 // records it; --resume and merge refuse a store of another model, naming both.
-inline constexpr int kModelVersion = 3;
+inline constexpr int kModelVersion = 4;
 std::uint64_t params_hash(const SimParams& params);
-std::string model_identity(const SimParams& params); // "boat-3/<16 hex digits>"
+std::string model_identity(const SimParams& params); // "boat-4/<16 hex digits>"
 
 } // namespace culture::sim
