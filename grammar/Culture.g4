@@ -81,10 +81,9 @@ argumentDecl : ARGUMENT name STRING hypothesisSentence? costSpec? (argumentBody 
 // What the speaker says when raising the hypothesis ("I may be older than you."): optional, the
 // explanation derives it from the sentence otherwise.
 hypothesisSentence : HYPOTHESIS STRING ;
-costSpec
-    : COST signedInt                                  # uniformCost
-    | COST HYPOTHESIS signedInt ',' FACT signedInt    # splitCost
-    ;
+// Factored after `cost`, so that a wrong token there is reported where it stands (`cost two`
+// said "expected `cost`" when the two forms were alternatives starting with COST).
+costSpec : COST (signedInt | HYPOTHESIS signedInt ',' FACT signedInt) ;
 argumentBody : '{' bodyItem* '}' ;
 bodyItem
     : HYPOTHESIS ':' expr                             # hypothesisItem

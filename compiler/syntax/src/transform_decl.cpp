@@ -281,12 +281,12 @@ CostSpec Transformer::transformCostSpec(P::CostSpecContext* ctx) {
     }
     out.present = true;
     out.range = range(ctx);
-    if (auto* uniform = dynamic_cast<P::UniformCostContext*>(ctx)) {
-        out.hypothesis = out.fact = transformSignedInt(uniform->signedInt());
-    } else if (auto* split = dynamic_cast<P::SplitCostContext*>(ctx)) {
+    if (ctx->HYPOTHESIS() == nullptr) {
+        out.hypothesis = out.fact = transformSignedInt(ctx->signedInt(0));
+    } else {
         out.split = true;
-        out.hypothesis = transformSignedInt(split->signedInt(0));
-        out.fact = transformSignedInt(split->signedInt(1));
+        out.hypothesis = transformSignedInt(ctx->signedInt(0));
+        out.fact = transformSignedInt(ctx->signedInt(1));
     }
     return out;
 }
