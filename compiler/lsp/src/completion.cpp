@@ -1,6 +1,7 @@
 // textDocument/completion: names that fit where the cursor is, judged cheaply from the text
 // before it on its line and from the declaration it is inside; elsewhere every name and keyword.
 #include "culture/io/file.h"
+#include "culture/sema/module_path.h"
 #include "culture/syntax/parse.h"
 #include "language_features.h"
 
@@ -105,32 +106,12 @@ void add_values(const Analysis& a, Items& items, const std::string& feature) {
     }
 }
 
-// Every module file on the search path, a few folders deep: fn(dotted name, path).
-template <typename Fn>
-void for_each_module(const std::vector<std::filesystem::path>& search_path, Fn fn) {
-    for (const std::filesystem::path& folder : search_path) {
-        std::error_code ec;
-        auto it = std::filesystem::recursive_directory_iterator(folder, ec);
-        for (; !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-            if (it.depth() > 3) {
-                it.disable_recursion_pending();
-            }
-            const std::filesystem::path& p = it->path();
-            if (p.extension() != ".culture" || !it->is_regular_file(ec)) {
-                continue;
-            }
-            std::string dotted = p.lexically_relative(folder).replace_extension().generic_string();
-            std::replace(dotted.begin(), dotted.end(), '/', '.');
-            fn(dotted, p);
-        }
-    }
-}
-
 // The modules on the search path, as dotted names (std.compare).
 void add_modules(Items& items, const std::vector<std::filesystem::path>& search_path) {
-    for_each_module(search_path, [&](const std::string& dotted, const std::filesystem::path&) {
-        items.add(dotted, kModule, "module");
-    });
+    sema::for_each_module(search_path,
+                          [&](const std::string& dotted, const std::filesystem::path&) {
+                              items.add(dotted, kModule, "module");
+                          });
 }
 
 // The helpers and templates of the modules on the search path that the document does not
@@ -150,7 +131,8 @@ void add_unimported(const Analysis& a, Items& items,
         imported.insert(i.module);
     }
     std::size_t seen = 0;
-    for_each_module(search_path, [&](const std::string& dotted, const std::filesystem::path& p) {
+    sema::for_each_module(search_path, [&](const std::string& dotted,
+                                           const std::filesystem::path& p) {
         if (imported.count(dotted) != 0 || ++seen > kMaxModules) {
             return;
         }

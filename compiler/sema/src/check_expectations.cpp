@@ -51,8 +51,8 @@ void Checker::check_expectations(const syntax::Module& main,
         auto found = agents.find(a.name.text);
         if (found == agents.end()) {
             report(Code::E070, a.name.range,
-                   fmt::format("unknown agent `{}`{}; or describe one inline, {{ feature = value, "
-                               "... }}",
+                   fmt::format("unknown agent `{}`: name a sample agent or describe one inline, "
+                               "{{ feature = value, ... }}{}",
                                a.name.text, suggest(a.name.text, agents)));
             return agent;
         }
@@ -91,9 +91,9 @@ void Checker::check_expectations(const syntax::Module& main,
         for (std::size_t i = 0; i < e.strategies.size() && i < 2; ++i) {
             const syntax::Ident& s = e.strategies[i];
             if (!s.text.empty() && !strategy_known(s.text)) {
-                report(
-                    Code::E071, s.range,
-                    fmt::format("unknown strategy `{}` (strategies: {})", s.text, strategy_list));
+                report(Code::E071, s.range,
+                       fmt::format("unknown strategy `{}`{} (strategies: {})", s.text,
+                                   base::did_you_mean(s.text, strategies), strategy_list));
             }
         }
         if (!e.strategies.empty()) {

@@ -67,8 +67,9 @@ bool Checker::bind_params(const std::vector<syntax::Param>& params,
                 report(Code::E034, arg.range,
                        arg.kind == ExprKind::Name && passed == nullptr
                            ? fmt::format("unknown feature `{}` (parameter `{}` of `{}` needs a "
-                                         "feature name)",
-                                         arg.name.text, p.name.text, callee)
+                                         "feature name){}",
+                                         arg.name.text, p.name.text, callee,
+                                         suggest(arg.name.text, features))
                            : fmt::format("parameter `{}` of `{}` needs a feature name, not an "
                                          "expression",
                                          p.name.text, callee));

@@ -1,5 +1,6 @@
 #include "modules.h"
 
+#include "culture/base/suggest.h"
 #include "culture/io/file.h"
 #include "culture/sema/module_path.h"
 #include "culture/syntax/parse.h"
@@ -57,10 +58,18 @@ const syntax::Module* ModuleLoader::open(const syntax::ImportDecl& import) {
         for (const std::filesystem::path& folder : search_path_) {
             searched += (searched.empty() ? "" : ", ") + folder.string();
         }
+        std::vector<std::string> modules; // for "did you mean `std.compare`?"
+        for_each_module(
+            search_path_,
+            [&](const std::string& dotted, const std::filesystem::path&) {
+                modules.push_back(dotted);
+            },
+            256);
         diags_.report(Code::E014, import.range,
-                      fmt::format("module `{}` not found: no {} in {}", import.module,
+                      fmt::format("module `{}` not found: no {} in {}{}", import.module,
                                   relative.string(),
-                                  searched.empty() ? "(empty search path)" : searched));
+                                  searched.empty() ? "(empty search path)" : searched,
+                                  base::did_you_mean(import.module, modules)));
         it->second = State::Failed;
         return nullptr;
     }
