@@ -95,4 +95,9 @@ grep -q "has changed since the study" "$work/seat/report/summary.md" \
 "$culture" report "$work/tour" 2>/dev/null
 [ -s "$work/tour/report/data/takeaway.txt" ] || fail "no takeaway for the figure"
 "$python" "$check" tournament "$culture" "$work/tour"
+# Strategies whose names start with a vowel: "an offensive one" (it said "a offensive one").
+"$culture" study tournament "$src/examples/boat.culture" --agents 12 --budget 10 \
+    --strategies offensive,assured --quiet --out "$work/tour2"
+"$culture" report "$work/tour2" 2>/dev/null
+"$python" "$check" tournament "$culture" "$work/tour2"
 echo "headline: ok"

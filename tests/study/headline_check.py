@@ -257,8 +257,15 @@ def check_tournament(culture, study):
                 fail(f"takeaway: {line!r} does not name {b} as the best reply to {p}")
     column = {o: sum(mean[("l_SL", p, o)] for p in strategies) for o in strategies}
     fairest = min(strategies, key=lambda o: column[o])
-    if f"lowest facing a {fairest} opponent" not in line:
+    worst = max(strategies, key=lambda o: column[o])
+
+    def a(word):  # "an offensive one"
+        return ("an " if word[0] in "aeiou" else "a ") + word
+
+    if f"lowest facing {a(fairest)} opponent" not in line:
         fail(f"takeaway: {line!r} does not name {fairest} as the fairest opponent")
+    if f"highest facing {a(worst)} one" not in line:
+        fail(f"takeaway: {line!r} does not name {worst} as the least fair opponent")
 
 
 def main():

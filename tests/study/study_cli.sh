@@ -71,6 +71,10 @@ expect_error "shard (stored 1/3, now 1/1)" "$culture" study random $small --resu
 "$culture" study random $small --resume --out "$work/t1" 2>"$work/log"
 grep -q "0 trials computed" "$work/log" || fail "resume of a complete store recomputed trials"
 [ "$d1" = "$(digest "$work/t1")" ] || fail "resume of a complete store changed it"
+# One trial is "1 trial computed", not "1 trials".
+"$culture" study random --trials 1 --agents 4 --budgets 0..2 --quiet --out "$work/one" 2>"$work/log"
+grep -q "^study random: 1 trial computed (1 of 1 in the store)" "$work/log" \
+    || fail "one trial is not said in the singular: $(head -1 "$work/log")"
 
 # CSV export.
 "$culture" export-results "$work/t1" --csv "$work/budgets.csv" --table budgets 2>/dev/null

@@ -10,6 +10,7 @@
 #include "report_common.h"
 
 #include <algorithm>
+#include <cstring>
 #include <fmt/format.h>
 
 namespace culture::study {
@@ -66,10 +67,16 @@ std::string takeaway(const std::vector<std::string>& strategies, const Means& wi
         static_cast<std::size_t>(std::min_element(column.begin(), column.end()) - column.begin());
     const auto worst =
         static_cast<std::size_t>(std::max_element(column.begin(), column.end()) - column.begin());
-    return out + fmt::format("; the subjective loss l_SL is lowest facing a {} opponent ({}) and "
-                             "highest facing a {} one ({}).",
-                             strategies[fairest], column_range(l_sl, fairest), strategies[worst],
-                             column_range(l_sl, worst));
+    // "an offensive one", "an assured opponent": strategy names are lower-case English words.
+    auto a = [](const std::string& word) {
+        return std::string(!word.empty() && std::strchr("aeiou", word[0]) != nullptr ? "an "
+                                                                                     : "a ") +
+               word;
+    };
+    return out + fmt::format("; the subjective loss l_SL is lowest facing {} opponent ({}) and "
+                             "highest facing {} one ({}).",
+                             a(strategies[fairest]), column_range(l_sl, fairest),
+                             a(strategies[worst]), column_range(l_sl, worst));
 }
 
 } // namespace

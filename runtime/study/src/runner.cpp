@@ -233,7 +233,10 @@ RunSummary execute(const results::RunInfo& info,
             fmt::print(stderr,
                        "{}: {} {} computed{} ({} of {} in the store) in {:.2f} s wall, {:.2f} s "
                        "cpu, {} thread(s){}\n  {}, peak RSS {:.0f} MB\n  -> {}\n",
-                       control.label, summary.computed, control.unit_noun,
+                       control.label, summary.computed,
+                       summary.computed == 1 && control.unit_noun.ends_with('s')
+                           ? control.unit_noun.substr(0, control.unit_noun.size() - 1)
+                           : control.unit_noun,
                        summary.stopped ? ", then stopped (--resume completes it)" : "",
                        summary.in_store, units.size(), summary.wall, summary.cpu, threads,
                        gather.ranks() > 1 ? fmt::format(" x {} ranks", gather.ranks()) : "", phases,
