@@ -67,6 +67,40 @@ bool names_unknown_command(CLI::App& app, int argc, char** argv) {
     return false;
 }
 
+// `culture play ... --budgett 3` should name the option and suggest the right one; CLI11 says
+// only "The following arguments were not expected: 3 --budgett". True when it said so.
+bool names_unknown_option(CLI::App& app, const CLI::ParseError& error) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) {
+        return false;
+    }
+    CLI::App* sub = &app;
+    std::string path = "culture";
+    while (!sub->get_subcommands().empty()) {
+        sub = sub->get_subcommands().front();
+        path += " " + sub->get_name();
+    }
+    std::vector<std::string> names;
+    for (CLI::App* level = sub; level != nullptr; level = level->get_parent()) {
+        for (const CLI::Option* option : level->get_options()) {
+            for (const std::string& name : option->get_lnames()) {
+                names.push_back("--" + name);
+            }
+        }
+    }
+    for (const std::string& arg : sub->remaining()) {
+        if (arg.size() > 2 && arg.starts_with("--")) {
+            const std::string name = arg.substr(0, arg.find('='));
+            fmt::print(stderr,
+                       "{}: error: unknown option '{}'{}\nRun with --help for more "
+                       "information.\n",
+                       path, culture::base::printable(name),
+                       culture::base::did_you_mean(name, names));
+            return true;
+        }
+    }
+    return false;
+}
+
 // Output that did not reach its destination is a failure, whichever command wrote it.
 bool standard_output_failed() {
     std::cout.flush();
@@ -109,6 +143,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        if (names_unknown_option(app, e)) {
+            return 2;
+        }
         const int status = app.exit(e);
         return status == 0 ? 0 : 2;
     } catch (const base::Error& e) {

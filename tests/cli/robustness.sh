@@ -14,6 +14,12 @@ SEAT="$work/seat.culture"
 
 # Usage errors are named, not defaulted.
 expect unknown-command 2 "unknown command 'bogus'" -- bogus
+expect unknown-option 2 "culture play: error: unknown option '--budgett'; did you mean \`--budget\`?" \
+    -- play "$SEAT" --pro belle --opp cadence --budgett 3
+expect unknown-nested-option 2 "culture study random: error: unknown option '--trails'; did you mean \`--trials\`?" \
+    -- study random --trails 3 --out "$work/never"
+expect unknown-agent 2 "unknown agent 'cadense' (agents: belle, cadence); did you mean \`cadence\`?" \
+    -- play "$SEAT" --pro belle --opp cadense
 expect seed-negative 2 "--seed" -- play "$SEAT" --pro belle --opp cadence --seed -1
 expect budget-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --budget ''
 expect motion-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --motion ''

@@ -1,5 +1,6 @@
 #include "culture/agents/agent_spec.h"
 
+#include "culture/base/suggest.h"
 #include "culture/base/text.h"
 #include "culture/explain/values.h"
 
@@ -194,12 +195,15 @@ Parsed<model::Agent> find_agent(const std::vector<model::Agent>& pool, std::stri
         }
     }
     std::string names;
+    std::vector<std::string> candidates;
     for (const model::Agent& agent : pool) {
         names += names.empty() ? "" : ", ";
         names += agent.name;
+        candidates.push_back(agent.name);
     }
-    return SpecError{
-        fmt::format("unknown agent '{}' (agents: {})", name, names.empty() ? "none" : names)};
+    return SpecError{fmt::format("unknown agent '{}' (agents: {}){}", name,
+                                 names.empty() ? "none" : names,
+                                 base::did_you_mean(name, candidates))};
 }
 
 Parsed<model::Agent> parse_agent_spec(const model::Culture& culture, std::string_view spec,
