@@ -65,6 +65,27 @@ grep -q "would change nothing the study can show" "$work/dear/report/summary.md"
     || fail "a cut no budget affords was measured"
 "$python" "$check" culture "$culture" "$work/dear" "$work/dear.culture" >/dev/null
 
+# An argument whose forms cost differently (split_costs' B given hypothesis 4, fact 7): the
+# headline says "cost 4 / 7 (hypothesis / fact)", the cut halves each form ("2 / 3"), and the
+# study of a copy costing that is the cut's; a headline misquoting the cost fails the check.
+sed "s/^\(argument B .*\) cost 7/\1 cost hypothesis 4, fact 7/" \
+    "$src/tests/golden/good/split_costs.culture" >"$work/split.culture"
+split="--trials 3 --agents 12 --budgets 0..8 --seed 5 --quiet"
+"$culture" study culture "$work/split.culture" $split --out "$work/split"
+"$culture" report "$work/split" 2>/dev/null
+grep -q '`B` (cost 4 / 7 (hypothesis / fact))' "$work/split/report/summary.md" \
+    || fail "no split cost in the headline"
+set -- $("$python" "$check" culture "$culture" "$work/split" "$work/split.culture")
+[ "$3" = "2/3" ] || fail "the split cost's cut is '$3', not 2/3"
+cut_copy "$work/split.culture" "$work/split_cut.culture" "$2" "$3"
+"$culture" study culture "$work/split_cut.culture" $split --out "$work/split_cut"
+"$python" "$check" culture "$culture" "$work/split" "$work/split.culture" "$work/split_cut" \
+    >/dev/null
+cp -r "$work/split" "$work/split_misquoted"
+sed -i 's|(cost 4 / 7 (hypothesis|(cost 5 / 7 (hypothesis|' "$work/split_misquoted/report/summary.md"
+"$python" "$check" culture "$culture" "$work/split_misquoted" "$work/split.culture" \
+    >/dev/null 2>&1 && fail "a misquoted split cost passed the check"
+
 # A larger study is replayed on a sample, its first 200 agents (39,800 ordered pairs): the
 # "instead of" numbers are those of the study of those 200 agents, the cut's the same for the
 # edited culture.

@@ -4,7 +4,8 @@ from `culture export-results` CSV (tests/study/headline.sh runs it).
 
   headline_check.py culture CULTURE_BIN STUDY_DIR CULTURE_FILE [CUT_STUDY_DIR [SAMPLE_DIR]]
       every headline of STUDY_DIR/report/summary.md: the argument named is the one with the
-      largest share of dialogues as an unaffordable reason over the finite budgets, and every
+      largest share of dialogues as an unaffordable reason over the finite budgets, its cost
+      is the culture's ("cost 4 / 7 (hypothesis / fact)" when its forms differ), and every
       share and budget it quotes is the store's. With CUT_STUDY_DIR (the same study of a copy
       of the culture whose named argument costs what the headline's cut says), the measured
       counterfactual's numbers are that study's, and its "instead of" numbers this one's (or,
@@ -88,12 +89,13 @@ def budget(text):
     return -1 if text == "unlimited" else int(text)
 
 
+# The cost: "cost 7", or "cost 4 / 7 (hypothesis / fact)" for an argument whose forms differ.
 HEADLINE = re.compile(
-    r"^- \*\*Under (\S+) play\*\*, `(\w+)` \(cost (\d+)\) is the reason the loser could not "
-    r"afford in ([\d.]+%) of the dialogues over budgets (\d+)\.\.(\d+), more than any other "
-    r"argument, and in ([\d.]+%) at g = (\d+) \(it decides ([\d.]+%) of the dialogues at "
-    r"unlimited budget\); the loss \(l_SL\) is under 1% from ([^(]+) \(([\d.]+%) at g = (\d+)\)\."
-    r"(.*)$")
+    r"^- \*\*Under (\S+) play\*\*, `(\w+)` \((cost \d+(?: / \d+ \(hypothesis / fact\))?)\) "
+    r"is the reason the loser could not afford in ([\d.]+%) of the dialogues over budgets "
+    r"(\d+)\.\.(\d+), more than any other argument, and in ([\d.]+%) at g = (\d+) \(it decides "
+    r"([\d.]+%) of the dialogues at unlimited budget\); the loss \(l_SL\) is under 1% from "
+    r"([^(]+) \(([\d.]+%) at g = (\d+)\)\.(.*)$")
 # "(instead of X)" names what a number was before the cut; "(unchanged)" when it was the same.
 WAS = r" \((?:instead of (.+?)|unchanged)\)"
 CUT = re.compile(
@@ -126,12 +128,27 @@ def expect_cut(what, shown, audit, strategy, g, arg):
         expect(f"{what}, {label}", a, b)
 
 
+def costs(argument):
+    """An argument's (hypothesis, fact) costs from `culture export --format json` (a motion has
+    no fact form there: its one cost is both)."""
+    hypothesis = argument.get("hypothesis_cost", 0)
+    return hypothesis, argument.get("fact_cost", hypothesis)
+
+
+def cost_text(argument):
+    """The cost as the headline says it: "cost 7", or "cost 4 / 7 (hypothesis / fact)" when the
+    forms differ (report_culture.cpp's cost_text)."""
+    h, f = costs(argument)
+    return f"cost {f}" if h == f else f"cost {h} / {f} (hypothesis / fact)"
+
+
 def the_cut(argument):
     """What the headline's cut is: its text ("1" or "1 / 3") and the new cost of the cheapest
     form it changes (below that no form it changes is affordable, cut or not), or None."""
-    h, f = argument["hypothesis_cost"] // 2, argument["fact_cost"] // 2
-    changed = [h] if h < argument["hypothesis_cost"] else []
-    changed += [f] if not argument["motion"] and f < argument["fact_cost"] else []
+    hypothesis, fact = costs(argument)
+    h, f = hypothesis // 2, fact // 2
+    changed = [h] if h < hypothesis else []
+    changed += [f] if not argument["motion"] and f < fact else []
     return (str(h) if h == f else f"{h} / {f}"), min(changed) if changed else None
 
 
@@ -175,6 +192,9 @@ def check_culture(culture, study, culture_file, cut_study, sample_study):
             fail(f"a headline not in the expected form: {line}")
         strategy, name = m.group(1), m.group(2)
         arg = names.index(name)
+        if m.group(3) != cost_text(arguments[arg]):
+            fail(f"{strategy}: summary.md says {name} has {m.group(3)}, the culture gives "
+                 f"{cost_text(arguments[arg])}")
         # The argument named has the largest sweep share of all (first in declaration order).
         shares = [audit.sweep(strategy, a) for a in range(len(names))]
         values = [u / d for u, d in shares]
