@@ -11,12 +11,13 @@ from ._results import Results
 Progress = Union[None, bool, Callable[[int, int], None]]
 
 
-def study(kind: str, culture: Optional[_culture.Culture] = None, *, out: Union[str, os.PathLike],
-          progress: Progress = None, **options) -> Results:
+def study(kind: str, culture: Union[None, _culture.Culture, str, os.PathLike] = None, *,
+          out: Union[str, os.PathLike], progress: Progress = None, **options) -> Results:
     """Runs a study as `culture study KIND` does and returns its Results.
 
     kind: "random" (the paper's randomised experiment), "culture" (an audit of `culture`) or
         "tournament" (every strategy against every strategy on `culture`).
+    culture: a compiled Culture, or what culture.compile takes (a path, or a culture's text).
     out: the output folder (its results.sqlite is the store).
     options: as the command's options, dashes as underscores: seed, trials (random: 1900 by
         default, else 1), agents, budgets ("0..59"), strategies (a list), threads (0: all
@@ -33,6 +34,9 @@ def study(kind: str, culture: Optional[_culture.Culture] = None, *, out: Union[s
 
     Raises ValueError for a bad option (naming it), culture.StoreError for a store problem.
     """
+    if isinstance(culture, (str, os.PathLike)):
+        from . import compile  # the package's, imported here: it imports this module
+        culture = compile(culture)
     options["out"] = os.fspath(out)
     if "budgets" in options and not isinstance(options["budgets"], str):
         low, high = options["budgets"][0], options["budgets"][-1]  # (lo, hi) or a range

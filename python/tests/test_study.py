@@ -51,6 +51,10 @@ def test_culture_study_and_resume(cli, tmp_path, examples):
     again = culture.study("culture", c, out=out, trials=2, agents=6, budgets="0..4",
                           resume=True)
     assert again.digest == first.digest
+    # A path is compiled as culture.compile would (it was a TypeError from pybind11).
+    by_path = culture.study("culture", examples / "seat.culture", out=tmp_path / "by-path",
+                            trials=2, agents=6, budgets="0..4")
+    assert by_path.digest == first.digest
     cli("study", "culture", examples / "seat.culture", "--out", tmp_path / "cli", "--trials", 2,
         "--agents", 6, "--budgets", "0..4", "--quiet")
     assert first.digest == cli("export-results", tmp_path / "cli", "--digest").stdout.strip()

@@ -1,5 +1,7 @@
 #include "culture/experiment/experiment.h"
 
+#include "culture/base/suggest.h"
+
 #include <stdexcept>
 
 namespace culture::experiment {
@@ -36,8 +38,9 @@ const Strategy& Context::strategy(std::string_view name) const {
         known += known.empty() ? "" : ", ";
         known += n;
     }
-    throw std::invalid_argument("strategy '" + std::string(name) +
-                                "' was not built (built: " + known + ")");
+    throw std::invalid_argument("unknown strategy '" + std::string(name) +
+                                "': it was not built (built: " + known + ")" +
+                                base::did_you_mean(name, names_));
 }
 
 Worker::Worker(const Context& context)
