@@ -276,9 +276,10 @@ int run_export(const ExportOptions& opt, const Context& ctx) {
 } // namespace
 
 void register_export(CLI::App& app, Context& ctx) {
-    auto* cmd = app.add_subcommand("export", "Write the expanded framework (canonical order) as "
-                                             "ICCMA i23, apx, Graphviz dot, JSON, TGF, GraphML "
-                                             "or networkx node-link JSON");
+    auto* cmd = app.add_subcommand(
+        "export", "Write the expanded framework (canonical order) as ICCMA i23, apx, TGF, GraphML "
+                  "or networkx node-link JSON, the culture as JSON, or draw it (Graphviz dot, svg, "
+                  "png); --pro/--opp: one pair's ground truth");
     auto opt = std::make_shared<ExportOptions>();
     cmd->add_option("file", opt->file, "The .culture (or .cbin) file")->required();
     cmd->add_option("-f,--format", opt->format,
