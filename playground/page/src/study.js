@@ -68,6 +68,15 @@ function drawAudit(totals, names, done, budgets) {
   }
 }
 
+// The curves' end labels at their curves' heights, pushed down just enough to be `gap` apart
+// (curves ending at the same share would print their names over each other).
+function labelPlaces(ys, gap) {
+  const order = ys.map((y, i) => i).sort((a, b) => ys[a] - ys[b] || a - b);
+  const placed = [...ys];
+  order.forEach((i, k) => { if (k) placed[i] = Math.max(ys[i], placed[order[k - 1]] + gap); });
+  return placed;
+}
+
 const COLORS = ["#1b6ca8", "#d1495b", "#2a9d8f", "#e9a03b", "#6a4c93", "#555"];
 function drawCurves(strategies, totals, done, budgets) {
   const W = 640, H = 310, L = 46, B = 34, T = 28, R = 120;
@@ -81,12 +90,13 @@ function drawCurves(strategies, totals, done, budgets) {
     svg += `<text x="${sx(g)}" y="${H - B + 16}" text-anchor="middle">${g}</text>`;
   }
   svg += `<text x="${(L + W - R) / 2}" y="${H - 4}" text-anchor="middle">budget (both players)</text>`;
+  const labelY = done ? labelPlaces(strategies.map((_, i) => sy(totals[i][budgets] / done) + 4), 13) : [];
   strategies.forEach((s, i) => {
     if (!done) return;
     const pts = totals[i].map((n, g) => `${sx(g).toFixed(1)},${sy(n / done).toFixed(1)}`).join(" ");
     const c = COLORS[i % COLORS.length];
     svg += `<polyline points="${pts}" fill="none" stroke="${c}" stroke-width="2.2"/>`;
-    svg += `<text x="${W - R + 8}" y="${sy(totals[i][budgets] / done) + 4}" fill="${c}">${s}</text>`;
+    svg += `<text x="${W - R + 8}" y="${labelY[i].toFixed(1)}" fill="${c}">${s}</text>`;
   });
   svg += `<text x="${L}" y="${T - 12}" class="axis">dialogues won by ω's winner (${done} pairs)</text></svg>`;
   $("study-curves").innerHTML = svg;
