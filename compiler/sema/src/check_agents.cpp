@@ -51,7 +51,8 @@ std::vector<std::int32_t> Checker::agent_values(const std::vector<AgentAssignmen
         auto f = features.find(v.feature.text);
         if (f == features.end()) {
             report(Code::E022, v.feature.range,
-                   fmt::format("unknown feature `{}`", v.feature.text));
+                   fmt::format("unknown feature `{}`{}", v.feature.text,
+                               suggest(v.feature.text, features)));
             continue;
         }
         if (given[f->second] != nullptr) {
@@ -168,7 +169,8 @@ void Checker::check_population(const syntax::Module& main) {
         auto found = features.find(fd.feature.text);
         if (found == features.end()) {
             report(Code::E022, fd.feature.range,
-                   fmt::format("unknown feature `{}`", fd.feature.text));
+                   fmt::format("unknown feature `{}`{}", fd.feature.text,
+                               suggest(fd.feature.text, features)));
             continue;
         }
         const FeatureId f = found->second;
