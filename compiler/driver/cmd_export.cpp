@@ -11,6 +11,7 @@
 #include "culture/export/export.h"
 #include "culture/io/file.h"
 #include "culture/vm/verdicts.h"
+#include "strict_options.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -306,7 +307,7 @@ void register_export(CLI::App& app, Context& ctx) {
                     "fail removed), i23 or apx. An agent's name, NAME:feature=value,..., or "
                     "`draw`");
     cmd->add_option("--opp", opt->opp, "The pair's opponent, as --pro");
-    cmd->add_option("--seed", opt->seed, "Seed for `draw`n agents (default 1, as culture play)");
+    add_integer(cmd, "--seed", opt->seed, "Seed for `draw`n agents (default 1, as culture play)");
     add_import_option(cmd, ctx);
     cmd->callback([&ctx, opt] { ctx.exit_code = run_export(*opt, ctx); });
 }

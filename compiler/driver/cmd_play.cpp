@@ -15,6 +15,7 @@
 #include "culture/explain/json.h"
 #include "culture/explain/of_dialogue.h"
 #include "culture/explain/values.h"
+#include "strict_options.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -179,10 +180,10 @@ void register_play(CLI::App& app, Context& ctx) {
     cmd->add_option("--opp", opt->opp, "Opponent, as --pro");
     cmd->add_option("--agents", opt->agents_file,
                     "JSON file of agent descriptions: {\"name\": {\"feature\": value, ...}, ...}");
-    // NonNegativeNumber: CLI11 would otherwise wrap `--seed -1` to 18446744073709551615.
-    cmd->add_option("--seed", opt->seed,
-                    "Seed for drawn agents and the random strategy (default 1)")
-        ->check(CLI::NonNegativeNumber);
+    // Strict: CLI11 would wrap `--seed -1` to 18446744073709551615 (and NonNegativeNumber
+    // printed its range as 0.000000 to 1.8e308 written out).
+    add_integer(cmd, "--seed", opt->seed,
+                "Seed for drawn agents and the random strategy (default 1)");
     cmd->add_option("--strategy", opt->strategy, "Both players' strategy (default defensive)");
     cmd->add_option("--pro-strategy", opt->pro_strategy, "The proponent's strategy");
     cmd->add_option("--opp-strategy", opt->opp_strategy, "The opponent's strategy");

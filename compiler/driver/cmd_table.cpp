@@ -8,6 +8,7 @@
 #include "culture/base/error.h"
 #include "culture/dialogue/objective.h"
 #include "culture/explain/explain.h"
+#include "strict_options.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -170,8 +171,7 @@ void register_table(CLI::App& app, Context& ctx) {
     cmd->add_option("--draw", opt->draw,
                     "Draw N agents from the population instead of the sample agents")
         ->check(CLI::Range(std::size_t{2}, std::size_t{1000}));
-    cmd->add_option("--seed", opt->seed, "Seed of the drawn agents (default 1)")
-        ->check(CLI::NonNegativeNumber);
+    add_integer(cmd, "--seed", opt->seed, "Seed of the drawn agents (default 1)");
     cmd->add_option("--motion", opt->motion, "The motion to dispute (default: the first)");
     auto* csv =
         cmd->add_flag("--csv", opt->csv, "Print CSV: pro,opp,winner,winner_role,by,by_node");

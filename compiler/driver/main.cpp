@@ -67,18 +67,25 @@ bool names_unknown_command(CLI::App& app, int argc, char** argv) {
     return false;
 }
 
+// The subcommand that was parsing, deepest first ("culture study random"), for messages.
+CLI::App* parsing_subcommand(CLI::App& app, std::string& path) {
+    CLI::App* sub = &app;
+    path = "culture";
+    while (!sub->get_subcommands().empty()) {
+        sub = sub->get_subcommands().front();
+        path += " " + sub->get_name();
+    }
+    return sub;
+}
+
 // `culture play ... --budgett 3` should name the option and suggest the right one; CLI11 says
 // only "The following arguments were not expected: 3 --budgett". True when it said so.
 bool names_unknown_option(CLI::App& app, const CLI::ParseError& error) {
     if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) {
         return false;
     }
-    CLI::App* sub = &app;
-    std::string path = "culture";
-    while (!sub->get_subcommands().empty()) {
-        sub = sub->get_subcommands().front();
-        path += " " + sub->get_name();
-    }
+    std::string path;
+    CLI::App* sub = parsing_subcommand(app, path);
     std::vector<std::string> names;
     for (CLI::App* level = sub; level != nullptr; level = level->get_parent()) {
         for (const CLI::Option* option : level->get_options()) {
@@ -146,8 +153,16 @@ int main(int argc, char** argv) {
         if (names_unknown_option(app, e)) {
             return 2;
         }
-        const int status = app.exit(e);
-        return status == 0 ? 0 : 2;
+        if (e.get_exit_code() == 0) {
+            return app.exit(e); // --help, --version
+        }
+        // CLI11's own messages ("--format: xml not in {...}"), in the form of every other error:
+        // "culture export: error: ...".
+        std::string path;
+        parsing_subcommand(app, path);
+        fmt::print(stderr, "{}: error: {}\nRun with --help for more information.\n", path,
+                   base::printable(e.what()));
+        return 2;
     } catch (const base::Error& e) {
         // The one error contract (culture/base/error.h): the fault decides the exit status.
         const std::vector<CLI::App*> ran = app.get_subcommands();

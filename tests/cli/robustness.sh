@@ -20,7 +20,13 @@ expect unknown-nested-option 2 "culture study random: error: unknown option '--t
     -- study random --trails 3 --out "$work/never"
 expect unknown-agent 2 "unknown agent 'cadense' (agents: belle, cadence); did you mean \`cadence\`?" \
     -- play "$SEAT" --pro belle --opp cadense
-expect seed-negative 2 "--seed" -- play "$SEAT" --pro belle --opp cadence --seed -1
+expect seed-negative 2 "culture play: error: --seed: -1: out of range (give 0..18446744073709551615)" \
+    -- play "$SEAT" --pro belle --opp cadence --seed -1
+expect export-seed-negative 2 "culture export: error: --seed: -1: out of range" \
+    -- export "$SEAT" --pro draw --opp draw --seed -1
+expect table-seed-too-large 2 "culture table: error: --seed: 18446744073709551616: out of range" \
+    -- table "$SEAT" --draw 3 --seed 18446744073709551616
+expect format-unknown 2 "culture export: error: --format: xml not in" -- export "$SEAT" --format xml
 expect budget-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --budget ''
 expect motion-empty 2 "the value is empty" -- play "$SEAT" --pro belle --opp cadence --motion ''
 expect output-empty 2 "the value is empty" -- build "$SEAT" -o ''
