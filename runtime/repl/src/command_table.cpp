@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "culture/base/suggest.h"
 
 #include <fmt/format.h>
 
@@ -163,13 +164,21 @@ const Command* find_command(std::string_view name) {
     return nullptr;
 }
 
+std::string unknown_command_message(std::string_view name) {
+    std::vector<std::string> names;
+    for (const Command& c : command_table()) {
+        names.emplace_back(c.name);
+    }
+    return fmt::format("unknown command '{}' (type `help` for the list){}", name,
+                       base::did_you_mean(name, names));
+}
+
 void run_help(SessionState&, const Words& words, std::ostream& out) {
     expect_words(words, 0, 1, "help [COMMAND]");
     if (words.size() == 2) {
         const Command* c = find_command(words[1]);
         if (c == nullptr) {
-            throw CommandError(
-                fmt::format("unknown command '{}' (type `help` for the list)", words[1]));
+            throw CommandError(unknown_command_message(words[1]));
         }
         out << c->usage << "\n  " << c->summary << "\n";
         if (!c->details.empty()) {

@@ -48,6 +48,8 @@ struct Command {
 
 const std::vector<Command>& command_table();
 const Command* find_command(std::string_view name);
+// "unknown command 'stat' (type `help` for the list); did you mean `state`?"
+std::string unknown_command_message(std::string_view name);
 
 // commands_culture.cpp
 void run_info(SessionState&, const Words&, std::ostream&);

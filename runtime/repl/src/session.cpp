@@ -32,8 +32,7 @@ bool Session::execute(std::string_view line, std::ostream& out) {
         }
         const Command* command = find_command(tokens.words[0]);
         if (command == nullptr) {
-            throw CommandError(
-                fmt::format("unknown command '{}' (type `help` for the list)", tokens.words[0]));
+            throw CommandError(unknown_command_message(tokens.words[0]));
         }
         if (command->name == "quit") {
             return false;

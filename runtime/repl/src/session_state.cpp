@@ -1,6 +1,7 @@
 #include "session_state.h"
 
 #include "culture/agents/agent_spec.h"
+#include "culture/base/suggest.h"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -18,6 +19,15 @@ template <class T, class Name> std::string list_names(const std::vector<T>& item
     return out.empty() ? "none" : out;
 }
 
+template <class T, class Name>
+std::string nearest(std::string_view wanted, const std::vector<T>& items, Name name) {
+    std::vector<std::string> names;
+    for (const T& item : items) {
+        names.push_back(name(item));
+    }
+    return base::did_you_mean(wanted, names);
+}
+
 } // namespace
 
 SessionState::SessionState(model::Culture c)
@@ -32,8 +42,9 @@ const model::Agent& SessionState::agent(std::string_view name) const {
     }
     throw CommandError(
         fmt::format("unknown agent '{}' (agents: {}; define one with `agent` or "
-                    "`draw`)",
-                    name, list_names(agents, [](const model::Agent& a) { return a.name; })));
+                    "`draw`){}",
+                    name, list_names(agents, [](const model::Agent& a) { return a.name; }),
+                    nearest(name, agents, [](const model::Agent& a) { return a.name; })));
 }
 
 model::ArgumentId SessionState::argument(std::string_view name) const {
@@ -41,8 +52,37 @@ model::ArgumentId SessionState::argument(std::string_view name) const {
         return *id;
     }
     throw CommandError(fmt::format(
-        "unknown argument '{}' (arguments: {})", name,
-        list_names(culture.arguments, [](const model::Argument& a) { return a.name; })));
+        "unknown argument '{}' (arguments: {}){}", name,
+        list_names(culture.arguments, [](const model::Argument& a) { return a.name; }),
+        nearest(name, culture.arguments, [](const model::Argument& a) { return a.name; })));
+}
+
+// "; did you mean `Older.F.pro`?" for `Older.F.pr`. The argument part is matched first:
+// `Nowhere.H.pro` is near `Older.H.pro` as a whole, but Nowhere is no typo of Older.
+std::string SessionState::nearest_node(std::string_view name) const {
+    const std::string_view argument = name.substr(0, name.find('.'));
+    std::string fixed(name);
+    if (!culture.find_argument(argument)) {
+        const std::optional<std::string> near = base::closest_name(argument, [&] {
+            std::vector<std::string> names;
+            for (const model::Argument& a : culture.arguments) {
+                names.push_back(a.name);
+            }
+            return names;
+        }());
+        if (!near) {
+            return {};
+        }
+        fixed = *near + std::string(name.substr(argument.size()));
+    }
+    if (culture.find_node(fixed)) {
+        return "; did you mean `" + fixed + "`?";
+    }
+    std::vector<std::string> nodes;
+    for (model::NodeId n = 0; n < culture.nodes.size(); ++n) {
+        nodes.push_back(culture.node_name(n));
+    }
+    return base::did_you_mean(fixed, nodes);
 }
 
 model::NodeId SessionState::node(std::string_view name) const {
@@ -59,10 +99,11 @@ model::NodeId SessionState::node(std::string_view name) const {
         id <= culture.nodes.size()) {
         return id - 1;
     }
-    throw CommandError(fmt::format(
-        "unknown node '{}' (nodes are named like {} or by id 1..{}; "
-        "`expansion` lists them)",
-        name, culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0), culture.nodes.size()));
+    throw CommandError(fmt::format("unknown node '{}' (nodes are named like {} or by id 1..{}; "
+                                   "`expansion` lists them){}",
+                                   name,
+                                   culture.nodes.empty() ? "Seat.H.pro" : culture.node_name(0),
+                                   culture.nodes.size(), nearest_node(name)));
 }
 
 const dialogue::Strategy& SessionState::strategy(std::string_view name) {

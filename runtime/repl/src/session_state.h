@@ -50,6 +50,7 @@ struct SessionState {
     const model::Agent& agent(std::string_view name) const;
     model::ArgumentId argument(std::string_view name) const;
     model::NodeId node(std::string_view name) const;
+    std::string nearest_node(std::string_view name) const; // "; did you mean `A.F.pro`?"
     const dialogue::Strategy& strategy(std::string_view name);
     std::int32_t budget(std::string_view text) const; // a non-negative integer or "unlimited"
     // The running dialogue or an error telling how to start one.
