@@ -7,6 +7,7 @@
 // file that cannot be written (the one contract: culture/base/error.h).
 
 #include "commands.h"
+#include "culture/base/suggest.h"
 #include "culture/base/text.h"
 #include "culture/io/file.h"
 #include "culture/results/export.h"
@@ -72,6 +73,21 @@ int run_export(const ExportOptions& opt) {
             }
             const std::string table =
                 opt.table.empty() ? store.info().tables.at(0).name : opt.table;
+            if (store.info().table(table) == nullptr) {
+                // A name on the command line, not a fault of the store: a usage error.
+                std::vector<std::string> names;
+                std::string list;
+                for (const auto& t : store.info().tables) {
+                    names.push_back(t.name);
+                    list += (list.empty() ? "" : ", ") + t.name;
+                }
+                fmt::print(stderr,
+                           "culture export-results: error: --table {}: the {} study's store has "
+                           "no such table (tables: {}){}\n",
+                           base::printable(table), base::printable(store.info().kind), list,
+                           base::did_you_mean(table, names));
+                return 2;
+            }
             results::export_csv(store, table, opt.csv);
             if (opt.csv != "-") {
                 fmt::print(stderr, "wrote table {} of {} to {}\n", table, base::printable(opt.dir),

@@ -44,6 +44,9 @@ expect resume-other-params 1 "parameters differ" -- \
 "$CULTURE" sim "$BOAT" --trials 1 $SIM --strategies defensive --out "$work/sim" >/dev/null 2>&1 ||
   fail "a small boat study"
 expect merge-other-kind 1 'holds a `sim` study' -- merge "$work/merged" "$work/seat" "$work/sim"
+# A --table the store does not have is a name on the command line (it was exit 1, a bad store).
+expect export-unknown-table 2 "--table audits: the culture study's store has no such table (tables: trials, budgets, privacy, audit); did you mean \`audit\`?" -- \
+  export-results "$work/seat" --csv - --table audits
 
 # 2: every "cannot write", whichever command and output.
 if [ -w /dev/full ]; then
