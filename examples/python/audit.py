@@ -20,11 +20,14 @@ import culture
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("culture")
-    parser.add_argument("--agents", type=int, default=40)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--budgets", type=int, default=30)
-    parser.add_argument("--strategies", default="defensive,prudent,cornering")
+    parser.add_argument("culture", help="the .culture (or .cbin) file to audit")
+    parser.add_argument("--agents", type=int, default=40,
+                        help="agents drawn from the population (every ordered pair plays)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the drawn agents")
+    parser.add_argument("--budgets", type=int, default=30,
+                        help="play every budget 0..BUDGETS (default 30)")
+    parser.add_argument("--strategies", default="defensive,prudent,cornering",
+                        help="comma-separated strategies, as `culture play --strategy`")
     args = parser.parse_args()
 
     c = culture.compile(args.culture)

@@ -26,12 +26,13 @@ RUNS = {"nominal": ("-", "Nominal (the dialogue's winner)"),
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--culture", default=str(ROOT / "examples" / "boat.culture"))
-    parser.add_argument("--trials", type=int, default=4)
+    parser.add_argument("--culture", default=str(ROOT / "examples" / "boat.culture"),
+                        help="the culture the boats argue (default examples/boat.culture)")
+    parser.add_argument("--trials", type=int, default=4, help="trials of the boat study")
     parser.add_argument("--budget", type=int, default=10,
                         help="g per boat (the culture's own, 60, leaves nothing conceded)")
-    parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--out", default="boat_sim.png")
+    parser.add_argument("--threads", type=int, default=2, help="threads of the study")
+    parser.add_argument("--out", default="boat_sim.png", help="the figure (PNG)")
     args = parser.parse_args()
     c = culture.compile(args.culture)
 

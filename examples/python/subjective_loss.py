@@ -52,10 +52,12 @@ def study(cultures: int, agents: int, threads: int):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--cultures", type=int, default=12)
-    parser.add_argument("--agents", type=int, default=50)
-    parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--out", default="subjective_loss.png")
+    parser.add_argument("--cultures", type=int, default=12,
+                        help="random cultures (seeds 1..N), their dialogues pooled")
+    parser.add_argument("--agents", type=int, default=50,
+                        help="agents drawn per culture (every ordered pair plays)")
+    parser.add_argument("--threads", type=int, default=2, help="threads of play_many")
+    parser.add_argument("--out", default="subjective_loss.png", help="the figure (PNG)")
     args = parser.parse_args()
 
     start = time.perf_counter()
