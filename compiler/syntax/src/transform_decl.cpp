@@ -230,6 +230,12 @@ void Transformer::transformTextOption(P::TextOptionContext& ctx, FeatureDecl& ou
     if (strings.empty()) {
         return; // the parser recovered from a missing string (`unit+s "years"`), already reported
     }
+    if (strings[0]->getSymbol()->getTokenIndex() != ctx.IDENT()->getSymbol()->getTokenIndex() + 1) {
+        // The parser deleted a token to recover (`cost two unit "y"` reads `two` as an option
+        // word and deletes `unit`), and said so: the option is its reconstruction, not the
+        // author's.
+        return;
+    }
     const SourceRange where = range(&ctx);
     auto twice = [&](std::string_view what, SourceRange first) {
         diags_.report(Code::E043, where, fmt::format("the feature's {} is given twice", what));
