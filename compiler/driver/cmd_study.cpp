@@ -101,7 +101,7 @@ void add_common(CLI::App* cmd, StudyCli& cli) {
 
 void add_budgets(CLI::App* cmd, StudyCli& cli) {
     study::StudyOptions& o = cli.options;
-    cmd->add_option("--budgets", o.budgets, "Budgets LO..HI (default 0..59)");
+    cmd->add_option("--budgets", o.budgets, "Budgets LO..HI, or one budget N (default 0..59)");
     cmd->add_option("--y1", o.y1, "DAG dissimilarity weight of one-sided arcs (default 2/3)");
     cmd->add_option("--y2", o.y2, "DAG dissimilarity weight of pairs with no arc (default 1/3)");
 }

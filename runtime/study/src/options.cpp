@@ -107,7 +107,9 @@ std::optional<std::string> validate(StudyOptions& o) {
                         : base::parse_whole_integer(std::string_view(b).substr(0, dots), lo) &&
                               base::parse_whole_integer(std::string_view(b).substr(dots + 2), hi);
     if (!ok) {
-        return fmt::format("--budgets '{}': give a range LO..HI of integers (e.g. 0..59)", b);
+        return fmt::format("--budgets '{}': give a range LO..HI of integers (e.g. 0..59) or one "
+                           "budget N",
+                           b);
     }
     if (lo < 0) {
         return fmt::format("--budgets {}: budgets are >= 0", b);
