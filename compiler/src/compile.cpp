@@ -84,7 +84,7 @@ class PassTimer {
             return;
         }
         const auto now = std::chrono::steady_clock::now();
-        fmt::print(stderr, "culture: {:<8} {:8.2f} ms\n", stage,
+        fmt::print(stderr, "culture: {:<10} {:8.2f} ms\n", stage,
                    std::chrono::duration<double, std::milli>(now - last_).count());
         last_ = now;
     }
