@@ -66,6 +66,7 @@ std::vector<std::int32_t> Checker::agent_values(const std::vector<AgentAssignmen
             values[f->second] = *value;
         }
     }
+    std::vector<FeatureId> missing;
     for (FeatureId f = 0; f < nf; ++f) {
         if (given[f] != nullptr) {
             continue;
@@ -74,10 +75,29 @@ std::vector<std::int32_t> Checker::agent_values(const std::vector<AgentAssignmen
             values[f] = *out.features[f].default_value;
         } else if (out.features[f].type.kind != Type::Kind::Error && !default_written[f]) {
             // (a wrong type or default is reported at the feature, once)
-            report(Code::E042, where,
-                   fmt::format("{} does not give `{}`, which has no default", who,
-                               out.features[f].name));
-            note(fmt::format("`{}` is declared here", out.features[f].name), out.features[f].range);
+            missing.push_back(f);
+        }
+    }
+    // One error naming every missing feature: one per feature at the same place showed only the
+    // first (diagnostics at one range are reported once).
+    if (!missing.empty()) {
+        constexpr std::size_t kNamed = 10; // a culture of thousands of features: the first ten
+        const std::size_t named = std::min(missing.size(), kNamed);
+        std::string names;
+        for (std::size_t i = 0; i < named; ++i) {
+            const bool last = i + 1 == named && named == missing.size();
+            names += fmt::format("{}`{}`", i == 0 ? "" : (last ? " and " : ", "),
+                                 out.features[missing[i]].name);
+        }
+        if (named < missing.size()) {
+            names += fmt::format(" and {} more", missing.size() - named);
+        }
+        report(Code::E042, where,
+               fmt::format("{} does not give {}, which {} no default", who, names,
+                           missing.size() == 1 ? "has" : "have"));
+        for (std::size_t i = 0; i < named; ++i) {
+            note(fmt::format("`{}` is declared here", out.features[missing[i]].name),
+                 out.features[missing[i]].range);
         }
     }
     return values;
