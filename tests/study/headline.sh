@@ -17,6 +17,9 @@ params="--trials 3 --agents 12 --budgets 0..8 --seed 5 --quiet"
 "$culture" study culture "$work/seat.culture" $params --out "$work/seat"
 "$culture" report "$work/seat" 2>/dev/null
 grep -q "^## Headline" "$work/seat/report/summary.md" || fail "no headline section"
+# The ranking's cells: one decimal everywhere, a zero too (the motion's "at most" was "0%").
+grep -q '^| `Seat` (motion) | cost 0 | 0.0% | 0.0% |' "$work/seat/report/summary.md" \
+    || fail "the motion's ranking row: $(grep '(motion)' "$work/seat/report/summary.md" | head -1)"
 # cut_copy CULTURE OUT ARGUMENT COST: a copy of CULTURE whose ARGUMENT costs COST ("1", or "1/3"
 # for hypothesis / fact), as the headline's cut says.
 cut_copy() {
