@@ -139,7 +139,12 @@ class Checker {
     std::optional<Type> resolve_type(const syntax::TypeExpr& t, const std::string& owner);
     std::optional<std::int32_t> literal_value(const syntax::Literal& l, FeatureId feature,
                                               std::string_view what);
-    std::string type_name(Type t) const { return ir::type_name(out, t); }
+    // "int", "bool", "enum `severity`": an enum's name is often its feature's, so the word
+    // says that the type is meant ("compares int with severity" read as the feature).
+    std::string type_name(Type t) const {
+        return t.kind == Type::Kind::Enum ? "enum `" + ir::type_name(out, t) + "`"
+                                          : ir::type_name(out, t);
+    }
     // The bounds of `FEATURE ~ uniform LO..HI` (check_agents.cpp); nullopt when reported.
     std::optional<std::pair<std::int64_t, std::int64_t>>
     uniform_bounds(const syntax::Distribution& d, FeatureId f);

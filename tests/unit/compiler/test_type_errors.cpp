@@ -37,7 +37,7 @@ argument C "c" { fact: self.health > 3  attacks Seat }
 argument D "d" { fact: true and self.age  attacks Seat }
 argument E "e" { fact: (self.age > 1) < true  attacks Seat })");
     CHECK(codes(out) == std::vector<std::string>{"E030", "E031", "E030", "E030", "E030"});
-    CHECK(out.render().find("`>` compares int with health") != std::string::npos);
+    CHECK(out.render().find("`>` compares int with enum `health`") != std::string::npos);
 }
 
 TEST_CASE("enum values resolve by the type they are compared with") {
