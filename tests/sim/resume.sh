@@ -8,15 +8,19 @@ set -eu
 culture=$1
 boat=$2/examples/boat.culture
 . "$(dirname "$0")/../support/testlib.sh"
-# 2 strategies x 24 trials + 2 privacy-experiment units: enough that the kills land mid-run (with
-# 10 trials the boat-3 physics finished before any kill).
-trials=24
-units_total=50
+# 2 strategies x 40 trials + 2 privacy-experiment units, and kills within a quarter of the
+# uninterrupted run's time after progress: so they land mid-run however fast the physics (with
+# 24 trials and up to 300 ms the boat-4 physics on an idle machine finished before every kill).
+trials=40
+units_total=82
 args="--trials $trials --strategies min_cost,defensive --budget 30 --seed 5 --privacy-agents 200
   --privacy-dialogues 4000 --quiet"
 
+start=$(date +%s%N)
 # shellcheck disable=SC2086
 "$culture" sim "$boat" $args --threads 1 --out "$work/whole" > /dev/null
+KILL_DELAY_MAX=$(awk -v ns="$(($(date +%s%N) - start))" 'BEGIN { d = ns / 4e9; print d < 0.3 ? d : 0.3 }')
+export KILL_DELAY_MAX
 want=$("$culture" export-results "$work/whole" --digest)
 
 # Units committed so far: trial rows plus privacy units (their rows carry unit >= 1e9).
@@ -43,17 +47,17 @@ cp "$boat" "$work/renamed.culture"
 # shellcheck disable=SC2086
 "$culture" sim "$work/renamed.culture" $args --resume --out "$work/killed" \
   > /dev/null 2> "$work/again.txt"
-grep -q "^sim: 0 units computed (50 of 50 in the store)" "$work/again.txt" ||
+grep -q "^sim: 0 units computed (82 of 82 in the store)" "$work/again.txt" ||
   fail "resume of a finished study"
 [ "$("$culture" export-results "$work/killed" --digest)" = "$want" ] || fail "digest after resume"
 
 # Other parameters are refused (exit 1), each one named with its stored and new value.
 status=0
-"$culture" sim "$boat" --trials 26 --strategies min_cost,defensive --budget 20 --seed 5 \
+"$culture" sim "$boat" --trials 42 --strategies min_cost,defensive --budget 20 --seed 5 \
   --privacy-agents 200 --privacy-dialogues 4000 --quiet --resume --out "$work/killed" \
   > /dev/null 2> "$work/err.txt" || status=$?
 [ "$status" -eq 1 ] || fail "--resume with other parameters exited $status, not 1"
-grep -q "trials (stored 24, now 26)" "$work/err.txt" || fail "refusal names trials: $(cat "$work/err.txt")"
+grep -q "trials (stored 40, now 42)" "$work/err.txt" || fail "refusal names trials: $(cat "$work/err.txt")"
 grep -q "budget (stored 30, now 20)" "$work/err.txt" || fail "refusal names budget: $(cat "$work/err.txt")"
 [ "$("$culture" export-results "$work/killed" --digest)" = "$want" ] || fail "a refused resume wrote"
 echo "sim resume after kill -9: ok"

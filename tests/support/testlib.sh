@@ -35,8 +35,9 @@ expect() {
 
 # kill_resume ROUNDS TOTAL UNITS COMMAND...: runs COMMAND (its output discarded), later COMMAND
 # --resume, in the background; UNITS prints how many of its TOTAL units the store holds. Each round waits until the (re)started run
-# has committed new units, then a random 0..300 ms, kills it with -9 and resumes it; waiting for
-# progress rather than for a fixed time keeps the kills mid-run on a machine of any speed. Fails
+# has committed new units, then a random 0..KILL_DELAY_MAX s (default 0.3), kills it with -9 and
+# resumes it; waiting for progress rather than for a fixed time keeps the kills mid-run on a
+# machine of any speed (a caller whose run is short sets KILL_DELAY_MAX from its length). Fails
 # unless some kill left a partial store (so it cannot pass by killing finished runs) and the
 # last resume succeeds.
 kill_resume() {
@@ -51,7 +52,8 @@ kill_resume() {
         while kill -0 "$pid" 2>/dev/null && [ "$($units_fn)" -le "$before" ]; do
             sleep 0.05
         done
-        sleep "$(awk -v r="$round" 'BEGIN { srand(); for (i = 0; i < r; i++) x = rand(); print 0.3 * x }')"
+        sleep "$(awk -v r="$round" -v m="${KILL_DELAY_MAX:-0.3}" \
+          'BEGIN { srand(); for (i = 0; i < r; i++) x = rand(); print m * x }')"
         kill -9 "$pid" 2>/dev/null || true
         wait "$pid" 2>/dev/null || true
         n=$($units_fn)
