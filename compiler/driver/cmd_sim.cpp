@@ -213,8 +213,8 @@ int run_single(const SimOptions& opt, const model::Culture& culture, std::int32_
                "m/s^2; Frechet N-O {:.1f} m, N-S {:.1f} m, S-O {:.1f} m\n",
                result.not_departed == 0
                    ? std::string()
-                   : fmt::format(" (of the {} that sailed: {} never departed before the step "
-                                 "limit)",
+                   : fmt::format(" (over the {} that sailed; {} never departed before the "
+                                 "step limit)",
                                  count - result.not_departed, result.not_departed),
                mean(result.boats, &sim::BoatMetrics::lat_accel_area),
                mean(result.boats, &sim::BoatMetrics::yaw_rate_area),

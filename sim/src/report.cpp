@@ -51,6 +51,11 @@ std::string number(double v) {
     return fmt::format("{:.6g}", v);
 }
 
+// A minimum separation in metres, "-" when there was none (no two boats in the water together).
+std::string separation_cell(double metres) {
+    return std::isfinite(metres) ? fmt::format("{:.1f}", metres) : "-";
+}
+
 // `v` to `digits` significant digits, never in exponent form: a half-width of 104.3 is "100", not
 // "1e+02" ({:.2g}), and a mean of 12345.6 to four digits "12350".
 std::string significant(double v, int digits) {
@@ -124,8 +129,7 @@ std::string encounter_section(const results::Store& store,
         for (std::size_t e = 0; e < kEncounters.size(); ++e) {
             const Tally& t = tallies[s][e];
             const bool both = !has_stand_on(kEncounters[e]); // both or neither give way
-            const std::string separation =
-                std::isfinite(t.min_separation) ? fmt::format("{:.1f}", t.min_separation) : "-";
+            const std::string separation = separation_cell(t.min_separation);
             const std::string agrees = both || t.pairs == 0
                                            ? "-"
                                            : fmt::format("{} ({:.0f}%)", t.agrees,
@@ -344,8 +348,7 @@ void render_report(const results::Store& store, results::ReportOutput& out) {
                               std::to_string(t.limit[0]), std::to_string(t.limit[1]),
                               std::to_string(t.limit[2]), std::to_string(t.collisions[0]),
                               std::to_string(t.collisions[1]), std::to_string(t.collisions[2])});
-        const std::string separation =
-            std::isfinite(t.min_separation) ? fmt::format("{:.1f}", t.min_separation) : "-";
+        const std::string separation = separation_cell(t.min_separation);
         md += fmt::format("| {} | {} | {} | {} ({:.1f}%) | {} ({:.1f}%) | {}/{}/{} | {}/{}/{} | "
                           "{} | {:.0f} |\n",
                           strategies[s], t.trials, t.dialogues, t.conceded,

@@ -406,10 +406,9 @@ void make_world(const Scenario& scenario, const Verdicts& verdicts, RunKind kind
     const std::uint32_t chunks = (n + kLanes - 1) / kLanes;
     w.scenario = &scenario;
     w.params = &params;
-    w.constants =
-        kernel::Constants<Lane>(BoatModel(params.boat, rp.dt()), params.control, params.field);
-    w.repulsion = Repulsion(params.field);
     w.model = BoatModel(params.boat, rp.dt());
+    w.constants = kernel::Constants<Lane>(w.model, params.control, params.field);
+    w.repulsion = Repulsion(params.field);
     w.wide = cpu_has_wide();
     w.boat_count = n;
     w.boats.resize(chunks);
