@@ -170,15 +170,14 @@ Scenario draw_scenario(const ScenarioSpec& spec, std::uint64_t trial_seed) {
         const Fleet& fleet = spec.fleets[f];
         s.fleet_names.push_back(fleet.name);
         for (std::uint32_t k = 0; k < fleet.count; ++k) {
-            const double kd = k;
             BoatPlan b;
             b.fleet = f;
             b.speed = fleet.speed;
-            b.depart = fleet.depart + kd * fleet.depart_step;
+            b.depart = fleet.depart_of(k);
             const double u_start = spread(); // the start's draw first, then the goal's
-            b.start = fleet.start + fleet.step * kd + fleet.start_spread * u_start;
+            b.start = fleet.start_of(k) + fleet.start_spread * u_start;
             const double u_goal = spread();
-            b.goal = fleet.goal + fleet.goal_step * kd + fleet.goal_spread * u_goal;
+            b.goal = fleet.goal_of(k) + fleet.goal_spread * u_goal;
             s.boats.push_back(b);
         }
     }

@@ -412,7 +412,7 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
     }
     f.depart = r.number(t, "depart", f.depart, 0.0, kMaxScenarioSeconds);
     f.depart_step = r.number(t, "depart_step", f.depart_step, 0.0, kMaxScenarioSeconds);
-    const double last = f.depart + f.depart_step * (f.count - 1.0);
+    const double last = f.depart_of(f.count - 1);
     if (last > kMaxScenarioSeconds) {
         r.fail(t.get("depart_step")->source(),
                fmt::format("fleet `{}`: vessel {} departs at {} s, after the longest run ({} s)",
@@ -422,10 +422,9 @@ Fleet read_fleet(const Reader& r, const toml::table& t, const Water& w, std::siz
     const toml::source_region& at = t.get("start")->source();
     const toml::source_region& goal_at = t.get("goal")->source();
     for (std::uint32_t k = 0; k < f.count; ++k) {
-        const double kd = k;
-        check_spread(r, w, f.start + f.step * kd, f.start_spread, at,
+        check_spread(r, w, f.start_of(k), f.start_spread, at,
                      fmt::format("fleet `{}`: vessel {}'s start", f.name, k));
-        check_spread(r, w, f.goal + f.goal_step * kd, f.goal_spread, goal_at,
+        check_spread(r, w, f.goal_of(k), f.goal_spread, goal_at,
                      fmt::format("fleet `{}`: vessel {}'s goal", f.name, k));
     }
     return f;
@@ -436,10 +435,10 @@ struct Region {
     Eigen::Vector2d centre, half;
 };
 Region start_region(const Fleet& f, std::uint32_t k) {
-    return {f.start + f.step * static_cast<double>(k), f.start_spread};
+    return {f.start_of(k), f.start_spread};
 }
 Region goal_region(const Fleet& f, std::uint32_t k) {
-    return {f.goal + f.goal_step * static_cast<double>(k), f.goal_spread};
+    return {f.goal_of(k), f.goal_spread};
 }
 // The least distance between a point of one box and a point of the other.
 double gap(const Region& a, const Region& b) {
@@ -471,8 +470,7 @@ void check_starts(const Reader& r, const std::vector<Fleet>& fleets,
             for (std::size_t j = 0; j <= i; ++j) {
                 const Fleet& g = fleets[j];
                 for (std::uint32_t l = 0; l < (j == i ? k : g.count); ++l) {
-                    const double apart =
-                        std::abs(f.depart + f.depart_step * k - (g.depart + g.depart_step * l));
+                    const double apart = std::abs(f.depart_of(k) - g.depart_of(l));
                     if (apart < kDepartClearance &&
                         gap(start_region(f, k), start_region(g, l)) < run.collision_radius) {
                         const std::string pair =

@@ -47,6 +47,17 @@ struct Fleet {
     double speed = ControlParams{}.top_speed; // m/s, the controller's top speed
     double depart = 0.0;                      // s
     double depart_step = 0.0;                 // s
+
+    // Vessel k's start and goal before their spreads, and its departure (s): the rule above.
+    Eigen::Vector2d start_of(std::uint32_t k) const {
+        return start + step * static_cast<double>(k);
+    }
+    Eigen::Vector2d goal_of(std::uint32_t k) const {
+        return goal + goal_step * static_cast<double>(k);
+    }
+    double depart_of(std::uint32_t k) const {
+        return depart + static_cast<double>(k) * depart_step;
+    }
 };
 
 enum class Edge : std::uint8_t { West, East, South, North };
