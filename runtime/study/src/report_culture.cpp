@@ -384,7 +384,7 @@ std::string ranking(const Audit& a, const std::vector<ArgumentInfo>& args,
                            ? fmt::format("{} (g = {})",
                                          percent(x.peak_unaffordable, x.peak_dialogues),
                                          a.budgets[x.peak])
-                           : std::string("0.0%"); // as percent() writes zero
+                           : percent(0, x.peak_dialogues);
             };
             const ArgumentInfo& info = args[arg];
             md += fmt::format("| `{}`{} | {} | {} | {} | {} | {} |\n", info.name,
